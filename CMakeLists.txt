@@ -1,0 +1,39 @@
+cmake_minimum_required(VERSION 3.22)
+project(survplan VERSION 0.1.0 DESCRIPTION "Surveillance planning for multi-rotor UAVs" LANGUAGES CXX)
+
+option(SURVPLAN_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(SURVPLAN_BUILD_BENCHMARKS "Build the Google Benchmark microbenchmarks" ON)
+option(SURVPLAN_WERROR "Treat compiler warnings as errors" OFF)
+option(SURVPLAN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+include(GNUInstallDirs)
+include(cmake/Dependencies.cmake)
+include(cmake/Warnings.cmake)
+
+add_subdirectory(core)
+add_subdirectory(baselines)
+add_subdirectory(app)
+
+if(SURVPLAN_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(SURVPLAN_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
+
+# Package config so that another project can find_package(survplan) and link survplan::core.
+include(CMakePackageConfigHelpers)
+install(EXPORT survplanTargets NAMESPACE survplan:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/survplan)
+configure_package_config_file(cmake/survplanConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/survplanConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/survplan)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/survplanConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/survplanConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/survplanConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/survplan)

@@ -1,0 +1,86 @@
+#include <fmt/format.h>
+
+#include <chrono>
+#include <ctime>
+#include <sstream>
+
+#include "commands.hpp"
+#include "survplan/baselines/sequencing.hpp"
+#include "survplan/core/error.hpp"
+#include "survplan/core/instance.hpp"
+#include "survplan/core/smooth_chain.hpp"
+#include "survplan/core/solution.hpp"
+#include "survplan/core/velocity_profile.hpp"
+
+namespace survplan::app {
+namespace {
+
+std::vector<std::size_t> parse_order(const std::string& text, std::size_t n) {
+  std::vector<std::size_t> order;
+  std::vector<bool> seen(n, false);
+  std::stringstream in(text);
+  std::string cell;
+  while (std::getline(in, cell, ',')) {
+    std::size_t used = 0;
+    unsigned long v = 0;
+    try {
+      v = std::stoul(cell, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != cell.size()) throw InputError(fmt::format("--order: '{}' is not an index", cell));
+    if (v >= n) throw InputError(fmt::format("--order: index {} is out of range 0..{}", v, n - 1));
+    if (seen[v]) throw InputError(fmt::format("--order: index {} appears twice", v));
+    seen[v] = true;
+    order.push_back(v);
+  }
+  if (order.size() != n || order.front() != 0) {
+    throw InputError(fmt::format("--order must list all {} indices, starting with the depot 0", n));
+  }
+  return order;
+}
+
+}  // namespace
+
+Action add_chain(CLI::App& app) {
+  struct Options {
+    std::string instance, out, order, trajectory, limits;
+    double scale = 1.0, dt = 0.01;
+  };
+  auto o = std::make_shared<Options>();
+  app.add_option("INSTANCE", o->instance, "Instance file")->required();
+  app.add_option("--out", o->out, "Write the solution file here");
+  app.add_option("--order", o->order, "Visiting order, comma-separated indices from 0 (default: 2-opt/Or-opt tour)");
+  app.add_option("--scale", o->scale, "Tangent length as a multiple of a third of the chord")
+      ->check(CLI::Range(0.01, 3.0));
+  app.add_option("--limits", o->limits, "Vehicle limits vh,ah,vv,av");
+  app.add_option("--trajectory", o->trajectory, "Write the time-sampled trajectory CSV here");
+  app.add_option("--dt", o->dt, "Time step of the trajectory CSV [s]")->check(CLI::PositiveNumber);
+  return [o] {
+    const auto start = std::clock();
+    const Instance instance = read_instance(o->instance);
+    const VehicleLimits limits = o->limits.empty() ? VehicleLimits{} : VehicleLimits::parse(o->limits);
+    std::vector<Vec3> points;
+    for (const auto& l : instance.locations) points.push_back(l.position);
+    Solution s;
+    s.solver = "catmull-rom";
+    s.parameters_json = fmt::format("{{\"scale\": {}}}", o->scale);
+    s.instance = o->instance;
+    s.limits = limits;
+    s.sequence = o->order.empty() ? local_search_tour(points) : parse_order(o->order, points.size());
+    for (const auto i : s.sequence) s.waypoints.push_back(points[i]);
+    s.path = catmull_rom_tour(s.waypoints, o->scale);
+    VelocityProfiler profiler(limits);
+    const Trajectory trajectory = profiler.trajectory(s.path);
+    s.tte_s = trajectory.duration();
+    s.length_m = s.path.length();
+    s.cpu_time_s = static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC;
+    if (!o->out.empty()) write_solution(s, o->out);
+    if (!o->trajectory.empty()) write_trajectory_csv(trajectory.sample(o->dt), o->trajectory);
+    fmt::print("{}: catmull-rom tour, TTE {:.3f} s, length {:.3f} m, {} curves\n", o->instance, s.tte_s, s.length_m,
+               s.path.size());
+    return kOk;
+  };
+}
+
+}  // namespace survplan::app

@@ -1,0 +1,45 @@
+// survplan: surveillance planning for multi-rotor UAVs. Exit codes: 0 ok, 1 infeasible, 2 bad input.
+#include <fmt/format.h>
+
+#include <iostream>
+
+#include "commands.hpp"
+#include "survplan/core/error.hpp"
+
+int main(int argc, char** argv) {
+  using namespace survplan::app;
+  CLI::App app{"survplan: fast, flyable surveillance tours for multi-rotor UAVs"};
+  app.set_version_flag("--version", SURVPLAN_VERSION);
+  app.require_subcommand(1);
+  std::vector<std::pair<CLI::App*, Action>> actions;
+  auto add = [&](const char* name, const char* help, Action (*registrar)(CLI::App&)) {
+    CLI::App* sub = app.add_subcommand(name, help);
+    actions.emplace_back(sub, registrar(*sub));
+  };
+  add("evaluate", "Recompute TTE and length of a solution's path and write them back", add_evaluate);
+  add("verify", "Check a solution (and optionally its trajectory CSV) against an instance", add_verify);
+  add("chain", "Build a smooth Catmull-Rom Bezier tour through the locations and evaluate it", add_chain);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return kBadInput;
+  }
+  try {
+    for (auto& [sub, action] : actions)
+      if (sub->parsed()) return action();
+  } catch (const survplan::InputError& e) {
+    std::cerr << "survplan: error: " << e.what() << '\n';
+    return kBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "survplan: internal error: " << e.what() << '\n';
+    return 3;
+  }
+  return kBadInput;
+}

@@ -1,0 +1,40 @@
+#include <fmt/format.h>
+
+#include "commands.hpp"
+#include "survplan/core/instance.hpp"
+#include "survplan/core/solution.hpp"
+#include "survplan/core/verification.hpp"
+
+namespace survplan::app {
+
+Action add_verify(CLI::App& app) {
+  struct Options {
+    std::string instance, solution, trajectory, limits;
+    std::optional<double> delta;
+    double dt = 0.01;
+  };
+  auto o = std::make_shared<Options>();
+  app.add_option("INSTANCE", o->instance, "Instance file")->required();
+  app.add_option("SOLUTION", o->solution, "Solution file")->required();
+  app.add_option("TRAJECTORY", o->trajectory, "Trajectory CSV; exported from the solution when omitted");
+  app.add_option("--delta", o->delta, "Sensing distance [m] (default: the solution's)");
+  app.add_option("--limits", o->limits, "Vehicle limits vh,ah,vv,av (default: the solution's)");
+  app.add_option("--dt", o->dt, "Time step of the exported trajectory [s]")->check(CLI::PositiveNumber);
+  return [o] {
+    const Solution s = read_solution(o->solution);
+    Problem problem{read_instance(o->instance), o->delta.value_or(s.delta),
+                    o->limits.empty() ? s.limits : VehicleLimits::parse(o->limits)};
+    problem.validate();
+    std::vector<TrajectoryState> states;
+    if (!o->trajectory.empty()) states = read_trajectory_csv(o->trajectory);
+    const VerificationReport report = verify(problem, s, o->trajectory.empty() ? nullptr : &states, o->dt);
+    for (const auto& v : report.violations) fmt::print("violation: {}\n", v);
+    fmt::print("{}: {} ({} violations); max speed {:.3f} m/s horizontal, {:.3f} m/s vertical; max acceleration "
+               "{:.3f} m/s^2 horizontal, {:.3f} m/s^2 vertical\n",
+               o->solution, report.ok() ? "feasible" : "INFEASIBLE", report.violations.size(),
+               report.max_speed_horiz, report.max_speed_vert, report.max_accel_horiz, report.max_accel_vert);
+    return report.ok() ? kOk : kInfeasible;
+  };
+}
+
+}  // namespace survplan::app

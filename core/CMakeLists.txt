@@ -1,0 +1,23 @@
+add_library(survplan_core
+  src/bezier.cpp
+  src/instance.cpp
+  src/limits.cpp
+  src/path.cpp
+  src/segment.cpp
+  src/smooth_chain.cpp
+  src/solution.cpp
+  src/trajectory.cpp
+  src/velocity_profile.cpp
+  src/verification.cpp)
+add_library(survplan::core ALIAS survplan_core)
+set_target_properties(survplan_core PROPERTIES EXPORT_NAME core OUTPUT_NAME survplan_core)
+target_compile_features(survplan_core PUBLIC cxx_std_20)
+target_include_directories(survplan_core PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(survplan_core PUBLIC Eigen3::Eigen PRIVATE fmt::fmt nlohmann_json::nlohmann_json
+  $<BUILD_INTERFACE:survplan_warnings>)
+
+install(TARGETS survplan_core EXPORT survplanTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -1,0 +1,48 @@
+#pragma once
+// A surveillance instance: the depot and the sensing locations (paper Sec. II), and the problem posed on it.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "survplan/core/limits.hpp"
+#include "survplan/core/vec.hpp"
+
+namespace survplan {
+
+struct Location {
+  Vec3 position;
+  std::optional<double> radius;  ///< the location's own sensing radius, overriding the global delta
+};
+
+struct Instance {
+  std::string name;                ///< file stem, or the TSPLIB NAME
+  std::vector<Location> locations;  ///< locations[0] is the depot
+
+  std::size_t size() const { return locations.size(); }
+  const Vec3& depot() const { return locations.front().position; }
+  /// True when every location has the same altitude (the constant-altitude, 2D case).
+  bool planar() const;
+};
+
+/// Reads the text format (`x y [z [radius]]` per line, `#` comments, depot first) or, when the file holds a
+/// NODE_COORD_SECTION, TSPLIB (EUC_2D, EUC_3D). Throws InputError naming file, line and what is wrong.
+Instance read_instance(const std::string& path);
+/// Parses the text format from a string; `source` names it in error messages.
+Instance parse_instance(const std::string& text, const std::string& source);
+/// Writes the text format; a location's radius is written only where it has its own.
+void write_instance(const Instance& instance, const std::string& path, const std::string& comment = {});
+
+/// The problem every solver answers: visit the radius-neighbourhood of every location on a closed tour that starts
+/// and ends at rest at the depot, as fast as the limits allow.
+struct Problem {
+  Instance instance;
+  double delta = 0.0;  ///< global sensing distance [m]
+  VehicleLimits limits;
+
+  /// The sensing radius of location i: its own where given, else 0 for the depot and delta for the others.
+  double radius(std::size_t i) const;
+  /// Throws InputError when delta is negative or not finite, or the limits are invalid.
+  void validate() const;
+};
+
+}  // namespace survplan

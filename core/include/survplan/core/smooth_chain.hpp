@@ -1,0 +1,14 @@
+#pragma once
+// A simple smooth tour: a G1 chain of cubic Bézier curves through given points in a given order.
+#include <vector>
+
+#include "survplan/core/path.hpp"
+
+namespace survplan {
+
+/// The closed chain through points[0], points[1], ..., back to points[0]: at each point the tangent is along the
+/// chord between its neighbours (Catmull-Rom), each tangent length `scale` times a third of the adjacent chord.
+/// Consecutive coincident points are skipped; throws InputError with fewer than 2 distinct points.
+Path catmull_rom_tour(const std::vector<Vec3>& points, double scale = 1.0);
+
+}  // namespace survplan

@@ -1,0 +1,40 @@
+#pragma once
+// The solution file: JSON, "format": "survplan-solution/1". What a solver returns and what evaluate/verify read.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json_fwd.hpp>
+
+#include "survplan/core/limits.hpp"
+#include "survplan/core/path.hpp"
+
+namespace survplan {
+
+inline constexpr const char* kSolutionFormat = "survplan-solution/1";
+
+struct Solution {
+  std::string solver;
+  std::string parameters_json = "{}";  ///< the solver's parameters, a JSON object kept as text
+  std::string instance;                ///< the instance file it was solved on
+  VehicleLimits limits;
+  double delta = 0.0;
+  std::optional<double> rho;  ///< Dubins turning radius; none for Bézier solvers
+  std::uint64_t seed = 0;
+  std::vector<std::size_t> sequence;  ///< visiting order, indices into the instance, depot first
+  std::vector<Vec3> waypoints;        ///< where each location of `sequence` is seen
+  Path path;
+  double tte_s = 0.0;
+  double length_m = 0.0;
+  double cpu_time_s = 0.0;
+};
+
+nlohmann::json to_json(const Solution& solution);
+/// Throws InputError naming the field (as a JSON path) that is missing or malformed; `source` prefixes the message.
+Solution solution_from_json(const nlohmann::json& j, const std::string& source);
+
+Solution read_solution(const std::string& file);
+void write_solution(const Solution& solution, const std::string& file);
+
+}  // namespace survplan

@@ -1,0 +1,49 @@
+#pragma once
+// The time-parameterised trajectory a flight controller follows: the path with the timing of its velocity profile.
+#include <string>
+#include <vector>
+
+#include "survplan/core/path.hpp"
+
+namespace survplan {
+
+struct TrajectoryState {
+  double t = 0.0;
+  Vec3 position = Vec3::Zero();
+  Vec3 velocity = Vec3::Zero();
+  Vec3 acceleration = Vec3::Zero();
+};
+
+/// Samples of the profile: on interval [k, k+1] the path parameter accelerates uniformly, so that the squared
+/// parameter rate x = (du/dt)^2 is linear in u. Built by VelocityProfiler::trajectory().
+class Trajectory {
+public:
+  struct Knot {
+    std::size_t segment;  ///< index into path().segments
+    double u;             ///< segment parameter
+    double x;             ///< squared parameter rate (du/dt)^2
+    double t;             ///< time of arrival [s]
+  };
+
+  Trajectory() = default;
+  Trajectory(Path path, std::vector<Knot> knots);
+
+  double duration() const { return knots_.empty() ? 0.0 : knots_.back().t; }
+  const Path& path() const { return path_; }
+  const std::vector<Knot>& knots() const { return knots_; }
+  /// State at time t, clamped to [0, duration()].
+  TrajectoryState at_time(double t) const;
+  /// States at t = 0, dt, 2 dt, ... and a last one at t = duration().
+  std::vector<TrajectoryState> sample(double dt) const;
+
+private:
+  Path path_;
+  std::vector<Knot> knots_;
+};
+
+/// CSV with header t,x,y,z,vx,vy,vz,ax,ay,az (12 significant digits).
+void write_trajectory_csv(const std::vector<TrajectoryState>& states, const std::string& file);
+/// Reads that CSV; throws InputError naming file, line and column of a bad value.
+std::vector<TrajectoryState> read_trajectory_csv(const std::string& file);
+
+}  // namespace survplan

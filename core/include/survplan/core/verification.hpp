@@ -1,0 +1,43 @@
+#pragma once
+// The project's verifier: is a solution a closed, smooth tour through every neighbourhood, and can its trajectory
+// be flown within the limits? Used by the tests, by `survplan verify` and by every solver before it returns.
+#include <string>
+#include <vector>
+
+#include "survplan/core/instance.hpp"
+#include "survplan/core/solution.hpp"
+#include "survplan/core/trajectory.hpp"
+
+namespace survplan {
+
+struct VerificationTolerances {
+  double position_m = 1e-6;        ///< gaps, closure at the depot, waypoints on the path, radii
+  double g1_rad = 1e-6;            ///< tangent angle at Bézier joints
+  double speed = 0.01;             ///< relative excess of a speed limit
+  double acceleration = 0.05;      ///< relative excess of an acceleration limit
+  double duration = 0.005;         ///< relative difference between trajectory duration and tte_s
+  double rest_speed = 1e-6;        ///< [m/s] at the first and the last row
+  double trajectory_reach_m = 1e-4;  ///< slack of a location's radius against the sampled trajectory polyline
+};
+
+struct VerificationReport {
+  std::vector<std::string> violations;  ///< one line each: what, where, by how much
+  double max_speed_horiz = 0.0, max_speed_vert = 0.0;  ///< finite-difference maxima of the trajectory [m/s]
+  double max_accel_horiz = 0.0, max_accel_vert = 0.0;  ///< [m/s^2]
+  bool ok() const { return violations.empty(); }
+};
+
+/// Geometry of the path: continuity, closure at the depot, G1 at Bézier joints, every location within its radius,
+/// a valid sequence and waypoints on the path within their radii.
+void verify_path(const Problem& problem, const Solution& solution, VerificationReport& report,
+                 const VerificationTolerances& tol = {});
+/// A sampled trajectory: at rest at the depot at both ends, the four limits by finite differences of positions,
+/// duration equal to the solution's tte_s, and every location reached by the sampled polyline.
+void verify_trajectory(const Problem& problem, const Solution& solution, const std::vector<TrajectoryState>& states,
+                       VerificationReport& report, const VerificationTolerances& tol = {});
+/// Both; the trajectory is exported from the solution's path at `dt` when none is given.
+VerificationReport verify(const Problem& problem, const Solution& solution,
+                          const std::vector<TrajectoryState>* states = nullptr, double dt = 0.01,
+                          const VerificationTolerances& tol = {});
+
+}  // namespace survplan

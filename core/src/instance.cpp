@@ -1,0 +1,175 @@
+#include "survplan/core/instance.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "survplan/core/error.hpp"
+
+namespace survplan {
+namespace {
+
+std::string trim(const std::string& s) {
+  const auto a = s.find_first_not_of(" \t\r");
+  if (a == std::string::npos) return {};
+  const auto b = s.find_last_not_of(" \t\r");
+  return s.substr(a, b - a + 1);
+}
+
+// Whitespace-separated finite numbers of one line; names the bad token.
+std::vector<double> numbers(const std::string& line, const std::string& where) {
+  std::vector<double> out;
+  std::istringstream in(line);
+  std::string token;
+  while (in >> token) {
+    std::size_t used = 0;
+    double v = 0.0;
+    try {
+      v = std::stod(token, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != token.size()) throw InputError(fmt::format("{}: '{}' is not a number", where, token));
+    if (!std::isfinite(v)) throw InputError(fmt::format("{}: '{}' is not finite", where, token));
+    out.push_back(v);
+  }
+  return out;
+}
+
+bool is_tsplib(const std::string& text) { return text.find("NODE_COORD_SECTION") != std::string::npos; }
+
+Instance parse_tsplib(const std::string& text, const std::string& source) {
+  Instance instance;
+  instance.name = std::filesystem::path(source).stem().string();
+  std::istringstream in(text);
+  std::string line, type;
+  std::size_t number = 0, dimension = 0;
+  bool coords = false;
+  while (std::getline(in, line)) {
+    ++number;
+    const std::string t = trim(line);
+    const std::string where = fmt::format("{}:{}", source, number);
+    if (t.empty()) continue;
+    if (t == "EOF") break;
+    if (!coords) {
+      if (t == "NODE_COORD_SECTION") {
+        if (type != "EUC_2D" && type != "EUC_3D") {
+          throw InputError(fmt::format("{}: EDGE_WEIGHT_TYPE '{}' is not supported (EUC_2D or EUC_3D)", where, type));
+        }
+        coords = true;
+        continue;
+      }
+      const auto colon = t.find(':');
+      if (colon == std::string::npos) continue;
+      const std::string key = trim(t.substr(0, colon)), value = trim(t.substr(colon + 1));
+      if (key == "NAME") instance.name = value;
+      if (key == "EDGE_WEIGHT_TYPE") type = value;
+      if (key == "DIMENSION") {
+        const auto v = numbers(value, where);
+        if (v.size() != 1 || v[0] < 1 || v[0] != std::floor(v[0])) {
+          throw InputError(fmt::format("{}: DIMENSION must be a positive whole number", where));
+        }
+        dimension = static_cast<std::size_t>(v[0]);
+      }
+      continue;
+    }
+    const auto v = numbers(t, where);
+    const std::size_t expected = type == "EUC_3D" ? 4 : 3;
+    if (v.size() != expected) {
+      throw InputError(fmt::format("{}: expected {} columns (index x y{}), found {}", where, expected,
+                                   expected == 4 ? " z" : "", v.size()));
+    }
+    instance.locations.push_back({Vec3(v[1], v[2], expected == 4 ? v[3] : 0.0), std::nullopt});
+  }
+  if (!coords) throw InputError(fmt::format("{}: no NODE_COORD_SECTION", source));
+  if (dimension != 0 && dimension != instance.size()) {
+    throw InputError(fmt::format("{}: DIMENSION is {} but {} nodes are listed", source, dimension, instance.size()));
+  }
+  return instance;
+}
+
+Instance parse_text(const std::string& text, const std::string& source) {
+  Instance instance;
+  instance.name = std::filesystem::path(source).stem().string();
+  std::istringstream in(text);
+  std::string line;
+  std::size_t number = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    const auto hash = line.find('#');
+    const std::string t = trim(hash == std::string::npos ? line : line.substr(0, hash));
+    if (t.empty()) continue;
+    const std::string where = fmt::format("{}:{}", source, number);
+    const auto v = numbers(t, where);
+    if (v.size() < 2 || v.size() > 4) {
+      throw InputError(fmt::format("{}: expected 2 to 4 columns (x y [z [radius]]), found {}", where, v.size()));
+    }
+    Location loc{Vec3(v[0], v[1], v.size() >= 3 ? v[2] : 0.0), std::nullopt};
+    if (v.size() == 4) {
+      if (v[3] < 0.0) throw InputError(fmt::format("{}: negative sensing radius {}", where, v[3]));
+      loc.radius = v[3];
+    }
+    instance.locations.push_back(loc);
+  }
+  return instance;
+}
+
+}  // namespace
+
+bool Instance::planar() const {
+  for (const auto& l : locations)
+    if (l.position.z() != locations.front().position.z()) return false;
+  return true;
+}
+
+Instance parse_instance(const std::string& text, const std::string& source) {
+  Instance instance = is_tsplib(text) ? parse_tsplib(text, source) : parse_text(text, source);
+  if (instance.locations.empty()) throw InputError(fmt::format("{}: no locations (empty file?)", source));
+  if (instance.size() < 2) {
+    throw InputError(fmt::format("{}: {} location found, at least 2 are needed (the depot and one more)", source,
+                                 instance.size()));
+  }
+  return instance;
+}
+
+Instance read_instance(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(fmt::format("{}: cannot open instance file", path));
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return parse_instance(buffer.str(), path);
+}
+
+void write_instance(const Instance& instance, const std::string& path, const std::string& comment) {
+  std::ofstream out(path);
+  if (!out) throw InputError(fmt::format("{}: cannot open for writing", path));
+  if (!comment.empty()) {
+    std::istringstream lines(comment);
+    std::string line;
+    while (std::getline(lines, line)) out << "# " << line << '\n';
+  }
+  for (const auto& l : instance.locations) {
+    out << fmt::format("{:.10g} {:.10g} {:.10g}", l.position.x(), l.position.y(), l.position.z());
+    if (l.radius) out << fmt::format(" {:.10g}", *l.radius);
+    out << '\n';
+  }
+  if (!out) throw InputError(fmt::format("{}: write failed", path));
+}
+
+double Problem::radius(std::size_t i) const {
+  const auto& r = instance.locations.at(i).radius;
+  if (r) return *r;
+  return i == 0 ? 0.0 : delta;
+}
+
+void Problem::validate() const {
+  if (!std::isfinite(delta) || delta < 0.0) {
+    throw InputError(fmt::format("sensing distance delta must be finite and non-negative, got {}", delta));
+  }
+  limits.validate();
+}
+
+}  // namespace survplan

@@ -1,0 +1,48 @@
+#include "survplan/core/limits.hpp"
+
+#include <cmath>
+#include <sstream>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "survplan/core/error.hpp"
+
+namespace survplan {
+
+void VehicleLimits::validate() const {
+  const std::pair<const char*, double> values[] = {
+      {"v_horiz", v_horiz}, {"a_horiz", a_horiz}, {"v_vert", v_vert}, {"a_vert", a_vert}};
+  for (const auto& [name, value] : values) {
+    if (!std::isfinite(value) || value <= 0.0) {
+      throw InputError(fmt::format("vehicle limit {} must be finite and positive, got {}", name, value));
+    }
+  }
+}
+
+VehicleLimits VehicleLimits::parse(const std::string& text) {
+  std::vector<double> v;
+  std::stringstream in(text);
+  std::string cell;
+  while (std::getline(in, cell, ',')) {
+    std::size_t used = 0;
+    double value = 0.0;
+    try {
+      value = std::stod(cell, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != cell.size()) {
+      throw InputError(fmt::format("limits '{}': '{}' is not a number (expected vh,ah,vv,av)", text, cell));
+    }
+    v.push_back(value);
+  }
+  if (v.size() != 4) {
+    throw InputError(fmt::format("limits '{}': expected 4 comma-separated values vh,ah,vv,av, got {}", text, v.size()));
+  }
+  VehicleLimits limits{v[0], v[1], v[2], v[3]};
+  limits.validate();
+  return limits;
+}
+
+}  // namespace survplan

@@ -1,0 +1,32 @@
+#include "survplan/core/smooth_chain.hpp"
+
+#include "survplan/core/error.hpp"
+
+namespace survplan {
+
+Path catmull_rom_tour(const std::vector<Vec3>& points, double scale) {
+  std::vector<Vec3> p;
+  for (const auto& q : points) {
+    if (p.empty() || (q - p.back()).norm() > 1e-9) p.push_back(q);
+  }
+  while (p.size() > 1 && (p.back() - p.front()).norm() <= 1e-9) p.pop_back();
+  if (p.size() < 2) throw InputError("a tour needs at least 2 distinct points");
+  const std::size_t n = p.size();
+  std::vector<Vec3> direction(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec3 chord = p[(i + 1) % n] - p[(i + n - 1) % n];
+    // With two points the neighbours coincide: leave perpendicular to the segment in the horizontal plane.
+    direction[i] = chord.norm() > 1e-12 ? chord.normalized()
+                                        : Vec3(-(p[1] - p[0]).y(), (p[1] - p[0]).x(), 0.0).normalized();
+  }
+  Path path;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec3& a = p[i];
+    const Vec3& b = p[(i + 1) % n];
+    const double l = scale * (b - a).norm() / 3.0;
+    path.segments.emplace_back(CubicBezier{{a, a + l * direction[i], b - l * direction[(i + 1) % n], b}});
+  }
+  return path;
+}
+
+}  // namespace survplan

@@ -1,0 +1,116 @@
+#include "survplan/core/trajectory.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "survplan/core/error.hpp"
+
+namespace survplan {
+
+Trajectory::Trajectory(Path path, std::vector<Knot> knots) : path_(std::move(path)), knots_(std::move(knots)) {}
+
+TrajectoryState Trajectory::at_time(double t) const {
+  TrajectoryState state;
+  if (knots_.empty()) return state;
+  t = std::clamp(t, 0.0, duration());
+  state.t = t;
+  // The last knot with knot.t <= t; a joint's two knots share one time, so this lands on the later segment.
+  auto it = std::upper_bound(knots_.begin(), knots_.end(), t, [](double v, const Knot& k) { return v < k.t; });
+  std::size_t i = static_cast<std::size_t>(std::distance(knots_.begin(), it));
+  i = i == 0 ? 0 : i - 1;
+  if (i + 1 >= knots_.size()) i = knots_.size() - 2;
+  const Knot& a = knots_[i];
+  const Knot& b = knots_[i + 1];
+  const Segment& seg = path_.segments[a.segment];
+  if (b.segment != a.segment) {  // t is exactly at the end of the path's last segment
+    state.position = position(seg, a.u);
+    return state;
+  }
+  const double du = b.u - a.u;
+  const double accel = (b.x - a.x) / (2.0 * du);  // d2u/dt2, uniform on the interval
+  const double tau = std::min(t - a.t, b.t - a.t);
+  const double rate0 = std::sqrt(a.x);
+  const double u = std::clamp(a.u + rate0 * tau + 0.5 * accel * tau * tau, a.u, b.u);
+  const double rate = std::max(0.0, rate0 + accel * tau);
+  const Vec3 d1 = derivative(seg, u), d2 = derivative2(seg, u);
+  state.position = position(seg, u);
+  state.velocity = d1 * rate;
+  state.acceleration = d2 * rate * rate + d1 * accel;
+  return state;
+}
+
+std::vector<TrajectoryState> Trajectory::sample(double dt) const {
+  if (!(dt > 0.0) || !std::isfinite(dt)) throw InputError(fmt::format("time step must be positive, got {}", dt));
+  std::vector<TrajectoryState> states;
+  const double total = duration();
+  const auto steps = static_cast<std::size_t>(std::floor(total / dt));
+  states.reserve(steps + 2);
+  for (std::size_t k = 0; k <= steps; ++k) {
+    const double t = static_cast<double>(k) * dt;
+    if (k > 0 && t > total - 1e-9 * dt) break;
+    states.push_back(at_time(t));
+  }
+  states.push_back(at_time(total));
+  return states;
+}
+
+void write_trajectory_csv(const std::vector<TrajectoryState>& states, const std::string& file) {
+  std::ofstream out(file);
+  if (!out) throw InputError(fmt::format("{}: cannot open for writing", file));
+  out << "t,x,y,z,vx,vy,vz,ax,ay,az\n";
+  for (const auto& s : states) {
+    out << fmt::format("{:.12g},{:.12g},{:.12g},{:.12g},{:.12g},{:.12g},{:.12g},{:.12g},{:.12g},{:.12g}\n", s.t,
+                       s.position.x(), s.position.y(), s.position.z(), s.velocity.x(), s.velocity.y(),
+                       s.velocity.z(), s.acceleration.x(), s.acceleration.y(), s.acceleration.z());
+  }
+  if (!out) throw InputError(fmt::format("{}: write failed", file));
+}
+
+std::vector<TrajectoryState> read_trajectory_csv(const std::string& file) {
+  std::ifstream in(file);
+  if (!in) throw InputError(fmt::format("{}: cannot open trajectory file", file));
+  std::string line;
+  if (!std::getline(in, line)) throw InputError(fmt::format("{}: empty trajectory file", file));
+  if (!line.empty() && line.back() == '\r') line.pop_back();
+  if (line != "t,x,y,z,vx,vy,vz,ax,ay,az") {
+    throw InputError(fmt::format("{}:1: expected the header t,x,y,z,vx,vy,vz,ax,ay,az", file));
+  }
+  static constexpr const char* columns[] = {"t", "x", "y", "z", "vx", "vy", "vz", "ax", "ay", "az"};
+  std::vector<TrajectoryState> states;
+  std::size_t number = 1;
+  while (std::getline(in, line)) {
+    ++number;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty()) continue;
+    double v[10];
+    std::stringstream row(line);
+    std::string cell;
+    int c = 0;
+    while (std::getline(row, cell, ',')) {
+      if (c >= 10) throw InputError(fmt::format("{}:{}: more than 10 columns", file, number));
+      std::size_t used = 0;
+      try {
+        v[c] = std::stod(cell, &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      if (used == 0 || used != cell.size() || !std::isfinite(v[c])) {
+        throw InputError(fmt::format("{}:{}: column {} is not a finite number: '{}'", file, number, columns[c], cell));
+      }
+      ++c;
+    }
+    if (c != 10) throw InputError(fmt::format("{}:{}: expected 10 columns, found {}", file, number, c));
+    if (!states.empty() && !(v[0] > states.back().t)) {
+      throw InputError(fmt::format("{}:{}: time {} does not increase", file, number, v[0]));
+    }
+    states.push_back({v[0], {v[1], v[2], v[3]}, {v[4], v[5], v[6]}, {v[7], v[8], v[9]}});
+  }
+  if (states.size() < 3) throw InputError(fmt::format("{}: a trajectory needs at least 3 rows", file));
+  return states;
+}
+
+}  // namespace survplan

@@ -1,0 +1,188 @@
+#include "survplan/core/verification.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "survplan/core/velocity_profile.hpp"
+
+namespace survplan {
+namespace {
+
+std::string xyz(const Vec3& p) { return fmt::format("({:.3f}, {:.3f}, {:.3f})", p.x(), p.y(), p.z()); }
+
+// The worst excess of one limit over a trajectory, reported as one line.
+struct LimitWatch {
+  const char* name;
+  const char* unit;
+  double limit, tolerance;
+  double worst = 0.0, worst_t = 0.0;
+  std::size_t count = 0;
+
+  void see(double value, double t) {
+    if (value > worst) worst = value, worst_t = t;
+    if (value > limit * (1.0 + tolerance)) ++count;
+  }
+  void report(std::vector<std::string>& out) const {
+    if (count == 0) return;
+    out.push_back(fmt::format("{} exceeds {} {} by {:.2f} % (tolerance {:.1f} %): worst {:.4f} {} at t = {:.3f} s, "
+                              "{} samples over",
+                              name, limit, unit, 100.0 * (worst / limit - 1.0), 100.0 * tolerance, worst, unit,
+                              worst_t, count));
+  }
+};
+
+double distance_to_polyline(const std::vector<TrajectoryState>& states, const Vec3& q) {
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k + 1 < states.size(); ++k) {
+    const Vec3& a = states[k].position;
+    const Vec3 d = states[k + 1].position - a;
+    const double len2 = d.squaredNorm();
+    const double u = len2 > 0.0 ? std::clamp((q - a).dot(d) / len2, 0.0, 1.0) : 0.0;
+    best = std::min(best, (a + u * d - q).norm());
+  }
+  return best;
+}
+
+}  // namespace
+
+void verify_path(const Problem& problem, const Solution& solution, VerificationReport& report,
+                 const VerificationTolerances& tol) {
+  auto& out = report.violations;
+  const Path& path = solution.path;
+  if (path.empty()) {
+    out.push_back("path: no segments");
+    return;
+  }
+  const Vec3& depot = problem.instance.depot();
+  if (const double d = (path.start() - depot).norm(); d > tol.position_m) {
+    out.push_back(fmt::format("path starts at {}, {:.6g} m from the depot {}", xyz(path.start()), d, xyz(depot)));
+  }
+  if (const double d = (path.end() - depot).norm(); d > tol.position_m) {
+    out.push_back(fmt::format("path ends at {}, {:.6g} m from the depot {}", xyz(path.end()), d, xyz(depot)));
+  }
+  for (std::size_t k = 0; k + 1 < path.size(); ++k) {
+    const Segment& a = path.segments[k];
+    const Segment& b = path.segments[k + 1];
+    if (const double gap = (end_point(a) - start_point(b)).norm(); gap > tol.position_m) {
+      out.push_back(fmt::format("gap of {:.6g} m between path[{}] and path[{}] at {}", gap, k, k + 1,
+                                xyz(end_point(a))));
+    }
+    if (std::holds_alternative<CubicBezier>(a) && std::holds_alternative<CubicBezier>(b)) {
+      const Vec3 ta = derivative(a, 1.0), tb = derivative(b, 0.0);
+      const double angle = std::atan2(ta.cross(tb).norm(), ta.dot(tb));
+      if (ta.norm() == 0.0 || tb.norm() == 0.0 || angle > tol.g1_rad) {
+        out.push_back(fmt::format("not G1 between path[{}] and path[{}] at {}: tangents differ by {:.6g} rad", k,
+                                  k + 1, xyz(end_point(a)), angle));
+      }
+    }
+  }
+  const auto n = problem.instance.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec3& s = problem.instance.locations[i].position;
+    const double r = problem.radius(i);
+    const PathPoint p = path.closest_point(s);
+    if (p.closest.distance > r + tol.position_m) {
+      out.push_back(fmt::format("location {} at {} is {:.6g} m from the path, beyond its radius {:.6g} m by {:.6g} m",
+                                i, xyz(s), p.closest.distance, r, p.closest.distance - r));
+    }
+  }
+  const auto& seq = solution.sequence;
+  if (!seq.empty()) {
+    std::vector<int> seen(n, 0);
+    bool valid = seq.size() == n && seq.front() == 0;
+    for (const auto i : seq) valid = valid && i < n && seen[i]++ == 0;
+    if (!valid) {
+      out.push_back(fmt::format("sequence is not a permutation of the {} locations starting at the depot 0", n));
+    } else if (!solution.waypoints.empty()) {
+      if (solution.waypoints.size() != seq.size()) {
+        out.push_back(fmt::format("{} waypoints for a sequence of {}", solution.waypoints.size(), seq.size()));
+      } else {
+        for (std::size_t k = 0; k < seq.size(); ++k) {
+          const Vec3& w = solution.waypoints[k];
+          const double to_location = (w - problem.instance.locations[seq[k]].position).norm();
+          const double r = problem.radius(seq[k]);
+          if (to_location > r + tol.position_m) {
+            out.push_back(fmt::format("waypoints[{}] {} is {:.6g} m from location {}, beyond its radius {:.6g} m", k,
+                                      xyz(w), to_location, seq[k], r));
+          }
+          const double off_path = path.closest_point(w).closest.distance;
+          if (off_path > tol.position_m) {
+            out.push_back(fmt::format("waypoints[{}] {} is {:.6g} m off the path", k, xyz(w), off_path));
+          }
+        }
+      }
+    }
+  }
+}
+
+void verify_trajectory(const Problem& problem, const Solution& solution, const std::vector<TrajectoryState>& states,
+                       VerificationReport& report, const VerificationTolerances& tol) {
+  auto& out = report.violations;
+  if (states.size() < 3) {
+    out.push_back(fmt::format("trajectory: {} rows, at least 3 are needed", states.size()));
+    return;
+  }
+  const Vec3& depot = problem.instance.depot();
+  for (const auto* s : {&states.front(), &states.back()}) {
+    const char* which = s == &states.front() ? "first" : "last";
+    if (const double d = (s->position - depot).norm(); d > tol.position_m) {
+      out.push_back(fmt::format("trajectory's {} row (t = {:.3f} s) is {:.6g} m from the depot", which, s->t, d));
+    }
+    if (const double v = s->velocity.norm(); v > tol.rest_speed) {
+      out.push_back(fmt::format("trajectory's {} row (t = {:.3f} s) is not at rest: speed {:.6g} m/s", which, s->t, v));
+    }
+  }
+  const VehicleLimits& lim = problem.limits;
+  LimitWatch vh{"horizontal speed", "m/s", lim.v_horiz, tol.speed};
+  LimitWatch vv{"vertical speed", "m/s", lim.v_vert, tol.speed};
+  LimitWatch ah{"horizontal acceleration", "m/s^2", lim.a_horiz, tol.acceleration};
+  LimitWatch av{"vertical acceleration", "m/s^2", lim.a_vert, tol.acceleration};
+  for (std::size_t k = 1; k + 1 < states.size(); ++k) {
+    const auto &p0 = states[k - 1], &p1 = states[k], &p2 = states[k + 1];
+    const double h0 = p1.t - p0.t, h1 = p2.t - p1.t;
+    const Vec3 v0 = (p1.position - p0.position) / h0, v1 = (p2.position - p1.position) / h1;
+    const Vec3 v = (p2.position - p0.position) / (h0 + h1);
+    const Vec3 a = 2.0 * (v1 - v0) / (h0 + h1);
+    vh.see(std::hypot(v.x(), v.y()), p1.t);
+    vv.see(std::abs(v.z()), p1.t);
+    ah.see(std::hypot(a.x(), a.y()), p1.t);
+    av.see(std::abs(a.z()), p1.t);
+  }
+  for (const auto* w : {&vh, &vv, &ah, &av}) w->report(out);
+  report.max_speed_horiz = vh.worst, report.max_speed_vert = vv.worst;
+  report.max_accel_horiz = ah.worst, report.max_accel_vert = av.worst;
+
+  const double duration = states.back().t - states.front().t;
+  if (solution.tte_s > 0.0 && std::abs(duration - solution.tte_s) > tol.duration * solution.tte_s) {
+    out.push_back(fmt::format("trajectory lasts {:.4f} s but tte_s is {:.4f} s: {:.3f} % apart (tolerance {:.1f} %)",
+                              duration, solution.tte_s, 100.0 * std::abs(duration / solution.tte_s - 1.0),
+                              100.0 * tol.duration));
+  }
+  for (std::size_t i = 0; i < problem.instance.size(); ++i) {
+    const Vec3& s = problem.instance.locations[i].position;
+    const double r = problem.radius(i);
+    const double d = distance_to_polyline(states, s);
+    if (d > r + tol.trajectory_reach_m) {
+      out.push_back(fmt::format("trajectory passes location {} at {} at {:.6g} m, beyond its radius {:.6g} m", i,
+                                xyz(s), d, r));
+    }
+  }
+}
+
+VerificationReport verify(const Problem& problem, const Solution& solution, const std::vector<TrajectoryState>* states,
+                          double dt, const VerificationTolerances& tol) {
+  VerificationReport report;
+  verify_path(problem, solution, report, tol);
+  if (states) {
+    verify_trajectory(problem, solution, *states, report, tol);
+  } else if (!solution.path.empty()) {
+    VelocityProfiler profiler(problem.limits);
+    const auto sampled = profiler.trajectory(solution.path).sample(dt);
+    verify_trajectory(problem, solution, sampled, report, tol);
+  }
+  return report;
+}
+
+}  // namespace survplan
