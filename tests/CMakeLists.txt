@@ -1,1 +1,18 @@
+add_executable(survplan_tests
+  test_bezier.cpp
+  test_instance.cpp
+  test_solution.cpp
+  test_velocity_profile.cpp
+  test_verification.cpp
+  test_sequencing.cpp)
+target_link_libraries(survplan_tests PRIVATE survplan::core survplan::baselines GTest::gtest_main
+  nlohmann_json::nlohmann_json survplan_warnings)
+target_compile_definitions(survplan_tests PRIVATE SURVPLAN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  SURVPLAN_INSTANCES="${PROJECT_SOURCE_DIR}/instances")
+include(GoogleTest)
+gtest_discover_tests(survplan_tests DISCOVERY_TIMEOUT 60)
 
+# The command line, end to end: exit codes and messages a user sees.
+add_test(NAME cli COMMAND ${CMAKE_COMMAND} -DSURVPLAN=$<TARGET_FILE:survplan>
+  -DINSTANCES=${PROJECT_SOURCE_DIR}/instances -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.cmake)

@@ -13,6 +13,38 @@ namespace survplan {
 
 Trajectory::Trajectory(Path path, std::vector<Knot> knots) : path_(std::move(path)), knots_(std::move(knots)) {}
 
+namespace {
+
+// Arc length of a segment over [a, b] by 5-point Gauss-Legendre: exact enough over one profile interval.
+double arc_length(const Segment& seg, double a, double b) {
+  static constexpr double x[5] = {0.0, -0.5384693101056831, 0.5384693101056831, -0.9061798459386640,
+                                  0.9061798459386640};
+  static constexpr double w[5] = {0.5688888888888889, 0.4786286704993665, 0.4786286704993665,
+                                  0.2369268850561891, 0.2369268850561891};
+  const double h = 0.5 * (b - a), m = 0.5 * (a + b);
+  double sum = 0.0;
+  for (int i = 0; i < 5; ++i) sum += w[i] * derivative(seg, m + h * x[i]).norm();
+  return h * sum;
+}
+
+// The parameter in [a, b] at which the arc length from a is the fraction f of the arc length of [a, b].
+double parameter_at_fraction(const Segment& seg, double a, double b, double f) {
+  const double total = arc_length(seg, a, b);
+  if (!(total > 0.0)) return a + f * (b - a);
+  const double target = f * total;
+  double u = a + f * (b - a);
+  for (int it = 0; it < 8; ++it) {
+    const double speed = derivative(seg, u).norm();
+    if (!(speed > 0.0)) break;
+    const double step = (arc_length(seg, a, u) - target) / speed;
+    u = std::clamp(u - step, a, b);
+    if (std::abs(step) < 1e-14 * (1.0 + std::abs(u))) break;
+  }
+  return u;
+}
+
+}  // namespace
+
 TrajectoryState Trajectory::at_time(double t) const {
   TrajectoryState state;
   if (knots_.empty()) return state;
@@ -26,20 +58,26 @@ TrajectoryState Trajectory::at_time(double t) const {
   const Knot& a = knots_[i];
   const Knot& b = knots_[i + 1];
   const Segment& seg = path_.segments[a.segment];
-  if (b.segment != a.segment) {  // t is exactly at the end of the path's last segment
+  const double ds = b.s - a.s;
+  if (b.segment != a.segment || !(ds > 0.0)) {
     state.position = position(seg, a.u);
     return state;
   }
-  const double du = b.u - a.u;
-  const double accel = (b.x - a.x) / (2.0 * du);  // d2u/dt2, uniform on the interval
+  const double accel = (b.w - a.w) / (2.0 * ds);  // along the path, uniform on the interval
   const double tau = std::min(t - a.t, b.t - a.t);
-  const double rate0 = std::sqrt(a.x);
-  const double u = std::clamp(a.u + rate0 * tau + 0.5 * accel * tau * tau, a.u, b.u);
-  const double rate = std::max(0.0, rate0 + accel * tau);
-  const Vec3 d1 = derivative(seg, u), d2 = derivative2(seg, u);
+  const double v0 = std::sqrt(a.w);
+  const double dist = std::clamp(v0 * tau + 0.5 * accel * tau * tau, 0.0, ds);
+  const double speed = std::max(0.0, v0 + accel * tau);
+  const double u = parameter_at_fraction(seg, a.u, b.u, dist / ds);
   state.position = position(seg, u);
-  state.velocity = d1 * rate;
-  state.acceleration = d2 * rate * rate + d1 * accel;
+  const Vec3 d1 = derivative(seg, u), d2 = derivative2(seg, u);
+  const double rate = d1.norm();
+  if (rate > 0.0) {
+    const Vec3 tangent = d1 / rate;
+    const Vec3 kappa = (d2 - d2.dot(tangent) * tangent) / (rate * rate);
+    state.velocity = tangent * speed;
+    state.acceleration = tangent * accel + kappa * speed * speed;
+  }
   return state;
 }
 

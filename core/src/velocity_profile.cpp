@@ -9,42 +9,47 @@
 namespace survplan {
 namespace {
 
-// A finite stand-in for "unbounded": keeps x^2 * 0 and x * 0 free of NaN.
+// A finite stand-in for "unbounded": keeps w^2 * 0 and w * 0 free of NaN.
 constexpr double kUnbounded = 1e150;
 constexpr double kInf = std::numeric_limits<double>::infinity();
-// Squared tangent norms below this (m^2 per unit parameter^2) count as a vanishing tangent.
-constexpr double kTinyTangent2 = 1e-20;
+// Tangent norms (m per unit parameter) below this count as vanishing: the vehicle stops there.
+constexpr double kTinySpeed = 1e-10;
 // Joints whose tangents differ by more than this angle [rad] are corners, where the vehicle has to stop.
 constexpr double kG1Tolerance = 1e-6;
+// A dip of |dX/du| between two samples below this share of both samples' values is treated as a near-cusp.
+constexpr double kCuspRatio = 0.9;
+// ... and the samples that far on either side of the dip's interval get the sharpest point's bound.
+constexpr std::size_t kCuspReach = 2;
+// Refinement of near-cusp curves: samples across the dip's width, and the most intervals as a multiple of the default.
+constexpr double kCuspSamples = 8.0;
+constexpr std::size_t kMaxRefinement = 256;
 
-// The b-interval of the horizontal limit at x is -x hp -+ sqrt(hq - x^2 hr); of the vertical one -x zp -+ zq.
-// g(x) = (smallest upper bound) - (largest lower bound): concave, positive at x = 0.
-double interval_width(double x, double hp, double hq, double hr, double zp, double zq) {
-  const double root = std::sqrt(std::max(0.0, hq - x * x * hr));
-  const double hi = std::min(-x * hp + root, -x * zp + zq);
-  const double lo = std::max(-x * hp - root, -x * zp - zq);
-  return hi - lo;
+// The alpha-interval of the horizontal limit at w is -w hp -+ sqrt(hq - w^2 hr); of the vertical one -w zp -+ zq.
+// g(w) = (smallest upper bound) - (largest lower bound): concave, positive at w = 0.
+double interval_width(double w, double hp, double hq, double hr, double zp, double zq) {
+  const double root = std::sqrt(std::max(0.0, hq - w * w * hr));
+  return std::min(-w * hp + root, -w * zp + zq) - std::max(-w * hp - root, -w * zp - zq);
 }
 
-// Largest x <= cap at which the horizontal and vertical acceleration intervals still intersect (the coupled
-// 3D bound): the smallest positive root of g, from the two closed-form crossings, else bisection.
+// Largest w <= cap at which the horizontal and vertical acceleration intervals still intersect (the coupled
+// 3D bound): the smallest positive root of g, from the two closed-form crossings, polished by bisection.
 double coupled_cap(double cap, double hp, double hq, double hr, double zp, double zq) {
   if (interval_width(cap, hp, hq, hr, zp, zq) >= 0.0) return cap;
   const double k = hp - zp;
   const double a = hr + k * k;
   double best = cap;
-  for (const double sign : {1.0, -1.0}) {  // sqrt(hq - x^2 hr) = sign * x * k - zq
-    const double bq = -2.0 * sign * k * zq, c = zq * zq - hq;
-    if (a <= 0.0) continue;
-    const double disc = bq * bq - 4.0 * a * c;
-    if (disc < 0.0) continue;
-    const double s = std::sqrt(disc);
-    for (const double r : {(-bq - s) / (2.0 * a), (-bq + s) / (2.0 * a)}) {
-      if (r > 0.0 && r < best && sign * r * k - zq >= -1e-12 * (std::abs(r * k) + zq)) best = r;
+  if (a > 0.0) {
+    for (const double sign : {1.0, -1.0}) {  // sqrt(hq - w^2 hr) = sign * w * k - zq
+      const double bq = -2.0 * sign * k * zq, c = zq * zq - hq;
+      const double disc = bq * bq - 4.0 * a * c;
+      if (disc < 0.0) continue;
+      const double s = std::sqrt(disc);
+      for (const double r : {(-bq - s) / (2.0 * a), (-bq + s) / (2.0 * a)}) {
+        if (r > 0.0 && r < best && sign * r * k - zq >= -1e-12 * (std::abs(r * k) + zq)) best = r;
+      }
     }
   }
-  // Polish: g is concave with g(0) > 0, so [0, x*] is feasible; shrink until g(best) >= 0 holds in floating point.
-  if (interval_width(best, hp, hq, hr, zp, zq) < 0.0) {
+  if (interval_width(best, hp, hq, hr, zp, zq) < 0.0) {  // g is concave with g(0) > 0: [0, w*] is feasible
     double lo = 0.0, hi = best;
     for (int it = 0; it < 200 && hi - lo > 1e-15 * hi; ++it) {
       const double mid = 0.5 * (lo + hi);
@@ -55,16 +60,23 @@ double coupled_cap(double cap, double hp, double hq, double hr, double zp, doubl
   return best;
 }
 
-double speed_to_rate2(double speed, double speed2) {
-  if (speed == 0.0) return 0.0;
-  if (std::isinf(speed) || speed2 <= kTinyTangent2) return kUnbounded;
-  return speed * speed / speed2;
-}
+double boundary_w(double speed) { return std::isinf(speed) ? kUnbounded : speed * speed; }
 
 bool is_g1(const Vec3& a, const Vec3& b) {
   const double na = a.norm(), nb = b.norm();
-  if (na * na <= kTinyTangent2 || nb * nb <= kTinyTangent2) return false;
+  if (na <= kTinySpeed || nb <= kTinySpeed) return false;
   return a.dot(b) > 0.0 && a.cross(b).norm() <= kG1Tolerance * na * nb;
+}
+
+// Largest w_next with (w_next - w) / (2 ds) within the horizontal limit at the other sample (docs/tte.md):
+// (w c k + sqrt(K hq - hr c^2 w^2)) / K with K = hr + k^2, c = 1 / (2 ds), k = c +- hp.
+void other_end(double k, double hq, double hr, double& kq, double& kinv) {
+  if (k <= 0.0 || std::isinf(hq)) {
+    kq = kInf, kinv = 1.0;  // never binding
+  } else {
+    const double big_k = hr + k * k;
+    kq = big_k * hq, kinv = 1.0 / big_k;
+  }
 }
 
 }  // namespace
@@ -84,70 +96,116 @@ VelocityProfiler::VelocityProfiler(const VehicleLimits& limits, const ProfileOpt
   }
 }
 
-void VelocityProfiler::resize(std::size_t segments) {
-  const std::size_t n = segments * (static_cast<std::size_t>(options_.samples_per_segment) + 1);
-  if (mvc_.size() < n) {
-    for (auto* v : {&mvc_, &hp_, &hq_, &hr_, &zp_, &zq_, &fk_, &fkq_, &fkinv_, &bk_, &bkq_, &bkinv_, &zfinv_,
-                    &zbinv_, &speed2_, &x_})
+void VelocityProfiler::resize(std::size_t n, std::size_t segments) {
+  if (cap_.size() < n) {
+    for (auto* v : {&cap_, &hp_, &hq_, &hr_, &zp_, &zq_, &speed_, &ds_, &fkq_, &fkinv_, &fzinv_, &bkq_, &bkinv_,
+                    &bzinv_, &w_})
       v->resize(n);
   }
   if (tangent_.size() < 2 * segments) tangent_.resize(2 * segments);
 }
 
-// Coefficients of sample i from the derivatives d1 = dX/du and d2 = d2X/du2 (docs/tte.md, "Constraints").
+// Coefficients of sample i from d1 = dX/du and d2 = d2X/du2, through the unit tangent T = d1 / |d1| and the
+// curvature vector kappa = (d2 - (d2.T) T) / |d1|^2 (docs/tte.md, "Limits at a sample").
 void VelocityProfiler::set_sample(std::size_t i, const Vec3& d1, const Vec3& d2) {
   const double ah = limits_.a_horiz, av = limits_.a_vert;
-  const double b2 = d1.x() * d1.x() + d1.y() * d1.y();
+  const double speed = d1.norm();
+  speed_[i] = speed;
+  if (speed <= kTinySpeed) {  // a cusp of the parameterisation: pass it at rest
+    cap_[i] = 0.0, hp_[i] = 0.0, hq_[i] = kInf, hr_[i] = 0.0, zp_[i] = 0.0, zq_[i] = kInf;
+    return;
+  }
+  const Vec3 t = d1 / speed;
+  const Vec3 kappa = (d2 - d2.dot(t) * t) / (speed * speed);
+  const double b2 = t.x() * t.x() + t.y() * t.y();
   double cap = kUnbounded;
-  if (b2 > kTinyTangent2) {
-    const double cross = d2.x() * d1.y() - d2.y() * d1.x();
-    hp_[i] = (d2.x() * d1.x() + d2.y() * d1.y()) / b2;
+  if (b2 > 1e-20) {
+    const double cross = kappa.x() * t.y() - kappa.y() * t.x();
+    hp_[i] = (kappa.x() * t.x() + kappa.y() * t.y()) / b2;
     hq_[i] = ah * ah / b2;
     hr_[i] = cross * cross / (b2 * b2);
-    cap = std::min(cap, limits_.v_horiz * limits_.v_horiz / b2);        // |v_xy| <= v_horiz
-    if (cross != 0.0) cap = std::min(cap, ah * std::sqrt(b2) / std::abs(cross));  // eq. 8: v^2 kappa_h <= a_horiz
-  } else {
+    cap = std::min(cap, limits_.v_horiz * limits_.v_horiz / b2);  // |v_xy| <= v_horiz
+    if (cross != 0.0) cap = std::min(cap, ah * std::sqrt(b2) / std::abs(cross));  // eq. 8: w kappa_h <= a_horiz
+  } else {  // vertical flight: the horizontal acceleration is w |kappa_xy| alone
     hp_[i] = 0.0, hq_[i] = kInf, hr_[i] = 0.0;
-    const double a2 = std::hypot(d2.x(), d2.y());
-    if (a2 > 0.0) cap = std::min(cap, ah / a2);
+    const double k2 = std::hypot(kappa.x(), kappa.y());
+    if (k2 > 0.0) cap = std::min(cap, ah / k2);
   }
-  const double bz = d1.z(), az = d2.z();
-  if (bz * bz > kTinyTangent2) {
-    zp_[i] = az / bz, zq_[i] = av / std::abs(bz);
-    cap = std::min(cap, limits_.v_vert * limits_.v_vert / (bz * bz));  // |v_z| <= v_vert
-    cap = coupled_cap(cap, hp_[i], hq_[i], hr_[i], zp_[i], zq_[i]);  // |a_xy| and |a_z| at once
+  if (t.z() * t.z() > 1e-20) {
+    zp_[i] = kappa.z() / t.z(), zq_[i] = av / std::abs(t.z());
+    cap = std::min(cap, limits_.v_vert * limits_.v_vert / (t.z() * t.z()));  // |v_z| <= v_vert
+    cap = coupled_cap(cap, hp_[i], hq_[i], hr_[i], zp_[i], zq_[i]);        // |a_xy| and |a_z| at once
   } else {
     zp_[i] = 0.0, zq_[i] = kInf;
-    if (az != 0.0) cap = std::min(cap, av / std::abs(az));  // the vertical acceleration of vertical curvature
+    if (kappa.z() != 0.0) cap = std::min(cap, av / std::abs(kappa.z()));  // the vertical acceleration of a turn
   }
-  mvc_[i] = cap;
-  speed2_[i] = d1.squaredNorm();
-  // The same limits checked at the other end of an interval (docs/tte.md, "Both ends"): closed-form largest x.
-  const double c = 0.5 * static_cast<double>(options_.samples_per_segment);  // 1 / (2 du)
-  auto implicit = [&](double k, double& kq, double& kinv) {
-    if (k <= 0.0 || std::isinf(hq_[i])) {
-      kq = kInf, kinv = 1.0;  // never binding
-    } else {
-      const double big_k = hr_[i] + k * k;
-      kq = big_k * hq_[i], kinv = 1.0 / big_k;
-    }
-  };
-  implicit(hp_[i] + c, fkq_[i], fkinv_[i]);
-  implicit(c - hp_[i], bkq_[i], bkinv_[i]);
-  fk_[i] = hp_[i] + c, bk_[i] = c - hp_[i];
-  zfinv_[i] = std::isinf(zq_[i]) || c + zp_[i] <= 0.0 ? kInf : 1.0 / (c + zp_[i]);
-  zbinv_[i] = std::isinf(zq_[i]) || c - zp_[i] <= 0.0 ? kInf : 1.0 / (c - zp_[i]);
+  cap_[i] = cap;
 }
 
-void VelocityProfiler::sample_bezier(const CubicBezier& curve, std::size_t first) {
+// Interval i between samples i and i+1 of one segment: arc length by the trapezoid rule on |dX/du|, and the
+// coefficients of the limits at its far ends.
+void VelocityProfiler::set_interval(std::size_t i, double du) {
+  const double ds = std::max(0.5 * du * (speed_[i] + speed_[i + 1]), 1e-300);
+  ds_[i] = ds;
+  const double c = 0.5 / ds;
+  other_end(c + hp_[i + 1], hq_[i + 1], hr_[i + 1], fkq_[i], fkinv_[i]);
+  other_end(c - hp_[i], hq_[i], hr_[i], bkq_[i], bkinv_[i]);
+  fzinv_[i] = std::isinf(zq_[i + 1]) || c + zp_[i + 1] <= 0.0 ? kInf : 1.0 / (c + zp_[i + 1]);
+  bzinv_[i] = std::isinf(zq_[i]) || c - zp_[i] <= 0.0 ? kInf : 1.0 / (c - zp_[i]);
+}
+
+// Intervals for a curve: the default, or more where |dX/du| dips so sharply between samples (a near-cusp) that the
+// curvature peak would fall between them. Near the dip |dX/du|^2 ~ m^2 + |X''|^2 (u - u*)^2, so the peak is about
+// m / |X''| wide in u; it gets at least kCuspSamples samples, up to kMaxRefinement times the default count.
+std::size_t VelocityProfiler::intervals_for(const CubicBezier& curve) const {
+  const std::size_t k = static_cast<std::size_t>(options_.samples_per_segment);
+  const Vec3 d0 = 3.0 * (curve.b[1] - curve.b[0]), d1 = 3.0 * (curve.b[2] - curve.b[1]),
+             d2 = 3.0 * (curve.b[3] - curve.b[2]);
+  const double max_second = 2.0 * std::max((d1 - d0).norm(), (d2 - d1).norm());
+  const CubicBezier hodograph{{d0, (d0 + 2.0 * d1) / 3.0, (2.0 * d1 + d2) / 3.0, d2}};
+  const double wanted = kCuspSamples / static_cast<double>(k);
+  if (distance_lower_bound(hodograph, Vec3::Zero()) >= wanted * max_second) return k;  // no sharp dip possible
+  const ClosestPoint dip = closest_point(hodograph, Vec3::Zero());
+  const double second = curve.derivative2(dip.tau).norm();
+  if (second <= 0.0 || dip.distance >= wanted * second) return k;
+  const double width = dip.distance / second;
+  const double factor = std::min(static_cast<double>(kMaxRefinement), std::ceil(wanted / std::max(width, 1e-300)));
+  return k * static_cast<std::size_t>(factor);
+}
+
+void VelocityProfiler::sample_bezier(const CubicBezier& curve, std::size_t first, std::size_t k) {
   const Vec3 d0 = 3.0 * (curve.b[1] - curve.b[0]), d1 = 3.0 * (curve.b[2] - curve.b[1]),
              d2 = 3.0 * (curve.b[3] - curve.b[2]);
   const Vec3 e0 = 2.0 * (d1 - d0), e1 = 2.0 * (d2 - d1);
-  const std::size_t k = static_cast<std::size_t>(options_.samples_per_segment);
-  for (std::size_t j = 0; j <= k; ++j) {
-    const Vec3 r1 = w0_[j] * d0 + w1_[j] * d1 + w2_[j] * d2;
-    const Vec3 r2 = (1.0 - tau_[j]) * e0 + tau_[j] * e1;
-    set_sample(first + j, r1, r2);
+  if (k == static_cast<std::size_t>(options_.samples_per_segment)) {
+    for (std::size_t j = 0; j <= k; ++j) {
+      set_sample(first + j, w0_[j] * d0 + w1_[j] * d1 + w2_[j] * d2, (1.0 - tau_[j]) * e0 + tau_[j] * e1);
+    }
+  } else {
+    for (std::size_t j = 0; j <= k; ++j) {
+      const double t = static_cast<double>(j) / static_cast<double>(k), u = 1.0 - t;
+      set_sample(first + j, u * u * d0 + 2.0 * u * t * d1 + t * t * d2, u * e0 + t * e1);
+    }
+  }
+  // Cusp guard for what refinement leaves: the samples around the dip of |dX/du| get the bound of the sharpest
+  // point, so that the intervals around it honour it too.
+  const CubicBezier hodograph{{d0, (d0 + 2.0 * d1) / 3.0, (2.0 * d1 + d2) / 3.0, d2}};
+  if (distance_lower_bound(hodograph, Vec3::Zero()) >= kCuspRatio * std::min(speed_[first], speed_[first + k])) {
+    return;  // |dX/du| cannot dip below the ratio of either end
+  }
+  const ClosestPoint dip = closest_point(hodograph, Vec3::Zero());
+  const auto j = std::min(static_cast<std::size_t>(dip.tau * static_cast<double>(k)), k - 1);
+  if (dip.distance < kCuspRatio * std::min(speed_[first + j], speed_[first + j + 1])) {
+    const std::size_t i = first + j;
+    const double saved[] = {speed_[i], hp_[i], hq_[i], hr_[i], zp_[i], zq_[i], cap_[i]};
+    set_sample(i, curve.derivative(dip.tau), curve.derivative2(dip.tau));
+    const double sharp = cap_[i];
+    speed_[i] = saved[0], hp_[i] = saved[1], hq_[i] = saved[2], hr_[i] = saved[3], zp_[i] = saved[4];
+    zq_[i] = saved[5], cap_[i] = saved[6];
+    for (std::size_t q = first + (j >= kCuspReach ? j - kCuspReach : 0); q <= first + std::min(k, j + 1 + kCuspReach);
+         ++q) {
+      cap_[q] = std::min(cap_[q], sharp);
+    }
   }
 }
 
@@ -160,74 +218,84 @@ void VelocityProfiler::sample_generic(const Segment& segment, std::size_t first)
 
 template <class SegmentAt>
 double VelocityProfiler::run(std::size_t m, SegmentAt&& segment_at, BoundarySpeeds speeds) {
-  const std::size_t k = static_cast<std::size_t>(options_.samples_per_segment), stride = k + 1;
-  resize(m);
-  for (std::size_t s = 0; s < m; ++s) {
+  const std::size_t k = static_cast<std::size_t>(options_.samples_per_segment);
+  auto bezier_of = [&](std::size_t s) -> const CubicBezier* {
     const auto& seg = segment_at(s);
-    using T = std::decay_t<decltype(seg)>;
-    if constexpr (std::is_same_v<T, CubicBezier>) {
-      sample_bezier(seg, s * stride);
-      tangent_[2 * s] = 3.0 * (seg.b[1] - seg.b[0]);
-      tangent_[2 * s + 1] = 3.0 * (seg.b[3] - seg.b[2]);
-    } else if (const auto* bezier = std::get_if<CubicBezier>(&seg)) {
-      sample_bezier(*bezier, s * stride);
-      tangent_[2 * s] = 3.0 * (bezier->b[1] - bezier->b[0]);
-      tangent_[2 * s + 1] = 3.0 * (bezier->b[3] - bezier->b[2]);
+    if constexpr (std::is_same_v<std::decay_t<decltype(seg)>, CubicBezier>) return &seg;
+    else return std::get_if<CubicBezier>(&seg);
+  };
+  // Layout: segment s has intervals_[s] intervals, its samples start at first_[s]; a joint's sample is duplicated.
+  if (first_.size() < m + 1) first_.resize(m + 1), intervals_.resize(m);
+  first_[0] = 0;
+  for (std::size_t s = 0; s < m; ++s) {
+    const CubicBezier* c = bezier_of(s);
+    intervals_[s] = c ? intervals_for(*c) : k;
+    first_[s + 1] = first_[s] + intervals_[s] + 1;
+  }
+  resize(first_[m], m);
+  for (std::size_t s = 0; s < m; ++s) {
+    const std::size_t first = first_[s], count = intervals_[s];
+    if (const CubicBezier* c = bezier_of(s)) {
+      sample_bezier(*c, first, count);
+      tangent_[2 * s] = 3.0 * (c->b[1] - c->b[0]);
+      tangent_[2 * s + 1] = 3.0 * (c->b[3] - c->b[2]);
     } else {
-      sample_generic(seg, s * stride);
-      tangent_[2 * s] = derivative(seg, 0.0);
-      tangent_[2 * s + 1] = derivative(seg, 1.0);
+      if constexpr (!std::is_same_v<std::decay_t<decltype(segment_at(s))>, CubicBezier>) {
+        sample_generic(segment_at(s), first);
+        tangent_[2 * s] = derivative(segment_at(s), 0.0);
+        tangent_[2 * s + 1] = derivative(segment_at(s), 1.0);
+      }
     }
+    const double du = 1.0 / static_cast<double>(count);
+    for (std::size_t i = first; i < first + count; ++i) set_interval(i, du);
   }
   // A corner (no common tangent) is passed at rest.
   for (std::size_t s = 0; s + 1 < m; ++s) {
-    if (!is_g1(tangent_[2 * s + 1], tangent_[2 * s + 2])) mvc_[s * stride + k] = mvc_[(s + 1) * stride] = 0.0;
+    if (!is_g1(tangent_[2 * s + 1], tangent_[2 * s + 2])) cap_[first_[s + 1] - 1] = cap_[first_[s + 1]] = 0.0;
   }
-  const std::size_t n = m * stride;
-  std::copy_n(mvc_.begin(), n, x_.begin());
-  x_[0] = std::min(x_[0], speed_to_rate2(speeds.entry, speed2_[0]));
-  x_[n - 1] = std::min(x_[n - 1], speed_to_rate2(speeds.exit, speed2_[n - 1]));
+  const std::size_t n = first_[m];
+  std::copy_n(cap_.begin(), n, w_.begin());
+  w_[0] = std::min(w_[0], boundary_w(speeds.entry));
+  w_[n - 1] = std::min(w_[n - 1], boundary_w(speeds.exit));
 
-  const double two_du = 2.0 / static_cast<double>(k), c = 0.5 * static_cast<double>(k), c2 = c * c;
-  double* x = x_.data();
+  double* w = w_.data();
   const double *hp = hp_.data(), *hq = hq_.data(), *hr = hr_.data(), *zp = zp_.data(), *zq = zq_.data();
-  const double *fk = fk_.data(), *fkq = fkq_.data(), *fkinv = fkinv_.data(), *zfinv = zfinv_.data();
-  const double *bk = bk_.data(), *bkq = bkq_.data(), *bkinv = bkinv_.data(), *zbinv = zbinv_.data();
-  // Backward pass: the largest x_i from which the vehicle brakes to x_i+1 with the limits met at both samples.
+  const double* ds = ds_.data();
+  const double *fkq = fkq_.data(), *fkinv = fkinv_.data(), *fzinv = fzinv_.data();
+  const double *bkq = bkq_.data(), *bkinv = bkinv_.data(), *bzinv = bzinv_.data();
+  // Backward pass: the largest w_i from which the vehicle brakes to w_i+1 with the limits met at both samples.
   for (std::size_t s = m; s-- > 0;) {
-    const std::size_t base = s * stride;
-    for (std::size_t i = base + k; i-- > base;) {
-      const double xn = x[i + 1];
-      const double root = std::sqrt(std::max(0.0, hq[i + 1] - xn * xn * hr[i + 1]));
-      const double lo = std::max(-xn * hp[i + 1] - root, -xn * zp[i + 1] - zq[i + 1]);
-      const double at_start_h = (xn * c * bk[i] + std::sqrt(std::max(0.0, bkq[i] - hr[i] * c2 * xn * xn))) * bkinv[i];
-      const double at_start_z = (xn * c + zq[i]) * zbinv[i];
-      x[i] = std::min({x[i], xn - two_du * lo, at_start_h, at_start_z});
+    const std::size_t base = first_[s];
+    for (std::size_t i = base + intervals_[s]; i-- > base;) {
+      const double wn = w[i + 1], c = 0.5 / ds[i];
+      const double root = std::sqrt(std::max(0.0, hq[i + 1] - wn * wn * hr[i + 1]));
+      const double lo = std::max(-wn * hp[i + 1] - root, -wn * zp[i + 1] - zq[i + 1]);
+      const double at_start_h =
+          (wn * c * (c - hp[i]) + std::sqrt(std::max(0.0, bkq[i] - hr[i] * c * c * wn * wn))) * bkinv[i];
+      const double at_start_z = (wn * c + zq[i]) * bzinv[i];
+      w[i] = std::max(0.0, std::min({w[i], wn - 2.0 * ds[i] * lo, at_start_h, at_start_z}));
     }
-    if (s > 0 && mvc_[base] > 0.0) {  // same speed on both sides of the joint
-      x[base - 1] = std::min(x[base - 1], x[base] * speed2_[base] / speed2_[base - 1]);
-    }
+    if (s > 0) w[base - 1] = std::min(w[base - 1], w[base]);  // one speed on both sides of a joint
   }
-  // Forward pass: the largest x_i+1 reachable by accelerating from x_i with the limits met at both samples; time
-  // by the exact interval time of uniform parameter acceleration, 2 du / (sqrt(x_i) + sqrt(x_i+1)).
+  // Forward pass: the largest w_i+1 reachable by accelerating from w_i with the limits met at both samples; time
+  // by the exact interval time of uniform acceleration along the path, 2 ds / (v_i + v_i+1).
   double time = 0.0;
   for (std::size_t s = 0; s < m; ++s) {
-    const std::size_t base = s * stride;
-    if (s > 0 && mvc_[base] > 0.0) {
-      x[base] = std::min(x[base], x[base - 1] * speed2_[base - 1] / speed2_[base]);
-    }
-    double xi = x[base], ri = std::sqrt(xi);
-    for (std::size_t i = base; i < base + k; ++i) {
-      const double root = std::sqrt(std::max(0.0, hq[i] - xi * xi * hr[i]));
-      const double hi = std::min(-xi * hp[i] + root, -xi * zp[i] + zq[i]);
+    const std::size_t base = first_[s];
+    if (s > 0) w[base] = std::min(w[base], w[base - 1]);
+    double wi = w[base], vi = std::sqrt(wi);
+    for (std::size_t i = base; i < base + intervals_[s]; ++i) {
+      const double c = 0.5 / ds[i];
+      const double root = std::sqrt(std::max(0.0, hq[i] - wi * wi * hr[i]));
+      const double hi = std::min(-wi * hp[i] + root, -wi * zp[i] + zq[i]);
       const double at_end_h =
-          (xi * c * fk[i + 1] + std::sqrt(std::max(0.0, fkq[i + 1] - hr[i + 1] * c2 * xi * xi))) * fkinv[i + 1];
-      const double at_end_z = (xi * c + zq[i + 1]) * zfinv[i + 1];
-      const double xn = std::min({x[i + 1], xi + two_du * hi, at_end_h, at_end_z});
-      const double rn = std::sqrt(xn);
-      x[i + 1] = xn;
-      time += two_du / (ri + rn);
-      xi = xn, ri = rn;
+          (wi * c * (c + hp[i + 1]) + std::sqrt(std::max(0.0, fkq[i] - hr[i + 1] * c * c * wi * wi))) * fkinv[i];
+      const double at_end_z = (wi * c + zq[i + 1]) * fzinv[i];
+      const double wn = std::max(0.0, std::min({w[i + 1], wi + 2.0 * ds[i] * hi, at_end_h, at_end_z}));
+      const double vn = std::sqrt(wn);
+      w[i + 1] = wn;
+      if (vi + vn > 0.0) time += 2.0 * ds[i] / (vi + vn);
+      wi = wn, vi = vn;
     }
   }
   return time;
@@ -246,16 +314,20 @@ double VelocityProfiler::travel_time(std::span<const CubicBezier> curves, Bounda
 Trajectory VelocityProfiler::trajectory(const Path& path) {
   if (path.empty()) return {};
   travel_time(path);
-  const std::size_t k = static_cast<std::size_t>(options_.samples_per_segment), stride = k + 1;
-  const double two_du = 2.0 / static_cast<double>(k);
   std::vector<Trajectory::Knot> knots;
-  knots.reserve(path.size() * stride);
+  knots.reserve(first_[path.size()]);
   double t = 0.0;
   for (std::size_t s = 0; s < path.size(); ++s) {
-    for (std::size_t j = 0; j <= k; ++j) {
-      const std::size_t i = s * stride + j;
-      if (j > 0) t += two_du / (std::sqrt(x_[i - 1]) + std::sqrt(x_[i]));
-      knots.push_back({s, tau_[j], x_[i], t});
+    double arc = 0.0;
+    const std::size_t count = intervals_[s];
+    for (std::size_t j = 0; j <= count; ++j) {
+      const std::size_t i = first_[s] + j;
+      if (j > 0) {
+        const double v = std::sqrt(w_[i - 1]) + std::sqrt(w_[i]);
+        if (v > 0.0) t += 2.0 * ds_[i - 1] / v;
+        arc += ds_[i - 1];
+      }
+      knots.push_back({s, static_cast<double>(j) / static_cast<double>(count), arc, w_[i], t});
     }
   }
   return Trajectory(path, std::move(knots));

@@ -14,14 +14,15 @@ struct TrajectoryState {
   Vec3 acceleration = Vec3::Zero();
 };
 
-/// Samples of the profile: on interval [k, k+1] the path parameter accelerates uniformly, so that the squared
-/// parameter rate x = (du/dt)^2 is linear in u. Built by VelocityProfiler::trajectory().
+/// Knots of the profile: between two knots the vehicle accelerates uniformly along the path, so that its squared
+/// speed w is linear in arc length. Built by VelocityProfiler::trajectory().
 class Trajectory {
 public:
   struct Knot {
     std::size_t segment;  ///< index into path().segments
     double u;             ///< segment parameter
-    double x;             ///< squared parameter rate (du/dt)^2
+    double s;             ///< arc length from the start of the segment [m]
+    double w;             ///< squared speed [m^2/s^2]
     double t;             ///< time of arrival [s]
   };
 

@@ -1,7 +1,7 @@
 #pragma once
 // The travel time estimate (TTE, paper Sec. II-A) as a time-optimal parameterisation of a path under the four
-// limits. docs/tte.md derives the model: the passes run on x = (du/dt)^2 of each segment's parameter u, and every
-// limit, the horizontal tangent/radial split of eqs. 8-9 and the vertical ones, becomes a bound on x or on du2/dt2.
+// limits. docs/tte.md derives the model: the passes run on the squared speed w along arc length, and every limit,
+// the horizontal tangent/radial split of eqs. 8-9 and the vertical ones, becomes a bound on w or on dw/ds.
 #include <limits>
 #include <span>
 #include <vector>
@@ -44,23 +44,28 @@ public:
 private:
   template <class SegmentAt>
   double run(std::size_t segments, SegmentAt&& segment_at, BoundarySpeeds speeds);
-  void resize(std::size_t segments);
-  void sample_bezier(const CubicBezier& curve, std::size_t first);
+  void resize(std::size_t samples, std::size_t segments);
+  std::size_t intervals_for(const CubicBezier& curve) const;
+  void sample_bezier(const CubicBezier& curve, std::size_t first, std::size_t intervals);
   void sample_generic(const Segment& segment, std::size_t first);
   void set_sample(std::size_t i, const Vec3& d1, const Vec3& d2);
+  void set_interval(std::size_t i, double du);
 
   VehicleLimits limits_;
   ProfileOptions options_;
   std::vector<double> w0_, w1_, w2_, tau_;  // Bernstein weights of the derivative at the sample parameters
-  // Per-sample coefficients (structure of arrays), see docs/tte.md:
-  std::vector<double> mvc_;    // upper bound of x from the speed and acceleration limits
-  std::vector<double> hp_, hq_, hr_;  // horizontal: b in -x hp -+ sqrt(hq - x^2 hr)
-  std::vector<double> zp_, zq_;       // vertical:   b in -x zp -+ zq
-  std::vector<double> fk_, fkq_, fkinv_, zfinv_;  // the limits at the end of an accelerating interval
-  std::vector<double> bk_, bkq_, bkinv_, zbinv_;  // the limits at the start of a braking interval
-  std::vector<double> speed2_;        // |dX/du|^2, to carry the speed across joints
-  std::vector<Vec3> tangent_;         // dX/du at the segment ends, for the G1 test at joints
-  std::vector<double> x_;             // the profile
+  // Per sample (structure of arrays, docs/tte.md): a = alpha T + w kappa with alpha = dw/ds / 2, and
+  std::vector<double> cap_;           // the largest w the speed and acceleration limits allow
+  std::vector<double> hp_, hq_, hr_;  // horizontal: alpha in -w hp -+ sqrt(hq - w^2 hr)
+  std::vector<double> zp_, zq_;       // vertical:   alpha in -w zp -+ zq
+  std::vector<double> speed_;         // |dX/du|, for the arc length of the intervals
+  // Per interval i (samples i, i+1):
+  std::vector<double> ds_;                  // arc length
+  std::vector<double> fkq_, fkinv_, fzinv_;  // the limits at sample i+1, for accelerating from sample i
+  std::vector<double> bkq_, bkinv_, bzinv_;  // the limits at sample i, for braking to sample i+1
+  std::vector<Vec3> tangent_;               // dX/du at the segment ends, for the G1 test at joints
+  std::vector<double> w_;                   // the profile: squared speed per sample
+  std::vector<std::size_t> first_, intervals_;  // per segment: index of its first sample, its interval count
 };
 
 }  // namespace survplan

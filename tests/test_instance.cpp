@@ -1,0 +1,112 @@
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "survplan/core/error.hpp"
+#include "survplan/core/instance.hpp"
+#include "survplan/core/limits.hpp"
+
+namespace survplan {
+namespace {
+
+// The message of the InputError that parsing `text` throws.
+std::string parse_error(const std::string& text) {
+  try {
+    parse_instance(text, "bad.txt");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(Instance, ReadsThePaperInstance) {
+  const Instance i = read_instance(std::string(SURVPLAN_INSTANCES) + "/paper22-2d.txt");
+  ASSERT_EQ(i.size(), 22u);
+  EXPECT_EQ(i.depot(), Vec3(27.5, 47, 5));
+  EXPECT_TRUE(i.planar());
+  EXPECT_FALSE(read_instance(std::string(SURVPLAN_INSTANCES) + "/paper22-3d.txt").planar());
+}
+
+TEST(Instance, RadiusColumnOverridesDelta) {
+  const Problem p{parse_instance("0 0\n1 0 0\n2 0 0 0.7\n3 0 0 0\n", "x"), 2.5, {}};
+  EXPECT_EQ(p.radius(0), 0.0);  // the depot is visited exactly
+  EXPECT_EQ(p.radius(1), 2.5);
+  EXPECT_EQ(p.radius(2), 0.7);
+  EXPECT_EQ(p.radius(3), 0.0);
+  EXPECT_EQ(p.instance.locations[0].position.z(), 0.0);
+}
+
+TEST(Instance, CommentsAndBlankLinesAreSkipped) {
+  const Instance i = parse_instance("# header\n\n1 2 3 # depot\n  4 5 6\n", "x");
+  ASSERT_EQ(i.size(), 2u);
+  EXPECT_EQ(i.locations[1].position, Vec3(4, 5, 6));
+}
+
+TEST(Instance, ErrorsNameTheLineAndTheProblem) {
+  EXPECT_EQ(parse_error("0 0 0\n1 x 0\n"), "bad.txt:2: 'x' is not a number");
+  EXPECT_EQ(parse_error("0 0 0\n1 2e 0\n"), "bad.txt:2: '2e' is not a number");
+  EXPECT_EQ(parse_error("0 0 0\n1 nan 0\n"), "bad.txt:2: 'nan' is not finite");
+  EXPECT_EQ(parse_error("0 0 0\n# c\n1 inf 0\n"), "bad.txt:3: 'inf' is not finite");
+  EXPECT_EQ(parse_error("0 0 0\n1\n"), "bad.txt:2: expected 2 to 4 columns (x y [z [radius]]), found 1");
+  EXPECT_EQ(parse_error("0 0 0 1 1\n1 1\n"), "bad.txt:1: expected 2 to 4 columns (x y [z [radius]]), found 5");
+  EXPECT_EQ(parse_error("0 0 0\n1 1 1 -0.5\n"), "bad.txt:2: negative sensing radius -0.5");
+  EXPECT_EQ(parse_error(""), "bad.txt: no locations (empty file?)");
+  EXPECT_EQ(parse_error("# only a comment\n"), "bad.txt: no locations (empty file?)");
+  EXPECT_EQ(parse_error("1 2 3\n"), "bad.txt: 1 location found, at least 2 are needed (the depot and one more)");
+  EXPECT_THROW(read_instance("/nonexistent/instance.txt"), InputError);
+}
+
+TEST(Instance, ReadsTsplib) {
+  const Instance i = read_instance(std::string(SURVPLAN_TEST_DATA) + "/berlin52.tsp");
+  ASSERT_EQ(i.size(), 52u);
+  EXPECT_EQ(i.name, "berlin52");
+  EXPECT_EQ(i.locations[0].position, Vec3(565, 575, 0));
+  EXPECT_EQ(read_instance(std::string(SURVPLAN_TEST_DATA) + "/st70.tsp").size(), 70u);
+  const Instance e3 = parse_instance(
+      "NAME: tiny\nTYPE: TSP\nDIMENSION: 2\nEDGE_WEIGHT_TYPE: EUC_3D\nNODE_COORD_SECTION\n1 0 0 1\n2 3 4 5\nEOF\n", "t");
+  EXPECT_EQ(e3.locations[1].position, Vec3(3, 4, 5));
+  EXPECT_EQ(parse_error("DIMENSION: 3\nEDGE_WEIGHT_TYPE: EUC_2D\nNODE_COORD_SECTION\n1 0 0\n2 1 1\nEOF\n"),
+            "bad.txt: DIMENSION is 3 but 2 nodes are listed");
+  EXPECT_EQ(parse_error("EDGE_WEIGHT_TYPE: GEO\nNODE_COORD_SECTION\n1 0 0\n"),
+            "bad.txt:2: EDGE_WEIGHT_TYPE 'GEO' is not supported (EUC_2D or EUC_3D)");
+}
+
+TEST(Instance, WriteThenReadRoundTrips) {
+  const Instance a = parse_instance("0 0 5\n1.25 -3 7 0.5\n", "x");
+  const std::string file = testing::TempDir() + "/roundtrip.txt";
+  write_instance(a, file, "made by a test");
+  const Instance b = read_instance(file);
+  ASSERT_EQ(b.size(), 2u);
+  EXPECT_EQ(b.locations[1].position, a.locations[1].position);
+  EXPECT_EQ(b.locations[1].radius, 0.5);
+  EXPECT_FALSE(b.locations[0].radius.has_value());
+}
+
+TEST(Limits, ValidationNamesTheBadValue) {
+  EXPECT_NO_THROW(VehicleLimits{}.validate());
+  try {
+    VehicleLimits{5, 2, -1, 1}.validate();
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "vehicle limit v_vert must be finite and positive, got -1");
+  }
+  EXPECT_THROW((VehicleLimits{5, std::nan(""), 1, 1}.validate()), InputError);
+  EXPECT_THROW((VehicleLimits{5, 2, 1, 0}.validate()), InputError);
+  const VehicleLimits l = VehicleLimits::parse("4,1.5,0.5,0.25");
+  EXPECT_EQ(l.a_vert, 0.25);
+  EXPECT_THROW(VehicleLimits::parse("4,1.5,0.5"), InputError);
+  EXPECT_THROW(VehicleLimits::parse("4,1.5,x,1"), InputError);
+  EXPECT_THROW(VehicleLimits::parse("4,1.5,inf,1"), InputError);
+}
+
+TEST(Problem, RejectsBadDelta) {
+  Problem p{parse_instance("0 0\n1 1\n", "x"), -1.0, {}};
+  EXPECT_THROW(p.validate(), InputError);
+  p.delta = std::numeric_limits<double>::infinity();
+  EXPECT_THROW(p.validate(), InputError);
+  p.delta = 0.0;
+  EXPECT_NO_THROW(p.validate());
+}
+
+}  // namespace
+}  // namespace survplan

@@ -1,0 +1,224 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "random_cases.hpp"
+#include "survplan/core/error.hpp"
+#include "survplan/core/smooth_chain.hpp"
+#include "survplan/core/velocity_profile.hpp"
+
+namespace survplan {
+namespace {
+
+// Rest-to-rest time along a straight line of length l with speed limit v and acceleration limit a.
+double line_time(double l, double v, double a) {
+  return l >= v * v / a ? l / v + v / a : 2.0 * std::sqrt(l / a);
+}
+
+Path single(const Segment& s) { return Path{{s}}; }
+
+TEST(VelocityProfile, StraightLineMatchesAccelerateCruiseBrake) {
+  VelocityProfiler p({5, 2, 1, 1});
+  for (const double l : {3.0, 12.5, 40.0, 100.0}) {
+    const Vec3 a(1, 2, 5), b = a + Vec3(l, 0, 0);
+    const double expect = line_time(l, 5, 2);
+    EXPECT_NEAR(p.travel_time(single(LineSegment{a, b})), expect, 1e-3 * expect) << l;
+    // The same line as Bézier curves, uniformly and very unevenly parameterised: the time is the path's, not the
+    // parameterisation's.
+    const Vec3 d = b - a;
+    EXPECT_NEAR(p.travel_time(single(CubicBezier{{a, a + d / 3, a + 2 * d / 3, b}})), expect, 1e-3 * expect) << l;
+    EXPECT_NEAR(p.travel_time(single(CubicBezier{{a, a + 0.05 * d, a + 0.1 * d, b}})), expect, 5e-3 * expect) << l;
+  }
+}
+
+TEST(VelocityProfile, VerticalAndDiagonalLinesUseTheirOwnLimits) {
+  VelocityProfiler p({5, 2, 1, 1});
+  const Vec3 a(0, 0, 5);
+  EXPECT_NEAR(p.travel_time(single(LineSegment{a, a + Vec3(0, 0, 10)})), line_time(10, 1, 1), 1e-3 * 11);
+  // Along a line with horizontal share h and vertical share z of its length, the limits are min(vh/h, vv/z) and
+  // min(ah/h, av/z).
+  const Vec3 d(30, 0, 10);
+  const double h = 30 / d.norm(), z = 10 / d.norm();
+  const double expect = line_time(d.norm(), std::min(5 / h, 1 / z), std::min(2 / h, 1 / z));
+  EXPECT_NEAR(p.travel_time(single(LineSegment{a, a + d})), expect, 1e-3 * expect);
+}
+
+TEST(VelocityProfile, CornersArePassedAtRest) {
+  VelocityProfiler p({5, 2, 1, 1});
+  Path square;
+  const Vec3 c[] = {{0, 0, 0}, {20, 0, 0}, {20, 20, 0}, {0, 20, 0}};
+  for (int i = 0; i < 4; ++i) square.segments.emplace_back(LineSegment{c[i], c[(i + 1) % 4]});
+  EXPECT_NEAR(p.travel_time(square), 4 * line_time(20, 5, 2), 4e-3 * line_time(20, 5, 2));
+}
+
+// An independent estimate, the paper's procedure in arc length (Sec. II-A) on a dense polyline: curvature from
+// turning angles, v limited by eq. 8, forward and backward passes with the tangent acceleration of eq. 9.
+double dense_reference_2d(const Path& path, int per_curve, const VehicleLimits& lim) {
+  std::vector<Vec3> pts;
+  for (const auto& s : path.segments)
+    for (int i = pts.empty() ? 0 : 1; i <= per_curve; ++i) pts.push_back(position(s, 1.0 * i / per_curve));
+  const std::size_t n = pts.size();
+  std::vector<double> ds(n - 1), kappa(n, 0.0), v2max(n), v2(n);
+  for (std::size_t i = 0; i + 1 < n; ++i) ds[i] = (pts[i + 1] - pts[i]).norm();
+  for (std::size_t i = 1; i + 1 < n; ++i) {
+    const Vec3 a = pts[i] - pts[i - 1], b = pts[i + 1] - pts[i];
+    const double turn = std::atan2(a.x() * b.y() - a.y() * b.x(), a.x() * b.x() + a.y() * b.y());
+    kappa[i] = std::abs(turn) / (0.5 * (ds[i - 1] + ds[i]));
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    v2max[i] = std::min(lim.v_horiz * lim.v_horiz, kappa[i] > 0 ? lim.a_horiz / kappa[i] : 1e300);
+  }
+  v2max.front() = v2max.back() = 0.0;
+  auto tangential = [&](std::size_t i, double vv) {
+    const double rad = vv * kappa[i];
+    return std::sqrt(std::max(0.0, lim.a_horiz * lim.a_horiz - rad * rad));
+  };
+  v2 = v2max;
+  for (std::size_t i = 0; i + 1 < n; ++i) v2[i + 1] = std::min(v2[i + 1], v2[i] + 2 * ds[i] * tangential(i, v2[i]));
+  for (std::size_t i = n - 1; i > 0; --i) v2[i - 1] = std::min(v2[i - 1], v2[i] + 2 * ds[i - 1] * tangential(i, v2[i]));
+  double t = 0;
+  for (std::size_t i = 0; i + 1 < n; ++i) t += 2 * ds[i] / (std::sqrt(v2[i]) + std::sqrt(v2[i + 1]));
+  return t;
+}
+
+TEST(VelocityProfile, AgreesWithAnIndependentDenseEstimateIn2D) {
+  std::mt19937_64 rng(11);
+  const VehicleLimits lim{};
+  VelocityProfiler p(lim);
+  for (int k = 0; k < 20; ++k) {
+    const Path tour = test::random_tour(rng, 8 + k % 10, 0.0);
+    const double ours = p.travel_time(tour), dense = dense_reference_2d(tour, 20000, lim);
+    ASSERT_NEAR(ours, dense, 0.01 * dense) << "tour " << k;
+    EXPECT_NEAR(ours, dense, 0.002 * dense) << "tour " << k;
+  }
+}
+
+TEST(VelocityProfile, TwoHundredSamplesAreWithinOnePercentOfTwentyThousand) {
+  std::mt19937_64 rng(12);
+  VelocityProfiler coarse(VehicleLimits{}), fine(VehicleLimits{}, {20000});
+  for (int k = 0; k < 30; ++k) {
+    const Path tour = test::random_tour(rng, 6 + k % 15, k % 2 ? 15.0 : 0.0);
+    const double a = coarse.travel_time(tour), b = fine.travel_time(tour);
+    ASSERT_NEAR(a, b, 0.01 * b) << "tour " << k;
+    EXPECT_GE(a, b * (1 - 1e-9)) << "fewer samples should never be optimistic, tour " << k;
+  }
+}
+
+// The analytic state of the exported trajectory, at times between and on the knots, keeps every limit.
+TEST(VelocityProfile, TrajectoryNeverBreaksALimit) {
+  std::mt19937_64 rng(13);
+  const VehicleLimits lim{5, 2, 1, 1};
+  VelocityProfiler p(lim);
+  double worst[4] = {0, 0, 0, 0};
+  std::string where[4];
+  for (int k = 0; k < test::case_count(300); ++k) {
+    const Path tour = test::random_tour(rng, 3 + k % 12, k % 3 == 0 ? 0.0 : 4.0 * (k % 5));
+    const Trajectory tr = p.trajectory(tour);
+    ASSERT_GT(tr.duration(), 0.0);
+    EXPECT_EQ(tr.at_time(0).velocity.norm(), 0.0);
+    EXPECT_LT(tr.at_time(tr.duration()).velocity.norm(), 1e-9);
+    EXPECT_LT((tr.at_time(tr.duration()).position - tour.start()).norm(), 1e-9);
+    for (const auto& s : tr.sample(0.003)) {
+      const double r[4] = {std::hypot(s.velocity.x(), s.velocity.y()) / lim.v_horiz,
+                           std::abs(s.velocity.z()) / lim.v_vert,
+                           std::hypot(s.acceleration.x(), s.acceleration.y()) / lim.a_horiz,
+                           std::abs(s.acceleration.z()) / lim.a_vert};
+      for (int c = 0; c < 4; ++c) {
+        if (r[c] > worst[c]) worst[c] = r[c], where[c] = fmt::format("tour {} t={:.3f}", k, s.t);
+      }
+    }
+  }
+  // Between knots the limits hold to second order in the sample spacing; measured worst over 2000 tours: see
+  // docs/tte.md. The bounds here are the verifier's tolerances.
+  EXPECT_LE(worst[0], 1.01) << where[0];
+  EXPECT_LE(worst[1], 1.01) << where[1];
+  EXPECT_LE(worst[2], 1.05) << where[2];
+  EXPECT_LE(worst[3], 1.05) << where[3];
+  RecordProperty("worst_ratios", fmt::format("{:.5f} {:.5f} {:.5f} {:.5f}", worst[0], worst[1], worst[2], worst[3]));
+  std::printf("worst limit ratios: vh %.5f (%s) vv %.5f (%s) ah %.5f (%s) av %.5f (%s)\n", worst[0], where[0].c_str(),
+              worst[1], where[1].c_str(), worst[2], where[2].c_str(), worst[3], where[3].c_str());
+}
+
+TEST(VelocityProfile, TrajectoryTimeMatchesTravelTimeAndIsContinuous) {
+  std::mt19937_64 rng(14);
+  VelocityProfiler p(VehicleLimits{});
+  const Path tour = test::random_tour(rng, 10, 10.0);
+  const Trajectory tr = p.trajectory(tour);
+  EXPECT_NEAR(tr.duration(), p.travel_time(tour), 1e-9);
+  const auto states = tr.sample(0.01);
+  EXPECT_NEAR(states.back().t, tr.duration(), 1e-12);
+  for (std::size_t i = 1; i < states.size(); ++i) {
+    const double dt = states[i].t - states[i - 1].t;
+    ASSERT_LE(dt, 0.01 + 1e-12);
+    ASSERT_LT((states[i].position - states[i - 1].position).norm(), 5.2 * dt + 1e-9);
+  }
+}
+
+TEST(VelocityProfile, SplittingACurveKeepsItsTime) {
+  // A joint between curves of different parameter speed (G1, not C1) must carry the speed, not the rate.
+  const CubicBezier c{{Vec3(0, 0, 0), Vec3(30, 0, 0), Vec3(30, 30, 0), Vec3(60, 30, 0)}};
+  const auto [a, b] = c.split(0.3);
+  VelocityProfiler p(VehicleLimits{}, {2000});
+  const double whole = p.travel_time(single(c)), parts = p.travel_time(Path{{a, b}});
+  EXPECT_NEAR(whole, parts, 1e-3 * whole);
+}
+
+TEST(VelocityProfile, WindowBoundarySpeeds) {
+  std::mt19937_64 rng(15);
+  const Path tour = test::random_tour(rng, 12, 0.0);
+  std::vector<CubicBezier> curves;
+  for (const auto& s : tour.segments) curves.push_back(std::get<CubicBezier>(s));
+  VelocityProfiler p(VehicleLimits{});
+  EXPECT_NEAR(p.travel_time(curves, {0.0, 0.0}), p.travel_time(tour), 1e-12);
+  const std::span<const CubicBezier> window(curves.data() + 3, 3);
+  const double rest = p.travel_time(window, {0, 0});
+  const double slow = p.travel_time(window, {1.0, 1.0});
+  const double free = p.travel_time(window, {BoundarySpeeds::kFreeSpeed, BoundarySpeeds::kFreeSpeed});
+  EXPECT_GT(rest, slow);
+  EXPECT_GT(slow, free);
+  // Asking for more than the limits allow at the ends changes nothing.
+  EXPECT_NEAR(p.travel_time(window, {50.0, 50.0}), free, 1e-12);
+}
+
+TEST(VelocityProfile, DegenerateSegmentsGiveFiniteTimes) {
+  VelocityProfiler p(VehicleLimits{});
+  const Vec3 a(1, 1, 1), b(10, 1, 1);
+  // A curve whose first tangent vanishes (B0 = B1) and a zero-length curve inside a tour.
+  const Path path{{CubicBezier{{a, a, Vec3(5, 4, 1), b}}, CubicBezier{{b, b, b, b}}, LineSegment{b, a}}};
+  const double t = p.travel_time(path);
+  EXPECT_TRUE(std::isfinite(t));
+  EXPECT_GT(t, 0.0);
+  EXPECT_THROW(VelocityProfiler(VehicleLimits{}, {1}), InputError);
+  EXPECT_THROW(VelocityProfiler(VehicleLimits{0, 1, 1, 1}), InputError);
+}
+
+TEST(VelocityProfile, HelixMatchesAOneDimensionalReference) {
+  // A helix has constant curvature and slope, so the limits reduce to bounds on the path speed and acceleration:
+  // speed <= min(vh / ch, vv / cz, sqrt(ah R) / ch), and acceleration alpha with (alpha ch)^2 + (v^2 ch^2 / R)^2
+  // <= ah^2 and |alpha cz| <= av, where ch, cz are the horizontal and vertical shares of the path length.
+  const VehicleLimits lim{};
+  const double radius = 10.0, climb = 20.0, sweep = 2 * M_PI;
+  const double horizontal = radius * sweep, length = std::hypot(horizontal, climb);
+  const double ch = horizontal / length, cz = climb / length;
+  const double vmax = std::min({lim.v_horiz / ch, lim.v_vert / cz, std::sqrt(lim.a_horiz * radius) / ch});
+  auto alpha = [&](double w) {
+    const double radial = w * ch * ch / radius;
+    return std::min(std::sqrt(std::max(0.0, lim.a_horiz * lim.a_horiz - radial * radial)) / ch, lim.a_vert / cz);
+  };
+  const int n = 200000;
+  const double ds = length / n;
+  std::vector<double> w(n + 1, vmax * vmax);
+  w[0] = w[n] = 0.0;
+  for (int i = 0; i < n; ++i) w[i + 1] = std::min(w[i + 1], w[i] + 2 * ds * alpha(w[i]));
+  for (int i = n; i > 0; --i) w[i - 1] = std::min(w[i - 1], w[i] + 2 * ds * alpha(w[i]));
+  double reference = 0;
+  for (int i = 0; i < n; ++i) reference += 2 * ds / (std::sqrt(w[i]) + std::sqrt(w[i + 1]));
+
+  VelocityProfiler p(lim);
+  const Trajectory tr = p.trajectory(single(ArcSegment{Vec2(0, 0), radius, 0.0, sweep, 5.0, 5.0 + climb}));
+  EXPECT_GE(tr.duration(), climb / lim.v_vert + lim.v_vert / lim.a_vert);  // the vertical limits alone
+  EXPECT_NEAR(tr.duration(), reference, 2e-3 * reference);
+}
+
+}  // namespace
+}  // namespace survplan

@@ -1,0 +1,109 @@
+#include <gtest/gtest.h>
+
+#include "random_cases.hpp"
+#include "survplan/core/smooth_chain.hpp"
+#include "survplan/core/velocity_profile.hpp"
+#include "survplan/core/verification.hpp"
+
+namespace survplan {
+namespace {
+
+struct Case {
+  Problem problem;
+  Solution solution;
+};
+
+// A Catmull-Rom tour through a few locations at delta = 0, with its TTE.
+Case good_case(bool climb) {
+  Case c;
+  const double z = climb ? 9.0 : 5.0;
+  c.problem.instance.locations = {{Vec3(0, 0, 5), {}}, {Vec3(30, 5, z), {}}, {Vec3(40, 30, 5), {}},
+                                  {Vec3(10, 35, z), {}}};
+  c.solution.limits = c.problem.limits;
+  c.solution.sequence = {0, 1, 2, 3};
+  for (const auto i : c.solution.sequence) c.solution.waypoints.push_back(c.problem.instance.locations[i].position);
+  c.solution.path = catmull_rom_tour(c.solution.waypoints);
+  c.solution.tte_s = VelocityProfiler(c.problem.limits).travel_time(c.solution.path);
+  return c;
+}
+
+bool mentions(const VerificationReport& r, const std::string& text) {
+  for (const auto& v : r.violations)
+    if (v.find(text) != std::string::npos) return true;
+  return false;
+}
+
+TEST(Verification, AcceptsAProfiledTour) {
+  for (const bool climb : {false, true}) {
+    const Case c = good_case(climb);
+    const VerificationReport r = verify(c.problem, c.solution);
+    EXPECT_TRUE(r.ok()) << (r.violations.empty() ? "" : r.violations.front());
+    EXPECT_LE(r.max_speed_horiz, 5.0 * 1.001);
+    EXPECT_GT(r.max_speed_horiz, 4.0);
+  }
+}
+
+TEST(Verification, RejectsATrajectoryThatIsTooFast) {
+  const Case c = good_case(true);
+  auto states = VelocityProfiler(c.problem.limits).trajectory(c.solution.path).sample(0.01);
+  for (auto& s : states) s.t *= 0.9;  // the same path 10 % faster
+  VerificationReport r;
+  verify_trajectory(c.problem, c.solution, states, r);
+  EXPECT_TRUE(mentions(r, "horizontal speed exceeds 5 m/s")) << r.violations.size();
+  EXPECT_TRUE(mentions(r, "horizontal acceleration exceeds"));
+  EXPECT_TRUE(mentions(r, "tte_s"));
+}
+
+TEST(Verification, RejectsAMissedLocation) {
+  Case c = good_case(false);
+  c.problem.instance.locations.push_back({Vec3(100, 100, 5), {}});
+  c.problem.delta = 2.0;
+  const VerificationReport r = verify(c.problem, c.solution);
+  EXPECT_TRUE(mentions(r, "location 4 at (100.000, 100.000, 5.000)"));
+  EXPECT_TRUE(mentions(r, "sequence is not a permutation"));
+  // Within its radius it is seen.
+  c.problem.instance.locations.back() = {Vec3(30, 6.9, 5), {}};
+  c.solution.sequence.clear();
+  EXPECT_TRUE(verify(c.problem, c.solution).ok());
+}
+
+TEST(Verification, RejectsAGapAndAnOpenTour) {
+  Case c = good_case(false);
+  auto& curve = std::get<CubicBezier>(c.solution.path.segments[1]);
+  curve.b[0] += Vec3(0.5, 0, 0);
+  curve.b[1] += Vec3(0.5, 0, 0);
+  const VerificationReport r = verify(c.problem, c.solution);
+  EXPECT_TRUE(mentions(r, "gap of 0.5 m between path[0] and path[1]"));
+  c = good_case(false);
+  std::get<CubicBezier>(c.solution.path.segments.back()).b[3] += Vec3(0, 1, 0);
+  EXPECT_TRUE(mentions(verify(c.problem, c.solution), "path ends at"));
+}
+
+TEST(Verification, RejectsAKinkBetweenBezierCurves) {
+  Case c = good_case(false);
+  auto& curve = std::get<CubicBezier>(c.solution.path.segments[2]);
+  curve.b[1] += Vec3(0, 3, 0);
+  EXPECT_TRUE(mentions(verify(c.problem, c.solution), "not G1 between path[1] and path[2]"));
+}
+
+TEST(Verification, RejectsATrajectoryNotAtRestOrAwayFromTheDepot) {
+  const Case c = good_case(false);
+  auto states = VelocityProfiler(c.problem.limits).trajectory(c.solution.path).sample(0.01);
+  states.front().velocity = Vec3(1, 0, 0);
+  states.back().position += Vec3(0, 0, 1);
+  VerificationReport r;
+  verify_trajectory(c.problem, c.solution, states, r);
+  EXPECT_TRUE(mentions(r, "first row (t = 0.000 s) is not at rest"));
+  EXPECT_TRUE(mentions(r, "last row"));
+}
+
+TEST(Verification, WaypointsMustBeOnThePathAndInsideTheirRadius) {
+  Case c = good_case(false);
+  c.solution.waypoints[2] += Vec3(0, 0, 0.5);
+  const VerificationReport r = verify(c.problem, c.solution);
+  EXPECT_TRUE(mentions(r, "waypoints[2]"));
+  EXPECT_TRUE(mentions(r, "off the path"));
+}
+
+}  // namespace
+}  // namespace survplan
