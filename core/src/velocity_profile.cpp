@@ -98,8 +98,8 @@ VelocityProfiler::VelocityProfiler(const VehicleLimits& limits, const ProfileOpt
 
 void VelocityProfiler::resize(std::size_t n, std::size_t segments) {
   if (cap_.size() < n) {
-    for (auto* v : {&cap_, &hp_, &hq_, &hr_, &zp_, &zq_, &speed_, &ds_, &fkq_, &fkinv_, &fzinv_, &bkq_, &bkinv_,
-                    &bzinv_, &w_})
+    for (auto* v : {&cap_, &hp_, &hq_, &hr_, &zp_, &zq_, &speed_, &ds_, &c_, &fkq_, &fkinv_, &fzinv_, &bkq_, &bkinv_,
+                    &bzinv_, &w_, &ahead_})
       v->resize(n);
   }
   if (tangent_.size() < 2 * segments) tangent_.resize(2 * segments);
@@ -142,42 +142,79 @@ void VelocityProfiler::set_sample(std::size_t i, const Vec3& d1, const Vec3& d2)
   cap_[i] = cap;
 }
 
-// Interval i between samples i and i+1 of one segment: arc length by the trapezoid rule on |dX/du|, and the
-// coefficients of the limits at its far ends.
-void VelocityProfiler::set_interval(std::size_t i, double du) {
-  const double ds = std::max(0.5 * du * (speed_[i] + speed_[i + 1]), 1e-300);
-  ds_[i] = ds;
-  const double c = 0.5 / ds;
-  other_end(c + hp_[i + 1], hq_[i + 1], hr_[i + 1], fkq_[i], fkinv_[i]);
-  other_end(c - hp_[i], hq_[i], hr_[i], bkq_[i], bkinv_[i]);
-  fzinv_[i] = std::isinf(zq_[i + 1]) || c + zp_[i + 1] <= 0.0 ? kInf : 1.0 / (c + zp_[i + 1]);
-  bzinv_[i] = std::isinf(zq_[i]) || c - zp_[i] <= 0.0 ? kInf : 1.0 / (c - zp_[i]);
+// Intervals of one segment (samples first..first+count): arc length by the trapezoid rule on |dX/du|, c = 1/(2 ds),
+// and the coefficients of the limits at the far ends of each interval (docs/tte.md, "Both ends").
+void VelocityProfiler::set_intervals(std::size_t first, std::size_t count, bool planar) {
+  const double half_du = 0.5 / static_cast<double>(count);
+  const double ah2 = limits_.a_horiz * limits_.a_horiz;
+  double *ds = ds_.data(), *cc = c_.data(), *fkq = fkq_.data(), *fkinv = fkinv_.data(), *bkq = bkq_.data(),
+         *bkinv = bkinv_.data();
+  const double *speed = speed_.data(), *hr = hr_.data();
+  if (planar) {  // hp = 0: K = hr + c^2 on both sides, hq = a_horiz^2
+    for (std::size_t i = first; i < first + count; ++i) {
+      const double d = std::max(half_du * (speed[i] + speed[i + 1]), 1e-300);
+      const double c = 0.5 / d;
+      const double kf = hr[i + 1] + c * c, kb = hr[i] + c * c;
+      ds[i] = d, cc[i] = c;
+      fkq[i] = kf * ah2, fkinv[i] = 1.0 / kf, bkq[i] = kb * ah2, bkinv[i] = 1.0 / kb;
+    }
+    return;
+  }
+  for (std::size_t i = first; i < first + count; ++i) {
+    const double d = std::max(half_du * (speed[i] + speed[i + 1]), 1e-300);
+    const double c = 0.5 / d;
+    ds[i] = d, cc[i] = c;
+    other_end(c + hp_[i + 1], hq_[i + 1], hr[i + 1], fkq[i], fkinv[i]);
+    other_end(c - hp_[i], hq_[i], hr[i], bkq[i], bkinv[i]);
+    fzinv_[i] = std::isinf(zq_[i + 1]) || c + zp_[i + 1] <= 0.0 ? kInf : 1.0 / (c + zp_[i + 1]);
+    bzinv_[i] = std::isinf(zq_[i]) || c - zp_[i] <= 0.0 ? kInf : 1.0 / (c - zp_[i]);
+  }
 }
 
 // Intervals for a curve: the default, or more where |dX/du| dips so sharply between samples (a near-cusp) that the
 // curvature peak would fall between them. Near the dip |dX/du|^2 ~ m^2 + |X''|^2 (u - u*)^2, so the peak is about
 // m / |X''| wide in u; it gets at least kCuspSamples samples, up to kMaxRefinement times the default count.
-std::size_t VelocityProfiler::intervals_for(const CubicBezier& curve) const {
+std::size_t VelocityProfiler::intervals_for(const CubicBezier& curve, ClosestPoint& dip) const {
   const std::size_t k = static_cast<std::size_t>(options_.samples_per_segment);
   const Vec3 d0 = 3.0 * (curve.b[1] - curve.b[0]), d1 = 3.0 * (curve.b[2] - curve.b[1]),
              d2 = 3.0 * (curve.b[3] - curve.b[2]);
-  const double max_second = 2.0 * std::max((d1 - d0).norm(), (d2 - d1).norm());
   const CubicBezier hodograph{{d0, (d0 + 2.0 * d1) / 3.0, (2.0 * d1 + d2) / 3.0, d2}};
-  const double wanted = kCuspSamples / static_cast<double>(k);
-  if (distance_lower_bound(hodograph, Vec3::Zero()) >= wanted * max_second) return k;  // no sharp dip possible
-  const ClosestPoint dip = closest_point(hodograph, Vec3::Zero());
+  dip = closest_point(hodograph, Vec3::Zero());
   const double second = curve.derivative2(dip.tau).norm();
+  const double wanted = kCuspSamples / static_cast<double>(k);
   if (second <= 0.0 || dip.distance >= wanted * second) return k;
   const double width = dip.distance / second;
   const double factor = std::min(static_cast<double>(kMaxRefinement), std::ceil(wanted / std::max(width, 1e-300)));
   return k * static_cast<std::size_t>(factor);
 }
 
-void VelocityProfiler::sample_bezier(const CubicBezier& curve, std::size_t first, std::size_t k) {
+void VelocityProfiler::sample_bezier(const CubicBezier& curve, const ClosestPoint& dip, std::size_t first,
+                                     std::size_t k, bool planar) {
   const Vec3 d0 = 3.0 * (curve.b[1] - curve.b[0]), d1 = 3.0 * (curve.b[2] - curve.b[1]),
              d2 = 3.0 * (curve.b[3] - curve.b[2]);
   const Vec3 e0 = 2.0 * (d1 - d0), e1 = 2.0 * (d2 - d1);
-  if (k == static_cast<std::size_t>(options_.samples_per_segment)) {
+  if (planar && k == static_cast<std::size_t>(options_.samples_per_segment)) {
+    // Constant altitude: T is horizontal, kappa is perpendicular to it, so hp = 0 and hq = a_horiz^2 for every
+    // sample, hr = kappa^2 = cross^2 / |X'|^6, and the cap is min(v_horiz^2, a_horiz / kappa). Branch-free.
+    const double vh2 = limits_.v_horiz * limits_.v_horiz, ah = limits_.a_horiz;
+    double* cap = cap_.data() + first;
+    double* hr = hr_.data() + first;
+    double* speed = speed_.data() + first;
+    const double *w0 = w0_.data(), *w1 = w1_.data(), *w2 = w2_.data(), *tau = tau_.data();
+    for (std::size_t j = 0; j <= k; ++j) {
+      const double r1x = w0[j] * d0.x() + w1[j] * d1.x() + w2[j] * d2.x();
+      const double r1y = w0[j] * d0.y() + w1[j] * d1.y() + w2[j] * d2.y();
+      const double r2x = e0.x() + tau[j] * (e1.x() - e0.x()), r2y = e0.y() + tau[j] * (e1.y() - e0.y());
+      const double sp2 = r1x * r1x + r1y * r1y;
+      const double sp = std::sqrt(sp2);
+      const double cross = std::abs(r1x * r2y - r1y * r2x);
+      const double sp3 = sp2 * sp;
+      const bool moving = sp > kTinySpeed;
+      speed[j] = sp;
+      hr[j] = moving ? cross * cross / (sp3 * sp3) : 0.0;
+      cap[j] = moving ? std::min(vh2, ah * sp3 / std::max(cross, 1e-300)) : 0.0;
+    }
+  } else if (k == static_cast<std::size_t>(options_.samples_per_segment)) {
     for (std::size_t j = 0; j <= k; ++j) {
       set_sample(first + j, w0_[j] * d0 + w1_[j] * d1 + w2_[j] * d2, (1.0 - tau_[j]) * e0 + tau_[j] * e1);
     }
@@ -189,11 +226,6 @@ void VelocityProfiler::sample_bezier(const CubicBezier& curve, std::size_t first
   }
   // Cusp guard for what refinement leaves: the samples around the dip of |dX/du| get the bound of the sharpest
   // point, so that the intervals around it honour it too.
-  const CubicBezier hodograph{{d0, (d0 + 2.0 * d1) / 3.0, (2.0 * d1 + d2) / 3.0, d2}};
-  if (distance_lower_bound(hodograph, Vec3::Zero()) >= kCuspRatio * std::min(speed_[first], speed_[first + k])) {
-    return;  // |dX/du| cannot dip below the ratio of either end
-  }
-  const ClosestPoint dip = closest_point(hodograph, Vec3::Zero());
   const auto j = std::min(static_cast<std::size_t>(dip.tau * static_cast<double>(k)), k - 1);
   if (dip.distance < kCuspRatio * std::min(speed_[first + j], speed_[first + j + 1])) {
     const std::size_t i = first + j;
@@ -225,18 +257,30 @@ double VelocityProfiler::run(std::size_t m, SegmentAt&& segment_at, BoundarySpee
     else return std::get_if<CubicBezier>(&seg);
   };
   // Layout: segment s has intervals_[s] intervals, its samples start at first_[s]; a joint's sample is duplicated.
-  if (first_.size() < m + 1) first_.resize(m + 1), intervals_.resize(m);
+  if (first_.size() < m + 1) first_.resize(m + 1), intervals_.resize(m), dips_.resize(m);
   first_[0] = 0;
   for (std::size_t s = 0; s < m; ++s) {
     const CubicBezier* c = bezier_of(s);
-    intervals_[s] = c ? intervals_for(*c) : k;
+    intervals_[s] = c ? intervals_for(*c, dips_[s]) : k;
     first_[s + 1] = first_[s] + intervals_[s] + 1;
   }
   resize(first_[m], m);
+  // Constant altitude throughout: the horizontal-only kernels apply (docs/tte.md, "The planar case").
+  bool planar = true;
+  double z = std::numeric_limits<double>::quiet_NaN();
+  for (std::size_t s = 0; s < m && planar; ++s) {
+    if (const CubicBezier* c = bezier_of(s)) {
+      if (s == 0) z = c->b[0].z();
+      for (const Vec3& p : c->b) planar = planar && p.z() == z;
+    } else if constexpr (!std::is_same_v<std::decay_t<decltype(segment_at(s))>, CubicBezier>) {
+      if (s == 0) z = start_point(segment_at(s)).z();
+      planar = planar && derivative(segment_at(s), 0.0).z() == 0.0 && start_point(segment_at(s)).z() == z;
+    }
+  }
   for (std::size_t s = 0; s < m; ++s) {
     const std::size_t first = first_[s], count = intervals_[s];
     if (const CubicBezier* c = bezier_of(s)) {
-      sample_bezier(*c, first, count);
+      sample_bezier(*c, dips_[s], first, count, planar);
       tangent_[2 * s] = 3.0 * (c->b[1] - c->b[0]);
       tangent_[2 * s + 1] = 3.0 * (c->b[3] - c->b[2]);
     } else {
@@ -246,8 +290,7 @@ double VelocityProfiler::run(std::size_t m, SegmentAt&& segment_at, BoundarySpee
         tangent_[2 * s + 1] = derivative(segment_at(s), 1.0);
       }
     }
-    const double du = 1.0 / static_cast<double>(count);
-    for (std::size_t i = first; i < first + count; ++i) set_interval(i, du);
+    set_intervals(first, count, planar);
   }
   // A corner (no common tangent) is passed at rest.
   for (std::size_t s = 0; s + 1 < m; ++s) {
@@ -258,44 +301,85 @@ double VelocityProfiler::run(std::size_t m, SegmentAt&& segment_at, BoundarySpee
   w_[0] = std::min(w_[0], boundary_w(speeds.entry));
   w_[n - 1] = std::min(w_[n - 1], boundary_w(speeds.exit));
 
+  return planar ? passes<true>(m) : passes<false>(m);
+}
+
+// Backward pass: the largest w_i from which the vehicle brakes to w_i+1 with the limits met at both samples.
+// Forward pass: the largest w_i+1 reachable by accelerating from w_i with the limits met at both samples.
+// Both are chains of square roots; where the input of a step is the value it was before the pass (the cap, or the
+// backward result), the step's candidate was computed beforehand in a loop without that chain, so the chain is
+// paid only inside braking and accelerating stretches. The result is the same either way.
+template <bool Planar>
+double VelocityProfiler::passes(std::size_t m) {
   double* w = w_.data();
-  const double *hp = hp_.data(), *hq = hq_.data(), *hr = hr_.data(), *zp = zp_.data(), *zq = zq_.data();
-  const double* ds = ds_.data();
+  double* ahead = ahead_.data();
+  const double *cap = cap_.data(), *hp = hp_.data(), *hr = hr_.data(), *zp = zp_.data(), *zq = zq_.data();
+  const double* hq = Planar ? nullptr : hq_.data();
+  const double *ds = ds_.data(), *cc = c_.data();
   const double *fkq = fkq_.data(), *fkinv = fkinv_.data(), *fzinv = fzinv_.data();
   const double *bkq = bkq_.data(), *bkinv = bkinv_.data(), *bzinv = bzinv_.data();
-  // Backward pass: the largest w_i from which the vehicle brakes to w_i+1 with the limits met at both samples.
-  for (std::size_t s = m; s-- > 0;) {
-    const std::size_t base = first_[s];
-    for (std::size_t i = base + intervals_[s]; i-- > base;) {
-      const double wn = w[i + 1], c = 0.5 / ds[i];
+  const double ah2 = limits_.a_horiz * limits_.a_horiz;
+  // Largest w_i that brakes to wn over interval i; largest w_i+1 reached from wi over interval i.
+  auto brake = [&](std::size_t i, double wn) {
+    const double c = cc[i];
+    if constexpr (Planar) {
+      const double root = std::sqrt(std::max(0.0, ah2 - wn * wn * hr[i + 1]));
+      const double at_start = (wn * c * c + std::sqrt(std::max(0.0, bkq[i] - hr[i] * c * c * wn * wn))) * bkinv[i];
+      return std::min(wn + 2.0 * ds[i] * root, at_start);
+    } else {
       const double root = std::sqrt(std::max(0.0, hq[i + 1] - wn * wn * hr[i + 1]));
       const double lo = std::max(-wn * hp[i + 1] - root, -wn * zp[i + 1] - zq[i + 1]);
       const double at_start_h =
           (wn * c * (c - hp[i]) + std::sqrt(std::max(0.0, bkq[i] - hr[i] * c * c * wn * wn))) * bkinv[i];
       const double at_start_z = (wn * c + zq[i]) * bzinv[i];
-      w[i] = std::max(0.0, std::min({w[i], wn - 2.0 * ds[i] * lo, at_start_h, at_start_z}));
+      return std::min({wn - 2.0 * ds[i] * lo, at_start_h, at_start_z});
     }
-    if (s > 0) w[base - 1] = std::min(w[base - 1], w[base]);  // one speed on both sides of a joint
-  }
-  // Forward pass: the largest w_i+1 reachable by accelerating from w_i with the limits met at both samples; time
-  // by the exact interval time of uniform acceleration along the path, 2 ds / (v_i + v_i+1).
-  double time = 0.0;
-  for (std::size_t s = 0; s < m; ++s) {
-    const std::size_t base = first_[s];
-    if (s > 0) w[base] = std::min(w[base], w[base - 1]);
-    double wi = w[base], vi = std::sqrt(wi);
-    for (std::size_t i = base; i < base + intervals_[s]; ++i) {
-      const double c = 0.5 / ds[i];
+  };
+  auto accelerate = [&](std::size_t i, double wi) {
+    const double c = cc[i];
+    if constexpr (Planar) {
+      const double root = std::sqrt(std::max(0.0, ah2 - wi * wi * hr[i]));
+      const double at_end = (wi * c * c + std::sqrt(std::max(0.0, fkq[i] - hr[i + 1] * c * c * wi * wi))) * fkinv[i];
+      return std::min(wi + 2.0 * ds[i] * root, at_end);
+    } else {
       const double root = std::sqrt(std::max(0.0, hq[i] - wi * wi * hr[i]));
       const double hi = std::min(-wi * hp[i] + root, -wi * zp[i] + zq[i]);
       const double at_end_h =
           (wi * c * (c + hp[i + 1]) + std::sqrt(std::max(0.0, fkq[i] - hr[i + 1] * c * c * wi * wi))) * fkinv[i];
       const double at_end_z = (wi * c + zq[i + 1]) * fzinv[i];
-      const double wn = std::max(0.0, std::min({w[i + 1], wi + 2.0 * ds[i] * hi, at_end_h, at_end_z}));
-      const double vn = std::sqrt(wn);
-      w[i + 1] = wn;
-      if (vi + vn > 0.0) time += 2.0 * ds[i] / (vi + vn);
-      wi = wn, vi = vn;
+      return std::min({wi + 2.0 * ds[i] * hi, at_end_h, at_end_z});
+    }
+  };
+  const std::size_t n = first_[m];
+  for (std::size_t i = 0; i + 1 < n; ++i) ahead[i] = brake(i, cap[i + 1]);
+  for (std::size_t s = m; s-- > 0;) {
+    const std::size_t base = first_[s];
+    for (std::size_t i = base + intervals_[s]; i-- > base;) {
+      const double wn = w[i + 1];
+      const double candidate = wn == cap[i + 1] ? ahead[i] : brake(i, wn);
+      w[i] = std::max(0.0, std::min(w[i], candidate));
+    }
+    if (s > 0) w[base - 1] = std::min(w[base - 1], w[base]);  // one speed on both sides of a joint
+  }
+  for (std::size_t i = 0; i + 1 < n; ++i) ahead[i] = accelerate(i, w[i]);
+  for (std::size_t s = 0; s < m; ++s) {
+    const std::size_t base = first_[s];
+    bool untouched = true;  // w[i] still holds the value `ahead` was computed from
+    if (s > 0 && w[base - 1] < w[base]) w[base] = w[base - 1], untouched = false;
+    double wi = w[base];
+    for (std::size_t i = base; i < base + intervals_[s]; ++i) {
+      const double candidate = untouched ? ahead[i] : accelerate(i, wi);
+      const double next = std::max(0.0, std::min(w[i + 1], candidate));
+      untouched = next == w[i + 1];
+      wi = w[i + 1] = next;
+    }
+  }
+  // Time, off the passes' dependency chain. A joint's zero-length step contributes nothing.
+  double time = 0.0;
+  for (std::size_t s = 0; s < m; ++s) {
+    for (std::size_t i = first_[s]; i < first_[s] + intervals_[s]; ++i) {
+      const double v = std::sqrt(w[i]) + std::sqrt(w[i + 1]);
+      time += v > 0.0 ? 2.0 * ds[i] / v : 0.0;
     }
   }
   return time;

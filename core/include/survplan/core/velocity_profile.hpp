@@ -45,11 +45,14 @@ private:
   template <class SegmentAt>
   double run(std::size_t segments, SegmentAt&& segment_at, BoundarySpeeds speeds);
   void resize(std::size_t samples, std::size_t segments);
-  std::size_t intervals_for(const CubicBezier& curve) const;
-  void sample_bezier(const CubicBezier& curve, std::size_t first, std::size_t intervals);
+  std::size_t intervals_for(const CubicBezier& curve, ClosestPoint& dip) const;
+  void sample_bezier(const CubicBezier& curve, const ClosestPoint& dip, std::size_t first, std::size_t intervals,
+                     bool planar);
   void sample_generic(const Segment& segment, std::size_t first);
   void set_sample(std::size_t i, const Vec3& d1, const Vec3& d2);
-  void set_interval(std::size_t i, double du);
+  void set_intervals(std::size_t first, std::size_t count, bool planar);
+  template <bool Planar>
+  double passes(std::size_t segments);
 
   VehicleLimits limits_;
   ProfileOptions options_;
@@ -60,12 +63,14 @@ private:
   std::vector<double> zp_, zq_;       // vertical:   alpha in -w zp -+ zq
   std::vector<double> speed_;         // |dX/du|, for the arc length of the intervals
   // Per interval i (samples i, i+1):
-  std::vector<double> ds_;                  // arc length
+  std::vector<double> ds_, c_;              // arc length ds and c = 1 / (2 ds)
   std::vector<double> fkq_, fkinv_, fzinv_;  // the limits at sample i+1, for accelerating from sample i
   std::vector<double> bkq_, bkinv_, bzinv_;  // the limits at sample i, for braking to sample i+1
   std::vector<Vec3> tangent_;               // dX/du at the segment ends, for the G1 test at joints
   std::vector<double> w_;                   // the profile: squared speed per sample
+  std::vector<double> ahead_;               // per interval: a pass's step computed ahead of its chain
   std::vector<std::size_t> first_, intervals_;  // per segment: index of its first sample, its interval count
+  std::vector<ClosestPoint> dips_;              // per curve: where |dX/du| is smallest (the cusp guard)
 };
 
 }  // namespace survplan

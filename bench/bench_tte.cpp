@@ -1,0 +1,77 @@
+// Microbenchmarks of the travel time estimate. Counters: ns per profile sample ("ns/sample").
+// Run: build/release/bench/survplan_bench_tte --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+#include <benchmark/benchmark.h>
+
+#include <random>
+
+#include "survplan/core/instance.hpp"
+#include "survplan/core/smooth_chain.hpp"
+#include "survplan/core/velocity_profile.hpp"
+
+namespace survplan {
+namespace {
+
+// The paper's 22 locations joined by a Catmull-Rom chain in a fixed good order: a realistic 22-curve tour.
+std::vector<CubicBezier> paper_tour(const char* file) {
+  const Instance inst = read_instance(std::string(SURVPLAN_INSTANCES) + "/" + file);
+  static const std::size_t order[] = {0, 5, 19, 2, 11, 15, 8, 4, 10, 12, 7, 6, 18, 14, 17, 1, 21, 20, 13, 3, 9, 16};
+  std::vector<Vec3> pts;
+  for (const auto i : order) pts.push_back(inst.locations[i].position);
+  std::vector<CubicBezier> curves;
+  for (const auto& s : catmull_rom_tour(pts).segments) curves.push_back(std::get<CubicBezier>(s));
+  return curves;
+}
+
+void set_counters(benchmark::State& state, std::size_t curves, int samples) {
+  const double per_iteration = static_cast<double>(curves) * (samples + 1);
+  state.counters["ns/sample"] = benchmark::Counter(per_iteration * static_cast<double>(state.iterations()) * 1e-9,
+                                                   benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
+void BM_TourTTE(benchmark::State& state, const char* file) {
+  const auto curves = paper_tour(file);
+  VelocityProfiler profiler(VehicleLimits{}, {static_cast<int>(state.range(0))});
+  for (auto _ : state) benchmark::DoNotOptimize(profiler.travel_time(curves, {0.0, 0.0}));
+  set_counters(state, curves.size(), static_cast<int>(state.range(0)));
+}
+BENCHMARK_CAPTURE(BM_TourTTE, paper22_2d, "paper22-2d.txt")->Arg(200);
+BENCHMARK_CAPTURE(BM_TourTTE, paper22_3d, "paper22-3d.txt")->Arg(200);
+
+void BM_OneCurveTTE(benchmark::State& state) {
+  const auto curves = paper_tour("paper22-2d.txt");
+  VelocityProfiler profiler(VehicleLimits{});
+  const std::span<const CubicBezier> one(curves.data() + 4, 1);
+  for (auto _ : state) benchmark::DoNotOptimize(profiler.travel_time(one, {0.0, 0.0}));
+  set_counters(state, 1, 200);
+}
+BENCHMARK(BM_OneCurveTTE);
+
+// The window local optimisation re-evaluates: three consecutive curves, free boundary speeds.
+void BM_WindowTTE(benchmark::State& state) {
+  const auto curves = paper_tour("paper22-2d.txt");
+  VelocityProfiler profiler(VehicleLimits{});
+  const std::span<const CubicBezier> window(curves.data() + 6, 3);
+  const BoundarySpeeds free{BoundarySpeeds::kFreeSpeed, BoundarySpeeds::kFreeSpeed};
+  for (auto _ : state) benchmark::DoNotOptimize(profiler.travel_time(window, free));
+  set_counters(state, 3, 200);
+}
+BENCHMARK(BM_WindowTTE);
+
+void BM_ClosestPoint(benchmark::State& state) {
+  const auto curves = paper_tour("paper22-2d.txt");
+  std::mt19937_64 rng(1);
+  std::uniform_real_distribution<double> u(0.0, 80.0);
+  std::vector<Vec3> queries;
+  for (int i = 0; i < 1024; ++i) queries.emplace_back(u(rng), u(rng) * 0.6, 5.0);
+  std::size_t k = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(closest_point(curves[k % curves.size()], queries[k % queries.size()]));
+    ++k;
+  }
+}
+BENCHMARK(BM_ClosestPoint);
+
+}  // namespace
+}  // namespace survplan
+
+BENCHMARK_MAIN();
