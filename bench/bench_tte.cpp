@@ -1,4 +1,4 @@
-// Microbenchmarks of the travel time estimate. Counters: ns per profile sample ("ns/sample").
+// Microbenchmarks of the travel time estimate; "per_sample" is the time per profile sample.
 // Run: build/release/bench/survplan_bench_tte --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
@@ -24,8 +24,9 @@ std::vector<CubicBezier> paper_tour(const char* file) {
 
 void set_counters(benchmark::State& state, std::size_t curves, int samples) {
   const double per_iteration = static_cast<double>(curves) * (samples + 1);
-  state.counters["ns/sample"] = benchmark::Counter(per_iteration * static_cast<double>(state.iterations()) * 1e-9,
-                                                   benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  // Seconds per sample, printed with an SI prefix (e.g. "28n" is 28 ns).
+  state.counters["per_sample"] = benchmark::Counter(per_iteration * static_cast<double>(state.iterations()),
+                                                    benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
 void BM_TourTTE(benchmark::State& state, const char* file) {

@@ -40,7 +40,8 @@ std::string read_error(nlohmann::json j) {
 
 TEST(Solution, JsonRoundTrip) {
   const Solution a = sample_solution();
-  const nlohmann::json j = to_json(a);
+  const nlohmann::json j = nlohmann::json::parse(to_json(a).dump());
+  EXPECT_EQ(to_json(a).begin().key(), "format");
   EXPECT_EQ(j["format"], "survplan-solution/1");
   EXPECT_EQ(j["path"][2]["kind"], "arc");
   const Solution b = solution_from_json(nlohmann::json::parse(j.dump()), "x");
@@ -59,7 +60,7 @@ TEST(Solution, JsonRoundTrip) {
 }
 
 TEST(Solution, ErrorsNameTheField) {
-  const nlohmann::json good = to_json(sample_solution());
+  const nlohmann::json good = nlohmann::json::parse(to_json(sample_solution()).dump());
   auto with = [&](const std::string& pointer, const nlohmann::json& value) {
     nlohmann::json j = good;
     j[nlohmann::json::json_pointer(pointer)] = value;

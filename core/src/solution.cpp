@@ -12,24 +12,25 @@ namespace survplan {
 namespace {
 
 using nlohmann::json;
+using nlohmann::ordered_json;
 
-json point(const Vec3& p) { return json::array({p.x(), p.y(), p.z()}); }
+ordered_json point(const Vec3& p) { return ordered_json::array({p.x(), p.y(), p.z()}); }
 
-json segment_json(const Segment& s) {
+ordered_json segment_json(const Segment& s) {
   if (const auto* c = std::get_if<CubicBezier>(&s)) {
     return {{"kind", "bezier"},
-            {"control_points", json::array({point(c->b[0]), point(c->b[1]), point(c->b[2]), point(c->b[3])})}};
+            {"control_points", ordered_json::array({point(c->b[0]), point(c->b[1]), point(c->b[2]), point(c->b[3])})}};
   }
   if (const auto* l = std::get_if<LineSegment>(&s)) {
     return {{"kind", "line"}, {"from", point(l->from)}, {"to", point(l->to)}};
   }
   const auto& a = std::get<ArcSegment>(s);
   return {{"kind", "arc"},
-          {"center", json::array({a.center.x(), a.center.y()})},
+          {"center", ordered_json::array({a.center.x(), a.center.y()})},
           {"radius", a.radius},
           {"start_angle", a.start_angle},
           {"sweep", a.sweep},
-          {"z", json::array({a.z0, a.z1})}};
+          {"z", ordered_json::array({a.z0, a.z1})}};
 }
 
 // Typed access that names the offending field.
@@ -100,23 +101,23 @@ Segment segment_from_json(const Reader& r, const json& j, const std::string& whe
 
 }  // namespace
 
-json to_json(const Solution& s) {
-  json j;
+ordered_json to_json(const Solution& s) {
+  ordered_json j;
   j["format"] = kSolutionFormat;
   j["solver"] = s.solver;
-  j["parameters"] = json::parse(s.parameters_json);
+  j["parameters"] = ordered_json::parse(s.parameters_json);
   j["instance"] = s.instance;
   j["limits"] = {{"v_horiz", s.limits.v_horiz},
                  {"a_horiz", s.limits.a_horiz},
                  {"v_vert", s.limits.v_vert},
                  {"a_vert", s.limits.a_vert}};
   j["delta"] = s.delta;
-  j["rho"] = s.rho ? json(*s.rho) : json(nullptr);
+  j["rho"] = s.rho ? ordered_json(*s.rho) : ordered_json(nullptr);
   j["seed"] = s.seed;
   j["sequence"] = s.sequence;
-  j["waypoints"] = json::array();
+  j["waypoints"] = ordered_json::array();
   for (const auto& w : s.waypoints) j["waypoints"].push_back(point(w));
-  j["path"] = json::array();
+  j["path"] = ordered_json::array();
   for (const auto& seg : s.path.segments) j["path"].push_back(segment_json(seg));
   j["tte_s"] = s.tte_s;
   j["length_m"] = s.length_m;

@@ -49,6 +49,10 @@ double coupled_cap(double cap, double hp, double hq, double hr, double zp, doubl
       }
     }
   }
+  // The closed-form root may land a rounding error beyond g = 0: step back by a few ulps first.
+  for (double shrink = 1e-14; shrink < 1e-9 && interval_width(best, hp, hq, hr, zp, zq) < 0.0; shrink *= 10.0) {
+    best *= 1.0 - shrink;
+  }
   if (interval_width(best, hp, hq, hr, zp, zq) < 0.0) {  // g is concave with g(0) > 0: [0, w*] is feasible
     double lo = 0.0, hi = best;
     for (int it = 0; it < 200 && hi - lo > 1e-15 * hi; ++it) {

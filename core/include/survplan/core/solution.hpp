@@ -30,7 +30,8 @@ struct Solution {
   double cpu_time_s = 0.0;
 };
 
-nlohmann::json to_json(const Solution& solution);
+/// The file's JSON, fields in the documented order.
+nlohmann::ordered_json to_json(const Solution& solution);
 /// Throws InputError naming the field (as a JSON path) that is missing or malformed; `source` prefixes the message.
 Solution solution_from_json(const nlohmann::json& j, const std::string& source);
 

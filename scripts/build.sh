@@ -1,0 +1,13 @@
+#!/usr/bin/env bash
+# Configures and builds one configuration: scripts/build.sh [release|sanitize] (default release).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+config=${1:-release}
+jobs=$(nproc 2>/dev/null || echo 2)
+case "$config" in
+  release) flags=(-DCMAKE_BUILD_TYPE=Release -DSURVPLAN_WERROR=ON) ;;
+  sanitize) flags=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DSURVPLAN_SANITIZE=ON -DSURVPLAN_BUILD_BENCHMARKS=OFF) ;;
+  *) echo "build: unknown configuration '$config' (release or sanitize)" >&2; exit 2 ;;
+esac
+cmake -S . -B "build/$config" "${flags[@]}" >/dev/null
+cmake --build "build/$config" -j "$jobs"
