@@ -17,6 +17,7 @@ include(cmake/Warnings.cmake)
 
 add_subdirectory(core)
 add_subdirectory(baselines)
+add_subdirectory(solvers)
 add_subdirectory(app)
 
 if(SURVPLAN_BUILD_TESTS)

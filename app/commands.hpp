@@ -16,5 +16,6 @@ using Action = std::function<int()>;
 Action add_evaluate(CLI::App& app);
 Action add_verify(CLI::App& app);
 Action add_chain(CLI::App& app);
+Action add_solve(CLI::App& app);
 
 }  // namespace survplan::app

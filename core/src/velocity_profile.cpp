@@ -20,9 +20,8 @@ constexpr double kG1Tolerance = 1e-6;
 constexpr double kCuspRatio = 0.9;
 // ... and the samples that far on either side of the dip's interval get the sharpest point's bound.
 constexpr std::size_t kCuspReach = 2;
-// Refinement of near-cusp curves: samples across the dip's width, and the most intervals as a multiple of the default.
+// Refinement of near-cusp curves: samples across the dip's width.
 constexpr double kCuspSamples = 8.0;
-constexpr std::size_t kMaxRefinement = 256;
 
 // The alpha-interval of the horizontal limit at w is -w hp -+ sqrt(hq - w^2 hr); of the vertical one -w zp -+ zq.
 // g(w) = (smallest upper bound) - (largest lower bound): concave, positive at w = 0.
@@ -91,6 +90,9 @@ VelocityProfiler::VelocityProfiler(const VehicleLimits& limits, const ProfileOpt
   if (options_.samples_per_segment < 2 || options_.samples_per_segment > 1'000'000) {
     throw InputError("samples per segment must be between 2 and 1000000, got " +
                      std::to_string(options_.samples_per_segment));
+  }
+  if (options_.max_refinement < 1 || options_.max_refinement > 4096) {
+    throw InputError("maximal refinement must be between 1 and 4096, got " + std::to_string(options_.max_refinement));
   }
   const auto k = static_cast<std::size_t>(options_.samples_per_segment);
   w0_.resize(k + 1), w1_.resize(k + 1), w2_.resize(k + 1), tau_.resize(k + 1);
@@ -188,7 +190,8 @@ std::size_t VelocityProfiler::intervals_for(const CubicBezier& curve, ClosestPoi
   const double wanted = kCuspSamples / static_cast<double>(k);
   if (second <= 0.0 || dip.distance >= wanted * second) return k;
   const double width = dip.distance / second;
-  const double factor = std::min(static_cast<double>(kMaxRefinement), std::ceil(wanted / std::max(width, 1e-300)));
+  const double factor =
+      std::min(static_cast<double>(options_.max_refinement), std::ceil(wanted / std::max(width, 1e-300)));
   return k * static_cast<std::size_t>(factor);
 }
 
@@ -197,18 +200,21 @@ void VelocityProfiler::sample_bezier(const CubicBezier& curve, const ClosestPoin
   const Vec3 d0 = 3.0 * (curve.b[1] - curve.b[0]), d1 = 3.0 * (curve.b[2] - curve.b[1]),
              d2 = 3.0 * (curve.b[3] - curve.b[2]);
   const Vec3 e0 = 2.0 * (d1 - d0), e1 = 2.0 * (d2 - d1);
-  if (planar && k == static_cast<std::size_t>(options_.samples_per_segment)) {
+  const bool uniform = k == static_cast<std::size_t>(options_.samples_per_segment);
+  if (planar) {
     // Constant altitude: T is horizontal, kappa is perpendicular to it, so hp = 0 and hq = a_horiz^2 for every
     // sample, hr = kappa^2 = cross^2 / |X'|^6, and the cap is min(v_horiz^2, a_horiz / kappa). Branch-free.
     const double vh2 = limits_.v_horiz * limits_.v_horiz, ah = limits_.a_horiz;
     double* cap = cap_.data() + first;
     double* hr = hr_.data() + first;
     double* speed = speed_.data() + first;
-    const double *w0 = w0_.data(), *w1 = w1_.data(), *w2 = w2_.data(), *tau = tau_.data();
+    const double inv_k = 1.0 / static_cast<double>(k);
     for (std::size_t j = 0; j <= k; ++j) {
-      const double r1x = w0[j] * d0.x() + w1[j] * d1.x() + w2[j] * d2.x();
-      const double r1y = w0[j] * d0.y() + w1[j] * d1.y() + w2[j] * d2.y();
-      const double r2x = e0.x() + tau[j] * (e1.x() - e0.x()), r2y = e0.y() + tau[j] * (e1.y() - e0.y());
+      const double t = uniform ? tau_[j] : static_cast<double>(j) * inv_k, u = 1.0 - t;
+      const double a0 = uniform ? w0_[j] : u * u, a1 = uniform ? w1_[j] : 2.0 * u * t, a2 = uniform ? w2_[j] : t * t;
+      const double r1x = a0 * d0.x() + a1 * d1.x() + a2 * d2.x();
+      const double r1y = a0 * d0.y() + a1 * d1.y() + a2 * d2.y();
+      const double r2x = e0.x() + t * (e1.x() - e0.x()), r2y = e0.y() + t * (e1.y() - e0.y());
       const double sp2 = r1x * r1x + r1y * r1y;
       const double sp = std::sqrt(sp2);
       const double cross = std::abs(r1x * r2y - r1y * r2x);
@@ -218,7 +224,7 @@ void VelocityProfiler::sample_bezier(const CubicBezier& curve, const ClosestPoin
       hr[j] = moving ? cross * cross / (sp3 * sp3) : 0.0;
       cap[j] = moving ? std::min(vh2, ah * sp3 / std::max(cross, 1e-300)) : 0.0;
     }
-  } else if (k == static_cast<std::size_t>(options_.samples_per_segment)) {
+  } else if (uniform) {
     for (std::size_t j = 0; j <= k; ++j) {
       set_sample(first + j, w0_[j] * d0 + w1_[j] * d1 + w2_[j] * d2, (1.0 - tau_[j]) * e0 + tau_[j] * e1);
     }

@@ -15,6 +15,9 @@ namespace survplan {
 
 struct ProfileOptions {
   int samples_per_segment = 200;  ///< uniform intervals of u per segment (the paper's 200 per Bézier curve)
+  /// Near-cusp curves get up to this many times the samples (docs/tte.md, "Near-cusps"). Less refinement is
+  /// pessimistic there, never optimistic: the samples around the dip keep the bound of its sharpest point.
+  int max_refinement = 256;
 };
 
 /// Speeds at the two ends of an open piece of path. The passes clamp them to what the path allows there, so

@@ -1,0 +1,68 @@
+#include <fmt/format.h>
+
+#include "commands.hpp"
+#include "survplan/core/error.hpp"
+#include "survplan/core/instance.hpp"
+#include "survplan/core/solution.hpp"
+#include "survplan/core/velocity_profile.hpp"
+#include "survplan/solvers/solver.hpp"
+
+namespace survplan::app {
+
+Action add_solve(CLI::App& app) {
+  struct Options {
+    std::string instance, solver = "som-bezier", out, trajectory, limits;
+    double delta = 0.0, dt = 0.01;
+    std::uint64_t seed = 1;
+    std::optional<double> time_limit;
+    std::vector<std::string> params;
+    bool list_params = false;
+  };
+  auto o = std::make_shared<Options>();
+  std::string names;
+  for (const auto& n : solver_names()) names += (names.empty() ? "" : ", ") + n;
+  app.add_option("INSTANCE", o->instance, "Instance file")->required();
+  app.add_option("--solver", o->solver, "Solver: " + names);
+  app.add_option("--delta", o->delta, "Sensing distance [m]")->check(CLI::NonNegativeNumber);
+  app.add_option("--seed", o->seed, "Random seed");
+  app.add_option("--out", o->out, "Write the solution file here");
+  app.add_option("--trajectory", o->trajectory, "Write the time-sampled trajectory CSV here");
+  app.add_option("--dt", o->dt, "Time step of the trajectory CSV [s]")->check(CLI::PositiveNumber);
+  app.add_option("--limits", o->limits, "Vehicle limits vh,ah,vv,av (default 5,2,1,1)");
+  app.add_option("--time-limit", o->time_limit, "Wall-clock budget [s]")->check(CLI::PositiveNumber);
+  app.add_option("--param", o->params, "Solver parameter key=value (repeatable); --list-params shows them");
+  app.add_flag("--list-params", o->list_params, "List the solver's parameters and exit");
+  return [o] {
+    const auto solver = make_solver(o->solver);
+    if (!solver) throw InputError(fmt::format("--solver: unknown solver '{}'", o->solver));
+    if (o->list_params) {
+      for (const auto& p : solver->parameters()) fmt::print("{:<20} {:<8} {}\n", p.name, p.default_value, p.description);
+      return kOk;
+    }
+    Problem problem{read_instance(o->instance), o->delta,
+                    o->limits.empty() ? VehicleLimits{} : VehicleLimits::parse(o->limits)};
+    problem.validate();
+    SolverOptions options;
+    options.seed = o->seed;
+    options.time_limit_s = o->time_limit;
+    for (const auto& p : o->params) parse_parameter(p, options.params);
+    SolverResult r = solver->solve(problem, options);
+    r.solution.instance = o->instance;
+    if (!o->out.empty()) write_solution(r.solution, o->out);
+    if (!o->trajectory.empty()) {
+      VelocityProfiler profiler(problem.limits);
+      write_trajectory_csv(profiler.trajectory(r.solution.path).sample(o->dt), o->trajectory);
+    }
+    fmt::print("{} on {} (delta {} m, seed {}): TTE {:.3f} s, length {:.3f} m, {} epochs, {} TTE evaluations, "
+               "{:.3f} s CPU, {}\n",
+               o->solver, o->instance, o->delta, o->seed, r.solution.tte_s, r.solution.length_m, r.stats.epochs,
+               r.stats.tte_evaluations, r.stats.cpu_s, r.stats.feasible ? "feasible" : "INFEASIBLE");
+    if (!r.stats.feasible) {
+      fmt::print("reason: {}\n", r.stats.message);
+      return kInfeasible;
+    }
+    return kOk;
+  };
+}
+
+}  // namespace survplan::app

@@ -1,0 +1,15 @@
+#pragma once
+// SOM-Bézier: the paper's unsupervised-learning planner (Sec. III). docs/som-bezier.md lists every choice the paper
+// leaves open next to its equation numbers.
+#include "survplan/solvers/solver.hpp"
+
+namespace survplan {
+
+class SomBezier : public Solver {
+public:
+  std::string name() const override { return "som-bezier"; }
+  std::vector<ParameterSpec> parameters() const override;
+  SolverResult solve(const Problem& problem, const SolverOptions& options) override;
+};
+
+}  // namespace survplan
