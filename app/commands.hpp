@@ -17,5 +17,6 @@ Action add_evaluate(CLI::App& app);
 Action add_verify(CLI::App& app);
 Action add_chain(CLI::App& app);
 Action add_solve(CLI::App& app);
+Action add_generate(CLI::App& app);
 
 }  // namespace survplan::app

@@ -48,15 +48,25 @@ void BM_OneCurveTTE(benchmark::State& state) {
 BENCHMARK(BM_OneCurveTTE);
 
 // The window local optimisation re-evaluates: three consecutive curves, free boundary speeds.
+// The window SOM-Bezier's local optimisation re-evaluates: two consecutive curves, free boundary speeds, one of
+// them changed before each evaluation (a tangent-length step) so that nothing is reused from the last call.
 void BM_WindowTTE(benchmark::State& state) {
   const auto curves = paper_tour("paper22-2d.txt");
-  VelocityProfiler profiler(VehicleLimits{});
-  const std::span<const CubicBezier> window(curves.data() + 6, 3);
+  const int samples = static_cast<int>(state.range(0));
+  VelocityProfiler profiler(VehicleLimits{}, {samples});
+  std::vector<CubicBezier> window(curves.begin() + 6, curves.begin() + 8);
   const BoundarySpeeds free{BoundarySpeeds::kFreeSpeed, BoundarySpeeds::kFreeSpeed};
-  for (auto _ : state) benchmark::DoNotOptimize(profiler.travel_time(window, free));
-  set_counters(state, 3, 200);
+  const Vec3 base = window[0].b[1];
+  double step = 0.0;
+  for (auto _ : state) {
+    step = step > 0.5 ? 0.0 : step + 0.01;
+    window[0].b[1] = base + Vec3(step, 0.0, 0.0);
+    window[1].b[2] = window[1].b[2] + Vec3(0.0, 1e-9, 0.0);
+    benchmark::DoNotOptimize(profiler.travel_time(window, free));
+  }
+  set_counters(state, 2, samples);
 }
-BENCHMARK(BM_WindowTTE);
+BENCHMARK(BM_WindowTTE)->Arg(200)->Arg(50);
 
 void BM_ClosestPoint(benchmark::State& state) {
   const auto curves = paper_tour("paper22-2d.txt");

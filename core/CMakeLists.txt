@@ -1,6 +1,7 @@
 add_library(survplan_core
   src/bezier.cpp
   src/instance.cpp
+  src/instance_generator.cpp
   src/limits.cpp
   src/path.cpp
   src/segment.cpp

@@ -4,8 +4,9 @@ add_executable(survplan_tests
   test_solution.cpp
   test_velocity_profile.cpp
   test_verification.cpp
-  test_sequencing.cpp)
-target_link_libraries(survplan_tests PRIVATE survplan::core survplan::baselines GTest::gtest_main
+  test_sequencing.cpp
+  test_som_bezier.cpp)
+target_link_libraries(survplan_tests PRIVATE survplan::core survplan::solvers survplan::baselines GTest::gtest_main
   nlohmann_json::nlohmann_json survplan_warnings)
 target_compile_definitions(survplan_tests PRIVATE SURVPLAN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   SURVPLAN_INSTANCES="${PROJECT_SOURCE_DIR}/instances")

@@ -38,3 +38,13 @@ expect("broken solution" 2 "broken.json: limits: missing" evaluate ${WORK}/broke
 file(WRITE ${WORK}/bad.csv "t,x,y,z,vx,vy,vz,ax,ay,az\n0,1,2,3,0,0,0,0,0,0\n0.01,1,2,x,0,0,0,0,0,0\n")
 expect("broken trajectory" 2 "bad.csv:3: column z is not a finite number" verify ${INSTANCES}/paper22-2d.txt
        ${WORK}/tour.json ${WORK}/bad.csv)
+
+expect("solve" 0 "som-bezier on .*: TTE [0-9.]+ s.*feasible" solve ${INSTANCES}/paper22-2d.txt --delta 2.5
+       --seed 3 --param epochs=10 --out ${WORK}/som.json --trajectory ${WORK}/som.csv)
+expect("verify solve's output" 0 "feasible \\(0 violations\\)" verify ${INSTANCES}/paper22-2d.txt ${WORK}/som.json
+       ${WORK}/som.csv)
+expect("unknown solver" 2 "unknown solver 'nope'" solve ${INSTANCES}/paper22-2d.txt --solver nope)
+expect("unknown parameter" 2 "unknown parameter 'epoks'" solve ${INSTANCES}/paper22-2d.txt --param epoks=3)
+expect("parameter without value" 2 "expected key=value" solve ${INSTANCES}/paper22-2d.txt --param epochs)
+expect("negative delta" 2 "" solve ${INSTANCES}/paper22-2d.txt --delta -1)
+expect("list parameters" 0 "lio_passes" solve ${INSTANCES}/paper22-2d.txt --list-params)

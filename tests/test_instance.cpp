@@ -6,6 +6,8 @@
 #include "survplan/core/instance.hpp"
 #include "survplan/core/limits.hpp"
 
+#include <fmt/format.h>
+
 namespace survplan {
 namespace {
 
@@ -106,6 +108,56 @@ TEST(Problem, RejectsBadDelta) {
   EXPECT_THROW(p.validate(), InputError);
   p.delta = 0.0;
   EXPECT_NO_THROW(p.validate());
+}
+
+}  // namespace
+}  // namespace survplan
+
+#include "survplan/core/instance_generator.hpp"
+
+namespace survplan {
+namespace {
+
+TEST(InstanceGenerator, AltitudesStayInRangeAndTheDepotTakesTheLowest) {
+  const Instance base = read_instance(std::string(SURVPLAN_INSTANCES) + "/paper22-2d.txt");
+  const Instance a = with_random_altitudes(base, 5, 20, 9), b = with_random_altitudes(base, 5, 20, 9);
+  ASSERT_EQ(a.size(), base.size());
+  EXPECT_EQ(a.locations[0].position.z(), 5.0);
+  bool varied = false;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a.locations[i].position, b.locations[i].position);
+    EXPECT_EQ(a.locations[i].position.head<2>(), base.locations[i].position.head<2>());
+    EXPECT_GE(a.locations[i].position.z(), 5.0);
+    EXPECT_LT(a.locations[i].position.z(), 20.0);
+    varied = varied || a.locations[i].position.z() > 6.0;
+  }
+  EXPECT_TRUE(varied);
+  EXPECT_NE(with_random_altitudes(base, 5, 20, 10).locations[1].position, a.locations[1].position);
+  EXPECT_THROW(with_random_altitudes(base, 10, 5, 1), InputError);
+  EXPECT_THROW(random_instance(1, 10, 10, 0, 0, 1), InputError);
+  EXPECT_THROW(random_instance(5, -10, 10, 0, 0, 1), InputError);
+}
+
+// The committed 3D instances are what instances/generate.sh makes from their recorded seeds.
+TEST(InstanceGenerator, CommittedInstancesMatchTheirSeeds) {
+  const std::string dir(SURVPLAN_INSTANCES);
+  const Instance base22 = read_instance(dir + "/paper22-2d.txt");
+  const Instance base100 = read_instance(dir + "/random100-2d.txt");
+  EXPECT_EQ(base100.size(), 100u);
+  const Instance r100 = random_instance(100, 170, 105, 5, 5, 100);
+  for (std::size_t i = 0; i < 100; ++i) {
+    EXPECT_LT((r100.locations[i].position - base100.locations[i].position).norm(), 1e-6);
+  }
+  for (const int high : {10, 15, 20}) {
+    for (const int seed : {1, 10}) {
+      const Instance file = read_instance(fmt::format("{}/3d/paper22-z5-{}-s{}.txt", dir, high, seed));
+      const Instance made = with_random_altitudes(base22, 5, high, static_cast<std::uint64_t>(seed));
+      ASSERT_EQ(file.size(), made.size());
+      for (std::size_t i = 0; i < file.size(); ++i) {
+        EXPECT_LT((file.locations[i].position - made.locations[i].position).norm(), 1e-6) << high << " " << seed;
+      }
+    }
+  }
 }
 
 }  // namespace

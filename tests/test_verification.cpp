@@ -97,6 +97,21 @@ TEST(Verification, RejectsATrajectoryNotAtRestOrAwayFromTheDepot) {
   EXPECT_TRUE(mentions(r, "last row"));
 }
 
+TEST(Verification, ADepotWithItsOwnRadiusRelaxesWhereTheTourStarts) {
+  Case c = good_case(false);
+  const Vec3 shift(0.3, 0.0, 0.0);
+  for (auto& seg : c.solution.path.segments) {
+    auto& curve = std::get<CubicBezier>(seg);
+    for (auto& p : curve.b) p += shift;
+  }
+  c.solution.sequence.clear();
+  c.problem.delta = 0.5;
+  EXPECT_TRUE(mentions(verify(c.problem, c.solution), "path starts at"));
+  c.problem.instance.locations[0].radius = 0.4;  // the depot's own radius, as in the DTSPN instances
+  const VerificationReport r = verify(c.problem, c.solution);
+  EXPECT_TRUE(r.ok()) << (r.ok() ? "" : r.violations.front());
+}
+
 TEST(Verification, WaypointsMustBeOnThePathAndInsideTheirRadius) {
   Case c = good_case(false);
   c.solution.waypoints[2] += Vec3(0, 0, 0.5);

@@ -267,11 +267,14 @@ double VelocityProfiler::run(std::size_t m, SegmentAt&& segment_at, BoundarySpee
     else return std::get_if<CubicBezier>(&seg);
   };
   // Layout: segment s has intervals_[s] intervals, its samples start at first_[s]; a joint's sample is duplicated.
-  if (first_.size() < m + 1) first_.resize(m + 1), intervals_.resize(m), dips_.resize(m);
+  if (first_.size() < m + 1) first_.resize(m + 1), intervals_.resize(m), dips_.resize(m), sampled_.resize(m);
+  // A curve identical to the one last sampled at the same position is not sampled again (local optimisation
+  // changes one or two curves of a window at a time); the arrays still hold its samples.
+  auto cached = [&](std::size_t s, const CubicBezier* c) { return c && sampled_[s].valid && sampled_[s].curve.b == c->b; };
   first_[0] = 0;
   for (std::size_t s = 0; s < m; ++s) {
     const CubicBezier* c = bezier_of(s);
-    intervals_[s] = c ? intervals_for(*c, dips_[s]) : k;
+    intervals_[s] = cached(s, c) ? sampled_[s].count : c ? intervals_for(*c, dips_[s]) : k;
     first_[s + 1] = first_[s] + intervals_[s] + 1;
   }
   resize(first_[m], m);
@@ -289,18 +292,26 @@ double VelocityProfiler::run(std::size_t m, SegmentAt&& segment_at, BoundarySpee
   }
   for (std::size_t s = 0; s < m; ++s) {
     const std::size_t first = first_[s], count = intervals_[s];
+    SampledCurve& record = sampled_[s];
     if (const CubicBezier* c = bezier_of(s)) {
-      sample_bezier(*c, dips_[s], first, count, planar);
       tangent_[2 * s] = 3.0 * (c->b[1] - c->b[0]);
       tangent_[2 * s + 1] = 3.0 * (c->b[3] - c->b[2]);
+      if (cached(s, c) && record.first == first && record.planar == planar) {
+        cap_[first] = record.cap_start, cap_[first + count] = record.cap_end;  // undo an earlier corner
+        continue;
+      }
+      sample_bezier(*c, dips_[s], first, count, planar);
+      set_intervals(first, count, planar);
+      record = {*c, first, count, planar, true, cap_[first], cap_[first + count]};
     } else {
       if constexpr (!std::is_same_v<std::decay_t<decltype(segment_at(s))>, CubicBezier>) {
         sample_generic(segment_at(s), first);
         tangent_[2 * s] = derivative(segment_at(s), 0.0);
         tangent_[2 * s + 1] = derivative(segment_at(s), 1.0);
       }
+      set_intervals(first, count, planar);
+      record.valid = false;
     }
-    set_intervals(first, count, planar);
   }
   // A corner (no common tangent) is passed at rest.
   for (std::size_t s = 0; s + 1 < m; ++s) {

@@ -55,12 +55,17 @@ void verify_path(const Problem& problem, const Solution& solution, VerificationR
     out.push_back("path: no segments");
     return;
   }
+  // The tour starts and ends at the same point, at the depot (within the depot's own radius, if it has one).
   const Vec3& depot = problem.instance.depot();
-  if (const double d = (path.start() - depot).norm(); d > tol.position_m) {
+  const double depot_reach = problem.radius(0) + tol.position_m;
+  if (const double d = (path.start() - depot).norm(); d > depot_reach) {
     out.push_back(fmt::format("path starts at {}, {:.6g} m from the depot {}", xyz(path.start()), d, xyz(depot)));
   }
-  if (const double d = (path.end() - depot).norm(); d > tol.position_m) {
+  if (const double d = (path.end() - depot).norm(); d > depot_reach) {
     out.push_back(fmt::format("path ends at {}, {:.6g} m from the depot {}", xyz(path.end()), d, xyz(depot)));
+  }
+  if (const double d = (path.end() - path.start()).norm(); d > tol.position_m) {
+    out.push_back(fmt::format("path is not closed: it ends {:.6g} m from where it starts", d));
   }
   for (std::size_t k = 0; k + 1 < path.size(); ++k) {
     const Segment& a = path.segments[k];
@@ -127,12 +132,15 @@ void verify_trajectory(const Problem& problem, const Solution& solution, const s
   const Vec3& depot = problem.instance.depot();
   for (const auto* s : {&states.front(), &states.back()}) {
     const char* which = s == &states.front() ? "first" : "last";
-    if (const double d = (s->position - depot).norm(); d > tol.position_m) {
+    if (const double d = (s->position - depot).norm(); d > problem.radius(0) + tol.position_m) {
       out.push_back(fmt::format("trajectory's {} row (t = {:.3f} s) is {:.6g} m from the depot", which, s->t, d));
     }
     if (const double v = s->velocity.norm(); v > tol.rest_speed) {
       out.push_back(fmt::format("trajectory's {} row (t = {:.3f} s) is not at rest: speed {:.6g} m/s", which, s->t, v));
     }
+  }
+  if (const double d = (states.back().position - states.front().position).norm(); d > tol.position_m) {
+    out.push_back(fmt::format("trajectory is not closed: its last row is {:.6g} m from its first", d));
   }
   const VehicleLimits& lim = problem.limits;
   LimitWatch vh{"horizontal speed", "m/s", lim.v_horiz, tol.speed};

@@ -21,7 +21,7 @@ constexpr double kPi = 3.14159265358979323846;
 struct Settings {
   int epochs, ring_factor, samples, lio_samples, lio_refinement, lio_passes, lio_window, lio_max_steps;
   double mu, alpha, gain_per_location, gain_offset, ring_radius, target_ratio, angle_step, tangent_min,
-      tangent_max, length_step, convergence;
+      tangent_max, length_step, convergence, lio_growth;
   bool final_polish;
 };
 
@@ -47,6 +47,7 @@ Settings read_settings(const Parameters& p, const VehicleLimits& limits) {
   if (s.tangent_max == 0.0) s.tangent_max = limits.v_horiz * limits.v_horiz / limits.a_horiz;
   s.length_step = p.number("length_step") * (s.tangent_max - s.tangent_min);
   s.convergence = p.number("convergence");
+  s.lio_growth = p.number("lio_growth");
   s.final_polish = p.integer("final_polish") != 0;
   auto require = [](bool ok, const std::string& what) {
     if (!ok) throw InputError("som-bezier: " + what);
@@ -60,6 +61,7 @@ Settings read_settings(const Parameters& p, const VehicleLimits& limits) {
   require(s.alpha >= 0.0 && s.alpha < 1.0, "alpha must be in [0, 1)");
   require(s.gain_per_location * 2.0 + s.gain_offset > 0.0, "the initial gain must be positive");
   require(s.ring_radius > 0.0, "ring_radius must be positive");
+  require(s.lio_growth >= 1.0 && s.lio_growth <= 8.0, "lio_growth must be in [1, 8]");
   require(s.target_ratio > 0.0 && s.target_ratio <= 1.0, "target_ratio must be in (0, 1]");
   require(s.angle_step > 0.0 && s.length_step > 0.0, "angle_step and length_step must be positive");
   require(s.tangent_min > 0.0 && s.tangent_max > s.tangent_min, "need 0 < tangent_min < tangent_max");
@@ -125,9 +127,10 @@ private:
       int steps = 0;
       for (const double direction : {1.0, -1.0}) {
         bool moved = false;
+        double stride = step;  // grows by lio_growth after each success, back to `step` after a failure
         while (steps < s_.lio_max_steps) {
           const double old = value;
-          double next = value + direction * step;
+          double next = value + direction * stride;
           if (wraps) next = std::remainder(next, 2.0 * kPi);
           else next = std::clamp(next, lo, hi);
           if (next == old) break;
@@ -135,9 +138,11 @@ private:
           const double t = window_time(ring, depot, i);
           if (t < best - 1e-12) {
             best = t, moved = any = true, ++steps;
+            stride = std::min(stride * s_.lio_growth, step * 64.0);
           } else {
             value = old;
-            break;
+            if (stride == step) break;
+            stride = step;
           }
         }
         if (moved) break;
@@ -366,10 +371,11 @@ std::vector<ParameterSpec> SomBezier::parameters() const {
       {"ring_radius", "0.25", "initial ring radius as a share of the mean depot-to-location distance"},
       {"target_ratio", "0.9", "s_p lies at target_ratio * delta from the location, towards the winner"},
       {"samples", "200", "profile samples per curve for the tour's TTE"},
-      {"lio_samples", "50", "profile samples per curve inside the local optimisation (docs/som-bezier.md)"},
+      {"lio_samples", "25", "profile samples per curve inside the local optimisation (docs/som-bezier.md)"},
       {"lio_refinement", "4", "most refinement of near-cusp curves inside the local optimisation (pessimistic)"},
       {"lio_passes", "3", "local optimisation passes over the ring after each epoch"},
       {"lio_window", "1", "curves on each side of a neuron in the window that scores its candidates"},
+      {"lio_growth", "1", "step growth after each successful step (1: the paper's fixed steps)"},
       {"lio_max_steps", "200", "the most hill-climbing steps per neuron and pass"},
       {"angle_step", "0.01", "step of theta and psi, in units of pi"},
       {"length_step", "0.005", "step of l_a and l_b, a share of [tangent_min, tangent_max]"},

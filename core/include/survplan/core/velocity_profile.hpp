@@ -74,6 +74,13 @@ private:
   std::vector<double> ahead_;               // per interval: a pass's step computed ahead of its chain
   std::vector<std::size_t> first_, intervals_;  // per segment: index of its first sample, its interval count
   std::vector<ClosestPoint> dips_;              // per curve: where |dX/du| is smallest (the cusp guard)
+  struct SampledCurve {  // what was sampled last at a position of the path, so that it can be reused
+    CubicBezier curve;
+    std::size_t first = 0, count = 0;
+    bool planar = false, valid = false;
+    double cap_start = 0.0, cap_end = 0.0;  // end caps before corners were applied
+  };
+  std::vector<SampledCurve> sampled_;
 };
 
 }  // namespace survplan

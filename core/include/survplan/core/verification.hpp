@@ -27,8 +27,9 @@ struct VerificationReport {
   bool ok() const { return violations.empty(); }
 };
 
-/// Geometry of the path: continuity, closure at the depot, G1 at Bézier joints, every location within its radius,
-/// a valid sequence and waypoints on the path within their radii.
+/// Geometry of the path: continuity, closure at the depot (within the depot's own radius where the instance gives
+/// it one), G1 at Bézier joints, every location within its radius, a valid sequence and waypoints on the path
+/// within their radii.
 void verify_path(const Problem& problem, const Solution& solution, VerificationReport& report,
                  const VerificationTolerances& tol = {});
 /// A sampled trajectory: at rest at the depot at both ends, the four limits by finite differences of positions,
