@@ -177,25 +177,70 @@ void VelocityProfiler::set_intervals(std::size_t first, std::size_t count, bool 
   }
 }
 
+// The interior local minima of |dX/du| of a cubic (its "dips"): the hodograph D(u) = P + Q u + R u^2 is quadratic,
+// so (D . D')(u) = 2 R.R u^3 + 3 Q.R u^2 + (Q.Q + 2 P.R) u + P.Q is a cubic; its roots where it rises through zero
+// are the minima. They are isolated between the cubic's critical points and found by bisection. At most two.
+CuspDips find_dips(const CubicBezier& curve) {
+  const Vec3 p = 3.0 * (curve.b[1] - curve.b[0]);
+  const Vec3 q = 6.0 * (curve.b[2] - 2.0 * curve.b[1] + curve.b[0]);
+  const Vec3 r = 3.0 * (curve.b[3] - 3.0 * curve.b[2] + 3.0 * curve.b[1] - curve.b[0]);
+  const double a = 2.0 * r.dot(r), b = 3.0 * q.dot(r), c = q.dot(q) + 2.0 * p.dot(r), d = p.dot(q);
+  auto f = [&](double u) { return ((a * u + b) * u + c) * u + d; };
+  double breaks[4] = {0.0, 0.0, 0.0, 1.0};
+  int nb = 1;
+  // Critical points of f: 3a u^2 + 2b u + c = 0.
+  const double qa = 3.0 * a, qb = 2.0 * b;
+  if (std::abs(qa) > 1e-300) {
+    const double disc = qb * qb - 4.0 * qa * c;
+    if (disc > 0.0) {
+      const double sq = std::sqrt(disc);
+      double r1 = (-qb - sq) / (2.0 * qa), r2 = (-qb + sq) / (2.0 * qa);
+      if (r1 > r2) std::swap(r1, r2);
+      for (const double rr : {r1, r2})
+        if (rr > 0.0 && rr < 1.0) breaks[nb++] = rr;
+    }
+  } else if (qb != 0.0) {
+    const double rr = -c / qb;
+    if (rr > 0.0 && rr < 1.0) breaks[nb++] = rr;
+  }
+  breaks[nb++] = 1.0;
+  CuspDips dips;
+  for (int k = 0; k + 1 < nb; ++k) {
+    double lo = breaks[k], hi = breaks[k + 1];
+    if (!(f(lo) < 0.0 && f(hi) > 0.0)) continue;  // f rises through zero only here: a minimum of |D|
+    for (int it = 0; it < 60 && hi - lo > 1e-15; ++it) {
+      const double mid = 0.5 * (lo + hi);
+      (f(mid) < 0.0 ? lo : hi) = mid;
+    }
+    const double u = 0.5 * (lo + hi);
+    if (dips.count < 2) dips.tau[dips.count] = u, dips.speed[dips.count] = curve.derivative(u).norm(), ++dips.count;
+  }
+  return dips;
+}
+
 // Intervals for a curve: the default, or more where |dX/du| dips so sharply between samples (a near-cusp) that the
-// curvature peak would fall between them. Near the dip |dX/du|^2 ~ m^2 + |X''|^2 (u - u*)^2, so the peak is about
-// m / |X''| wide in u; it gets at least kCuspSamples samples, up to kMaxRefinement times the default count.
-std::size_t VelocityProfiler::intervals_for(const CubicBezier& curve, ClosestPoint& dip) const {
+// curvature peak would fall between them. Near a dip |dX/du|^2 ~ m^2 + |X''|^2 (u - u*)^2, so the peak is about
+// m / |X''| wide in u; the sharpest gets at least kCuspSamples samples, up to max_refinement times the default.
+std::size_t VelocityProfiler::intervals_for(const CubicBezier& curve, CuspDips& dips) const {
   const std::size_t k = static_cast<std::size_t>(options_.samples_per_segment);
-  const Vec3 d0 = 3.0 * (curve.b[1] - curve.b[0]), d1 = 3.0 * (curve.b[2] - curve.b[1]),
-             d2 = 3.0 * (curve.b[3] - curve.b[2]);
-  const CubicBezier hodograph{{d0, (d0 + 2.0 * d1) / 3.0, (2.0 * d1 + d2) / 3.0, d2}};
-  dip = closest_point(hodograph, Vec3::Zero());
-  const double second = curve.derivative2(dip.tau).norm();
+  dips = find_dips(curve);
   const double wanted = kCuspSamples / static_cast<double>(k);
-  if (second <= 0.0 || dip.distance >= wanted * second) return k;
-  const double width = dip.distance / second;
-  const double factor =
-      std::min(static_cast<double>(options_.max_refinement), std::ceil(wanted / std::max(width, 1e-300)));
+  double factor = 1.0;
+  auto consider = [&](double tau, double speed) {
+    const double second = curve.derivative2(tau).norm();
+    if (second <= 0.0 || speed >= wanted * second) return;
+    const double width = speed / second;
+    factor = std::max(factor, std::min(static_cast<double>(options_.max_refinement),
+                                       std::ceil(wanted / std::max(width, 1e-300))));
+  };
+  for (int i = 0; i < dips.count; ++i) consider(dips.tau[i], dips.speed[i]);
+  // A very short end tangent is a dip at the end: a hook the uniform samples would cut.
+  consider(0.0, curve.derivative(0.0).norm());
+  consider(1.0, curve.derivative(1.0).norm());
   return k * static_cast<std::size_t>(factor);
 }
 
-void VelocityProfiler::sample_bezier(const CubicBezier& curve, const ClosestPoint& dip, std::size_t first,
+void VelocityProfiler::sample_bezier(const CubicBezier& curve, const CuspDips& dips, std::size_t first,
                                      std::size_t k, bool planar) {
   const Vec3 d0 = 3.0 * (curve.b[1] - curve.b[0]), d1 = 3.0 * (curve.b[2] - curve.b[1]),
              d2 = 3.0 * (curve.b[3] - curve.b[2]);
@@ -234,13 +279,14 @@ void VelocityProfiler::sample_bezier(const CubicBezier& curve, const ClosestPoin
       set_sample(first + j, u * u * d0 + 2.0 * u * t * d1 + t * t * d2, u * e0 + t * e1);
     }
   }
-  // Cusp guard for what refinement leaves: the samples around the dip of |dX/du| get the bound of the sharpest
+  // Cusp guard for what refinement leaves: the samples around a dip of |dX/du| get the bound of its sharpest
   // point, so that the intervals around it honour it too.
-  const auto j = std::min(static_cast<std::size_t>(dip.tau * static_cast<double>(k)), k - 1);
-  if (dip.distance < kCuspRatio * std::min(speed_[first + j], speed_[first + j + 1])) {
+  for (int d = 0; d < dips.count; ++d) {
+    const auto j = std::min(static_cast<std::size_t>(dips.tau[d] * static_cast<double>(k)), k - 1);
+    if (dips.speed[d] >= kCuspRatio * std::min(speed_[first + j], speed_[first + j + 1])) continue;
     const std::size_t i = first + j;
     const double saved[] = {speed_[i], hp_[i], hq_[i], hr_[i], zp_[i], zq_[i], cap_[i]};
-    set_sample(i, curve.derivative(dip.tau), curve.derivative2(dip.tau));
+    set_sample(i, curve.derivative(dips.tau[d]), curve.derivative2(dips.tau[d]));
     const double sharp = cap_[i];
     speed_[i] = saved[0], hp_[i] = saved[1], hq_[i] = saved[2], hr_[i] = saved[3], zp_[i] = saved[4];
     zq_[i] = saved[5], cap_[i] = saved[6];

@@ -13,6 +13,14 @@
 
 namespace survplan {
 
+/// The interior minima of |dX/du| of a cubic Bézier curve (at most two), where near-cusps hide.
+struct CuspDips {
+  int count = 0;
+  double tau[2] = {0.0, 0.0};
+  double speed[2] = {0.0, 0.0};  ///< |dX/du| there
+};
+CuspDips find_dips(const CubicBezier& curve);
+
 struct ProfileOptions {
   int samples_per_segment = 200;  ///< uniform intervals of u per segment (the paper's 200 per Bézier curve)
   /// Near-cusp curves get up to this many times the samples (docs/tte.md, "Near-cusps"). Less refinement is
@@ -48,8 +56,8 @@ private:
   template <class SegmentAt>
   double run(std::size_t segments, SegmentAt&& segment_at, BoundarySpeeds speeds);
   void resize(std::size_t samples, std::size_t segments);
-  std::size_t intervals_for(const CubicBezier& curve, ClosestPoint& dip) const;
-  void sample_bezier(const CubicBezier& curve, const ClosestPoint& dip, std::size_t first, std::size_t intervals,
+  std::size_t intervals_for(const CubicBezier& curve, CuspDips& dips) const;
+  void sample_bezier(const CubicBezier& curve, const CuspDips& dips, std::size_t first, std::size_t intervals,
                      bool planar);
   void sample_generic(const Segment& segment, std::size_t first);
   void set_sample(std::size_t i, const Vec3& d1, const Vec3& d2);
@@ -73,7 +81,7 @@ private:
   std::vector<double> w_;                   // the profile: squared speed per sample
   std::vector<double> ahead_;               // per interval: a pass's step computed ahead of its chain
   std::vector<std::size_t> first_, intervals_;  // per segment: index of its first sample, its interval count
-  std::vector<ClosestPoint> dips_;              // per curve: where |dX/du| is smallest (the cusp guard)
+  std::vector<CuspDips> dips_;                  // per curve: where |dX/du| has its minima (the cusp guard)
   struct SampledCurve {  // what was sampled last at a position of the path, so that it can be reused
     CubicBezier curve;
     std::size_t first = 0, count = 0;
