@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <optional>
 #include <random>
 
 #include <fmt/format.h>
@@ -85,9 +86,14 @@ public:
   Lio(const Settings& s, const VehicleLimits& limits, bool planar, std::int64_t& evaluations)
       : s_(s), planar_(planar), profiler_(limits, {s.lio_samples, s.lio_refinement}), evaluations_(evaluations) {}
 
-  void run(std::vector<Node>& ring, std::size_t depot, int passes) {
+  // Passes over the ring; stops early once `deadline` (if any) has passed.
+  void run(std::vector<Node>& ring, std::size_t depot, int passes,
+           std::optional<std::chrono::steady_clock::time_point> deadline = std::nullopt) {
     for (int pass = 0; pass < passes; ++pass) {
-      for (std::size_t i = 0; i < ring.size(); ++i) optimise(ring, depot, i);
+      for (std::size_t i = 0; i < ring.size(); ++i) {
+        if (deadline && std::chrono::steady_clock::now() >= *deadline) return;
+        optimise(ring, depot, i);
+      }
     }
   }
 
@@ -185,7 +191,7 @@ public:
         tour_profiler_(problem.limits, {settings.samples}) {}
 
   // Epochs until termination (paper Sec. III, steps 1-6); returns the best feasible ring seen, depot first.
-  std::vector<Node> learn(const std::chrono::steady_clock::time_point deadline, bool has_deadline) {
+  std::vector<Node> learn(std::optional<std::chrono::steady_clock::time_point> deadline) {
     init_ring();
     const std::size_t n = p_.instance.size();
     double sigma = s_.gain_per_location * static_cast<double>(n) + s_.gain_offset;
@@ -196,12 +202,12 @@ public:
       for (auto& node : ring_) node.location = -1;
       for (const std::size_t loc : order) present(loc, sigma);
       regenerate();
-      lio_.run(ring_, depot_index(), s_.lio_passes);
+      lio_.run(ring_, depot_index(), s_.lio_passes, deadline);
       sigma *= 1.0 - s_.alpha;
       stats_.epochs = epoch;
       keep_if_best();
       if (converged()) break;
-      if (has_deadline && std::chrono::steady_clock::now() >= deadline) break;
+      if (deadline && std::chrono::steady_clock::now() >= *deadline) break;
     }
     return best_;
   }
@@ -398,13 +404,16 @@ SolverResult SomBezier::solve(const Problem& problem, const SolverOptions& optio
   SolverResult result;
   SolverStats& stats = result.stats;
   Learner learner(problem, settings, options.seed, stats);
-  const auto deadline = wall_start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                         std::chrono::duration<double>(options.time_limit_s.value_or(0.0)));
-  std::vector<Node> ring = learner.learn(deadline, options.time_limit_s.has_value());
+  std::optional<std::chrono::steady_clock::time_point> deadline;
+  if (options.time_limit_s) {
+    deadline = wall_start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                std::chrono::duration<double>(*options.time_limit_s));
+  }
+  std::vector<Node> ring = learner.learn(deadline);
   if (settings.final_polish) {
     // The positions are final; only tangents and headings move. The waypoint stays inside its neighbourhood.
     Lio lio(settings, problem.limits, learner.planar(), stats.tte_evaluations);
-    lio.run(ring, 0, settings.lio_passes);
+    lio.run(ring, 0, settings.lio_passes, deadline);
   }
 
   Solution& s = result.solution;
