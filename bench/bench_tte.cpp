@@ -29,11 +29,19 @@ void set_counters(benchmark::State& state, std::size_t curves, int samples) {
                                                     benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
+// Two copies of the tour a nanometre apart, alternated, so that the profiler samples every curve every time
+// (it reuses the samples of a curve identical to the one it saw last at that position).
 void BM_TourTTE(benchmark::State& state, const char* file) {
-  const auto curves = paper_tour(file);
+  const auto a = paper_tour(file);
+  auto b = a;
+  for (auto& c : b) c.b[1].x() += 1e-9, c.b[2].x() += 1e-9;
   VelocityProfiler profiler(VehicleLimits{}, {static_cast<int>(state.range(0))});
-  for (auto _ : state) benchmark::DoNotOptimize(profiler.travel_time(curves, {0.0, 0.0}));
-  set_counters(state, curves.size(), static_cast<int>(state.range(0)));
+  bool flip = false;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(profiler.travel_time(flip ? a : b, {0.0, 0.0}));
+    flip = !flip;
+  }
+  set_counters(state, a.size(), static_cast<int>(state.range(0)));
 }
 BENCHMARK_CAPTURE(BM_TourTTE, paper22_2d, "paper22-2d.txt")->Arg(200);
 BENCHMARK_CAPTURE(BM_TourTTE, paper22_3d, "paper22-3d.txt")->Arg(200);
@@ -41,8 +49,12 @@ BENCHMARK_CAPTURE(BM_TourTTE, paper22_3d, "paper22-3d.txt")->Arg(200);
 void BM_OneCurveTTE(benchmark::State& state) {
   const auto curves = paper_tour("paper22-2d.txt");
   VelocityProfiler profiler(VehicleLimits{});
-  const std::span<const CubicBezier> one(curves.data() + 4, 1);
-  for (auto _ : state) benchmark::DoNotOptimize(profiler.travel_time(one, {0.0, 0.0}));
+  const std::span<const CubicBezier> one(curves.data() + 4, 1), other(curves.data() + 5, 1);
+  bool flip = false;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(profiler.travel_time(flip ? one : other, {0.0, 0.0}));
+    flip = !flip;
+  }
   set_counters(state, 1, 200);
 }
 BENCHMARK(BM_OneCurveTTE);
@@ -66,7 +78,7 @@ void BM_WindowTTE(benchmark::State& state) {
   }
   set_counters(state, 2, samples);
 }
-BENCHMARK(BM_WindowTTE)->Arg(200)->Arg(50);
+BENCHMARK(BM_WindowTTE)->Arg(200)->Arg(25);
 
 void BM_ClosestPoint(benchmark::State& state) {
   const auto curves = paper_tour("paper22-2d.txt");

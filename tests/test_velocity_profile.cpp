@@ -243,3 +243,42 @@ TEST(VelocityProfile, BundledExampleMatchesTheDenseEstimate) {
 
 }  // namespace
 }  // namespace survplan
+
+namespace survplan {
+namespace {
+
+// A closed loop whose hodograph passes (nearly) through the origin twice, from a SOM-Bézier tour through two
+// coincident locations: both dips must be found and flown within the limits.
+TEST(VelocityProfile, BothCuspsOfALoopAreFlownWithinTheLimits) {
+  const CubicBezier loop{{Vec3(10, 0, 5), Vec3(10.0498, 0.0042, 5), Vec3(9.95, -0.0011, 5), Vec3(10, 0, 5)}};
+  const CuspDips dips = find_dips(loop);
+  ASSERT_EQ(dips.count, 2);
+  for (int i = 0; i < 2; ++i) {
+    EXPECT_NEAR(dips.speed[i], loop.derivative(dips.tau[i]).norm(), 1e-12);
+    for (const double du : {-1e-3, 1e-3}) EXPECT_GE(loop.derivative(dips.tau[i] + du).norm(), dips.speed[i]);
+  }
+  const Path path{{CubicBezier{{Vec3(0, 0, 5), Vec3(4, 0.5, 5), Vec3(9, 0.2, 5), Vec3(10, 0, 5)}}, loop,
+                   CubicBezier{{Vec3(10, 0, 5), Vec3(14, -0.3, 5), Vec3(18, 0.4, 5), Vec3(20, 0, 5)}}}};
+  const VehicleLimits lim{};
+  const Trajectory tr = VelocityProfiler(lim).trajectory(path);
+  double worst = 0.0;
+  for (const auto& s : tr.sample(0.001)) {
+    worst = std::max(worst, std::hypot(s.acceleration.x(), s.acceleration.y()) / lim.a_horiz);
+  }
+  EXPECT_LE(worst, 1.05);
+}
+
+TEST(VelocityProfile, DipsAreTheMinimaOfTheParameterSpeed) {
+  const CubicBezier straight{{Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(2, 0, 0), Vec3(3, 0, 0)}};
+  EXPECT_EQ(find_dips(straight).count, 0);
+  const CubicBezier s_curve{{Vec3(0, 0, 0), Vec3(10, 5, 0), Vec3(20, -5, 0), Vec3(30, 0, 0)}};
+  // Hodograph (30, 90u^2 - 90u + 15): |dX/du| is smallest where its y vanishes, u = (3 -+ sqrt 3) / 6.
+  const CuspDips d = find_dips(s_curve);
+  ASSERT_EQ(d.count, 2);
+  EXPECT_NEAR(d.tau[0], (3 - std::sqrt(3.0)) / 6, 1e-9);
+  EXPECT_NEAR(d.tau[1], (3 + std::sqrt(3.0)) / 6, 1e-9);
+  EXPECT_NEAR(d.speed[0], 30.0, 1e-6);
+}
+
+}  // namespace
+}  // namespace survplan

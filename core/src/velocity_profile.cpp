@@ -208,7 +208,7 @@ CuspDips find_dips(const CubicBezier& curve) {
   for (int k = 0; k + 1 < nb; ++k) {
     double lo = breaks[k], hi = breaks[k + 1];
     if (!(f(lo) < 0.0 && f(hi) > 0.0)) continue;  // f rises through zero only here: a minimum of |D|
-    for (int it = 0; it < 60 && hi - lo > 1e-15; ++it) {
+    for (int it = 0; it < 34 && hi - lo > 1e-10; ++it) {  // 2^-34 in u: far finer than any sample spacing
       const double mid = 0.5 * (lo + hi);
       (f(mid) < 0.0 ? lo : hi) = mid;
     }
@@ -253,10 +253,7 @@ void VelocityProfiler::sample_bezier(const CubicBezier& curve, const CuspDips& d
     double* cap = cap_.data() + first;
     double* hr = hr_.data() + first;
     double* speed = speed_.data() + first;
-    const double inv_k = 1.0 / static_cast<double>(k);
-    for (std::size_t j = 0; j <= k; ++j) {
-      const double t = uniform ? tau_[j] : static_cast<double>(j) * inv_k, u = 1.0 - t;
-      const double a0 = uniform ? w0_[j] : u * u, a1 = uniform ? w1_[j] : 2.0 * u * t, a2 = uniform ? w2_[j] : t * t;
+    auto kernel = [&](std::size_t j, double t, double a0, double a1, double a2) {
       const double r1x = a0 * d0.x() + a1 * d1.x() + a2 * d2.x();
       const double r1y = a0 * d0.y() + a1 * d1.y() + a2 * d2.y();
       const double r2x = e0.x() + t * (e1.x() - e0.x()), r2y = e0.y() + t * (e1.y() - e0.y());
@@ -268,6 +265,16 @@ void VelocityProfiler::sample_bezier(const CubicBezier& curve, const CuspDips& d
       speed[j] = sp;
       hr[j] = moving ? cross * cross / (sp3 * sp3) : 0.0;
       cap[j] = moving ? std::min(vh2, ah * sp3 / std::max(cross, 1e-300)) : 0.0;
+    };
+    if (uniform) {  // precomputed Bernstein weights; a separate loop so that it vectorises
+      const double *w0 = w0_.data(), *w1 = w1_.data(), *w2 = w2_.data(), *tau = tau_.data();
+      for (std::size_t j = 0; j <= k; ++j) kernel(j, tau[j], w0[j], w1[j], w2[j]);
+    } else {
+      const double inv_k = 1.0 / static_cast<double>(k);
+      for (std::size_t j = 0; j <= k; ++j) {
+        const double t = static_cast<double>(j) * inv_k, u = 1.0 - t;
+        kernel(j, t, u * u, 2.0 * u * t, t * t);
+      }
     }
   } else if (uniform) {
     for (std::size_t j = 0; j <= k; ++j) {
