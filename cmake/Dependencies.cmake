@@ -6,12 +6,10 @@ find_package(CLI11 REQUIRED)
 
 # OMPL 1.5.2's config defines only OMPL_INCLUDE_DIRS / OMPL_LIBRARIES: wrap them in one interface target,
 # so that the Dubins baselines link survplan_ompl and nothing else touches OMPL's variables.
-find_package(ompl QUIET)
-if(OMPL_FOUND)
-  add_library(survplan_ompl INTERFACE)
-  target_include_directories(survplan_ompl SYSTEM INTERFACE ${OMPL_INCLUDE_DIRS})
-  target_link_libraries(survplan_ompl INTERFACE ${OMPL_LIBRARIES})
-endif()
+find_package(ompl REQUIRED)
+add_library(survplan_ompl INTERFACE)
+target_include_directories(survplan_ompl SYSTEM INTERFACE ${OMPL_INCLUDE_DIRS})
+target_link_libraries(survplan_ompl INTERFACE ${OMPL_LIBRARIES})
 
 if(SURVPLAN_BUILD_TESTS)
   find_package(GTest REQUIRED)
@@ -19,3 +17,4 @@ endif()
 if(SURVPLAN_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
 endif()
+install(TARGETS survplan_ompl EXPORT survplanTargets)

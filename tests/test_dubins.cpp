@@ -1,0 +1,93 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "survplan/baselines/dubins.hpp"
+#include "survplan/core/error.hpp"
+
+namespace survplan {
+namespace {
+
+double pose_error(const Pose2& a, const Pose2& b) {
+  return std::hypot(a.x - b.x, a.y - b.y) + std::abs(std::remainder(a.heading - b.heading, 2 * M_PI));
+}
+
+TEST(Dubins, StraightAheadIsALine) {
+  const DubinsGeometry g(5.0);
+  EXPECT_NEAR(g.length({0, 0, 0}, {10, 0, 0}), 10.0, 1e-9);
+  const auto segs = g.segments({0, 0, 0}, {10, 0, 0}, 5.0, 5.0);
+  ASSERT_EQ(segs.size(), 1u);
+  EXPECT_TRUE(std::holds_alternative<LineSegment>(segs[0]));
+}
+
+TEST(Dubins, UTurnIsAHalfCircle) {
+  const DubinsGeometry g(2.0);
+  EXPECT_NEAR(g.length({0, 0, 0}, {0, 4, M_PI}), 2.0 * M_PI, 1e-9);
+  EXPECT_NEAR(g.length({0, 0, 0}, {0, -4, M_PI}), 2.0 * M_PI, 1e-9);
+}
+
+// Goals on the turning circle, a rounding error away from a pure arc: OMPL 1.5.2 can add a full turn there.
+TEST(Dubins, PureArcsNeverGainAFullTurn) {
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> angle(0.01, 2 * M_PI - 0.01), heading(-M_PI, M_PI), tiny(-1e-8, 1e-8);
+  for (int k = 0; k < 20000; ++k) {
+    const double rho = 0.5 + k % 7, phi = angle(rng), h = heading(rng);
+    const Pose2 a{1.0, -2.0, h};
+    const double side = k % 2 ? 1.0 : -1.0;  // left or right turn
+    const double cx = a.x - side * rho * std::sin(h), cy = a.y + side * rho * std::cos(h);
+    const double h2 = h + side * phi;
+    const Pose2 b{cx + side * rho * std::sin(h2) + tiny(rng), cy - side * rho * std::cos(h2) + tiny(rng), h2 + tiny(rng)};
+    const DubinsGeometry g(rho);
+    ASSERT_NEAR(g.length(a, b), rho * phi, 1e-6) << "k=" << k << " rho=" << rho << " phi=" << phi;
+    // The same goal a rounding error off the straight ray.
+    const Pose2 ahead{a.x + 7.0 * std::cos(h) + tiny(rng), a.y + 7.0 * std::sin(h) + tiny(rng), h + tiny(rng)};
+    ASSERT_NEAR(g.length(a, ahead), 7.0, 1e-6) << "k=" << k;
+  }
+}
+
+TEST(Dubins, SegmentsReachTheGoalContinuouslyAndSmoothly) {
+  std::mt19937_64 rng(6);
+  std::uniform_real_distribution<double> xy(-30, 30), heading(-M_PI, M_PI);
+  for (int k = 0; k < 500; ++k) {
+    const double rho = 1.0 + k % 5;
+    const DubinsGeometry g(rho);
+    const Pose2 a{xy(rng), xy(rng), heading(rng)}, b{xy(rng), xy(rng), heading(rng)};
+    const DubinsWord w = g.word(a, b);
+    ASSERT_LT(pose_error(DubinsGeometry::end_pose(a, w, rho), b), 1e-6) << k;
+    EXPECT_GE(w.length(), std::hypot(b.x - a.x, b.y - a.y) - 1e-9);
+    const auto segs = g.segments(a, b, 5.0, 9.0);
+    ASSERT_FALSE(segs.empty());
+    double total = 0.0;
+    for (std::size_t i = 0; i < segs.size(); ++i) {
+      total += std::hypot(length(segs[i]), 0.0);
+      if (i + 1 < segs.size()) {
+        ASSERT_LT((end_point(segs[i]) - start_point(segs[i + 1])).norm(), 1e-9) << k;
+        const Vec3 t1 = derivative(segs[i], 1.0), t2 = derivative(segs[i + 1], 0.0);
+        ASSERT_LT((t1.head<2>().normalized() - t2.head<2>().normalized()).norm(), 1e-9) << k;
+      }
+    }
+    EXPECT_NEAR(start_point(segs.front()).x(), a.x, 1e-9);
+    EXPECT_NEAR(end_point(segs.back()).x(), b.x, 1e-6);
+    EXPECT_NEAR(end_point(segs.back()).y(), b.y, 1e-6);
+    EXPECT_NEAR(start_point(segs.front()).z(), 5.0, 1e-12);
+    EXPECT_NEAR(end_point(segs.back()).z(), 9.0, 1e-9);
+    // Horizontal length is the Dubins length; the climb is spread linearly over it.
+    double horizontal = 0.0;
+    for (const auto& s : segs) {
+      const Vec3 d = end_point(s) - start_point(s);
+      horizontal += std::holds_alternative<LineSegment>(s) ? d.head<2>().norm()
+                                                           : std::abs(std::get<ArcSegment>(s).sweep) * rho;
+    }
+    EXPECT_NEAR(horizontal, w.length(), 1e-6);
+  }
+}
+
+TEST(Dubins, RejectsABadRadius) {
+  EXPECT_THROW(DubinsGeometry(0.0), InputError);
+  EXPECT_THROW(DubinsGeometry(-1.0), InputError);
+  EXPECT_THROW(DubinsGeometry(std::nan("")), InputError);
+}
+
+}  // namespace
+}  // namespace survplan
