@@ -4,3 +4,6 @@ target_compile_definitions(survplan_bench_tte PRIVATE SURVPLAN_INSTANCES="${PROJ
 
 add_executable(survplan_bench_solver solver_quality.cpp)
 target_link_libraries(survplan_bench_solver PRIVATE survplan::solvers CLI11::CLI11 fmt::fmt survplan_warnings)
+
+add_executable(survplan_bench_etsp etsp_time.cpp)
+target_link_libraries(survplan_bench_etsp PRIVATE survplan::baselines survplan_warnings)

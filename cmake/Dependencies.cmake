@@ -11,6 +11,10 @@ add_library(survplan_ompl INTERFACE)
 target_include_directories(survplan_ompl SYSTEM INTERFACE ${OMPL_INCLUDE_DIRS})
 target_link_libraries(survplan_ompl INTERFACE ${OMPL_LIBRARIES})
 
+# GLPK (libglpk-dev) has no CMake config: the exact TSP's branch-and-cut.
+find_path(GLPK_INCLUDE_DIR glpk.h REQUIRED)
+find_library(GLPK_LIBRARY glpk REQUIRED)
+
 if(SURVPLAN_BUILD_TESTS)
   find_package(GTest REQUIRED)
 endif()

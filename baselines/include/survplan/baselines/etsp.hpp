@@ -1,0 +1,37 @@
+#pragma once
+// The exact (symmetric) traveling salesman problem for sequencing: Held-Karp dynamic programming for small n, a
+// branch-and-cut on GLPK with subtour elimination beyond.
+#include <vector>
+
+#include "survplan/core/vec.hpp"
+
+namespace survplan {
+
+/// A symmetric distance matrix, row-major n x n.
+struct DistanceMatrix {
+  std::size_t n = 0;
+  std::vector<double> d;
+  double operator()(std::size_t i, std::size_t j) const { return d[i * n + j]; }
+};
+
+/// Straight-line distances between the points (3D).
+DistanceMatrix euclidean_distances(const std::vector<Vec3>& points);
+/// TSPLIB's EUC_2D distance, nint(sqrt(dx^2 + dy^2)), so that tours compare with published optima.
+DistanceMatrix tsplib_distances(const std::vector<Vec3>& points);
+
+struct TspTour {
+  std::vector<std::size_t> order;  ///< starts at 0
+  double length = 0.0;
+  bool optimal = false;  ///< proven optimal (false only when the time limit stopped the search)
+  int cuts = 0;          ///< subtour cuts the branch-and-cut added
+};
+
+/// The shortest closed tour through all n points. Held-Karp up to kHeldKarpMax points, branch-and-cut beyond:
+/// degree constraints, subtour cuts from connected components and minimum cuts of every LP solution, GLPK's
+/// branching, and a nearest-neighbour/2-opt tour as the first incumbent.
+TspTour solve_tsp(const DistanceMatrix& dist, double time_limit_s = 600.0);
+
+inline constexpr std::size_t kHeldKarpMax = 12;
+TspTour held_karp(const DistanceMatrix& dist);
+
+}  // namespace survplan
