@@ -16,8 +16,8 @@ include(cmake/Dependencies.cmake)
 include(cmake/Warnings.cmake)
 
 add_subdirectory(core)
-add_subdirectory(baselines)
 add_subdirectory(solvers)
+add_subdirectory(baselines)
 add_subdirectory(app)
 
 if(SURVPLAN_BUILD_TESTS)

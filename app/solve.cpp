@@ -14,7 +14,7 @@ Action add_solve(CLI::App& app) {
     std::string instance, solver = "som-bezier", out, trajectory, limits;
     double delta = 0.0, dt = 0.01;
     std::uint64_t seed = 1;
-    std::optional<double> time_limit;
+    std::optional<double> time_limit, rho;
     std::vector<std::string> params;
     bool list_params = false;
   };
@@ -30,6 +30,8 @@ Action add_solve(CLI::App& app) {
   app.add_option("--dt", o->dt, "Time step of the trajectory CSV [s]")->check(CLI::PositiveNumber);
   app.add_option("--limits", o->limits, "Vehicle limits vh,ah,vv,av (default 5,2,1,1)");
   app.add_option("--time-limit", o->time_limit, "Wall-clock budget [s]")->check(CLI::PositiveNumber);
+  app.add_option("--rho", o->rho, "Turning radius of the Dubins solvers [m] (their parameter rho)")
+      ->check(CLI::PositiveNumber);
   app.add_option("--param", o->params, "Solver parameter key=value (repeatable); --list-params shows them");
   app.add_flag("--list-params", o->list_params, "List the solver's parameters and exit");
   return [o] {
@@ -46,6 +48,7 @@ Action add_solve(CLI::App& app) {
     options.seed = o->seed;
     options.time_limit_s = o->time_limit;
     for (const auto& p : o->params) parse_parameter(p, options.params);
+    if (o->rho) options.params["rho"] = fmt::format("{}", *o->rho);
     SolverResult r = solver->solve(problem, options);
     r.solution.instance = o->instance;
     if (!o->out.empty()) write_solution(r.solution, o->out);

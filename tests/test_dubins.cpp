@@ -91,3 +91,30 @@ TEST(Dubins, RejectsABadRadius) {
 
 }  // namespace
 }  // namespace survplan
+
+namespace survplan {
+namespace {
+
+// OMPL 1.5.2 aborts on an assertion for goals whose RSR word starts with a turn a hair short of a full circle
+// (found on dtspn-20-01-025-1 at rho = 0.25); the wrapper must answer instead.
+TEST(Dubins, NeverLetsOmplAbort) {
+  const DubinsGeometry g(0.25);
+  const Pose2 a{12.534695488484571, 8.5576994650095752, -2.7025229467601002};
+  const Pose2 b{9.4489574655010919, 7.158205239209348, 2.9713331367866735};
+  const DubinsWord w = g.word(a, b);
+  EXPECT_GT(w.length(), std::hypot(b.x - a.x, b.y - a.y));
+  EXPECT_LT(std::abs(w.start_heading - a.heading), 1e-5);
+  const Pose2 end = DubinsGeometry::end_pose(a, w, 0.25);
+  EXPECT_LT(std::hypot(end.x - b.x, end.y - b.y), 1e-9);
+  EXPECT_LT(std::abs(std::remainder(end.heading - b.heading, 2 * M_PI)), 1e-5);
+  // Many random long paths with nearly full first turns.
+  std::mt19937_64 rng(9);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int k = 0; k < 20000; ++k) {
+    const Pose2 p{20 * u(rng), 20 * u(rng), M_PI * u(rng)}, q{20 * u(rng), 20 * u(rng), M_PI * u(rng)};
+    ASSERT_GT(g.length(p, q), 0.0);
+  }
+}
+
+}  // namespace
+}  // namespace survplan

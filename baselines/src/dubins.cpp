@@ -42,6 +42,7 @@ bool simple_word(const Pose2& a, const Pose2& b, double rho, DubinsWord& out) {
       ca * dx + sa * dy >= 0.0) {
     out.kinds = {DubinsWord::Straight, DubinsWord::Straight, DubinsWord::Straight};
     out.lengths = {ca * dx + sa * dy, 0.0, 0.0};
+    out.start_heading = a.heading;
     return true;
   }
   for (const double side : {1.0, -1.0}) {
@@ -54,9 +55,41 @@ bool simple_word(const Pose2& a, const Pose2& b, double rho, DubinsWord& out) {
     const auto kind = side > 0.0 ? DubinsWord::Left : DubinsWord::Right;
     out.kinds = {kind, DubinsWord::Straight, DubinsWord::Straight};
     out.lengths = {rho * phi, 0.0, 0.0};
+    out.start_heading = a.heading;
     return true;
   }
   return false;
+}
+
+double mod_two_pi(double x) { return x - kTwoPi * std::floor(x / kTwoPi); }
+
+// OMPL 1.5.2 computes all six words and asserts on each. Its angle reduction snaps values within 5e-7 of 2 pi to
+// 0, so a word whose first or last turn is a hair short of a full circle fails an assertion (fixed 2e-6) once the
+// straight part is longer than about 4 rho: the process aborts. This mirrors the first and last turns of the six
+// words (Shkel & Lumelsky's formulas, as OMPL evaluates them) to see whether any lies in that window.
+bool ompl_would_assert(const Pose2& a, const Pose2& b, double rho) {
+  const double dx = b.x - a.x, dy = b.y - a.y, d = std::hypot(dx, dy) / rho, th = std::atan2(dy, dx);
+  const double al = mod_two_pi(a.heading - th), be = mod_two_pi(b.heading - th);
+  const double ca = std::cos(al), sa = std::sin(al), cb = std::cos(be), sb = std::sin(be);
+  auto risky = [](double v) { return kTwoPi - mod_two_pi(v) < 1e-6; };
+  bool bad = false;
+  if (2.0 + d * d - 2.0 * (ca * cb + sa * sb - d * (sa - sb)) >= 0.0) {  // LSL
+    const double theta = std::atan2(cb - ca, d + sa - sb);
+    bad = bad || risky(-al + theta) || risky(be - theta);
+  }
+  if (2.0 + d * d - 2.0 * (ca * cb + sa * sb - d * (sb - sa)) >= 0.0) {  // RSR
+    const double theta = std::atan2(ca - cb, d - sa + sb);
+    bad = bad || risky(al - theta) || risky(-be + theta);
+  }
+  if (const double tmp = d * d - 2.0 + 2.0 * (ca * cb + sa * sb - d * (sa + sb)); tmp >= 0.0) {  // RSL
+    const double theta = std::atan2(ca + cb, d - sa - sb) - std::atan2(2.0, std::sqrt(tmp));
+    bad = bad || risky(al - theta) || risky(be - theta);
+  }
+  if (const double tmp = -2.0 + d * d + 2.0 * (ca * cb + sa * sb + d * (sa + sb)); tmp >= 0.0) {  // LSR
+    const double theta = std::atan2(-ca - cb, d + sa + sb) - std::atan2(-2.0, std::sqrt(tmp));
+    bad = bad || risky(-al + theta) || risky(-be + theta);
+  }
+  return bad;
 }
 
 }  // namespace
@@ -64,12 +97,20 @@ bool simple_word(const Pose2& a, const Pose2& b, double rho, DubinsWord& out) {
 DubinsWord DubinsGeometry::word(const Pose2& a, const Pose2& b) const {
   DubinsWord simple;
   if (simple_word(a, b, rho_, simple)) return simple;
-  ompl_->from->setXY(a.x, a.y);
-  ompl_->from->setYaw(a.heading);
-  ompl_->to->setXY(b.x, b.y);
-  ompl_->to->setYaw(b.heading);
+  // Where OMPL would abort, ask it for both headings turned by a few microradians: the path then leaves and
+  // reaches the poses with that kink (below the profile's 2e-5 rad corner tolerance), and is otherwise exact.
+  Pose2 from = a, to = b;
+  for (int k = 1; k <= 8 && ompl_would_assert(from, to, rho_); ++k) {
+    const double turn = (k % 2 ? 1.0 : -1.0) * 1e-6 * ((k + 1) / 2);
+    from.heading = a.heading + turn, to.heading = b.heading + turn;
+  }
+  ompl_->from->setXY(from.x, from.y);
+  ompl_->from->setYaw(from.heading);
+  ompl_->to->setXY(to.x, to.y);
+  ompl_->to->setYaw(to.heading);
   const auto path = ompl_->space->dubins(ompl_->from.get(), ompl_->to.get());
   DubinsWord w;
+  w.start_heading = from.heading;
   for (int i = 0; i < 3; ++i) {
     w.kinds[i] = static_cast<DubinsWord::Kind>(path.type_[i]);
     double normalised = path.length_[i];  // OMPL's lengths are in units of rho
@@ -80,7 +121,7 @@ DubinsWord DubinsGeometry::word(const Pose2& a, const Pose2& b) const {
 }
 
 Pose2 DubinsGeometry::end_pose(const Pose2& a, const DubinsWord& w, double rho) {
-  Pose2 p = a;
+  Pose2 p{a.x, a.y, w.start_heading};
   for (int i = 0; i < 3; ++i) {
     const double l = w.lengths[i];
     if (w.kinds[i] == DubinsWord::Straight) {
@@ -100,7 +141,7 @@ std::vector<Segment> DubinsGeometry::segments(const Pose2& a, const Pose2& b, do
   const DubinsWord w = word(a, b);
   const double total = w.length();
   std::vector<Segment> out;
-  Pose2 p = a;
+  Pose2 p{a.x, a.y, w.start_heading};
   double done = 0.0;
   for (int i = 0; i < 3; ++i) {
     const double l = w.lengths[i];
@@ -110,6 +151,7 @@ std::vector<Segment> DubinsGeometry::segments(const Pose2& a, const Pose2& b, do
     DubinsWord part;
     part.kinds = {w.kinds[i], DubinsWord::Straight, DubinsWord::Straight};
     part.lengths = {l, 0.0, 0.0};
+    part.start_heading = p.heading;
     const Pose2 q = end_pose(p, part, rho_);
     if (w.kinds[i] == DubinsWord::Straight) {
       out.emplace_back(LineSegment{Vec3(p.x, p.y, za), Vec3(q.x, q.y, zb)});

@@ -14,8 +14,9 @@ constexpr double kUnbounded = 1e150;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 // Tangent norms (m per unit parameter) below this count as vanishing: the vehicle stops there.
 constexpr double kTinySpeed = 1e-10;
-// Joints whose tangents differ by more than this angle [rad] are corners, where the vehicle has to stop.
-constexpr double kG1Tolerance = 1e-6;
+// Joints whose tangents differ by more than this angle [rad] are corners, where the vehicle has to stop. A smaller
+// kink changes the velocity's direction by at most 2e-5 v, e.g. 1e-4 m/s at 5 m/s.
+constexpr double kG1Tolerance = 2e-5;
 // A dip of |dX/du| between two samples below this share of both samples' values is treated as a near-cusp.
 constexpr double kCuspRatio = 0.9;
 // ... and the samples that far on either side of the dip's interval get the sharpest point's bound.

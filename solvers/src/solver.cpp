@@ -7,7 +7,6 @@
 #include <nlohmann/json.hpp>
 
 #include "survplan/core/error.hpp"
-#include "survplan/solvers/som_bezier.hpp"
 
 namespace survplan {
 
@@ -72,13 +71,6 @@ void parse_parameter(const std::string& text, std::map<std::string, std::string>
   }
   params[text.substr(0, eq)] = text.substr(eq + 1);
 }
-
-std::unique_ptr<Solver> make_solver(const std::string& name) {
-  if (name == "som-bezier") return std::make_unique<SomBezier>();
-  return nullptr;
-}
-
-std::vector<std::string> solver_names() { return {"som-bezier"}; }
 
 double thread_cpu_seconds() {
   timespec ts{};

@@ -17,6 +17,7 @@ struct DubinsWord {
   enum Kind { Left = 0, Straight = 1, Right = 2 };
   std::array<Kind, 3> kinds{Left, Straight, Left};
   std::array<double, 3> lengths{0.0, 0.0, 0.0};
+  double start_heading = 0.0;  ///< the heading it leaves with: the start pose's, or a few microradians off (word())
   double length() const { return lengths[0] + lengths[1] + lengths[2]; }
 };
 
@@ -38,7 +39,7 @@ public:
   /// Its segments (arcs and lines; parts shorter than 1e-12 m are left out), climbing linearly from z0 to z1 along
   /// the path's length: a helix on the arcs.
   std::vector<Segment> segments(const Pose2& a, const Pose2& b, double z0, double z1) const;
-  /// Where a path starting at `a` ends.
+  /// Where the path leaving a's position with w.start_heading ends.
   static Pose2 end_pose(const Pose2& a, const DubinsWord& w, double rho);
 
 private:

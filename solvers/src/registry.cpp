@@ -1,0 +1,17 @@
+// Every solver of the project by name.
+#include "survplan/baselines/dubins_solvers.hpp"
+#include "survplan/solvers/solver.hpp"
+#include "survplan/solvers/som_bezier.hpp"
+
+namespace survplan {
+
+std::unique_ptr<Solver> make_solver(const std::string& name) {
+  if (name == "som-bezier") return std::make_unique<SomBezier>();
+  if (name == "aa") return std::make_unique<AlternatingAlgorithm>();
+  if (name == "lio") return std::make_unique<LocalIterativeOptimization>();
+  return nullptr;
+}
+
+std::vector<std::string> solver_names() { return {"som-bezier", "aa", "lio"}; }
+
+}  // namespace survplan
