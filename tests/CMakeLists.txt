@@ -7,7 +7,8 @@ add_executable(survplan_tests
   test_sequencing.cpp
   test_som_bezier.cpp
   test_dubins.cpp
-  test_etsp.cpp)
+  test_etsp.cpp
+  test_dubins_solvers.cpp)
 target_link_libraries(survplan_tests PRIVATE survplan::core survplan::solvers survplan::baselines GTest::gtest_main
   nlohmann_json::nlohmann_json survplan_warnings)
 target_compile_definitions(survplan_tests PRIVATE SURVPLAN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"

@@ -168,6 +168,8 @@ std::vector<Segment> DubinsGeometry::segments(const Pose2& a, const Pose2& b, do
     p = q;
     done += l;
   }
+  // OMPL's lengths meet the goal to about 1e-6 rho; a final line ends exactly on it.
+  if (auto* line = out.empty() ? nullptr : std::get_if<LineSegment>(&out.back())) line->to = Vec3(b.x, b.y, z1);
   return out;
 }
 

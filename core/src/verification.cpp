@@ -64,13 +64,13 @@ void verify_path(const Problem& problem, const Solution& solution, VerificationR
   if (const double d = (path.end() - depot).norm(); d > depot_reach) {
     out.push_back(fmt::format("path ends at {}, {:.6g} m from the depot {}", xyz(path.end()), d, xyz(depot)));
   }
-  if (const double d = (path.end() - path.start()).norm(); d > tol.position_m) {
+  if (const double d = (path.end() - path.start()).norm(); d > tol.gap_m) {
     out.push_back(fmt::format("path is not closed: it ends {:.6g} m from where it starts", d));
   }
   for (std::size_t k = 0; k + 1 < path.size(); ++k) {
     const Segment& a = path.segments[k];
     const Segment& b = path.segments[k + 1];
-    if (const double gap = (end_point(a) - start_point(b)).norm(); gap > tol.position_m) {
+    if (const double gap = (end_point(a) - start_point(b)).norm(); gap > tol.gap_m) {
       out.push_back(fmt::format("gap of {:.6g} m between path[{}] and path[{}] at {}", gap, k, k + 1,
                                 xyz(end_point(a))));
     }
@@ -139,7 +139,7 @@ void verify_trajectory(const Problem& problem, const Solution& solution, const s
       out.push_back(fmt::format("trajectory's {} row (t = {:.3f} s) is not at rest: speed {:.6g} m/s", which, s->t, v));
     }
   }
-  if (const double d = (states.back().position - states.front().position).norm(); d > tol.position_m) {
+  if (const double d = (states.back().position - states.front().position).norm(); d > tol.gap_m) {
     out.push_back(fmt::format("trajectory is not closed: its last row is {:.6g} m from its first", d));
   }
   const VehicleLimits& lim = problem.limits;

@@ -11,7 +11,8 @@
 namespace survplan {
 
 struct VerificationTolerances {
-  double position_m = 1e-6;        ///< gaps, closure at the depot, waypoints on the path, radii
+  double position_m = 1e-6;        ///< closure at the depot, waypoints on the path, radii
+  double gap_m = 1e-5;             ///< between consecutive segments (Dubins geometry is exact to about 1e-6 m)
   double g1_rad = 1e-6;            ///< tangent angle at Bézier joints
   double speed = 0.01;             ///< relative excess of a speed limit
   double acceleration = 0.05;      ///< relative excess of an acceleration limit

@@ -1,0 +1,82 @@
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "survplan/baselines/etsp.hpp"
+#include "survplan/core/error.hpp"
+#include "survplan/core/instance.hpp"
+#include "survplan/core/verification.hpp"
+#include "survplan/solvers/solver.hpp"
+
+namespace survplan {
+namespace {
+
+SolverResult run(const std::string& solver, const Problem& p, double rho) {
+  SolverOptions o;
+  o.params["rho"] = std::to_string(rho);
+  return make_solver(solver)->solve(p, o);
+}
+
+Problem paper(const char* file, double delta) {
+  return {read_instance(std::string(SURVPLAN_INSTANCES) + "/" + file), delta, {}};
+}
+
+TEST(DubinsSolvers, PaperInstanceToursAreVerifiedAndLioImprovesOnAa) {
+  for (const double delta : {0.0, 2.5}) {
+    const Problem p = paper("paper22-2d.txt", delta);
+    const SolverResult aa = run("aa", p, 5.0), lio = run("lio", p, 5.0);
+    for (const auto* r : {&aa, &lio}) {
+      EXPECT_TRUE(r->stats.feasible) << r->stats.message;
+      EXPECT_TRUE(verify(p, r->solution).ok());
+      ASSERT_TRUE(r->solution.rho.has_value());
+      EXPECT_EQ(*r->solution.rho, 5.0);
+      // No Dubins tour is shorter than the Euclidean tour through the centres less what the disks can save.
+      EXPECT_GE(r->solution.length_m, 261.71 - 2.0 * 22 * delta - 1e-6);
+    }
+    EXPECT_LE(lio.solution.length_m, aa.solution.length_m + 1e-9) << delta;
+    EXPECT_GT(lio.solution.tte_s, 54.8);
+  }
+}
+
+TEST(DubinsSolvers, ThreeDimensionalToursClimbOnHelices) {
+  const Problem p = paper("paper22-3d.txt", 0.0);
+  const SolverResult r = run("lio", p, 5.0);
+  EXPECT_TRUE(r.stats.feasible) << r.stats.message;
+  bool helix = false;
+  for (const auto& s : r.solution.path.segments) {
+    if (const auto* a = std::get_if<ArcSegment>(&s)) helix = helix || a->z0 != a->z1;
+  }
+  EXPECT_TRUE(helix);
+}
+
+// The published branch-and-bound lower bounds: a correct tour can never be shorter.
+TEST(DubinsSolvers, NoTourBeatsThePublishedLowerBound) {
+  const std::string dir = std::string(SURVPLAN_TEST_DATA) + "/dtspn";
+  std::ifstream csv(dir + "/bounds.csv");
+  std::string line;
+  std::getline(csv, line);
+  int checked = 0;
+  while (std::getline(csv, line)) {
+    std::stringstream row(line);
+    std::string name, rho, lb, ub;
+    std::getline(row, name, ','), std::getline(row, rho, ','), std::getline(row, lb, ','), std::getline(row, ub, ',');
+    const Problem p{read_instance(dir + "/" + name + ".txt"), 0.0, {}};
+    for (const char* solver : {"aa", "lio"}) {
+      const SolverResult r = run(solver, p, std::stod(rho));
+      EXPECT_TRUE(r.stats.feasible) << name << " " << solver << ": " << r.stats.message;
+      EXPECT_GE(r.solution.length_m, std::stod(lb) - 1e-6) << name << " " << solver;
+    }
+    ++checked;
+  }
+  EXPECT_EQ(checked, 24);
+}
+
+TEST(DubinsSolvers, RejectABadRadius) {
+  const Problem p{parse_instance("0 0\n10 0\n5 5\n", "t"), 0.0, {}};
+  EXPECT_THROW(run("lio", p, -1.0), InputError);
+  EXPECT_THROW(run("aa", p, 0.0), InputError);
+}
+
+}  // namespace
+}  // namespace survplan
