@@ -80,3 +80,40 @@ TEST(DubinsSolvers, RejectABadRadius) {
 
 }  // namespace
 }  // namespace survplan
+
+#include "survplan/baselines/dubins_tte.hpp"
+#include "survplan/core/velocity_profile.hpp"
+
+namespace survplan {
+namespace {
+
+// The paper's Dubins TTE model in closed form against the common profile on the sampled tour: within 0.5 %.
+TEST(DubinsTte, ClosedFormAgreesWithTheCommonProfile) {
+  for (const double rho : {2.0, 5.0, 8.0, 12.5}) {
+    for (const double delta : {0.0, 2.5}) {
+      const Problem p = paper("paper22-2d.txt", delta);
+      const SolverResult r = run("lio", p, rho);
+      const double closed = dubins_travel_time(r.solution.path, p.limits);
+      EXPECT_NEAR(closed, r.solution.tte_s, 0.005 * closed) << "rho " << rho << " delta " << delta;
+      // A single arc from rest to rest: the ramp on a circle integrates to 1.311 sqrt(rho / a) per side.
+    }
+  }
+  const double rho = 5.0;
+  const Path quarter{{ArcSegment{Vec2(0, 0), rho, 0.0, 20.0 / rho, 0.0, 0.0}}};  // a long arc, 20 m
+  const VehicleLimits lim{};
+  const double v = std::sqrt(rho * lim.a_horiz);
+  const double ramp_s = M_PI * rho / 4.0, ramp_t = 0.5 * std::sqrt(rho / lim.a_horiz) * 2.6220575542921198;
+  const double expect = 2.0 * ramp_t + (20.0 - 2.0 * ramp_s) / v;
+  EXPECT_NEAR(dubins_travel_time(quarter, lim), expect, 1e-9);
+  EXPECT_NEAR(VelocityProfiler(lim).travel_time(quarter), expect, 0.005 * expect);
+}
+
+TEST(DubinsTte, RejectsWhatItCannotModel) {
+  const Path climb{{LineSegment{Vec3(0, 0, 0), Vec3(10, 0, 2)}}};
+  EXPECT_THROW(dubins_travel_time(climb, {}), InputError);
+  const Path bezier{{CubicBezier{{Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(2, 0, 0), Vec3(3, 0, 0)}}}};
+  EXPECT_THROW(dubins_travel_time(bezier, {}), InputError);
+}
+
+}  // namespace
+}  // namespace survplan
