@@ -81,7 +81,7 @@ std::vector<ParameterSpec> LocalIterativeOptimization::parameters() const {
   return {{"rho", "5", "turning radius of the Dubins vehicle [m]"},
           {"heading_step", "0.5", "first step of a heading [rad]; doubles after a success, halves after a failure"},
           {"position_step", "0.5", "first step of a waypoint's angle on its disk [rad], likewise adaptive"},
-          {"min_step", "1e-5", "a variable is done when its step falls below this"},
+          {"min_step", "1e-3", "a variable is done when its step falls below this (rad, or share of the radius)"},
           {"max_passes", "200", "the most passes over the waypoints"}};
 }
 
