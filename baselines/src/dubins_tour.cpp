@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "survplan/baselines/etsp.hpp"
 #include "survplan/core/velocity_profile.hpp"
 
 namespace survplan {
@@ -74,6 +75,94 @@ std::vector<Vec3> shorten_in_neighbourhoods(const Problem& problem, const std::v
     if (gain < 1e-9) break;
   }
   return w;
+}
+
+namespace {
+double heading_to(const Vec3& a, const Vec3& b) { return std::atan2(b.y() - a.y(), b.x() - a.x()); }
+}  // namespace
+
+// The exact ETSP order of the locations by horizontal distance, depot first.
+std::vector<std::size_t> etsp_order(const Problem& problem) {
+  std::vector<Vec3> flat;
+  for (const auto& l : problem.instance.locations) flat.emplace_back(l.position.x(), l.position.y(), 0.0);
+  return solve_tsp(euclidean_distances(flat)).order;
+}
+
+
+// AA (Savla, Frazzoli, Bullo): along the order, every other edge is flown straight, with both of its headings
+// along it; the edges between are Dubins paths. With an odd count the closing edge is a Dubins path too, its
+// start heading towards the depot.
+DubinsTour alternating_tour(const std::vector<std::size_t>& order, const std::vector<Vec3>& w) {
+  const std::size_t n = order.size();
+  DubinsTour t{order, std::vector<Pose2>(n), {}};
+  for (std::size_t k = 0; k < n; ++k) t.altitude.push_back(w[k].z()), t.poses[k] = {w[k].x(), w[k].y(), 0.0};
+  for (std::size_t k = 0; k + 1 < n || (k + 1 == n && n % 2 == 0); k += 2) {
+    const double h = heading_to(w[k], w[(k + 1) % n]);
+    t.poses[k].heading = h, t.poses[(k + 1) % n].heading = h;
+  }
+  if (n % 2 == 1) t.poses[n - 1].heading = heading_to(w[n - 1], w[0]);
+  return t;
+}
+
+int local_optimise(const Problem& problem, const DubinsGeometry& g, DubinsTour& tour, const LocalSteps& steps,
+                   std::optional<std::chrono::steady_clock::time_point> deadline) {
+  constexpr double kPi = 3.14159265358979323846;
+  const std::size_t n = tour.poses.size();
+  if (n < 2) return 0;
+  // Polar place of each waypoint in its disk: angle and share of the radius.
+  std::vector<double> angle(n, 0.0), share(n, 0.0), radius(n, 0.0);
+  for (std::size_t k = 0; k < n; ++k) {
+    const Vec3& c = problem.instance.locations[tour.order[k]].position;
+    radius[k] = problem.radius(tour.order[k]) * (1.0 - 1e-9);
+    const double dx = tour.poses[k].x - c.x(), dy = tour.poses[k].y - c.y();
+    angle[k] = std::atan2(dy, dx);
+    share[k] = radius[k] > 0.0 ? std::min(1.0, std::hypot(dx, dy) / radius[k]) : 0.0;
+  }
+  auto place = [&](std::size_t k) {
+    const Vec3& c = problem.instance.locations[tour.order[k]].position;
+    tour.poses[k].x = c.x() + share[k] * radius[k] * std::cos(angle[k]);
+    tour.poses[k].y = c.y() + share[k] * radius[k] * std::sin(angle[k]);
+  };
+  auto local = [&](std::size_t k) {
+    return g.length(tour.poses[(k + n - 1) % n], tour.poses[k]) + g.length(tour.poses[k], tour.poses[(k + 1) % n]);
+  };
+  auto climb = [&](std::size_t k, double& value, double step, double lo, double hi, bool wraps) {
+    double best = local(k), gain = 0.0;
+    while (step >= steps.minimum) {
+      bool moved = false;
+      for (const double dir : {1.0, -1.0}) {
+        const double old = value;
+        value = wraps ? std::remainder(old + dir * step, 2.0 * kPi) : std::clamp(old + dir * step, lo, hi);
+        place(k);
+        const double c = local(k);
+        if (c < best - 1e-12) {
+          gain += best - c, best = c, moved = true;
+          break;
+        }
+        value = old;
+        place(k);
+      }
+      step = moved ? std::min(step * 2.0, kPi) : step * 0.5;
+    }
+    return gain;
+  };
+  double length = tour_length(g, tour);
+  int passes = 0;
+  while (passes < steps.max_passes) {
+    if (deadline && std::chrono::steady_clock::now() >= *deadline) break;
+    ++passes;
+    double gain = 0.0;
+    for (std::size_t k = 0; k < n; ++k) {
+      gain += climb(k, tour.poses[k].heading, steps.heading, 0.0, 0.0, true);
+      if (radius[k] > 0.0) {
+        gain += climb(k, angle[k], steps.position, 0.0, 0.0, true);
+        gain += climb(k, share[k], 0.25, 0.0, 1.0, false);
+      }
+    }
+    length -= gain;
+    if (gain < 1e-9 * length) break;
+  }
+  return passes;
 }
 
 Solution dubins_solution(const Problem& problem, const DubinsGeometry& g, const DubinsTour& tour,

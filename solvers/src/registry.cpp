@@ -1,5 +1,6 @@
 // Every solver of the project by name.
 #include "survplan/baselines/dubins_solvers.hpp"
+#include "survplan/baselines/memetic.hpp"
 #include "survplan/solvers/solver.hpp"
 #include "survplan/solvers/som_bezier.hpp"
 
@@ -9,9 +10,10 @@ std::unique_ptr<Solver> make_solver(const std::string& name) {
   if (name == "som-bezier") return std::make_unique<SomBezier>();
   if (name == "aa") return std::make_unique<AlternatingAlgorithm>();
   if (name == "lio") return std::make_unique<LocalIterativeOptimization>();
+  if (name == "memetic") return std::make_unique<Memetic>();
   return nullptr;
 }
 
-std::vector<std::string> solver_names() { return {"som-bezier", "aa", "lio"}; }
+std::vector<std::string> solver_names() { return {"som-bezier", "aa", "lio", "memetic"}; }
 
 }  // namespace survplan

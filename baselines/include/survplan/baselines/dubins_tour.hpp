@@ -1,6 +1,8 @@
 #pragma once
 // A closed Dubins tour: one pose per waypoint in visiting order, consecutive poses joined by shortest Dubins paths.
 // What AA and LIO optimise, and how they turn into a solution of the common file.
+#include <chrono>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,6 +27,26 @@ Path tour_path(const DubinsGeometry& g, const DubinsTour& tour);
 /// neighbourhoods of AA): each waypoint in turn moves to the point of its disk (horizontal, at the location's
 /// altitude) closest to the polyline through its neighbours, until no move shortens the tour by 1e-9 m.
 std::vector<Vec3> shorten_in_neighbourhoods(const Problem& problem, const std::vector<std::size_t>& order);
+
+/// The exact Euclidean TSP order of the locations by horizontal distance, depot first.
+std::vector<std::size_t> etsp_order(const Problem& problem);
+/// AA (Savla, Frazzoli, Bullo) through waypoints w in `order`: every other edge flown straight, both headings along
+/// it; the edges between are Dubins paths; with an odd count the closing edge too, its start heading at the depot.
+DubinsTour alternating_tour(const std::vector<std::size_t>& order, const std::vector<Vec3>& w);
+
+struct LocalSteps {
+  double heading = 0.5;   ///< first step of a heading [rad]
+  double position = 0.5;  ///< first step of a waypoint's angle on its disk [rad]
+  double minimum = 1e-3;  ///< a variable is done when its step falls below this
+  int max_passes = 200;
+};
+
+/// LIO's hill climbing on a tour (Vana, Faigl, IROS 2015): each waypoint's heading and, inside a neighbourhood,
+/// its angle on the disk and share of the radius; one variable at a time, a step up, else down; the step doubles
+/// after a success (up to pi) and halves after a failure; each move judged by the two Dubins paths it touches.
+/// Passes until one gains less than 1e-9 of the length, `max_passes`, or the deadline. Returns the passes made.
+int local_optimise(const Problem& problem, const DubinsGeometry& g, DubinsTour& tour, const LocalSteps& steps,
+                   std::optional<std::chrono::steady_clock::time_point> deadline = std::nullopt);
 
 /// The common solution file for a Dubins tour; TTE by the common profile, length of the path.
 Solution dubins_solution(const Problem& problem, const DubinsGeometry& g, const DubinsTour& tour,

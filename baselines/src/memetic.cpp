@@ -1,0 +1,221 @@
+#include "survplan/baselines/memetic.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <random>
+
+#include "survplan/baselines/dubins_tour.hpp"
+#include "survplan/baselines/etsp.hpp"
+#include "survplan/core/error.hpp"
+#include "survplan/core/verification.hpp"
+
+namespace survplan {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// A genome: the visiting order (depot first) and, per location, its visiting point in polar form around the
+// location (angle, share of the radius) and the heading there.
+struct Genome {
+  std::vector<std::size_t> order;
+  std::vector<double> angle, share, heading;  // indexed by location
+  double length = 0.0;
+};
+
+class Search {
+public:
+  Search(const Problem& p, const DubinsGeometry& g, std::uint64_t seed) : p_(p), g_(g), rng_(seed) {
+    for (std::size_t i = 0; i < p.instance.size(); ++i) radius_.push_back(p.radius(i) * (1.0 - 1e-9));
+  }
+
+  DubinsTour tour_of(const Genome& x) const {
+    DubinsTour t;
+    t.order = x.order;
+    for (const auto loc : x.order) {
+      const Vec3& c = p_.instance.locations[loc].position;
+      const double r = x.share[loc] * radius_[loc];
+      t.poses.push_back({c.x() + r * std::cos(x.angle[loc]), c.y() + r * std::sin(x.angle[loc]), x.heading[loc]});
+      t.altitude.push_back(c.z());
+    }
+    return t;
+  }
+
+  void evaluate(Genome& x) const { x.length = tour_length(g_, tour_of(x)); }
+
+  Genome from_tour(const DubinsTour& t) const {
+    const std::size_t n = p_.instance.size();
+    Genome x{t.order, std::vector<double>(n, 0.0), std::vector<double>(n, 0.0), std::vector<double>(n, 0.0), 0.0};
+    for (std::size_t k = 0; k < t.order.size(); ++k) {
+      const auto loc = t.order[k];
+      const Vec3& c = p_.instance.locations[loc].position;
+      const double dx = t.poses[k].x - c.x(), dy = t.poses[k].y - c.y();
+      x.angle[loc] = std::atan2(dy, dx);
+      x.share[loc] = radius_[loc] > 0.0 ? std::min(1.0, std::hypot(dx, dy) / radius_[loc]) : 0.0;
+      x.heading[loc] = t.poses[k].heading;
+    }
+    evaluate(x);
+    return x;
+  }
+
+  // A random relative of `base`: its order with a few segments reversed; each location keeps its visiting point
+  // and heading.
+  Genome relative(const Genome& base, int reversals) {
+    Genome x = base;
+    for (int r = 0; r < reversals && x.order.size() > 3; ++r) reverse_segment(x.order);
+    evaluate(x);
+    return x;
+  }
+
+  // Order crossover (OX) of the sequences; each location's visiting point and heading from either parent.
+  Genome crossover(const Genome& a, const Genome& b) {
+    const std::size_t n = a.order.size();
+    Genome c = a;
+    if (n > 3) {
+      std::uniform_int_distribution<std::size_t> pos(1, n - 1);
+      std::size_t i = pos(rng_), j = pos(rng_);
+      if (i > j) std::swap(i, j);
+      std::vector<char> taken(n, 0);
+      std::vector<std::size_t> order(n);
+      order[0] = 0, taken[0] = 1;
+      for (std::size_t k = i; k <= j; ++k) order[k] = a.order[k], taken[a.order[k]] = 1;
+      std::size_t fill = 1;
+      for (std::size_t k = 1; k < n; ++k) {
+        const auto loc = b.order[k];
+        if (taken[loc]) continue;
+        while (fill >= i && fill <= j) ++fill;
+        order[fill++] = loc;
+      }
+      c.order = order;
+    }
+    std::bernoulli_distribution coin(0.5);
+    for (std::size_t loc = 0; loc < n; ++loc) {
+      if (coin(rng_)) c.angle[loc] = b.angle[loc], c.share[loc] = b.share[loc], c.heading[loc] = b.heading[loc];
+    }
+    return c;
+  }
+
+  // Sequence mutation (a reversed segment or a moved location) and, per location with probability 1/n, a new
+  // visiting point angle and heading nearby.
+  void mutate(Genome& x, double rate) {
+    const std::size_t n = x.order.size();
+    std::bernoulli_distribution sequence(rate), which(0.5), one(1.0 / static_cast<double>(n));
+    std::normal_distribution<double> nudge(0.0, 0.5);
+    if (n > 3 && sequence(rng_)) {
+      if (which(rng_)) {
+        reverse_segment(x.order);
+      } else {
+        std::uniform_int_distribution<std::size_t> pos(1, n - 1);
+        const std::size_t from = pos(rng_), to = pos(rng_);
+        const auto loc = x.order[from];
+        x.order.erase(x.order.begin() + static_cast<std::ptrdiff_t>(from));
+        x.order.insert(x.order.begin() + static_cast<std::ptrdiff_t>(to), loc);
+      }
+    }
+    for (std::size_t loc = 0; loc < n; ++loc) {
+      if (one(rng_)) x.angle[loc] += nudge(rng_), x.heading[loc] += nudge(rng_);
+    }
+  }
+
+  std::mt19937_64& rng() { return rng_; }
+
+private:
+  void reverse_segment(std::vector<std::size_t>& order) {
+    std::uniform_int_distribution<std::size_t> pos(1, order.size() - 1);
+    std::size_t i = pos(rng_), j = pos(rng_);
+    if (i > j) std::swap(i, j);
+    std::reverse(order.begin() + static_cast<std::ptrdiff_t>(i), order.begin() + static_cast<std::ptrdiff_t>(j) + 1);
+  }
+
+  const Problem& p_;
+  const DubinsGeometry& g_;
+  std::mt19937_64 rng_;
+  std::vector<double> radius_;
+};
+
+}  // namespace
+
+std::vector<ParameterSpec> Memetic::parameters() const {
+  return {{"rho", "5", "turning radius of the Dubins vehicle [m]"},
+          {"population", "20", "population size per location (the paper's 20 n)"},
+          {"crossover", "0.9", "probability that a child is a crossover of two parents"},
+          {"mutation", "0.3", "probability of a sequence mutation of a child"},
+          {"local_search", "0.05", "probability of local optimisation of a child (always for a child within 2 % of the best)"},
+          {"local_passes", "2", "passes of the local optimisation of a child"},
+          {"generations", "0", "stop after this many children (0: only the time limit)"},
+          {"default_time_limit", "10", "time limit [s] when --time-limit is not given"}};
+}
+
+SolverResult Memetic::solve(const Problem& problem, const SolverOptions& options) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  const double cpu_start = thread_cpu_seconds();
+  problem.validate();
+  const Parameters params(name(), parameters(), options.params);
+  const double rho = params.number("rho");
+  if (!(rho > 0.0)) throw InputError("parameter rho (turning radius) must be positive");
+  const int pop_factor = params.integer("population");
+  const double pc = params.number("crossover"), pm = params.number("mutation"), pl = params.number("local_search");
+  const int local_passes = params.integer("local_passes"), generations = params.integer("generations");
+  const double limit = options.time_limit_s.value_or(params.number("default_time_limit"));
+  if (pop_factor < 1 || pc < 0 || pc > 1 || pm < 0 || pm > 1 || pl < 0 || pl > 1 || local_passes < 0 ||
+      generations < 0 || !(limit > 0.0)) {
+    throw InputError("memetic: population >= 1, probabilities in [0, 1], passes and generations >= 0, limit > 0");
+  }
+  // The result is built and verified after the search; keep 2 % of the budget for that and the final polish.
+  const auto deadline = wall_start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                         std::chrono::duration<double>(0.98 * limit));
+  const DubinsGeometry g(rho);
+  Search search(problem, g, options.seed);
+  const std::size_t n = problem.instance.size();
+
+  // The population: the LIO tour (AA on the ETSP(N) order, locally optimised), and its random relatives.
+  const auto order = etsp_order(problem);
+  DubinsTour seed_tour = alternating_tour(order, shorten_in_neighbourhoods(problem, order));
+  local_optimise(problem, g, seed_tour, {}, deadline);
+  std::vector<Genome> pop{search.from_tour(seed_tour)};
+  const std::size_t size = static_cast<std::size_t>(pop_factor) * n;
+  std::uniform_int_distribution<int> reversals(0, 3);
+  while (pop.size() < size && std::chrono::steady_clock::now() < deadline) {
+    pop.push_back(search.relative(pop.front(), 1 + reversals(search.rng())));
+  }
+  auto best_of = [&]() { return std::min_element(pop.begin(), pop.end(), [](auto& a, auto& b) { return a.length < b.length; }); };
+  Genome best = *best_of();
+
+  std::uniform_int_distribution<std::size_t> pick(0, pop.size() - 1);
+  std::bernoulli_distribution cross(pc), polish(pl);
+  int children = 0;
+  while (std::chrono::steady_clock::now() < deadline && (generations == 0 || children < generations)) {
+    ++children;
+    auto tournament = [&]() -> const Genome& {
+      const Genome& a = pop[pick(search.rng())];
+      const Genome& b = pop[pick(search.rng())];
+      return a.length < b.length ? a : b;
+    };
+    Genome child = cross(search.rng()) ? search.crossover(tournament(), tournament()) : tournament();
+    search.mutate(child, pm);
+    search.evaluate(child);
+    if (polish(search.rng()) || child.length < 1.02 * best.length) {
+      DubinsTour t = search.tour_of(child);
+      local_optimise(problem, g, t, {0.5, 0.5, 1e-3, local_passes}, deadline);
+      child = search.from_tour(t);
+    }
+    auto worst = std::max_element(pop.begin(), pop.end(), [](auto& a, auto& b) { return a.length < b.length; });
+    const bool duplicate = std::any_of(pop.begin(), pop.end(), [&](auto& x) { return std::abs(x.length - child.length) < 1e-9; });
+    if (child.length < worst->length && !duplicate) *worst = child;
+    if (child.length < best.length) best = child;
+  }
+
+  DubinsTour tour = search.tour_of(best);
+  SolverResult r;
+  r.solution = dubins_solution(problem, g, tour, name(), params.json(), options.seed);
+  r.stats.epochs = children;
+  r.stats.cpu_s = thread_cpu_seconds() - cpu_start;
+  r.stats.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  r.solution.cpu_time_s = r.stats.cpu_s;
+  const VerificationReport report = verify(problem, r.solution);
+  r.stats.feasible = report.ok();
+  if (!report.ok()) r.stats.message = report.violations.front();
+  return r;
+}
+
+}  // namespace survplan
