@@ -117,3 +117,39 @@ TEST(DubinsTte, RejectsWhatItCannotModel) {
 
 }  // namespace
 }  // namespace survplan
+
+namespace survplan {
+namespace {
+
+// Seeded with the LIO tour, the memetic search keeps the best it sees: never longer than LIO, and with a fixed
+// number of children (no time limit reached) the same seed gives the same tour.
+TEST(Memetic, NeverWorseThanLioAndReproducibleWithAFixedBudget) {
+  const Problem p = paper("paper22-2d.txt", 0.0);
+  SolverOptions o;
+  o.params.emplace("rho", "5");
+  o.params.emplace("generations", "300");
+  o.time_limit_s = 120.0;
+  const SolverResult a = make_solver("memetic")->solve(p, o), b = make_solver("memetic")->solve(p, o);
+  EXPECT_TRUE(a.stats.feasible) << a.stats.message;
+  EXPECT_EQ(a.stats.epochs, 300);
+  EXPECT_EQ(a.solution.length_m, b.solution.length_m);
+  EXPECT_LE(a.solution.length_m, run("lio", p, 5.0).solution.length_m + 1e-9);
+  o.seed = 2;
+  EXPECT_TRUE(make_solver("memetic")->solve(p, o).stats.feasible);
+}
+
+TEST(Memetic, NeighbourhoodsAndThreeDimensionsGiveVerifiedTours) {
+  SolverOptions o;
+  o.params.emplace("rho", "5");
+  o.params.emplace("generations", "100");
+  for (const char* file : {"paper22-2d.txt", "paper22-3d.txt"}) {
+    const Problem p = paper(file, 2.5);
+    const SolverResult r = make_solver("memetic")->solve(p, o);
+    EXPECT_TRUE(r.stats.feasible) << file << ": " << r.stats.message;
+  }
+  o.params.emplace("population", "0");
+  EXPECT_THROW(make_solver("memetic")->solve(paper("paper22-2d.txt", 0.0), o), InputError);
+}
+
+}  // namespace
+}  // namespace survplan
