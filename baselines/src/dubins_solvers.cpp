@@ -1,39 +1,11 @@
 #include "survplan/baselines/dubins_solvers.hpp"
 
 #include <chrono>
-#include <cmath>
 
 #include "survplan/baselines/dubins_tour.hpp"
-#include "survplan/baselines/etsp.hpp"
 #include "survplan/core/error.hpp"
-#include "survplan/core/verification.hpp"
 
 namespace survplan {
-namespace {
-
-
-double rho_of(const Parameters& p) {
-  const double rho = p.number("rho");
-  if (!(rho > 0.0)) throw InputError("parameter rho (turning radius) must be positive");
-  return rho;
-}
-
-SolverResult finish(const Problem& problem, const DubinsGeometry& g, const DubinsTour& tour, const std::string& name,
-                    const Parameters& params, const SolverOptions& options, double cpu_start,
-                    std::chrono::steady_clock::time_point wall_start, int iterations) {
-  SolverResult r;
-  r.solution = dubins_solution(problem, g, tour, name, params.json(), options.seed);
-  r.stats.epochs = iterations;
-  r.stats.cpu_s = thread_cpu_seconds() - cpu_start;
-  r.stats.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  r.solution.cpu_time_s = r.stats.cpu_s;
-  const VerificationReport report = verify(problem, r.solution);
-  r.stats.feasible = report.ok();
-  if (!report.ok()) r.stats.message = report.violations.front();
-  return r;
-}
-
-}  // namespace
 
 std::vector<ParameterSpec> AlternatingAlgorithm::parameters() const {
   return {{"rho", "5", "turning radius of the Dubins vehicle [m]"}};
@@ -44,10 +16,10 @@ SolverResult AlternatingAlgorithm::solve(const Problem& problem, const SolverOpt
   const double cpu_start = thread_cpu_seconds();
   problem.validate();
   const Parameters params(name(), parameters(), options.params);
-  const DubinsGeometry g(rho_of(params));
+  const DubinsGeometry g(rho_parameter(params));
   const auto order = etsp_order(problem);
   const DubinsTour tour = alternating_tour(order, shorten_in_neighbourhoods(problem, order));
-  return finish(problem, g, tour, name(), params, options, cpu_start, wall_start, 1);
+  return dubins_result(problem, g, tour, name(), params.json(), options.seed, cpu_start, wall_start, 1);
 }
 
 std::vector<ParameterSpec> LocalIterativeOptimization::parameters() const {
@@ -64,7 +36,7 @@ SolverResult LocalIterativeOptimization::solve(const Problem& problem, const Sol
   const double cpu_start = thread_cpu_seconds();
   problem.validate();
   const Parameters params(name(), parameters(), options.params);
-  const DubinsGeometry g(rho_of(params));
+  const DubinsGeometry g(rho_parameter(params));
   const double heading_step = params.number("heading_step"), position_step = params.number("position_step");
   const double min_step = params.number("min_step");
   const int max_passes = params.integer("max_passes");
@@ -74,7 +46,7 @@ SolverResult LocalIterativeOptimization::solve(const Problem& problem, const Sol
   const auto order = etsp_order(problem);
   DubinsTour tour = alternating_tour(order, shorten_in_neighbourhoods(problem, order));
   const int passes = local_optimise(problem, g, tour, {heading_step, position_step, min_step, max_passes});
-  return finish(problem, g, tour, name(), params, options, cpu_start, wall_start, passes);
+  return dubins_result(problem, g, tour, name(), params.json(), options.seed, cpu_start, wall_start, passes);
 }
 
 }  // namespace survplan

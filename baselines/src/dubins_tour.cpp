@@ -4,7 +4,9 @@
 #include <cmath>
 
 #include "survplan/baselines/etsp.hpp"
+#include "survplan/core/error.hpp"
 #include "survplan/core/velocity_profile.hpp"
+#include "survplan/core/verification.hpp"
 
 namespace survplan {
 
@@ -182,6 +184,27 @@ Solution dubins_solution(const Problem& problem, const DubinsGeometry& g, const 
   s.length_m = s.path.length();
   s.tte_s = VelocityProfiler(problem.limits).travel_time(s.path);
   return s;
+}
+
+double rho_parameter(const Parameters& params) {
+  const double rho = params.number("rho");
+  if (!(rho > 0.0)) throw InputError("parameter rho (turning radius) must be positive");
+  return rho;
+}
+
+SolverResult dubins_result(const Problem& problem, const DubinsGeometry& g, const DubinsTour& tour,
+                           const std::string& solver, const std::string& parameters_json, std::uint64_t seed,
+                           double cpu_start, std::chrono::steady_clock::time_point wall_start, int iterations) {
+  SolverResult r;
+  r.solution = dubins_solution(problem, g, tour, solver, parameters_json, seed);
+  r.stats.epochs = iterations;
+  r.stats.cpu_s = thread_cpu_seconds() - cpu_start;
+  r.stats.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  r.solution.cpu_time_s = r.stats.cpu_s;
+  const VerificationReport report = verify(problem, r.solution);
+  r.stats.feasible = report.ok();
+  if (!report.ok()) r.stats.message = report.violations.front();
+  return r;
 }
 
 }  // namespace survplan

@@ -8,7 +8,6 @@
 #include "survplan/baselines/dubins_tour.hpp"
 #include "survplan/baselines/etsp.hpp"
 #include "survplan/core/error.hpp"
-#include "survplan/core/verification.hpp"
 
 namespace survplan {
 namespace {
@@ -151,8 +150,7 @@ SolverResult Memetic::solve(const Problem& problem, const SolverOptions& options
   const double cpu_start = thread_cpu_seconds();
   problem.validate();
   const Parameters params(name(), parameters(), options.params);
-  const double rho = params.number("rho");
-  if (!(rho > 0.0)) throw InputError("parameter rho (turning radius) must be positive");
+  const double rho = rho_parameter(params);
   const int pop_factor = params.integer("population");
   const double pc = params.number("crossover"), pm = params.number("mutation"), pl = params.number("local_search");
   const int local_passes = params.integer("local_passes"), generations = params.integer("generations");
@@ -205,17 +203,8 @@ SolverResult Memetic::solve(const Problem& problem, const SolverOptions& options
     if (child.length < best.length) best = child;
   }
 
-  DubinsTour tour = search.tour_of(best);
-  SolverResult r;
-  r.solution = dubins_solution(problem, g, tour, name(), params.json(), options.seed);
-  r.stats.epochs = children;
-  r.stats.cpu_s = thread_cpu_seconds() - cpu_start;
-  r.stats.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  r.solution.cpu_time_s = r.stats.cpu_s;
-  const VerificationReport report = verify(problem, r.solution);
-  r.stats.feasible = report.ok();
-  if (!report.ok()) r.stats.message = report.violations.front();
-  return r;
+  return dubins_result(problem, g, search.tour_of(best), name(), params.json(), options.seed, cpu_start, wall_start,
+                       children);
 }
 
 }  // namespace survplan

@@ -9,6 +9,7 @@
 #include "survplan/baselines/dubins.hpp"
 #include "survplan/core/instance.hpp"
 #include "survplan/core/solution.hpp"
+#include "survplan/solvers/solver.hpp"
 
 namespace survplan {
 
@@ -51,5 +52,16 @@ int local_optimise(const Problem& problem, const DubinsGeometry& g, DubinsTour& 
 /// The common solution file for a Dubins tour; TTE by the common profile, length of the path.
 Solution dubins_solution(const Problem& problem, const DubinsGeometry& g, const DubinsTour& tour,
                          const std::string& solver, const std::string& parameters_json, std::uint64_t seed);
+
+}  // namespace survplan
+
+namespace survplan {
+
+/// The solver parameter "rho", checked to be positive.
+double rho_parameter(const Parameters& params);
+/// A Dubins solver's result: the solution file of the tour, its statistics, and the verifier's verdict.
+SolverResult dubins_result(const Problem& problem, const DubinsGeometry& g, const DubinsTour& tour,
+                           const std::string& solver, const std::string& parameters_json, std::uint64_t seed,
+                           double cpu_start, std::chrono::steady_clock::time_point wall_start, int iterations);
 
 }  // namespace survplan
