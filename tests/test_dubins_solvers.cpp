@@ -39,6 +39,18 @@ TEST(DubinsSolvers, PaperInstanceToursAreVerifiedAndLioImprovesOnAa) {
   }
 }
 
+TEST(DubinsSolvers, SomDubinsGivesVerifiedReproducibleTours) {
+  for (const char* file : {"paper22-2d.txt", "paper22-3d.txt"}) {
+    for (const double delta : {0.0, 2.5}) {
+      const Problem p = paper(file, delta);
+      const SolverResult a = run("som-dubins", p, 5.0), b = run("som-dubins", p, 5.0);
+      EXPECT_TRUE(a.stats.feasible) << file << " " << delta << ": " << a.stats.message;
+      EXPECT_EQ(a.solution.length_m, b.solution.length_m);
+      EXPECT_EQ(a.solution.sequence.size(), p.instance.size());
+    }
+  }
+}
+
 TEST(DubinsSolvers, ThreeDimensionalToursClimbOnHelices) {
   const Problem p = paper("paper22-3d.txt", 0.0);
   const SolverResult r = run("lio", p, 5.0);
@@ -62,7 +74,7 @@ TEST(DubinsSolvers, NoTourBeatsThePublishedLowerBound) {
     std::string name, rho, lb, ub;
     std::getline(row, name, ','), std::getline(row, rho, ','), std::getline(row, lb, ','), std::getline(row, ub, ',');
     const Problem p{read_instance(dir + "/" + name + ".txt"), 0.0, {}};
-    for (const char* solver : {"aa", "lio"}) {
+    for (const char* solver : {"aa", "lio", "som-dubins"}) {
       const SolverResult r = run(solver, p, std::stod(rho));
       EXPECT_TRUE(r.stats.feasible) << name << " " << solver << ": " << r.stats.message;
       EXPECT_GE(r.solution.length_m, std::stod(lb) - 1e-6) << name << " " << solver;
