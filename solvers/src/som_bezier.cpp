@@ -212,7 +212,6 @@ public:
     return best_;
   }
 
-  const Settings& settings() const { return s_; }
   bool planar() const { return planar_; }
 
 private:
