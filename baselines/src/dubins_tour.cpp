@@ -68,7 +68,7 @@ std::vector<Vec3> shorten_in_neighbourhoods(const Problem& problem, const std::v
       const Vec3& a = w[(k + n - 1) % n];
       const Vec3& b = w[(k + 1) % n];
       const Vec3& c = problem.instance.locations[order[k]].position;
-      const double r = problem.radius(order[k]) * (1.0 - 1e-9);
+      const double r = problem.inner_radius(order[k]);
       const Vec3 x = best_in_disk(a, b, c, r);
       const double before = (a - w[k]).head<2>().norm() + (w[k] - b).head<2>().norm();
       const double after = (a - x).head<2>().norm() + (x - b).head<2>().norm();
@@ -115,7 +115,7 @@ int local_optimise(const Problem& problem, const DubinsGeometry& g, DubinsTour& 
   std::vector<double> angle(n, 0.0), share(n, 0.0), radius(n, 0.0);
   for (std::size_t k = 0; k < n; ++k) {
     const Vec3& c = problem.instance.locations[tour.order[k]].position;
-    radius[k] = problem.radius(tour.order[k]) * (1.0 - 1e-9);
+    radius[k] = problem.inner_radius(tour.order[k]);
     const double dx = tour.poses[k].x - c.x(), dy = tour.poses[k].y - c.y();
     angle[k] = std::atan2(dy, dx);
     share[k] = radius[k] > 0.0 ? std::min(1.0, std::hypot(dx, dy) / radius[k]) : 0.0;

@@ -25,7 +25,7 @@ struct Genome {
 class Search {
 public:
   Search(const Problem& p, const DubinsGeometry& g, std::uint64_t seed) : p_(p), g_(g), rng_(seed) {
-    for (std::size_t i = 0; i < p.instance.size(); ++i) radius_.push_back(p.radius(i) * (1.0 - 1e-9));
+    for (std::size_t i = 0; i < p.instance.size(); ++i) radius_.push_back(p.inner_radius(i));
   }
 
   DubinsTour tour_of(const Genome& x) const {

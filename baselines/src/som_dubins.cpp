@@ -119,9 +119,11 @@ SolverResult SomDubins::solve(const Problem& problem, const SolverOptions& optio
     const RingNode& nu = ring[(depot + k) % ring.size()];
     const auto loc = static_cast<std::size_t>(nu.location);
     const Vec3& s = locs[loc].position;
-    const double r = problem.radius(loc) * (1.0 - 1e-9), d = (nu.position - s).norm();
     visit.push_back(loc);
-    points.push_back(d > r ? (d > 0.0 ? Vec3(s + r * (nu.position - s) / d) : s) : Vec3(nu.position.x(), nu.position.y(), s.z()));
+    // Inside its ball a winner keeps its place but flies at the location's altitude.
+    points.push_back((nu.position - s).norm() > problem.inner_radius(loc)
+                         ? problem.into_neighbourhood(loc, nu.position)
+                         : Vec3(nu.position.x(), nu.position.y(), s.z()));
   }
   // Headings as AA sets them on this order, then LIO's local optimisation of headings and points.
   DubinsTour tour = alternating_tour(visit, points);

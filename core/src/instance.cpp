@@ -165,6 +165,13 @@ double Problem::radius(std::size_t i) const {
   return i == 0 ? 0.0 : delta;
 }
 
+Vec3 Problem::into_neighbourhood(std::size_t i, const Vec3& p) const {
+  const Vec3& s = instance.locations.at(i).position;
+  const double r = inner_radius(i), d = (p - s).norm();
+  if (d <= r) return p;
+  return d > 0.0 ? Vec3(s + r * (p - s) / d) : s;
+}
+
 void Problem::validate() const {
   if (!std::isfinite(delta) || delta < 0.0) {
     throw InputError(fmt::format("sensing distance delta must be finite and non-negative, got {}", delta));

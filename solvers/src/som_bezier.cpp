@@ -329,12 +329,7 @@ private:
     const std::size_t m = ring_.size(), depot = depot_index();
     for (std::size_t k = 0; k < m; ++k) candidate.push_back(ring_[(depot + k) % m]);
     for (auto& node : candidate) {
-      const auto loc = static_cast<std::size_t>(node.location);
-      const Vec3& s = p_.instance.locations[loc].position;
-      const double r = p_.radius(loc) * (1.0 - 1e-9);
-      Vec3& nu = node.neuron.position;
-      const double d = (nu - s).norm();
-      if (d > r) nu = d > 0.0 ? Vec3(s + r * (nu - s) / d) : s;
+      node.neuron.position = p_.into_neighbourhood(static_cast<std::size_t>(node.location), node.neuron.position);
     }
     const double tte = tour_profiler_.travel_time(chain_from(candidate, 0));
     ++stats_.tte_evaluations;

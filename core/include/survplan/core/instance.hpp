@@ -41,6 +41,10 @@ struct Problem {
 
   /// The sensing radius of location i: its own where given, else 0 for the depot and delta for the others.
   double radius(std::size_t i) const;
+  /// radius(i) less a relative 1e-9: where solvers place waypoints, so rounding never carries one outside.
+  double inner_radius(std::size_t i) const { return radius(i) * (1.0 - 1e-9); }
+  /// p if it lies within inner_radius(i) of location i, else the closest point of that ball.
+  Vec3 into_neighbourhood(std::size_t i, const Vec3& p) const;
   /// Throws InputError when delta is negative or not finite, or the limits are invalid.
   void validate() const;
 };
