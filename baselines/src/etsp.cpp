@@ -10,16 +10,11 @@
 
 #include <fmt/format.h>
 
+#include "survplan/baselines/sequencing.hpp"
 #include "survplan/core/error.hpp"
 
 namespace survplan {
 namespace {
-
-double tour_cost(const DistanceMatrix& dist, const std::vector<std::size_t>& order) {
-  double sum = 0.0;
-  for (std::size_t i = 0; i < order.size(); ++i) sum += dist(order[i], order[(i + 1) % order.size()]);
-  return sum;
-}
 
 // Edge (i, j), i < j, of the complete graph as column 1 + index.
 struct Edges {
@@ -203,7 +198,7 @@ TspTour held_karp(const DistanceMatrix& dist) {
   if (n <= 3) {
     out.order.resize(n);
     std::iota(out.order.begin(), out.order.end(), 0);
-    out.length = tour_cost(dist, out.order);
+    out.length = tour_length(dist, out.order);
     return out;
   }
   // dp[S][j]: shortest path from 0 through the set S of {1..n-1} ending at j in S.
@@ -240,7 +235,7 @@ TspTour held_karp(const DistanceMatrix& dist) {
   }
   out.order = {0};
   out.order.insert(out.order.end(), rev.rbegin(), rev.rend());
-  out.length = tour_cost(dist, out.order);
+  out.length = tour_length(dist, out.order);
   return out;
 }
 
@@ -250,30 +245,7 @@ TspTour solve_tsp(const DistanceMatrix& dist, double time_limit_s) {
   Search search{dist, Edges(n), {}, false, 0,
                 std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                                       std::chrono::duration<double>(time_limit_s))};
-  // First incumbent: nearest neighbour and 2-opt on the matrix.
-  {
-    std::vector<std::size_t> t{0};
-    std::vector<bool> used(n, false);
-    used[0] = true;
-    for (std::size_t k = 1; k < n; ++k) {
-      std::size_t best = 0;
-      for (std::size_t j = 0; j < n; ++j)
-        if (!used[j] && (best == 0 || dist(t.back(), j) < dist(t.back(), best))) best = j;
-      used[best] = true;
-      t.push_back(best);
-    }
-    for (bool improved = true; improved;) {
-      improved = false;
-      for (std::size_t i = 0; i + 2 < n; ++i)
-        for (std::size_t j = i + 2; j < n; ++j) {
-          if (i == 0 && j == n - 1) continue;
-          const double gain = dist(t[i], t[i + 1]) + dist(t[j], t[(j + 1) % n]) - dist(t[i], t[j]) -
-                              dist(t[i + 1], t[(j + 1) % n]);
-          if (gain > 1e-9) std::reverse(t.begin() + static_cast<long>(i) + 1, t.begin() + static_cast<long>(j) + 1), improved = true;
-        }
-    }
-    search.heuristic = t;
-  }
+  search.heuristic = local_search_tour(dist);  // the first incumbent
   glp_prob* lp = glp_create_prob();
   glp_set_obj_dir(lp, GLP_MIN);
   const int cols = static_cast<int>(search.edges.list.size());
@@ -320,7 +292,7 @@ TspTour solve_tsp(const DistanceMatrix& dist, double time_limit_s) {
     out.order = search.heuristic;
   }
   glp_delete_prob(lp);
-  out.length = tour_cost(dist, out.order);
+  out.length = tour_length(dist, out.order);
   out.cuts = search.cuts;
   return out;
 }

@@ -5,6 +5,12 @@
 
 namespace survplan {
 
+double tour_length(const DistanceMatrix& dist, const std::vector<std::size_t>& order) {
+  double sum = 0.0;
+  for (std::size_t i = 0; i < order.size(); ++i) sum += dist(order[i], order[(i + 1) % order.size()]);
+  return sum;
+}
+
 double tour_length(const std::vector<Vec3>& points, const std::vector<std::size_t>& order) {
   double sum = 0.0;
   for (std::size_t i = 0; i < order.size(); ++i) {
@@ -13,8 +19,8 @@ double tour_length(const std::vector<Vec3>& points, const std::vector<std::size_
   return sum;
 }
 
-std::vector<std::size_t> local_search_tour(const std::vector<Vec3>& points) {
-  const std::size_t n = points.size();
+std::vector<std::size_t> local_search_tour(const DistanceMatrix& dist) {
+  const std::size_t n = dist.n;
   std::vector<std::size_t> tour{0};
   if (n == 0) return {};
   std::vector<bool> used(n, false);
@@ -23,14 +29,14 @@ std::vector<std::size_t> local_search_tour(const std::vector<Vec3>& points) {
     std::size_t best = 0;
     double best_d = std::numeric_limits<double>::infinity();
     for (std::size_t j = 0; j < n; ++j) {
-      const double d = (points[j] - points[tour.back()]).norm();
+      const double d = dist(j, tour.back());
       if (!used[j] && d < best_d) best_d = d, best = j;
     }
     used[best] = true;
     tour.push_back(best);
   }
   if (n < 4) return tour;
-  auto d = [&](std::size_t a, std::size_t b) { return (points[tour[a % n]] - points[tour[b % n]]).norm(); };
+  auto d = [&](std::size_t a, std::size_t b) { return dist(tour[a % n], tour[b % n]); };
   constexpr double kGain = 1e-10;
   for (bool improved = true; improved;) {
     improved = false;
@@ -48,19 +54,17 @@ std::vector<std::size_t> local_search_tour(const std::vector<Vec3>& points) {
     for (std::size_t len = 1; len <= 3 && !improved; ++len) {
       for (std::size_t i = 1; i + len <= n && !improved; ++i) {
         const std::size_t prev = i - 1, last = i + len - 1, next = (i + len) % n;
-        const double removed = d(prev, i) + d(last, next) - (points[tour[prev]] - points[tour[next]]).norm();
+        const double removed = d(prev, i) + d(last, next) - d(prev, next);
         std::vector<std::size_t> rest;
         std::vector<std::size_t> run(tour.begin() + static_cast<long>(i), tour.begin() + static_cast<long>(i + len));
         for (std::size_t k = 0; k < n; ++k)
           if (k < i || k > last) rest.push_back(tour[k]);
         const std::size_t m = rest.size();
         for (std::size_t e = 0; e < m && !improved; ++e) {
-          const Vec3& a = points[rest[e]];
-          const Vec3& b = points[rest[(e + 1) % m]];
+          const std::size_t a = rest[e], b = rest[(e + 1) % m];
           for (const bool reversed : {false, true}) {
-            const Vec3& first = points[reversed ? run.back() : run.front()];
-            const Vec3& final = points[reversed ? run.front() : run.back()];
-            const double added = (a - first).norm() + (final - b).norm() - (a - b).norm();
+            const std::size_t first = reversed ? run.back() : run.front(), final = reversed ? run.front() : run.back();
+            const double added = dist(a, first) + dist(final, b) - dist(a, b);
             if (removed - added > kGain) {
               if (reversed) std::reverse(run.begin(), run.end());
               rest.insert(rest.begin() + static_cast<long>(e) + 1, run.begin(), run.end());
@@ -76,6 +80,10 @@ std::vector<std::size_t> local_search_tour(const std::vector<Vec3>& points) {
   // Keep the depot first.
   std::rotate(tour.begin(), std::find(tour.begin(), tour.end(), std::size_t{0}), tour.end());
   return tour;
+}
+
+std::vector<std::size_t> local_search_tour(const std::vector<Vec3>& points) {
+  return local_search_tour(euclidean_distances(points));
 }
 
 }  // namespace survplan

@@ -28,7 +28,7 @@ struct TspTour {
 
 /// The shortest closed tour through all n points. Held-Karp up to kHeldKarpMax points, branch-and-cut beyond:
 /// degree constraints, subtour cuts from connected components and minimum cuts of every LP solution, GLPK's
-/// branching, and a nearest-neighbour/2-opt tour as the first incumbent.
+/// branching, and the 2-opt/Or-opt tour of local_search_tour (sequencing.hpp) as the first incumbent.
 TspTour solve_tsp(const DistanceMatrix& dist, double time_limit_s = 600.0);
 
 inline constexpr std::size_t kHeldKarpMax = 12;

@@ -2,15 +2,18 @@
 // Visiting orders of the locations (the combinatorial part of the problem).
 #include <vector>
 
+#include "survplan/baselines/etsp.hpp"
 #include "survplan/core/vec.hpp"
 
 namespace survplan {
 
 /// Length of the closed tour through points in `order`.
 double tour_length(const std::vector<Vec3>& points, const std::vector<std::size_t>& order);
+double tour_length(const DistanceMatrix& dist, const std::vector<std::size_t>& order);
 
-/// A good, not proven optimal, Euclidean tour: nearest neighbour from points[0], then 2-opt and Or-opt moves until
+/// A good, not proven optimal, tour: nearest neighbour from location 0, then 2-opt and Or-opt moves until
 /// none shortens it. Starts at 0. Deterministic.
+std::vector<std::size_t> local_search_tour(const DistanceMatrix& dist);
 std::vector<std::size_t> local_search_tour(const std::vector<Vec3>& points);
 
 }  // namespace survplan
