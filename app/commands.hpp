@@ -18,5 +18,8 @@ Action add_verify(CLI::App& app);
 Action add_chain(CLI::App& app);
 Action add_solve(CLI::App& app);
 Action add_generate(CLI::App& app);
+Action add_sweep(CLI::App& app);
+Action add_merge(CLI::App& app);
+Action add_summary(CLI::App& app);
 
 }  // namespace survplan::app

@@ -21,6 +21,9 @@ int main(int argc, char** argv) {
   add("verify", "Check a solution (and optionally its trajectory CSV) against an instance", add_verify);
   add("generate", "Write a random instance, or new altitudes for an instance's locations", add_generate);
   add("chain", "Build a smooth Catmull-Rom Bezier tour through the locations and evaluate it", add_chain);
+  add("sweep", "Run an experiment's trials in parallel into a tidy CSV (resumable, shardable)", add_sweep);
+  add("merge", "Join results files, e.g. the shards of one sweep", add_merge);
+  add("summary", "Per-setting table of results files; check them against thresholds", add_summary);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

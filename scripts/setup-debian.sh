@@ -6,7 +6,7 @@ packages=(
   libeigen3-dev libfmt-dev libcli11-dev nlohmann-json3-dev
   libompl-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev libglpk-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  python3-matplotlib python3-numpy
+  python3-matplotlib python3-numpy ompl-demos
 )
 missing=()
 for p in "${packages[@]}"; do

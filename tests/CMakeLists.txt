@@ -8,8 +8,9 @@ add_executable(survplan_tests
   test_som_bezier.cpp
   test_dubins.cpp
   test_etsp.cpp
-  test_dubins_solvers.cpp)
-target_link_libraries(survplan_tests PRIVATE survplan::core survplan::solvers survplan::baselines GTest::gtest_main
+  test_dubins_solvers.cpp
+  test_sweep.cpp)
+target_link_libraries(survplan_tests PRIVATE survplan_sweep survplan::core survplan::solvers survplan::baselines GTest::gtest_main
   nlohmann_json::nlohmann_json survplan_warnings)
 target_compile_definitions(survplan_tests PRIVATE SURVPLAN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   SURVPLAN_INSTANCES="${PROJECT_SOURCE_DIR}/instances")
@@ -20,3 +21,7 @@ gtest_discover_tests(survplan_tests DISCOVERY_TIMEOUT 60)
 add_test(NAME cli COMMAND ${CMAKE_COMMAND} -DSURVPLAN=$<TARGET_FILE:survplan>
   -DINSTANCES=${PROJECT_SOURCE_DIR}/instances -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli
   -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.cmake)
+
+# The sweep killed with SIGKILL and resumed; its OMPL logs through OMPL's own statistics script.
+add_test(NAME sweep_kill_resume COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sweep_kill_test.sh $<TARGET_FILE:survplan>
+  ${CMAKE_CURRENT_SOURCE_DIR}/data/sweep-small.json ${CMAKE_CURRENT_BINARY_DIR}/sweep-kill)

@@ -1,0 +1,148 @@
+#include "ompl_log.hpp"
+
+#include <fmt/chrono.h>
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <map>
+
+#include "survplan/core/error.hpp"
+
+namespace survplan::app {
+namespace {
+
+struct RunProperty {
+  const char* name;  ///< OMPL turns spaces into underscores for the SQLite column
+  const char* type;
+  const char* column;
+};
+
+// "time" is the property Planner Arena plots as computation time.
+constexpr RunProperty kRunProperties[] = {
+    {"time", "REAL", "cpu_s"},         {"wall time", "REAL", "wall_s"},     {"travel time", "REAL", "tte_s"},
+    {"length", "REAL", "length_m"},    {"solved", "BOOLEAN", "feasible"},   {"trial", "INTEGER", "trial"},
+    {"seed", "INTEGER", "seed"},       {"epochs", "INTEGER", "epochs"},     {"tte evaluations", "INTEGER", "tte_evaluations"},
+};
+
+std::string value_of(const ResultRow& row, const RunProperty& p) {
+  const std::string& v = row.at(p.column);
+  if (std::string(p.type) == "BOOLEAN") return v == "true" ? "1" : "0";
+  return v;
+}
+
+std::string cpu_info() {
+  std::ifstream in("/proc/cpuinfo");
+  std::string line;
+  while (std::getline(in, line))
+    if (line.rfind("model name", 0) == 0) return line.substr(line.find(':') + 2);
+  return "unknown";
+}
+
+void write_log(const std::vector<const ResultRow*>& rows, const std::string& rho, const std::string& file) {
+  const ResultRow& first = *rows.front();
+  std::vector<std::string> planners;
+  std::map<std::string, std::vector<const ResultRow*>> by_planner;
+  double total = 0.0, time_limit = 0.0;
+  std::uint64_t min_seed = UINT64_MAX;
+  for (const ResultRow* r : rows) {
+    const std::string& config = r->at("config");
+    if (!by_planner.count(config)) planners.push_back(config);
+    by_planner[config].push_back(r);
+    if (!r->at("wall_s").empty()) total += std::stod(r->at("wall_s"));
+    if (!r->at("time_limit_s").empty()) time_limit = std::max(time_limit, std::stod(r->at("time_limit_s")));
+    min_seed = std::min<std::uint64_t>(min_seed, std::stoull(r->at("seed")));
+  }
+  std::size_t runs_per_planner = 0;
+  for (const auto& [name, list] : by_planner) runs_per_planner = std::max(runs_per_planner, list.size());
+
+  std::string name = fmt::format("{}_{}", first.at("experiment"), first.at("instance"));
+  if (!rho.empty()) name += "_rho" + rho;
+  name += "_delta" + first.at("delta");
+
+  std::vector<std::pair<std::string, std::string>> properties;  // "name TYPE", value
+  properties.emplace_back("instance VARCHAR(256)", first.at("instance"));
+  properties.emplace_back("n INTEGER", first.at("n"));
+  if (!rho.empty()) properties.emplace_back("rho REAL", rho);
+  properties.emplace_back("delta REAL", first.at("delta"));
+  properties.emplace_back("altitude_lo REAL", first.at("altitude_lo"));
+  properties.emplace_back("altitude_hi REAL", first.at("altitude_hi"));
+
+  std::string out;
+  out += fmt::format("survplan version {}\n", first.at("version"));
+  out += fmt::format("Experiment {}\n", name);
+  out += fmt::format("{} experiment properties\n", properties.size());
+  for (const auto& [key, value] : properties) out += fmt::format("{} = {}\n", key, value);
+  out += fmt::format("Running on {}\n", first.at("host"));
+  out += fmt::format("Starting at {:%Y-%m-%d %H:%M:%S}\n", fmt::localtime(std::time(nullptr)));
+  out += fmt::format("<<<|\nsurvplan sweep, experiment {}: the trials of one grid point\n|>>>\n",
+                     first.at("experiment"));
+  out += fmt::format("<<<|\n{}\n|>>>\n", cpu_info());
+  out += fmt::format("{} is the random seed\n", min_seed);
+  out += fmt::format("{} seconds per run\n", time_limit);
+  out += "0 MB per run\n";
+  out += fmt::format("{} runs per planner\n", runs_per_planner);
+  out += fmt::format("{} seconds spent to collect the data\n", total);
+  out += "0 enum types\n";
+  out += fmt::format("{} planners\n", planners.size());
+  for (const auto& planner : planners) {
+    out += planner + "\n0 common properties\n";
+    out += fmt::format("{} properties for each run\n", std::size(kRunProperties));
+    for (const auto& p : kRunProperties) out += fmt::format("{} {}\n", p.name, p.type);
+    const auto& list = by_planner[planner];
+    out += fmt::format("{} runs\n", list.size());
+    for (const ResultRow* r : list) {
+      for (const auto& p : kRunProperties) out += value_of(*r, p) + "; ";
+      out += "\n";
+    }
+    out += ".\n";
+  }
+  std::ofstream f(file);
+  if (!(f << out)) throw InputError(fmt::format("{}: cannot write the OMPL log", file));
+}
+
+}  // namespace
+
+std::vector<std::string> write_ompl_logs(const std::vector<ResultRow>& rows, const std::string& path) {
+  // A solver without rho (SOM-Bezier) belongs to every rho of its (instance, delta): it is the reference the
+  // Dubins solvers are compared with at each radius.
+  const auto base_key = [](const ResultRow& r) {
+    return r.at("experiment") + '\x1f' + r.at("instance") + '\x1f' + r.at("delta");
+  };
+  std::map<std::string, std::vector<std::string>> rhos_of;  // base key -> rho values, in order
+  for (const auto& r : rows) {
+    auto& list = rhos_of[base_key(r)];
+    if (!r.at("rho").empty() && std::find(list.begin(), list.end(), r.at("rho")) == list.end())
+      list.push_back(r.at("rho"));
+  }
+  std::vector<std::string> points;
+  std::map<std::string, std::vector<const ResultRow*>> by_point;
+  auto add = [&](const std::string& key, const ResultRow& r) {
+    if (!by_point.count(key)) points.push_back(key);
+    by_point[key].push_back(&r);
+  };
+  for (const auto& r : rows) {
+    const auto& rhos = rhos_of[base_key(r)];
+    if (!r.at("rho").empty() || rhos.empty()) {
+      add(base_key(r) + '\x1f' + r.at("rho"), r);
+    } else {
+      for (const auto& rho : rhos) add(base_key(r) + '\x1f' + rho, r);
+    }
+  }
+  std::vector<std::string> files;
+  if (points.empty()) return files;
+  const std::filesystem::path p(path);
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    std::string file = path;
+    if (points.size() > 1)
+      file = (p.parent_path() / fmt::format("{}-{}{}", p.stem().string(), k + 1, p.extension().string())).string();
+    write_log(by_point[points[k]], points[k].substr(points[k].rfind('\x1f') + 1), file);
+    files.push_back(file);
+  }
+  return files;
+}
+
+}  // namespace survplan::app

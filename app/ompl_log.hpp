@@ -1,0 +1,16 @@
+#pragma once
+// Sweep rows as OMPL benchmark logs (the grammar of OMPL's "Benchmark log file format"), so that
+// `ompl_benchmark_statistics` builds its SQLite database and Planner Arena plots it.
+#include <string>
+#include <vector>
+
+#include "results_table.hpp"
+
+namespace survplan::app {
+
+/// One log per grid point (instance, rho, delta): its variables are the experiment properties, each solver
+/// configuration a planner, each trial a run. One point: `path` itself; more: `path` with "-<k>" before the
+/// extension, k = 1, 2, ... Returns the files written.
+std::vector<std::string> write_ompl_logs(const std::vector<ResultRow>& rows, const std::string& path);
+
+}  // namespace survplan::app

@@ -1,0 +1,134 @@
+#include "summary.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <fstream>
+#include <map>
+
+#include "survplan/core/error.hpp"
+
+namespace survplan::app {
+namespace {
+
+std::string setting_key(const std::string& instance, const std::string& config, const std::string& rho,
+                        const std::string& delta) {
+  return instance + '\x1f' + config + '\x1f' + rho + '\x1f' + delta;
+}
+
+}  // namespace
+
+std::vector<SettingSummary> summarise(const std::vector<ResultRow>& rows) {
+  std::vector<SettingSummary> out;
+  std::map<std::string, std::size_t> index;
+  std::vector<std::vector<double>> tte, length, cpu;
+  for (const auto& r : rows) {
+    const auto key = setting_key(r.at("instance"), r.at("config"), r.at("rho"), r.at("delta"));
+    auto [it, added] = index.emplace(key, out.size());
+    if (added) {
+      out.push_back({r.at("instance"), r.at("config"), r.at("rho"), r.at("delta")});
+      tte.emplace_back();
+      length.emplace_back();
+      cpu.emplace_back();
+    }
+    SettingSummary& s = out[it->second];
+    ++s.trials;
+    if (r.at("status") == "error") ++s.errors;
+    if (r.at("feasible") != "true") continue;
+    ++s.feasible;
+    tte[it->second].push_back(std::stod(r.at("tte_s")));
+    length[it->second].push_back(std::stod(r.at("length_m")));
+    cpu[it->second].push_back(std::stod(r.at("cpu_s")));
+  }
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    if (tte[i].empty()) continue;
+    const auto mean = [](const std::vector<double>& v) {
+      double sum = 0.0;
+      for (double x : v) sum += x;
+      return sum / static_cast<double>(v.size());
+    };
+    out[i].mean_tte_s = mean(tte[i]);
+    out[i].best_tte_s = *std::min_element(tte[i].begin(), tte[i].end());
+    out[i].mean_length_m = mean(length[i]);
+    auto& c = cpu[i];
+    std::sort(c.begin(), c.end());
+    out[i].median_cpu_s = c.size() % 2 ? c[c.size() / 2] : 0.5 * (c[c.size() / 2 - 1] + c[c.size() / 2]);
+  }
+  return out;
+}
+
+std::string format_summary(const std::vector<SettingSummary>& settings) {
+  std::string out = fmt::format("{:<16} {:<16} {:>5} {:>6} {:>9} {:>10} {:>10} {:>11} {:>10}\n", "instance",
+                                "solver", "rho", "delta", "feasible", "mean TTE", "best TTE", "mean length",
+                                "median CPU");
+  for (const auto& s : settings) {
+    const std::string feasible = fmt::format("{}/{}", s.feasible, s.trials);
+    if (s.feasible == 0) {
+      out += fmt::format("{:<16} {:<16} {:>5} {:>6} {:>9} {:>10}\n", s.instance, s.config,
+                         s.rho.empty() ? "-" : s.rho, s.delta, feasible, "none feasible");
+      continue;
+    }
+    out += fmt::format("{:<16} {:<16} {:>5} {:>6} {:>9} {:>8.2f} s {:>8.2f} s {:>9.1f} m {:>8.3f} s\n", s.instance,
+                       s.config, s.rho.empty() ? "-" : s.rho, s.delta, feasible, s.mean_tte_s, s.best_tte_s,
+                       s.mean_length_m, s.median_cpu_s);
+  }
+  return out;
+}
+
+std::string format_thresholds(const std::vector<SettingSummary>& settings) {
+  std::string out = "instance,config,rho,delta,mean_tte_s\n";
+  for (const auto& s : settings)
+    if (s.feasible > 0)
+      out += fmt::format("{},{},{},{},{:.3f}\n", s.instance, s.config, s.rho, s.delta, s.mean_tte_s);
+  return out;
+}
+
+std::vector<std::string> check_thresholds(const std::vector<SettingSummary>& settings,
+                                          const std::string& thresholds_file, double tolerance) {
+  std::ifstream in(thresholds_file);
+  if (!in) throw InputError(fmt::format("{}: cannot open the thresholds file", thresholds_file));
+  std::map<std::string, const SettingSummary*> by_key;
+  for (const auto& s : settings) by_key[setting_key(s.instance, s.config, s.rho, s.delta)] = &s;
+  std::vector<std::string> regressions;
+  std::string line;
+  std::size_t number = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    if (number == 1) {
+      if (line != "instance,config,rho,delta,mean_tte_s")
+        throw InputError(fmt::format("{}:1: expected the header instance,config,rho,delta,mean_tte_s",
+                                     thresholds_file));
+      continue;
+    }
+    if (line.empty()) continue;
+    const auto fields = split_csv_line(line);
+    double threshold = 0.0;
+    try {
+      if (fields.size() != 5) throw std::invalid_argument("fields");
+      std::size_t used = 0;
+      threshold = std::stod(fields[4], &used);
+      if (used != fields[4].size() || !(threshold > 0.0)) throw std::invalid_argument("value");
+    } catch (const std::exception&) {
+      throw InputError(fmt::format("{}:{}: expected 5 fields ending in a positive mean_tte_s", thresholds_file,
+                                   number));
+    }
+    const std::string what = fmt::format("{} {} rho={} delta={}", fields[0], fields[1],
+                                         fields[2].empty() ? "-" : fields[2], fields[3]);
+    const auto it = by_key.find(setting_key(fields[0], fields[1], fields[2], fields[3]));
+    if (it == by_key.end()) {
+      regressions.push_back(what + ": not in the results");
+      continue;
+    }
+    const SettingSummary& s = *it->second;
+    if (s.feasible < s.trials)
+      regressions.push_back(fmt::format("{}: {} of {} trials not feasible", what, s.trials - s.feasible, s.trials));
+    if (s.feasible > 0 && s.mean_tte_s > threshold * (1.0 + tolerance))
+      regressions.push_back(fmt::format("{}: mean TTE {:.3f} s is {:+.2f} % from the threshold {:.3f} s (allowed "
+                                        "{:+.2f} %)",
+                                        what, s.mean_tte_s, 100.0 * (s.mean_tte_s / threshold - 1.0), threshold,
+                                        100.0 * tolerance));
+  }
+  return regressions;
+}
+
+}  // namespace survplan::app

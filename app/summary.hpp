@@ -1,0 +1,28 @@
+#pragma once
+// Per-setting statistics of sweep rows, the headline table, and the regression check against thresholds.
+#include <string>
+#include <vector>
+
+#include "results_table.hpp"
+
+namespace survplan::app {
+
+/// The trials of one setting: instance, solver configuration, rho, delta.
+struct SettingSummary {
+  std::string instance, config, rho, delta;
+  std::size_t trials = 0, feasible = 0, errors = 0;
+  double mean_tte_s = 0.0, best_tte_s = 0.0, mean_length_m = 0.0, median_cpu_s = 0.0;  ///< over feasible trials
+};
+
+/// In order of first appearance.
+std::vector<SettingSummary> summarise(const std::vector<ResultRow>& rows);
+std::string format_summary(const std::vector<SettingSummary>& settings);
+
+/// The thresholds file: instance,config,rho,delta,mean_tte_s (results/README.md).
+std::string format_thresholds(const std::vector<SettingSummary>& settings);
+/// One message per regression: a setting of the thresholds missing from the results, a trial that is not
+/// feasible, or a mean TTE above threshold * (1 + tolerance). Throws InputError for a malformed thresholds file.
+std::vector<std::string> check_thresholds(const std::vector<SettingSummary>& settings,
+                                          const std::string& thresholds_file, double tolerance);
+
+}  // namespace survplan::app

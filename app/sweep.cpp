@@ -1,0 +1,166 @@
+// `survplan sweep`, `survplan merge` and `survplan summary`: experiments in, tidy CSV out, tables and checks.
+#include <unistd.h>
+
+#include <fmt/format.h>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <thread>
+
+#include "commands.hpp"
+#include "experiment.hpp"
+#include "ompl_log.hpp"
+#include "summary.hpp"
+#include "survplan/core/error.hpp"
+#include "sweep_runner.hpp"
+
+namespace survplan::app {
+namespace {
+
+std::vector<ResultRow> read_all(const std::vector<std::string>& files) {
+  std::vector<ResultRow> rows;
+  for (const auto& f : files) {
+    ResultFile file = read_results(f);
+    if (file.partial_tail)
+      fmt::print(stderr, "survplan: {}: ignoring an incomplete last line (resume the sweep to redo it)\n", f);
+    for (auto& r : file.rows) rows.push_back(std::move(r));
+  }
+  return rows;
+}
+
+void report_logs(const std::vector<std::string>& files) {
+  if (files.empty()) return;
+  fmt::print("OMPL benchmark log{}: {}{}\n", files.size() > 1 ? "s" : "", files.front(),
+             files.size() > 1 ? fmt::format(" ... {} ({} files)", files.back(), files.size()) : "");
+}
+
+}  // namespace
+
+Action add_sweep(CLI::App& app) {
+  struct Options {
+    std::string experiment, out, shard, ompl_log;
+    int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    bool resume = false, quiet = false, list = false;
+  };
+  auto o = std::make_shared<Options>();
+  app.add_option("EXPERIMENT", o->experiment, "Experiment file (JSON; bench/experiments/README.md)")->required();
+  app.add_option("--out", o->out, "Results CSV (results/README.md); one row per trial, appended as each ends");
+  app.add_option("--jobs", o->jobs, "Trials at once, each in its own process (default: all cores)")
+      ->check(CLI::PositiveNumber);
+  app.add_flag("--resume", o->resume, "Continue the file: skip the trials already in it");
+  app.add_option("--shard", o->shard, "K/N: run only the trials whose index mod N is K-1 (e.g. a Slurm array)");
+  app.add_option("--ompl-log", o->ompl_log, "Also write OMPL benchmark logs of the whole file (one per grid point)");
+  app.add_flag("--quiet", o->quiet, "No progress line");
+  app.add_flag("--list", o->list, "Print the number of trials and the settings, run nothing");
+  return [o] {
+    const Experiment e = read_experiment(o->experiment);
+    SweepOptions options;
+    options.out = o->out;
+    options.jobs = o->jobs;
+    options.resume = o->resume;
+    options.progress = !o->quiet;
+    if (!o->shard.empty()) options.shard = parse_shard(o->shard);
+    if (o->list) {
+      const auto trials = expand_trials(e);
+      fmt::print("{}: {} trials, {} instances x {} delta x solvers [", e.name, trials.size(), e.instances.size(),
+                 e.delta.size());
+      for (std::size_t i = 0; i < e.solvers.size(); ++i) fmt::print("{}{}", i ? ", " : "", e.solvers[i].config);
+      fmt::print("]{}\n", e.rho.empty() ? "" : fmt::format(" x {} rho for the Dubins solvers", e.rho.size()));
+      return kOk;
+    }
+    if (o->out.empty()) throw InputError("--out: required (the results CSV)");
+    const SweepCounts c = run_sweep(e, options);
+    fmt::print("{}: {} trials in {}{}: {} run now, {} already there; {} infeasible, {} errors\n", e.name, c.total,
+               o->out, options.shard ? fmt::format(" (shard {})", o->shard) : "", c.ran, c.skipped, c.infeasible,
+               c.errors);
+    if (!o->ompl_log.empty()) report_logs(write_ompl_logs(read_results(o->out).rows, o->ompl_log));
+    return c.infeasible + c.errors == 0 ? kOk : kInfeasible;
+  };
+}
+
+Action add_merge(CLI::App& app) {
+  struct Options {
+    std::vector<std::string> inputs;
+    std::string out, ompl_log;
+  };
+  auto o = std::make_shared<Options>();
+  app.add_option("CSV", o->inputs, "Results files of the same schema, e.g. the shards of one sweep")->required();
+  app.add_option("--out", o->out, "The merged file")->required();
+  app.add_option("--ompl-log", o->ompl_log, "Also write OMPL benchmark logs of the merged rows");
+  return [o] {
+    for (const auto& in : o->inputs)
+      if (std::filesystem::exists(o->out) && std::filesystem::equivalent(in, o->out))
+        throw InputError(fmt::format("--out: {} is also an input; write the merge to a new file", o->out));
+    std::map<std::string, std::pair<std::string, std::string>> seen;  // key -> (where, line)
+    std::string text = csv_header();
+    std::size_t rows = 0, duplicates = 0;
+    std::vector<ResultRow> merged;
+    for (const auto& in : o->inputs) {
+      ResultFile file = read_results(in);
+      if (file.partial_tail)
+        fmt::print(stderr, "survplan merge: {}: ignoring an incomplete last line\n", in);
+      for (std::size_t i = 0; i < file.rows.size(); ++i) {
+        const std::string line = csv_line(file.rows[i]);
+        const std::string where = fmt::format("{}:{}", in, file.lines[i]);
+        const auto [it, added] = seen.emplace(row_key(file.rows[i]), std::make_pair(where, line));
+        if (!added) {
+          ResultRow a = file.rows[i], b;
+          const auto fields = split_csv_line(it->second.second.substr(0, it->second.second.size() - 1));
+          for (std::size_t k = 0; k < result_columns().size(); ++k) b.emplace(result_columns()[k], fields[k]);
+          // The same trial twice: fine if it is a copy (timings aside), an error if the results differ.
+          for (const char* volatile_column : {"cpu_s", "wall_s", "host"}) a.erase(volatile_column), b.erase(volatile_column);
+          if (a != b)
+            throw InputError(fmt::format("{}: the same trial as {} with a different result", where, it->second.first));
+          ++duplicates;
+          continue;
+        }
+        text += line;
+        merged.push_back(file.rows[i]);
+        ++rows;
+      }
+    }
+    std::ofstream out(o->out);
+    if (!(out << text)) throw InputError(fmt::format("{}: cannot write", o->out));
+    out.close();
+    fmt::print("{}: {} rows from {} files ({} duplicates dropped)\n", o->out, rows, o->inputs.size(), duplicates);
+    if (!o->ompl_log.empty()) report_logs(write_ompl_logs(merged, o->ompl_log));
+    return kOk;
+  };
+}
+
+Action add_summary(CLI::App& app) {
+  struct Options {
+    std::vector<std::string> inputs;
+    std::string thresholds, write_thresholds;
+    double tolerance = 0.02;
+  };
+  auto o = std::make_shared<Options>();
+  app.add_option("CSV", o->inputs, "Results files")->required();
+  app.add_option("--thresholds", o->thresholds,
+                 "Fail (exit 1) when a setting of this file is missing, not all feasible, or its mean TTE is worse "
+                 "than the threshold by more than --tolerance");
+  app.add_option("--tolerance", o->tolerance, "Relative slack of --thresholds (default 0.02)")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--write-thresholds", o->write_thresholds, "Write the settings' mean TTE as a thresholds file");
+  return [o] {
+    const auto settings = summarise(read_all(o->inputs));
+    fmt::print("{}", format_summary(settings));
+    bool ok = true;
+    for (const auto& s : settings)
+      if (s.feasible < s.trials) ok = false;
+    if (!o->write_thresholds.empty()) {
+      std::ofstream out(o->write_thresholds);
+      if (!(out << format_thresholds(settings))) throw InputError(fmt::format("{}: cannot write", o->write_thresholds));
+    }
+    if (!o->thresholds.empty()) {
+      const auto regressions = check_thresholds(settings, o->thresholds, o->tolerance);
+      for (const auto& r : regressions) fmt::print("REGRESSION {}\n", r);
+      if (regressions.empty()) fmt::print("thresholds of {}: all met (tolerance {} %)\n", o->thresholds, 100.0 * o->tolerance);
+      ok = ok && regressions.empty();
+    }
+    return ok ? kOk : kInfeasible;
+  };
+}
+
+}  // namespace survplan::app

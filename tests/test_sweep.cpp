@@ -1,0 +1,352 @@
+// The experiment runner: experiment files, trial expansion, shards, the CSV, resume, determinism, thresholds.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <set>
+
+#include "experiment.hpp"
+#include "ompl_log.hpp"
+#include "results_table.hpp"
+#include "summary.hpp"
+#include "survplan/core/error.hpp"
+#include "survplan/core/solution.hpp"
+#include "sweep_runner.hpp"
+
+namespace fs = std::filesystem;
+using namespace survplan;
+using namespace survplan::app;
+
+namespace {
+
+const std::string kData = SURVPLAN_TEST_DATA;
+
+std::string error_of(const std::string& json) {
+  try {
+    parse_experiment(json, "exp.json", kData);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+std::string minimal(const std::string& extra) {
+  return R"({"name": "t", "trials": 2, "instances": ["../../instances/paper22-2d.txt"], "solvers": ["aa"])" +
+         extra + "}";
+}
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("survplan-test-sweep-" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+/// The rows keyed by trial, without the columns that depend on the machine and the moment.
+std::map<std::string, ResultRow> stable_rows(const std::string& file) {
+  std::map<std::string, ResultRow> out;
+  for (auto row : read_results(file).rows) {
+    for (const char* c : {"cpu_s", "wall_s", "host"}) row.erase(c);
+    row["solution_file"] = fs::path(row["solution_file"]).filename().string();  // folder named after the CSV
+    out.emplace(row_key(row), row);
+  }
+  return out;
+}
+
+/// Empty when equal, else the first differing trial and column (gtest would print every row).
+std::string difference(const std::map<std::string, ResultRow>& a, const std::map<std::string, ResultRow>& b) {
+  if (a.size() != b.size()) return "row counts " + std::to_string(a.size()) + " and " + std::to_string(b.size());
+  for (const auto& [key, row] : a) {
+    const auto it = b.find(key);
+    if (it == b.end()) return "trial only in the first: " + key;
+    for (const auto& [column, value] : row)
+      if (it->second.at(column) != value) return key + " " + column + ": " + value + " vs " + it->second.at(column);
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST(Experiment, ErrorsNameTheFileAndTheField) {
+  EXPECT_NE(error_of(minimal(R"(, "gird": {})")).find("exp.json: field 'gird': unknown field"), std::string::npos);
+  EXPECT_NE(error_of(R"({"name": "t", "trials": 0})").find("field 'trials': expected a positive integer"),
+            std::string::npos);
+  EXPECT_NE(error_of(minimal(R"(, "grid": {"delta": [0, -1]})")).find("'grid.delta[1]': expected a non-negative"),
+            std::string::npos);
+  EXPECT_NE(error_of(minimal(R"(, "grid": {"rho": 0})")).find("'grid.rho': expected a positive number"),
+            std::string::npos);
+  EXPECT_NE(error_of(R"({"name": "t", "trials": 1, "instances": ["../../instances/paper22-2d.txt"],
+                         "solvers": ["dijkstra"]})")
+                .find("'solvers[0].solver': unknown solver 'dijkstra'"),
+            std::string::npos);
+  EXPECT_NE(error_of(R"({"name": "t", "trials": 1, "instances": ["../../instances/paper22-2d.txt"],
+                         "solvers": [{"solver": "som-bezier", "params": {"epoch": 3}}]})")
+                .find("'solvers[0].params'"),
+            std::string::npos);
+  EXPECT_NE(error_of(R"({"name": "t", "trials": 1, "instances": ["../../instances/paper22-2d.txt"],
+                         "solvers": ["aa", "aa"]})")
+                .find("configuration 'aa' appears twice"),
+            std::string::npos);
+  EXPECT_NE(error_of(R"({"name": "t", "trials": 1, "instances": ["nowhere.txt"], "solvers": ["aa"]})")
+                .find("nowhere.txt"),
+            std::string::npos);
+  EXPECT_NE(error_of("{not json").find("exp.json: not valid JSON"), std::string::npos);
+}
+
+TEST(Experiment, RhoAppliesOnlyToSolversThatHaveIt) {
+  const Experiment e = parse_experiment(
+      R"({"name": "t", "trials": 3, "first_seed": 10, "instances": ["../../instances/paper22-2d.txt"],
+          "grid": {"rho": [5, 8], "delta": [0, 1, 2]},
+          "solvers": ["som-bezier", {"solver": "memetic", "time_limit_s": [1, 2], "trials": 2}]})",
+      "exp.json", kData);
+  ASSERT_EQ(e.solvers.size(), 3u);
+  EXPECT_EQ(e.solvers[1].config, "memetic-1s");
+  EXPECT_EQ(e.solvers[2].config, "memetic-2s");
+  const auto trials = expand_trials(e);
+  // som-bezier: 3 deltas x 3 trials; each memetic: 3 deltas x 2 rho x its own 2 trials.
+  ASSERT_EQ(trials.size(), 9u + 2u * 12u);
+  std::set<std::string> keys;
+  for (const auto& t : trials) {
+    EXPECT_EQ(t.rho.has_value(), t.solver->solver == "memetic");
+    EXPECT_EQ(t.seed, 10u + static_cast<unsigned>(t.trial) - 1u);
+    keys.insert(t.solver->config + (t.rho ? std::to_string(*t.rho) : "") + std::to_string(t.delta) +
+                std::to_string(t.trial));
+  }
+  EXPECT_EQ(keys.size(), trials.size()) << "two trials with the same key";
+  EXPECT_EQ(e.instances[0].altitude_lo, 5.0);
+  EXPECT_EQ(e.instances[0].altitude_hi, 5.0);
+}
+
+TEST(Experiment, ADubinsSolverWithoutGridRhoRecordsItsDefault) {
+  const auto trials = expand_trials(parse_experiment(minimal(""), "exp.json", kData));
+  ASSERT_EQ(trials.size(), 2u);
+  ASSERT_TRUE(trials[0].rho.has_value());
+  EXPECT_EQ(*trials[0].rho, 5.0);
+}
+
+TEST(Experiment, ShardsPartitionTheTrials) {
+  EXPECT_THROW(parse_shard("0/3"), InputError);
+  EXPECT_THROW(parse_shard("4/3"), InputError);
+  EXPECT_THROW(parse_shard("2"), InputError);
+  EXPECT_THROW(parse_shard("1/2x"), InputError);
+  EXPECT_EQ(parse_shard("2/3"), std::make_pair(2, 3));
+}
+
+TEST(ResultsTable, LinesRoundTripThroughQuoting) {
+  ResultRow row;
+  for (const auto& c : result_columns()) row.emplace(c, c);
+  row["message"] = "bad \"value\", at line 3\nand more";
+  row["tte_s"] = "";
+  const std::string line = csv_line(row);
+  EXPECT_EQ(std::count(line.begin(), line.end(), '\n'), 1) << "a row must stay on one line";
+  const auto fields = split_csv_line(line.substr(0, line.size() - 1));
+  ASSERT_EQ(fields.size(), result_columns().size());
+  EXPECT_EQ(fields.back(), "bad \"value\", at line 3 and more");
+  EXPECT_EQ(fields[14], "");
+}
+
+TEST(ResultsTable, ReadingReportsATornLineAndABadRow) {
+  const fs::path dir = fresh_dir("table");
+  ResultRow row;
+  for (const auto& c : result_columns()) row.emplace(c, "1");
+  {
+    std::ofstream f(dir / "r.csv");
+    f << csv_header() << csv_line(row) << "1,2,3";
+  }
+  const ResultFile file = read_results((dir / "r.csv").string());
+  EXPECT_EQ(file.rows.size(), 1u);
+  EXPECT_TRUE(file.partial_tail);
+  EXPECT_EQ(file.complete_bytes, csv_header().size() + csv_line(row).size());
+  {
+    std::ofstream f(dir / "bad.csv");
+    f << csv_header() << csv_line(row) << "1,2,3\n";
+  }
+  try {
+    read_results((dir / "bad.csv").string());
+    FAIL() << "a short row was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("bad.csv:3: 3 fields"), std::string::npos) << e.what();
+  }
+  {
+    std::ofstream f(dir / "other.csv");
+    f << "a,b\n";
+  }
+  EXPECT_THROW(read_results((dir / "other.csv").string()), InputError);
+}
+
+TEST(Sweep, SameRowsWithOneOrTwoJobsAndEveryTrialVerified) {
+  const Experiment e = read_experiment(kData + "/sweep-small.json");
+  const fs::path dir = fresh_dir("jobs");
+  SweepOptions o;
+  o.progress = false;
+  o.out = (dir / "one.csv").string();
+  o.jobs = 1;
+  const SweepCounts one = run_sweep(e, o);
+  o.out = (dir / "two.csv").string();
+  o.jobs = 2;
+  const SweepCounts two = run_sweep(e, o);
+  EXPECT_EQ(one.total, 30u);
+  EXPECT_EQ(one.ran, 30u);
+  EXPECT_EQ(two.ran, 30u);
+  EXPECT_EQ(one.errors + one.infeasible, 0u);
+  const auto a = stable_rows((dir / "one.csv").string()), b = stable_rows((dir / "two.csv").string());
+  ASSERT_EQ(a.size(), 30u);
+  EXPECT_EQ(difference(a, b), "");
+  for (const auto& row : read_results((dir / "two.csv").string()).rows) {
+    EXPECT_EQ(row.at("status"), "ok");
+    EXPECT_GT(std::stod(row.at("tte_s")), 40.0);
+    if (row.at("solver") == "som-bezier") {
+      // The kept solution is where the row says and carries the row's TTE.
+      const Solution s = read_solution((dir / row.at("solution_file")).string());
+      EXPECT_DOUBLE_EQ(s.tte_s, std::stod(row.at("tte_s")));
+      EXPECT_TRUE(fs::exists(fs::path(dir / row.at("solution_file")).parent_path() / s.instance));
+    } else {
+      EXPECT_EQ(row.at("solution_file"), "");
+    }
+  }
+}
+
+TEST(Sweep, ResumeRunsOnlyWhatIsMissingAndMendsATornLine) {
+  const Experiment e = read_experiment(kData + "/sweep-small.json");
+  const fs::path dir = fresh_dir("resume");
+  SweepOptions o;
+  o.progress = false;
+  o.jobs = 2;
+  o.out = (dir / "full.csv").string();
+  run_sweep(e, o);
+  // A file with the first 11 rows and half of the 12th, as a crash in the middle of a write would leave it.
+  std::ifstream in(o.out);
+  std::string line, text;
+  for (int i = 0; i < 12 && std::getline(in, line); ++i) text += line + '\n';
+  std::getline(in, line);
+  text += line.substr(0, line.size() / 2);
+  {
+    std::ofstream f(dir / "cut.csv");
+    f << text;
+  }
+  o.out = (dir / "cut.csv").string();
+  EXPECT_THROW(run_sweep(e, o), InputError) << "an existing file needs --resume";
+  o.resume = true;
+  const SweepCounts c = run_sweep(e, o);
+  EXPECT_EQ(c.skipped, 11u);
+  EXPECT_EQ(c.ran, 19u);
+  EXPECT_EQ(difference(stable_rows((dir / "full.csv").string()), stable_rows((dir / "cut.csv").string())), "");
+  const SweepCounts again = run_sweep(e, o);
+  EXPECT_EQ(again.ran, 0u);
+}
+
+TEST(Sweep, ShardsRunDisjointTrialsThatMakeTheWhole) {
+  const Experiment e = read_experiment(kData + "/sweep-small.json");
+  const fs::path dir = fresh_dir("shards");
+  SweepOptions o;
+  o.progress = false;
+  o.jobs = 2;
+  std::set<std::string> keys;
+  std::size_t rows = 0;
+  for (int k = 1; k <= 3; ++k) {
+    o.shard = std::make_pair(k, 3);
+    o.out = (dir / ("s" + std::to_string(k) + ".csv")).string();
+    EXPECT_EQ(run_sweep(e, o).ran, 10u);
+    for (const auto& [key, row] : stable_rows(o.out)) keys.insert(key), ++rows;
+  }
+  EXPECT_EQ(rows, 30u);
+  EXPECT_EQ(keys.size(), 30u);
+}
+
+TEST(Sweep, AFailingTrialIsARowAndTheSweepGoesOn) {
+  // som-bezier rejects epochs = 0 when it runs (the experiment's check only knows the parameter's name).
+  const fs::path dir = fresh_dir("fail");
+  {
+    std::ofstream f(dir / "bad.txt");
+    f << "0 0 5\n10 0 5\n10 10 5\n0 10 5\n";
+  }
+  const Experiment e = parse_experiment(
+      R"({"name": "f", "trials": 2, "instances": ["bad.txt"], "grid": {"delta": [0]},
+          "solvers": [{"solver": "som-bezier", "params": {"epochs": 0}}, "aa"]})",
+      "f.json", dir.string());
+  SweepOptions o;
+  o.progress = false;
+  o.out = (dir / "f.csv").string();
+  const SweepCounts c = run_sweep(e, o);
+  EXPECT_EQ(c.errors, 2u);
+  EXPECT_EQ(c.ran, 4u);
+  for (const auto& row : read_results(o.out).rows) {
+    if (row.at("solver") == "som-bezier") {
+      EXPECT_EQ(row.at("status"), "error");
+      EXPECT_EQ(row.at("feasible"), "false");
+      EXPECT_NE(row.at("message").find("epochs must be at least 1"), std::string::npos) << row.at("message");
+    } else {
+      EXPECT_EQ(row.at("status"), "ok");
+    }
+  }
+}
+
+TEST(Summary, ThresholdsCatchASlowerMeanAnInfeasibleTrialAndAMissingSetting) {
+  auto row = [](const std::string& config, const std::string& tte, const std::string& feasible) {
+    ResultRow r;
+    for (const auto& c : result_columns()) r.emplace(c, "");
+    r["instance"] = "p";
+    r["config"] = config;
+    r["delta"] = "0";
+    r["tte_s"] = tte;
+    r["length_m"] = "100";
+    r["cpu_s"] = "1";
+    r["feasible"] = feasible;
+    r["status"] = feasible == "true" ? "ok" : "infeasible";
+    return r;
+  };
+  const auto settings = summarise({row("a", "100", "true"), row("a", "104", "true"), row("b", "50", "true"),
+                                   row("c", "70", "true"), row("c", "71", "false")});
+  ASSERT_EQ(settings.size(), 3u);
+  EXPECT_DOUBLE_EQ(settings[0].mean_tte_s, 102.0);
+  EXPECT_DOUBLE_EQ(settings[0].best_tte_s, 100.0);
+  EXPECT_EQ(settings[2].feasible, 1u);
+  const fs::path dir = fresh_dir("thresholds");
+  {
+    std::ofstream f(dir / "t.csv");
+    // a: 102 against 100 is +2.0 %: at the tolerance, not beyond; b: 50 against 48 is +4.2 %.
+    f << "instance,config,rho,delta,mean_tte_s\np,a,,0,100\np,b,,0,48\np,c,,0,80\np,d,,0,10\n";
+  }
+  const auto regressions = check_thresholds(settings, (dir / "t.csv").string(), 0.02);
+  ASSERT_EQ(regressions.size(), 3u);
+  EXPECT_NE(regressions[0].find("p b rho=- delta=0: mean TTE 50.000 s is +4.17 %"), std::string::npos)
+      << regressions[0];
+  EXPECT_NE(regressions[1].find("1 of 2 trials not feasible"), std::string::npos) << regressions[1];
+  EXPECT_NE(regressions[2].find("p d rho=- delta=0: not in the results"), std::string::npos) << regressions[2];
+  EXPECT_TRUE(check_thresholds(settings, (dir / "t.csv").string(), 0.05).size() == 2u);
+  // The thresholds a run writes are met by that run.
+  {
+    std::ofstream f(dir / "own.csv");
+    f << format_thresholds(settings);
+  }
+  const auto own = check_thresholds(settings, (dir / "own.csv").string(), 0.0);
+  ASSERT_EQ(own.size(), 1u);
+  EXPECT_NE(own[0].find("not feasible"), std::string::npos);
+}
+
+TEST(OmplLog, OneLogPerGridPointWithTheReferenceInEveryRho) {
+  auto row = [](const std::string& config, const std::string& rho, const std::string& delta) {
+    ResultRow r;
+    for (const auto& c : result_columns()) r.emplace(c, "1");
+    r["experiment"] = "e";
+    r["config"] = config;
+    r["rho"] = rho;
+    r["delta"] = delta;
+    r["feasible"] = "true";
+    r["time_limit_s"] = "";
+    return r;
+  };
+  const fs::path dir = fresh_dir("ompl");
+  const auto files = write_ompl_logs(
+      {row("som-bezier", "", "0"), row("aa", "5", "0"), row("aa", "8", "0"), row("som-bezier", "", "1")},
+      (dir / "log.log").string());
+  ASSERT_EQ(files.size(), 3u);
+  EXPECT_EQ(fs::path(files[0]).filename(), "log-1.log");
+  std::ifstream in(files[1]);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("Experiment e_1_rho8_delta0\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("rho REAL = 8\n"), std::string::npos);
+  EXPECT_NE(text.find("2 planners\nsom-bezier\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("solved BOOLEAN\n"), std::string::npos);
+}
