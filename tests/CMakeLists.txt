@@ -25,3 +25,7 @@ add_test(NAME cli COMMAND ${CMAKE_COMMAND} -DSURVPLAN=$<TARGET_FILE:survplan>
 # The sweep killed with SIGKILL and resumed; its OMPL logs through OMPL's own statistics script.
 add_test(NAME sweep_kill_resume COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sweep_kill_test.sh $<TARGET_FILE:survplan>
   ${CMAKE_CURRENT_SOURCE_DIR}/data/sweep-small.json ${CMAKE_CURRENT_BINARY_DIR}/sweep-kill)
+
+# The figure scripts on a small sweep (Debian's python3 with matplotlib).
+add_test(NAME plots COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/plots_test.sh $<TARGET_FILE:survplan>
+  ${CMAKE_CURRENT_SOURCE_DIR}/data/sweep-small.json ${CMAKE_CURRENT_BINARY_DIR}/plots)

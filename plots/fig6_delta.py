@@ -1,0 +1,44 @@
+#!/usr/bin/python3
+"""Paper Fig. 6: mean TTE and median computational time over the sensing distance delta.
+
+usage: plots/fig6_delta.py results/fig6-delta.csv OUT_DIR
+"""
+import argparse
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+import sweep_data as sd  # noqa: E402
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("results")
+    ap.add_argument("out_dir")
+    a = ap.parse_args()
+    rows = sd.feasible(sd.read_results(a.results))
+    fig, (tte_ax, cpu_ax) = plt.subplots(1, 2, figsize=(11, 4.2))
+    for (config,), group in sd.group(rows, "config").items():
+        colour, marker, label = sd.style(config)
+        by_delta = sd.group(group, "delta")
+        deltas = sorted(d for (d,) in by_delta)
+        tte_ax.plot(deltas, [sd.mean([r["tte_s"] for r in by_delta[(d,)]]) for d in deltas], marker=marker,
+                    color=colour, label=label)
+        cpu_ax.plot(deltas, [sd.median([r["cpu_s"] for r in by_delta[(d,)]]) for d in deltas], marker=marker,
+                    color=colour, label=label)
+    tte_ax.set_ylabel("mean TTE [s]")
+    cpu_ax.set_ylabel("median CPU time [s]")
+    cpu_ax.set_yscale("log")
+    for ax in (tte_ax, cpu_ax):
+        ax.set_xlabel("sensing distance δ [m]")
+        ax.grid(alpha=0.3, which="both")
+    tte_ax.legend(fontsize=8)
+    rho = sorted({r["rho"] for r in rows if r["rho"] is not None})
+    fig.suptitle(f"Influence of δ, n = 22, ρ = {', '.join(f'{x:g}' for x in rho)} m for the Dubins solvers")
+    sd.save(fig, a.out_dir, "fig6-delta")
+
+
+if __name__ == "__main__":
+    main()

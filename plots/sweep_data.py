@@ -1,0 +1,150 @@
+"""What the figure scripts share: reading sweep CSVs (results/README.md), solution files and trajectories,
+sampling a solution's path, and saving a figure as PNG and PDF. Only the standard library, numpy, matplotlib."""
+import csv
+import json
+import math
+import os
+import statistics
+import sys
+
+import numpy as np
+
+NUMERIC = ("n", "rho", "delta", "altitude_lo", "altitude_hi", "time_limit_s", "trial", "seed", "tte_s",
+           "length_m", "cpu_s", "wall_s", "epochs", "tte_evaluations")
+
+# One colour and marker per solver configuration, the same in every figure.
+STYLE = {
+    "som-bezier": ("tab:red", "o", "SOM (Bézier)"),
+    "aa": ("tab:gray", "v", "AA"),
+    "lio": ("tab:blue", "s", "LIO"),
+    "som-dubins": ("tab:green", "^", "SOM (Dubins)"),
+    "memetic-10s": ("tab:purple", "D", "Memetic (10 s)"),
+    "memetic-100s": ("tab:brown", "P", "Memetic (100 s)"),
+}
+
+
+def style(config):
+    if config in STYLE:
+        return STYLE[config]
+    if config.startswith("memetic-"):
+        return ("tab:pink", "X", f"Memetic ({config[len('memetic-'):]})")
+    return ("black", "x", config)
+
+
+def read_results(path):
+    """The rows of a sweep CSV, numbers as floats (None where empty), feasible as bool."""
+    rows = []
+    with open(path, newline="") as f:
+        for row in csv.DictReader(f):
+            for key in NUMERIC:
+                row[key] = float(row[key]) if row[key] != "" else None
+            row["feasible"] = row["feasible"] == "true"
+            row["file"] = path
+            rows.append(row)
+    if not rows:
+        sys.exit(f"{path}: no rows")
+    return rows
+
+
+def feasible(rows):
+    return [r for r in rows if r["feasible"]]
+
+
+def group(rows, *keys):
+    """{tuple of key values: rows}, in order of first appearance."""
+    out = {}
+    for r in rows:
+        out.setdefault(tuple(r[k] for k in keys), []).append(r)
+    return out
+
+
+def mean(values):
+    return statistics.fmean(values) if values else float("nan")
+
+
+def median(values):
+    return statistics.median(values) if values else float("nan")
+
+
+def best(rows):
+    """The feasible row with the lowest TTE that kept its solution file."""
+    kept = [r for r in feasible(rows) if r["solution_file"]]
+    if not kept:
+        sys.exit("no kept solution among the rows (set keep_solutions in the experiment)")
+    return min(kept, key=lambda r: r["tte_s"])
+
+
+def solution_path(row):
+    return os.path.join(os.path.dirname(row["file"]), row["solution_file"])
+
+
+def read_solution(path):
+    with open(path) as f:
+        solution = json.load(f)
+    solution["instance_path"] = os.path.normpath(os.path.join(os.path.dirname(path), solution["instance"]))
+    return solution
+
+
+def read_instance(path):
+    """[[x, y, z, radius or None], ...] of the text format (instances/README.md); depot first."""
+    rows = []
+    with open(path) as f:
+        for number, line in enumerate(f, 1):
+            fields = line.split("#", 1)[0].split()
+            if not fields:
+                continue
+            try:
+                v = [float(x) for x in fields]
+            except ValueError:
+                sys.exit(f"{path}:{number}: not a number")
+            rows.append([v[0], v[1], v[2] if len(v) > 2 else 0.0, v[3] if len(v) > 3 else None])
+    return rows
+
+
+def sample_path(solution, per_segment=60):
+    """Points (k x 3) along the solution's path: Bézier curves (paper eq. 1), lines and helix arcs."""
+    points = []
+    for seg in solution["path"]:
+        t = np.linspace(0.0, 1.0, per_segment)
+        if seg["kind"] == "bezier":
+            b = np.array(seg["control_points"])
+            basis = np.stack([(1 - t) ** 3, 3 * t * (1 - t) ** 2, 3 * t ** 2 * (1 - t), t ** 3], axis=1)
+            points.append(basis @ b)
+        elif seg["kind"] == "line":
+            a, c = np.array(seg["from"]), np.array(seg["to"])
+            points.append(a + np.outer(t, c - a))
+        else:
+            angle = seg["start_angle"] + t * seg["sweep"]
+            z0, z1 = seg["z"]
+            points.append(np.column_stack([seg["center"][0] + seg["radius"] * np.cos(angle),
+                                           seg["center"][1] + seg["radius"] * np.sin(angle), z0 + t * (z1 - z0)]))
+    return np.concatenate(points)
+
+
+def read_trajectory(path):
+    """Columns t, x, y, z, vx, vy, vz, ax, ay, az of a trajectory CSV as a dict of arrays."""
+    with open(path, newline="") as f:
+        reader = csv.reader(f)
+        header = next(reader)
+        data = np.array([[float(v) for v in row] for row in reader])
+    return {name: data[:, i] for i, name in enumerate(header)}
+
+
+def draw_locations(ax, locations, delta):
+    from matplotlib.patches import Circle
+    for i, (x, y, _, radius) in enumerate(locations):
+        r = radius if radius is not None else (0.0 if i == 0 else delta)
+        if r > 0:
+            ax.add_patch(Circle((x, y), r, color="gold", alpha=0.35, lw=0))
+        ax.plot(x, y, "s" if i == 0 else "o", color="darkred" if i == 0 else "black", ms=3.5, zorder=3)
+
+
+def save(fig, out_dir, name):
+    os.makedirs(out_dir, exist_ok=True)
+    for ext in ("png", "pdf"):
+        fig.savefig(os.path.join(out_dir, f"{name}.{ext}"), dpi=140, bbox_inches="tight")
+    print(os.path.join(out_dir, f"{name}.png"))
+
+
+def finite(x):
+    return x is not None and math.isfinite(x)
