@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
-# The whole test suite: install what is missing, build with warnings as errors, run every test; then the unit
-# tests again under AddressSanitizer and UndefinedBehaviorSanitizer.
+# The whole test suite: install what is missing, build with warnings as errors, run every test and the quality
+# regression check (scripts/regression.sh); then the tests again under AddressSanitizer and UndefinedBehaviorSanitizer.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup-debian.sh
 jobs=$(nproc 2>/dev/null || echo 2)
 scripts/build.sh release
 ctest --test-dir build/release --output-on-failure -j "$jobs"
+scripts/regression.sh build/release/app/survplan
 scripts/build.sh sanitize
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build/sanitize --output-on-failure -j "$jobs"
