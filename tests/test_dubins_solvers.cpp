@@ -3,6 +3,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "survplan/baselines/dubins_tour.hpp"
 #include "survplan/baselines/etsp.hpp"
 #include "survplan/core/error.hpp"
 #include "survplan/core/instance.hpp"
@@ -84,6 +85,36 @@ TEST(DubinsSolvers, NoTourBeatsThePublishedLowerBound) {
   EXPECT_EQ(checked, 24);
 }
 
+TEST(DubinsSolvers, LioScanLeavesTheLoopsAClimbCannot) {
+  // rho = 1 m among regions a few metres apart: from AA's headings the step climb stays in tours with full turns.
+  const Problem p{read_instance(std::string(SURVPLAN_TEST_DATA) + "/dtspn/dtspn-30-01-100-1.txt"), 0.0, {}};
+  SolverOptions o;
+  o.params = {{"rho", "1"}, {"scan", "0"}};
+  const double plain = make_solver("lio")->solve(p, o).solution.length_m;
+  o.params["scan"] = "16";
+  const SolverResult scanned = make_solver("lio")->solve(p, o);
+  EXPECT_TRUE(scanned.stats.feasible) << scanned.stats.message;
+  EXPECT_LT(scanned.solution.length_m, 0.9 * plain);  // 52.2 m against 64.0 m when measured
+}
+
+TEST(DubinsSolvers, GradientSearchShortensAndKeepsWaypointsInTheirDisks) {
+  const Problem p = paper("paper22-2d.txt", 2.5);
+  const DubinsGeometry g(5.0);
+  const auto order = etsp_order(p);
+  DubinsTour tour = alternating_tour(order, shorten_in_neighbourhoods(p, order));
+  const double before = tour_length(g, tour);
+  const int passes = gradient_optimise(p, g, tour, {});
+  EXPECT_GT(passes, 1);
+  EXPECT_LT(tour_length(g, tour), 0.95 * before);  // 366.1 m from 398.9 m when measured
+  const Solution s = dubins_solution(p, g, tour, "gradient", "{}", 1);
+  EXPECT_TRUE(verify(p, s).ok());
+  // A second run from its result finds (almost) nothing more.
+  const double after = tour_length(g, tour);
+  gradient_optimise(p, g, tour, {});
+  EXPECT_LE(tour_length(g, tour), after + 1e-12);
+  EXPECT_GT(tour_length(g, tour), 0.99 * after);
+}
+
 TEST(DubinsSolvers, RejectABadRadius) {
   const Problem p{parse_instance("0 0\n10 0\n5 5\n", "t"), 0.0, {}};
   EXPECT_THROW(run("lio", p, -1.0), InputError);
@@ -148,6 +179,12 @@ TEST(Memetic, NeverWorseThanLioAndReproducibleWithAFixedBudget) {
   EXPECT_LE(a.solution.length_m, run("lio", p, 5.0).solution.length_m + 1e-9);
   o.seed = 2;
   EXPECT_TRUE(make_solver("memetic")->solve(p, o).stats.feasible);
+  o.params["gradient"] = "1";  // the paper's approximate-gradient local search instead of LIO's climb
+  const SolverResult c = make_solver("memetic")->solve(p, o);
+  EXPECT_TRUE(c.stats.feasible) << c.stats.message;
+  EXPECT_LE(c.solution.length_m, run("lio", p, 5.0).solution.length_m + 1e-9);
+  o.params["gradient"] = "2";
+  EXPECT_THROW(make_solver("memetic")->solve(p, o), InputError);
 }
 
 TEST(Memetic, NeighbourhoodsAndThreeDimensionsGiveVerifiedTours) {

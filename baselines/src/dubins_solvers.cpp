@@ -27,7 +27,8 @@ std::vector<ParameterSpec> LocalIterativeOptimization::parameters() const {
           {"heading_step", "0.5", "first step of a heading [rad]; doubles after a success, halves after a failure"},
           {"position_step", "0.5", "first step of a waypoint's angle on its disk [rad], likewise adaptive"},
           {"min_step", "1e-3", "a variable is done when its step falls below this (rad, or share of the radius)"},
-          {"max_passes", "200", "the most passes over the waypoints"}};
+          {"max_passes", "200", "the most passes over the waypoints"},
+          {"scan", "16", "headings and disk angles tried evenly around the circle before each climb (0: none)"}};
 }
 
 // LIO (Vana, Faigl, IROS 2015) from the AA tour: local_optimise (dubins_tour.hpp).
@@ -39,14 +40,13 @@ SolverResult LocalIterativeOptimization::solve(const Problem& problem, const Sol
   const DubinsGeometry g(rho_parameter(params));
   const double heading_step = params.number("heading_step"), position_step = params.number("position_step");
   const double min_step = params.number("min_step");
-  const int max_passes = params.integer("max_passes");
-  if (!(heading_step > 0.0 && position_step > 0.0 && min_step > 0.0 && max_passes >= 0)) {
-    throw InputError("lio: steps must be positive and max_passes non-negative");
+  const int max_passes = params.integer("max_passes"), scan = params.integer("scan");
+  if (!(heading_step > 0.0 && position_step > 0.0 && min_step > 0.0 && max_passes >= 0 && scan >= 0)) {
+    throw InputError("lio: steps must be positive, max_passes and scan non-negative");
   }
-  const auto order = etsp_order(problem);
-  DubinsTour tour = alternating_tour(order, shorten_in_neighbourhoods(problem, order));
-  const int passes = local_optimise(problem, g, tour, {heading_step, position_step, min_step, max_passes});
-  return dubins_result(problem, g, tour, name(), params.json(), options.seed, cpu_start, wall_start, passes);
+  int passes = 0;
+  const DubinsTour best = lio_tour(problem, g, {heading_step, position_step, min_step, max_passes, scan}, &passes);
+  return dubins_result(problem, g, best, name(), params.json(), options.seed, cpu_start, wall_start, passes);
 }
 
 }  // namespace survplan

@@ -1,7 +1,9 @@
 #include "survplan/baselines/dubins_tour.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <limits>
 
 #include "survplan/baselines/etsp.hpp"
 #include "survplan/core/error.hpp"
@@ -106,60 +108,192 @@ DubinsTour alternating_tour(const std::vector<std::size_t>& order, const std::ve
   return t;
 }
 
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// What the local searches move: per waypoint its heading and, inside a neighbourhood, its place in polar form
+// around the location (angle, share of the radius); and the length of the two Dubins paths a waypoint touches.
+class TourVariables {
+public:
+  TourVariables(const Problem& problem, const DubinsGeometry& g, DubinsTour& tour)
+      : problem_(problem), g_(g), tour_(tour), n_(tour.poses.size()), angle_(n_), share_(n_), radius_(n_) {
+    for (std::size_t k = 0; k < n_; ++k) {
+      const Vec3& c = problem.instance.locations[tour.order[k]].position;
+      radius_[k] = problem.inner_radius(tour.order[k]);
+      const double dx = tour.poses[k].x - c.x(), dy = tour.poses[k].y - c.y();
+      angle_[k] = std::atan2(dy, dx);
+      share_[k] = radius_[k] > 0.0 ? std::min(1.0, std::hypot(dx, dy) / radius_[k]) : 0.0;
+    }
+  }
+  std::size_t size() const { return n_; }
+  bool movable(std::size_t k) const { return radius_[k] > 0.0; }
+  double& heading(std::size_t k) { return tour_.poses[k].heading; }
+  double& angle(std::size_t k) { return angle_[k]; }
+  double& share(std::size_t k) { return share_[k]; }
+  /// Puts waypoint k where its angle and share say.
+  void place(std::size_t k) {
+    const Vec3& c = problem_.instance.locations[tour_.order[k]].position;
+    tour_.poses[k].x = c.x() + share_[k] * radius_[k] * std::cos(angle_[k]);
+    tour_.poses[k].y = c.y() + share_[k] * radius_[k] * std::sin(angle_[k]);
+  }
+  double local(std::size_t k) const {
+    return g_.length(tour_.poses[(k + n_ - 1) % n_], tour_.poses[k]) +
+           g_.length(tour_.poses[k], tour_.poses[(k + 1) % n_]);
+  }
+
+private:
+  const Problem& problem_;
+  const DubinsGeometry& g_;
+  DubinsTour& tour_;
+  std::size_t n_;
+  std::vector<double> angle_, share_, radius_;
+};
+
+bool past(const std::optional<std::chrono::steady_clock::time_point>& deadline) {
+  return deadline && std::chrono::steady_clock::now() >= *deadline;
+}
+
+}  // namespace
+
 int local_optimise(const Problem& problem, const DubinsGeometry& g, DubinsTour& tour, const LocalSteps& steps,
                    std::optional<std::chrono::steady_clock::time_point> deadline) {
-  constexpr double kPi = 3.14159265358979323846;
-  const std::size_t n = tour.poses.size();
+  TourVariables v(problem, g, tour);
+  const std::size_t n = v.size();
   if (n < 2) return 0;
-  // Polar place of each waypoint in its disk: angle and share of the radius.
-  std::vector<double> angle(n, 0.0), share(n, 0.0), radius(n, 0.0);
-  for (std::size_t k = 0; k < n; ++k) {
-    const Vec3& c = problem.instance.locations[tour.order[k]].position;
-    radius[k] = problem.inner_radius(tour.order[k]);
-    const double dx = tour.poses[k].x - c.x(), dy = tour.poses[k].y - c.y();
-    angle[k] = std::atan2(dy, dx);
-    share[k] = radius[k] > 0.0 ? std::min(1.0, std::hypot(dx, dy) / radius[k]) : 0.0;
-  }
-  auto place = [&](std::size_t k) {
-    const Vec3& c = problem.instance.locations[tour.order[k]].position;
-    tour.poses[k].x = c.x() + share[k] * radius[k] * std::cos(angle[k]);
-    tour.poses[k].y = c.y() + share[k] * radius[k] * std::sin(angle[k]);
-  };
-  auto local = [&](std::size_t k) {
-    return g.length(tour.poses[(k + n - 1) % n], tour.poses[k]) + g.length(tour.poses[k], tour.poses[(k + 1) % n]);
-  };
-  auto climb = [&](std::size_t k, double& value, double step, double lo, double hi, bool wraps) {
-    double best = local(k), gain = 0.0;
+  bool scanning = false;  // the scan runs in the first pass only: it escapes loops, the climb refines
+  std::vector<char> dirty(n, 1);
+  std::vector<double> first(3 * n);
+  for (std::size_t k = 0; k < n; ++k) first[3 * k] = steps.heading, first[3 * k + 1] = steps.position, first[3 * k + 2] = 0.25;
+  auto climb = [&](std::size_t k, double& value, double& first_step, double lo, double hi, bool wraps) {
+    double best = v.local(k), gain = 0.0, step = first_step, largest = 0.0;
+    if (wraps && steps.scan > 0 && scanning) {
+      const double start = value;
+      double best_value = value;
+      for (int i = 1; i < steps.scan; ++i) {
+        value = std::remainder(start + 2.0 * kPi * i / steps.scan, 2.0 * kPi);
+        v.place(k);
+        const double c = v.local(k);
+        if (c < best - 1e-12) gain += best - c, best = c, best_value = value;
+      }
+      value = best_value;
+      v.place(k);
+    }
     while (step >= steps.minimum) {
       bool moved = false;
       for (const double dir : {1.0, -1.0}) {
         const double old = value;
         value = wraps ? std::remainder(old + dir * step, 2.0 * kPi) : std::clamp(old + dir * step, lo, hi);
-        place(k);
-        const double c = local(k);
+        v.place(k);
+        const double c = v.local(k);
         if (c < best - 1e-12) {
-          gain += best - c, best = c, moved = true;
+          gain += best - c, best = c, moved = true, largest = std::max(largest, step);
           break;
         }
         value = old;
-        place(k);
+        v.place(k);
       }
       step = moved ? std::min(step * 2.0, kPi) : step * 0.5;
     }
+    // The next climb of this variable starts from twice its largest successful step (at least 8 times the minimum).
+    first_step = std::max(2.0 * largest, 8.0 * steps.minimum);
     return gain;
   };
   double length = tour_length(g, tour);
   int passes = 0;
   while (passes < steps.max_passes) {
-    if (deadline && std::chrono::steady_clock::now() >= *deadline) break;
+    if (past(deadline)) break;
+    ++passes;
+    scanning = passes == 1;
+    double gain = 0.0;
+    for (std::size_t k = 0; k < n; ++k) {
+      // A waypoint that did not move, between neighbours that did not either, would not move again: skip it.
+      if (!dirty[k]) continue;
+      double moved = climb(k, v.heading(k), first[3 * k], 0.0, 0.0, true);
+      if (v.movable(k)) {
+        moved += climb(k, v.angle(k), first[3 * k + 1], 0.0, 0.0, true);
+        moved += climb(k, v.share(k), first[3 * k + 2], 0.0, 1.0, false);
+      }
+      dirty[k] = moved > 0.0;
+      if (moved > 0.0) dirty[(k + n - 1) % n] = dirty[(k + 1) % n] = true;
+      gain += moved;
+    }
+    length -= gain;
+    if (gain < 1e-9 * length) break;
+  }
+  return passes;
+}
+
+DubinsTour lio_tour(const Problem& problem, const DubinsGeometry& g, const LocalSteps& steps, int* passes) {
+  // The ETSP fixes the cycle, not the direction, and Dubins paths are not symmetric: optimise both, keep the shorter.
+  const std::vector<std::size_t> forward = etsp_order(problem);
+  std::vector<std::size_t> backward{forward.front()};
+  backward.insert(backward.end(), forward.rbegin(), forward.rend() - 1);
+  DubinsTour best;
+  double best_length = std::numeric_limits<double>::infinity();
+  for (const std::vector<std::size_t>& order : {forward, backward}) {
+    DubinsTour tour = alternating_tour(order, shorten_in_neighbourhoods(problem, order));
+    const int made = local_optimise(problem, g, tour, steps);
+    if (passes) *passes += made;
+    const double length = tour_length(g, tour);
+    if (length < best_length) best_length = length, best = std::move(tour);
+  }
+  return best;
+}
+
+int gradient_optimise(const Problem& problem, const DubinsGeometry& g, DubinsTour& tour, const GradientSteps& steps,
+                      std::optional<std::chrono::steady_clock::time_point> deadline) {
+  TourVariables v(problem, g, tour);
+  const std::size_t n = v.size();
+  if (n < 2) return 0;
+  std::vector<double> step(n, steps.initial);
+  double length = tour_length(g, tour);
+  int passes = 0;
+  while (passes < steps.max_passes) {
+    if (past(deadline)) break;
     ++passes;
     double gain = 0.0;
     for (std::size_t k = 0; k < n; ++k) {
-      gain += climb(k, tour.poses[k].heading, steps.heading, 0.0, 0.0, true);
-      if (radius[k] > 0.0) {
-        gain += climb(k, angle[k], steps.position, 0.0, 0.0, true);
-        gain += climb(k, share[k], 0.25, 0.0, 1.0, false);
+      // The waypoint's variables; the share only where the neighbourhood has room.
+      std::array<double*, 3> x{&v.heading(k), &v.angle(k), &v.share(k)};
+      const std::size_t dims = v.movable(k) ? 3 : 1;
+      const double f0 = v.local(k);
+      std::array<double, 3> grad{0.0, 0.0, 0.0}, start{*x[0], *x[1], *x[2]};
+      double norm = 0.0;
+      for (std::size_t d = 0; d < dims; ++d) {
+        // Central difference; the share one-sided at its bounds.
+        const double lo = d == 2 ? std::max(0.0, start[d] - steps.difference) : start[d] - steps.difference;
+        const double hi = d == 2 ? std::min(1.0, start[d] + steps.difference) : start[d] + steps.difference;
+        *x[d] = hi, v.place(k);
+        const double fh = v.local(k);
+        *x[d] = lo, v.place(k);
+        const double fl = v.local(k);
+        *x[d] = start[d], v.place(k);
+        grad[d] = (fh - fl) / (hi - lo);
+        norm += grad[d] * grad[d];
       }
+      norm = std::sqrt(norm);
+      if (!(norm > 1e-12)) continue;
+      // Backtracking along the negative gradient, from the step that last worked here.
+      double t = step[k];
+      bool moved = false;
+      while (t >= steps.minimum) {
+        for (std::size_t d = 0; d < dims; ++d) *x[d] = start[d] - t * grad[d] / norm;
+        *x[2] = std::clamp(*x[2], 0.0, 1.0);
+        v.place(k);
+        const double f = v.local(k);
+        if (f < f0 - 1e-12) {
+          gain += f0 - f, moved = true;
+          break;
+        }
+        t *= 0.5;
+      }
+      if (!moved) {
+        for (std::size_t d = 0; d < 3; ++d) *x[d] = start[d];
+        v.place(k);
+      }
+      *x[0] = std::remainder(*x[0], 2.0 * kPi), *x[1] = std::remainder(*x[1], 2.0 * kPi), v.place(k);
+      step[k] = moved ? std::min(2.0 * t, kPi) : steps.initial;
     }
     length -= gain;
     if (gain < 1e-9 * length) break;

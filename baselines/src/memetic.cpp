@@ -141,6 +141,7 @@ std::vector<ParameterSpec> Memetic::parameters() const {
           {"mutation", "0.3", "probability of a sequence mutation of a child"},
           {"local_search", "0.05", "probability of local optimisation of a child (always for a child within 2 % of the best)"},
           {"local_passes", "2", "passes of the local optimisation of a child"},
+          {"gradient", "0", "local optimisation of a child: 0 LIO's hill climbing (measured stronger), 1 the paper's approximate gradient on visiting points and headings"},
           {"generations", "0", "stop after this many children (0: only the time limit)"},
           {"default_time_limit", "10", "time limit [s] when --time-limit is not given"}};
 }
@@ -154,10 +155,12 @@ SolverResult Memetic::solve(const Problem& problem, const SolverOptions& options
   const int pop_factor = params.integer("population");
   const double pc = params.number("crossover"), pm = params.number("mutation"), pl = params.number("local_search");
   const int local_passes = params.integer("local_passes"), generations = params.integer("generations");
+  const int gradient = params.integer("gradient");
   const double limit = options.time_limit_s.value_or(params.number("default_time_limit"));
   if (pop_factor < 1 || pc < 0 || pc > 1 || pm < 0 || pm > 1 || pl < 0 || pl > 1 || local_passes < 0 ||
-      generations < 0 || !(limit > 0.0)) {
-    throw InputError("memetic: population >= 1, probabilities in [0, 1], passes and generations >= 0, limit > 0");
+      generations < 0 || !(limit > 0.0) || (gradient != 0 && gradient != 1)) {
+    throw InputError("memetic: population >= 1, probabilities in [0, 1], passes and generations >= 0, limit > 0, "
+                     "gradient 0 or 1");
   }
   // The result is built and verified after the search; keep 2 % of the budget for that and the final polish.
   const auto deadline = wall_start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
@@ -166,10 +169,11 @@ SolverResult Memetic::solve(const Problem& problem, const SolverOptions& options
   Search search(problem, g, options.seed);
   const std::size_t n = problem.instance.size();
 
-  // The population: the LIO tour (AA on the ETSP(N) order, locally optimised), and its random relatives.
-  const auto order = etsp_order(problem);
-  DubinsTour seed_tour = alternating_tour(order, shorten_in_neighbourhoods(problem, order));
-  local_optimise(problem, g, seed_tour, {}, deadline);
+  // The population: the tour `lio` returns (both directions of the ETSP(N) order, locally optimised), and its
+  // random relatives.
+  LocalSteps lio_steps;
+  lio_steps.scan = 16;  // as `lio` runs by default
+  const DubinsTour seed_tour = lio_tour(problem, g, lio_steps);
   std::vector<Genome> pop{search.from_tour(seed_tour)};
   const std::size_t size = static_cast<std::size_t>(pop_factor) * n;
   std::uniform_int_distribution<int> reversals(0, 3);
@@ -194,7 +198,11 @@ SolverResult Memetic::solve(const Problem& problem, const SolverOptions& options
     search.evaluate(child);
     if (polish(search.rng()) || child.length < 1.02 * best.length) {
       DubinsTour t = search.tour_of(child);
-      local_optimise(problem, g, t, {0.5, 0.5, 1e-3, local_passes}, deadline);
+      if (gradient) {
+        gradient_optimise(problem, g, t, {0.5, 1e-4, 1e-4, local_passes}, deadline);
+      } else {
+        local_optimise(problem, g, t, {0.5, 0.5, 1e-3, local_passes}, deadline);
+      }
       child = search.from_tour(t);
     }
     auto worst = std::max_element(pop.begin(), pop.end(), [](auto& a, auto& b) { return a.length < b.length; });

@@ -40,14 +40,34 @@ struct LocalSteps {
   double position = 0.5;  ///< first step of a waypoint's angle on its disk [rad]
   double minimum = 1e-3;  ///< a variable is done when its step falls below this
   int max_passes = 200;
+  int scan = 0;  ///< before each climb of an angle, try this many values evenly around the circle; 0: none
 };
 
 /// LIO's hill climbing on a tour (Vana, Faigl, IROS 2015): each waypoint's heading and, inside a neighbourhood,
 /// its angle on the disk and share of the radius; one variable at a time, a step up, else down; the step doubles
 /// after a success (up to pi) and halves after a failure; each move judged by the two Dubins paths it touches.
-/// Passes until one gains less than 1e-9 of the length, `max_passes`, or the deadline. Returns the passes made.
+/// With `scan`, an angle first jumps to the best of `scan` evenly spaced values (out of a loop a small step cannot
+/// leave). Passes until one gains less than 1e-9 of the length, `max_passes`, or the deadline. Returns the passes.
 int local_optimise(const Problem& problem, const DubinsGeometry& g, DubinsTour& tour, const LocalSteps& steps,
                    std::optional<std::chrono::steady_clock::time_point> deadline = std::nullopt);
+
+/// LIO's tour: AA on the ETSP(N) order in both directions, each locally optimised; the shorter. Adds the passes
+/// made to `passes` when given.
+DubinsTour lio_tour(const Problem& problem, const DubinsGeometry& g, const LocalSteps& steps, int* passes = nullptr);
+
+struct GradientSteps {
+  double initial = 0.5;       ///< first step along the normalised negative gradient
+  double difference = 1e-4;   ///< central-difference step of the gradient estimate
+  double minimum = 1e-4;      ///< backtracking gives up below this step
+  int max_passes = 200;
+};
+
+/// The memetic algorithm's local search (Zhang et al. 2014): per waypoint, the gradient of the length of its two
+/// Dubins paths with respect to its heading and its place in the disk, estimated by central differences, and a
+/// backtracking step along its negative; passes until one gains less than 1e-9 of the length, `max_passes`, or
+/// the deadline. Returns the passes made.
+int gradient_optimise(const Problem& problem, const DubinsGeometry& g, DubinsTour& tour, const GradientSteps& steps,
+                      std::optional<std::chrono::steady_clock::time_point> deadline = std::nullopt);
 
 /// The common solution file for a Dubins tour; TTE by the common profile, length of the path.
 Solution dubins_solution(const Problem& problem, const DubinsGeometry& g, const DubinsTour& tour,
