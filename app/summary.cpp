@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <map>
 
@@ -79,7 +80,9 @@ std::string format_thresholds(const std::vector<SettingSummary>& settings) {
   std::string out = "instance,config,rho,delta,mean_tte_s\n";
   for (const auto& s : settings)
     if (s.feasible > 0)
-      out += fmt::format("{},{},{},{},{:.3f}\n", s.instance, s.config, s.rho, s.delta, s.mean_tte_s);
+      // Rounded up, so that the run that wrote the thresholds meets them.
+      out += fmt::format("{},{},{},{},{:.3f}\n", s.instance, s.config, s.rho, s.delta,
+                         std::ceil(s.mean_tte_s * 1000.0) / 1000.0);
   return out;
 }
 

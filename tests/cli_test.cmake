@@ -48,3 +48,37 @@ expect("unknown parameter" 2 "unknown parameter 'epoks'" solve ${INSTANCES}/pape
 expect("parameter without value" 2 "expected key=value" solve ${INSTANCES}/paper22-2d.txt --param epochs)
 expect("negative delta" 2 "" solve ${INSTANCES}/paper22-2d.txt --delta -1)
 expect("list parameters" 0 "lio_passes" solve ${INSTANCES}/paper22-2d.txt --list-params)
+
+# sweep, merge, summary: bad input is exit 2 naming the file and field; a regression is exit 1.
+expect("sweep: missing experiment" 2 "nothing.json: cannot open the experiment file" sweep ${WORK}/nothing.json
+       --out ${WORK}/x.csv)
+file(WRITE ${WORK}/exp-bad.json "{\"name\": \"x\", \"trials\": 1, \"instances\": [\"${INSTANCES}/paper22-2d.txt\"], \"solvers\": [{\"solver\": \"aa\", \"time_limit_s\": -1}]}")
+expect("sweep: bad field" 2 "exp-bad.json: field 'solvers\\[0\\].time_limit_s': expected a positive number" sweep
+       ${WORK}/exp-bad.json --out ${WORK}/x.csv)
+file(WRITE ${WORK}/exp.json "{\"name\": \"cli\", \"trials\": 2, \"instances\": [\"${INSTANCES}/paper22-2d.txt\"], \"grid\": {\"delta\": [0, 2.5]}, \"solvers\": [\"aa\"]}")
+expect("sweep: bad shard" 2 "--shard: need 1 <= K <= N, got '3/2'" sweep ${WORK}/exp.json --out ${WORK}/s.csv
+       --shard 3/2)
+expect("sweep: list" 0 "cli: 4 trials" sweep ${WORK}/exp.json --list)
+expect("sweep" 0 "cli: 4 trials in .*: 4 run now, 0 already there; 0 infeasible, 0 errors" sweep ${WORK}/exp.json
+       --out ${WORK}/s.csv --quiet)
+expect("sweep: no overwrite" 2 "s.csv: exists; pass --resume" sweep ${WORK}/exp.json --out ${WORK}/s.csv)
+expect("sweep: resume" 0 "0 run now, 4 already there" sweep ${WORK}/exp.json --out ${WORK}/s.csv --resume --quiet)
+expect("sweep: shard" 0 "2 trials in .* \\(shard 1/2\\): 2 run now" sweep ${WORK}/exp.json --out ${WORK}/s1.csv
+       --shard 1/2 --quiet)
+expect("merge" 0 "m.csv: 4 rows from 2 files \\(2 duplicates dropped\\)" merge ${WORK}/s.csv ${WORK}/s1.csv
+       --out ${WORK}/m.csv)
+file(READ ${WORK}/s1.csv shard)
+string(REPLACE ",ok,true,1" ",ok,true,2" shard "${shard}")
+file(WRITE ${WORK}/s1-altered.csv "${shard}")
+expect("merge: conflicting rows" 2 "s1-altered.csv:2: the same trial as .*s.csv:[0-9]+ with a different result"
+       merge ${WORK}/s.csv ${WORK}/s1-altered.csv --out ${WORK}/m2.csv)
+expect("merge: not a results file" 2 "tour.csv:1: the header is not that of a survplan sweep" merge
+       ${WORK}/tour.csv --out ${WORK}/m3.csv)
+expect("summary" 0 "paper22-2d +aa +5 +2.5 +2/2" summary ${WORK}/m.csv --write-thresholds ${WORK}/t.csv)
+expect("summary: own thresholds" 0 "all met" summary ${WORK}/m.csv --thresholds ${WORK}/t.csv --tolerance 0)
+file(WRITE ${WORK}/t-strict.csv "instance,config,rho,delta,mean_tte_s\npaper22-2d,aa,5,0,100\n")
+expect("summary: regression" 1 "REGRESSION paper22-2d aa rho=5 delta=0: mean TTE [0-9.]+ s is \\+[0-9.]+ %" summary
+       ${WORK}/m.csv --thresholds ${WORK}/t-strict.csv)
+file(WRITE ${WORK}/t-bad.csv "instance,config,rho,delta,mean_tte_s\npaper22-2d,aa,5,0,fast\n")
+expect("summary: bad thresholds" 2 "t-bad.csv:2: expected 5 fields ending in a positive mean_tte_s" summary
+       ${WORK}/m.csv --thresholds ${WORK}/t-bad.csv)
