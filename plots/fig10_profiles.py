@@ -6,20 +6,15 @@ usage: plots/fig10_profiles.py results/fig8-altitude.csv OUT_DIR [--survplan bui
 The trajectory of each best solution is exported by `survplan evaluate --trajectory` (the project's own velocity
 profile, the one the verifier checks) from a copy of the solution file.
 """
-import argparse
 import os
 import shutil
 import subprocess
 import tempfile
 
-import matplotlib
-
-matplotlib.use("Agg")
+import sweep_data as sd  # noqa: I001  (sets the file backend first)
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib.collections import LineCollection  # noqa: E402
-
-import sweep_data as sd  # noqa: E402
 
 
 def trajectory(survplan, solution_file, work):
@@ -32,13 +27,21 @@ def trajectory(survplan, solution_file, work):
     return sd.read_trajectory(out)
 
 
+def profile(ax, t, horizontal, vertical, limit_h, limit_v, symbol, label):
+    """Horizontal and vertical magnitudes over time, each with its limit dashed."""
+    for values, limit, name, colour in ((horizontal, limit_h, "horizontal", "tab:blue"),
+                                        (vertical, limit_v, "vertical", "tab:orange")):
+        ax.plot(t, values, label=f"{name} |{symbol}|", color=colour)
+        ax.axhline(limit, color=colour, ls="--", lw=0.8)
+    ax.set_ylabel(label)
+    ax.legend(fontsize=8, loc="lower right")
+
+
 def main():
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("results")
-    ap.add_argument("out_dir")
-    ap.add_argument("--survplan", default="build/release/app/survplan")
-    ap.add_argument("--n", type=float, default=22)
-    a = ap.parse_args()
+    a = sd.arguments(__doc__, lambda p: (
+        p.add_argument("--survplan", default="build/release/app/survplan"),
+        p.add_argument("--n", type=float, default=22),
+    ))
     rows = [r for r in sd.read_results(a.results) if r["n"] == a.n]
     ranges = sorted({(r["altitude_lo"], r["altitude_hi"]) for r in rows})
     shown = [ranges[0], ranges[-1]]
@@ -63,23 +66,11 @@ def main():
             ax.set_title(f"{row['instance']}, altitude [{rg[0]:g}, {rg[1]:g}] m, δ = {row['delta']:g} m: "
                          f"TTE {row['tte_s']:.1f} s", fontsize=9)
             t = tr["t"]
-            v_h = np.hypot(tr["vx"], tr["vy"])
-            a_h = np.hypot(tr["ax"], tr["ay"])
-            ax = axes[1][j]
-            ax.plot(t, v_h, label="horizontal |v|", color="tab:blue")
-            ax.plot(t, np.abs(tr["vz"]), label="vertical |v|", color="tab:orange")
-            ax.axhline(limits["v_horiz"], color="tab:blue", ls="--", lw=0.8)
-            ax.axhline(limits["v_vert"], color="tab:orange", ls="--", lw=0.8)
-            ax.set_ylabel("speed [m/s]")
-            ax.legend(fontsize=8, loc="lower right")
-            ax = axes[2][j]
-            ax.plot(t, a_h, label="horizontal |a|", color="tab:blue")
-            ax.plot(t, np.abs(tr["az"]), label="vertical |a|", color="tab:orange")
-            ax.axhline(limits["a_horiz"], color="tab:blue", ls="--", lw=0.8)
-            ax.axhline(limits["a_vert"], color="tab:orange", ls="--", lw=0.8)
-            ax.set_ylabel("acceleration [m/s²]")
-            ax.set_xlabel("time [s]")
-            ax.legend(fontsize=8, loc="lower right")
+            profile(axes[1][j], t, np.hypot(tr["vx"], tr["vy"]), np.abs(tr["vz"]), limits["v_horiz"],
+                    limits["v_vert"], "v", "speed [m/s]")
+            profile(axes[2][j], t, np.hypot(tr["ax"], tr["ay"]), np.abs(tr["az"]), limits["a_horiz"],
+                    limits["a_vert"], "a", "acceleration [m/s²]")
+            axes[2][j].set_xlabel("time [s]")
     sd.save(fig, a.out_dir, "fig10-profiles")
 
 

@@ -3,21 +3,12 @@
 
 usage: plots/fig5_rho.py results/fig5-rho.csv OUT_DIR
 """
-import argparse
-
-import matplotlib
-
-matplotlib.use("Agg")
+import sweep_data as sd  # noqa: I001  (sets the file backend first)
 import matplotlib.pyplot as plt  # noqa: E402
-
-import sweep_data as sd  # noqa: E402
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("results")
-    ap.add_argument("out_dir")
-    a = ap.parse_args()
+    a = sd.arguments(__doc__)
     rows = sd.feasible(sd.read_results(a.results))
     fig, ax = plt.subplots(figsize=(6.4, 4.2))
     rhos = sorted({r["rho"] for r in rows if r["rho"] is not None})

@@ -3,21 +3,12 @@
 
 usage: plots/fig6_delta.py results/fig6-delta.csv OUT_DIR
 """
-import argparse
-
-import matplotlib
-
-matplotlib.use("Agg")
+import sweep_data as sd  # noqa: I001  (sets the file backend first)
 import matplotlib.pyplot as plt  # noqa: E402
-
-import sweep_data as sd  # noqa: E402
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("results")
-    ap.add_argument("out_dir")
-    a = ap.parse_args()
+    a = sd.arguments(__doc__)
     rows = sd.feasible(sd.read_results(a.results))
     fig, (tte_ax, cpu_ax) = plt.subplots(1, 2, figsize=(11, 4.2))
     for (config,), group in sd.group(rows, "config").items():

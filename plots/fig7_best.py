@@ -4,23 +4,15 @@
 usage: plots/fig7_best.py results/fig6-delta.csv OUT_DIR [--deltas 2.5 5]
 Reads the CSV and the solution files its rows point to.
 """
-import argparse
-
-import matplotlib
-
-matplotlib.use("Agg")
+import sweep_data as sd  # noqa: I001  (sets the file backend first)
 import matplotlib.pyplot as plt  # noqa: E402
-
-import sweep_data as sd  # noqa: E402
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("results")
-    ap.add_argument("out_dir")
-    ap.add_argument("--deltas", type=float, nargs="+", default=[2.5, 5.0])
-    ap.add_argument("--config", default="som-bezier")
-    a = ap.parse_args()
+    a = sd.arguments(__doc__, lambda p: (
+        p.add_argument("--deltas", type=float, nargs="+", default=[2.5, 5.0]),
+        p.add_argument("--config", default="som-bezier"),
+    ))
     rows = [r for r in sd.read_results(a.results) if r["config"] == a.config]
     fig, axes = plt.subplots(1, len(a.deltas), figsize=(6 * len(a.deltas), 4.3))
     for ax, delta, letter in zip(axes, a.deltas, "abcdef"):

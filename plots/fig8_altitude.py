@@ -3,21 +3,12 @@
 
 usage: plots/fig8_altitude.py results/fig8-altitude.csv OUT_DIR
 """
-import argparse
-
-import matplotlib
-
-matplotlib.use("Agg")
+import sweep_data as sd  # noqa: I001  (sets the file backend first)
 import matplotlib.pyplot as plt  # noqa: E402
-
-import sweep_data as sd  # noqa: E402
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("results")
-    ap.add_argument("out_dir")
-    a = ap.parse_args()
+    a = sd.arguments(__doc__)
     rows = sd.feasible(sd.read_results(a.results))
     ranges = sorted({(r["altitude_lo"], r["altitude_hi"]) for r in rows})
     labels = [f"[{lo:g}, {hi:g}]" for lo, hi in ranges]

@@ -4,23 +4,15 @@ above and coloured by altitude (green low, red high).
 
 usage: plots/fig9_best3d.py results/fig8-altitude.csv OUT_DIR
 """
-import argparse
-
-import matplotlib
-
-matplotlib.use("Agg")
+import sweep_data as sd  # noqa: I001  (sets the file backend first)
 import matplotlib.pyplot as plt  # noqa: E402
+
 import numpy as np  # noqa: E402
 from matplotlib.collections import LineCollection  # noqa: E402
 
-import sweep_data as sd  # noqa: E402
-
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("results")
-    ap.add_argument("out_dir")
-    a = ap.parse_args()
+    a = sd.arguments(__doc__)
     rows = sd.read_results(a.results)
     ranges = sorted({(r["altitude_lo"], r["altitude_hi"]) for r in rows})
     shown = [ranges[0], ranges[-1]]

@@ -1,5 +1,6 @@
 """What the figure scripts share: reading sweep CSVs (results/README.md), solution files and trajectories,
 sampling a solution's path, and saving a figure as PNG and PDF. Only the standard library, numpy, matplotlib."""
+import argparse
 import csv
 import json
 import math
@@ -7,7 +8,10 @@ import os
 import statistics
 import sys
 
-import numpy as np
+import matplotlib
+
+matplotlib.use("Agg")  # files only; before any script imports pyplot
+import numpy as np  # noqa: E402
 
 NUMERIC = ("n", "rho", "delta", "altitude_lo", "altitude_hi", "time_limit_s", "trial", "seed", "tte_s",
            "length_m", "cpu_s", "wall_s", "epochs", "tte_evaluations")
@@ -21,6 +25,16 @@ STYLE = {
     "memetic-10s": ("tab:purple", "D", "Memetic (10 s)"),
     "memetic-100s": ("tab:brown", "P", "Memetic (100 s)"),
 }
+
+
+def arguments(doc, extra=None):
+    """The command line of a figure script: RESULTS.csv OUT_DIR, and what `extra(parser)` adds."""
+    ap = argparse.ArgumentParser(description=doc.splitlines()[0])
+    ap.add_argument("results")
+    ap.add_argument("out_dir")
+    if extra:
+        extra(ap)
+    return ap.parse_args()
 
 
 def style(config):

@@ -46,7 +46,7 @@ def main():
         solution = json.load(f)
     with open(a.trajectory) as f:
         data = np.array([[float(v) for v in row] for row in list(csv.reader(f))[1:]])
-    t, x, y = data[:, 0], data[:, 1], data[:, 2]
+    x, y = data[:, 1], data[:, 2]
     speed = np.hypot(data[:, 4], data[:, 5])
 
     fig, ax = plt.subplots(figsize=(7, 4.6))
