@@ -6,6 +6,7 @@
 #include <cmath>
 #include <fstream>
 #include <map>
+#include <tuple>
 
 #include "survplan/core/error.hpp"
 
@@ -55,6 +56,15 @@ std::vector<SettingSummary> summarise(const std::vector<ResultRow>& rows) {
     std::sort(c.begin(), c.end());
     out[i].median_cpu_s = c.size() % 2 ? c[c.size() / 2] : 0.5 * (c[c.size() / 2 - 1] + c[c.size() / 2]);
   }
+  // Rows arrive in order of completion; the table goes by instance, delta and rho (as numbers), and keeps the
+  // configurations in the order they first appear.
+  std::map<std::string, std::size_t> config_rank;
+  for (const auto& s : out) config_rank.emplace(s.config, config_rank.size());
+  const auto number = [](const std::string& v) { return v.empty() ? -1.0 : std::stod(v); };
+  std::stable_sort(out.begin(), out.end(), [&](const SettingSummary& a, const SettingSummary& b) {
+    return std::make_tuple(a.instance, number(a.delta), number(a.rho), config_rank[a.config]) <
+           std::make_tuple(b.instance, number(b.delta), number(b.rho), config_rank[b.config]);
+  });
   return out;
 }
 

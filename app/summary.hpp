@@ -14,7 +14,7 @@ struct SettingSummary {
   double mean_tte_s = 0.0, best_tte_s = 0.0, mean_length_m = 0.0, median_cpu_s = 0.0;  ///< over feasible trials
 };
 
-/// In order of first appearance.
+/// Sorted by instance, delta and rho; configurations in order of first appearance.
 std::vector<SettingSummary> summarise(const std::vector<ResultRow>& rows);
 std::string format_summary(const std::vector<SettingSummary>& settings);
 

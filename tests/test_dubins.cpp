@@ -83,6 +83,33 @@ TEST(Dubins, SegmentsReachTheGoalContinuouslyAndSmoothly) {
   }
 }
 
+TEST(Dubins, EveryWordEndsExactlyOnTheGoal) {
+  // Large radii against short distances (the Fig. 5 sweep: rho 12.5 m among locations 5-10 m apart) give long
+  // words; OMPL's lengths then miss the goal by up to a few 1e-5 m, more than the verifier's gap tolerance.
+  std::mt19937_64 rng(12);
+  std::uniform_real_distribution<double> xy(-12, 12), heading(-M_PI, M_PI);
+  double worst = 0.0;
+  for (int k = 0; k < 20000; ++k) {
+    const double rho = k % 2 ? 12.5 : 5.0;
+    const DubinsGeometry g(rho);
+    const Pose2 a{xy(rng), xy(rng), heading(rng)}, b{xy(rng), xy(rng), heading(rng)};
+    const auto segs = g.segments(a, b, 5.0, 5.0);
+    const Vec3 end = end_point(segs.back());
+    worst = std::max(worst, std::hypot(end.x() - b.x, end.y() - b.y));
+    for (std::size_t i = 0; i + 1 < segs.size(); ++i)
+      ASSERT_LT((end_point(segs[i]) - start_point(segs[i + 1])).norm(), 1e-9) << k;
+  }
+  EXPECT_LT(worst, 1e-9);
+  // Nearly opposite headings: OMPL 1.5.2's word for this pair ended 7.4e-6 m from the goal (found by a search of
+  // 3 million pairs; a memetic run at rho 12.5 met one with 2.1e-5 m, which the verifier rejected as a gap).
+  const DubinsGeometry g(12.5);
+  const Pose2 a{2.0395402369870332, 1.119158644745486, -2.028987455061614};
+  const Pose2 b{-5.2003820042601987, -13.560406387440851, 1.112605102910432};
+  const Vec3 end = end_point(g.segments(a, b, 5.0, 5.0).back());
+  EXPECT_LT(std::hypot(end.x() - b.x, end.y() - b.y), 1e-9);
+  EXPECT_GT(pose_error(DubinsGeometry::end_pose(a, g.word(a, b), 12.5), b), 1e-6) << "OMPL has been fixed?";
+}
+
 TEST(Dubins, RejectsABadRadius) {
   EXPECT_THROW(DubinsGeometry(0.0), InputError);
   EXPECT_THROW(DubinsGeometry(-1.0), InputError);

@@ -1,5 +1,7 @@
 #include "survplan/baselines/dubins.hpp"
 
+#include <Eigen/Dense>
+
 #include <cmath>
 
 #include <fmt/format.h>
@@ -92,6 +94,32 @@ bool ompl_would_assert(const Pose2& a, const Pose2& b, double rho) {
   return bad;
 }
 
+// OMPL's lengths can miss the goal by several 1e-6 rho (near-antiparallel headings, for example): a few
+// Gauss-Newton steps on the word's non-zero lengths put its end on the goal to rounding.
+void land_on_goal(const Pose2& from, const Pose2& to, double rho, DubinsWord& w) {
+  auto residual = [&](const DubinsWord& x) {
+    const Pose2 e = DubinsGeometry::end_pose(from, x, rho);
+    return Eigen::Vector3d(e.x - to.x, e.y - to.y, rho * std::remainder(e.heading - to.heading, kTwoPi));
+  };
+  Eigen::Vector3d r = residual(w);
+  for (int iteration = 0; iteration < 4 && r.norm() > 1e-12 * std::max(1.0, rho); ++iteration) {
+    Eigen::Matrix3d jacobian = Eigen::Matrix3d::Zero();
+    for (int i = 0; i < 3; ++i) {
+      if (w.lengths[i] <= 0.0) continue;  // a part the word does not have stays absent
+      DubinsWord moved = w;
+      const double h = 1e-7 * std::max(1.0, rho);
+      moved.lengths[i] += h;
+      jacobian.col(i) = (residual(moved) - r) / h;
+    }
+    const Eigen::Vector3d step = jacobian.completeOrthogonalDecomposition().solve(-r);
+    DubinsWord next = w;
+    for (int i = 0; i < 3; ++i) next.lengths[i] = std::max(0.0, w.lengths[i] + step[i]);
+    const Eigen::Vector3d rn = residual(next);
+    if (!(rn.norm() < r.norm())) break;
+    w = next, r = rn;
+  }
+}
+
 }  // namespace
 
 DubinsWord DubinsGeometry::word(const Pose2& a, const Pose2& b) const {
@@ -138,7 +166,10 @@ Pose2 DubinsGeometry::end_pose(const Pose2& a, const DubinsWord& w, double rho) 
 }
 
 std::vector<Segment> DubinsGeometry::segments(const Pose2& a, const Pose2& b, double z0, double z1) const {
-  const DubinsWord w = word(a, b);
+  DubinsWord w = word(a, b);
+  // Geometry must meet the goal exactly; lengths alone (word(), length()) need not, and stay as fast as OMPL.
+  const Pose2 from{a.x, a.y, w.start_heading}, to{b.x, b.y, b.heading + (w.start_heading - a.heading)};
+  land_on_goal(from, to, rho_, w);
   const double total = w.length();
   std::vector<Segment> out;
   Pose2 p{a.x, a.y, w.start_heading};
