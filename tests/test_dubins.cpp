@@ -100,13 +100,22 @@ TEST(Dubins, EveryWordEndsExactlyOnTheGoal) {
       ASSERT_LT((end_point(segs[i]) - start_point(segs[i + 1])).norm(), 1e-9) << k;
   }
   EXPECT_LT(worst, 1e-9);
-  // Nearly opposite headings: OMPL 1.5.2's word for this pair ended 7.4e-6 m from the goal (found by a search of
-  // 3 million pairs; a memetic run at rho 12.5 met one with 2.1e-5 m, which the verifier rejected as a gap).
+  // Cases found by a search of millions of adversarial pairs at rho = 12.5 m (a 100-s memetic run of Fig. 5 met one
+  // with 2.1e-5 m, which the verifier rejected as a gap): near-opposite headings (OMPL's word ends 7.4e-6 m off),
+  // a goal 1.8e-6 m outside the turning circle (a pure arc 2.4e-5 m short), a final arc of 7.6e-6 m.
   const DubinsGeometry g(12.5);
-  const Pose2 a{2.0395402369870332, 1.119158644745486, -2.028987455061614};
-  const Pose2 b{-5.2003820042601987, -13.560406387440851, 1.112605102910432};
-  const Vec3 end = end_point(g.segments(a, b, 5.0, 5.0).back());
-  EXPECT_LT(std::hypot(end.x() - b.x, end.y() - b.y), 1e-9);
+  const std::vector<std::pair<Pose2, Pose2>> cases{
+      {{2.0395402369870332, 1.119158644745486, -2.028987455061614},
+       {-5.2003820042601987, -13.560406387440851, 1.112605102910432}},
+      {{10.411747375094567, 13.35557384106481, 2.8850952638503804},
+       {18.507426620192089, 36.935725617944335, -0.40493445018740182}},
+      {{-11.976342167543869, 7.6755719077014426, -3.1398163855462742},
+       {-8.7690255758837701, 32.251159042970002, -6.5445079237430948}}};
+  for (const auto& [from, to] : cases) {
+    const Vec3 end = end_point(g.segments(from, to, 5.0, 5.0).back());
+    EXPECT_LT(std::hypot(end.x() - to.x, end.y() - to.y), 1e-9);
+  }
+  const Pose2 a = cases[0].first, b = cases[0].second;
   EXPECT_GT(pose_error(DubinsGeometry::end_pose(a, g.word(a, b), 12.5), b), 1e-6) << "OMPL has been fixed?";
 }
 

@@ -1,7 +1,5 @@
 #include "survplan/baselines/dubins.hpp"
 
-#include <Eigen/Dense>
-
 #include <cmath>
 
 #include <fmt/format.h>
@@ -94,30 +92,25 @@ bool ompl_would_assert(const Pose2& a, const Pose2& b, double rho) {
   return bad;
 }
 
-// OMPL's lengths can miss the goal by several 1e-6 rho (near-antiparallel headings, for example): a few
-// Gauss-Newton steps on the word's non-zero lengths put its end on the goal to rounding.
-void land_on_goal(const Pose2& from, const Pose2& to, double rho, DubinsWord& w) {
-  auto residual = [&](const DubinsWord& x) {
-    const Pose2 e = DubinsGeometry::end_pose(from, x, rho);
-    return Eigen::Vector3d(e.x - to.x, e.y - to.y, rho * std::remainder(e.heading - to.heading, kTwoPi));
-  };
-  Eigen::Vector3d r = residual(w);
-  for (int iteration = 0; iteration < 4 && r.norm() > 1e-12 * std::max(1.0, rho); ++iteration) {
-    Eigen::Matrix3d jacobian = Eigen::Matrix3d::Zero();
-    for (int i = 0; i < 3; ++i) {
-      if (w.lengths[i] <= 0.0) continue;  // a part the word does not have stays absent
-      DubinsWord moved = w;
-      const double h = 1e-7 * std::max(1.0, rho);
-      moved.lengths[i] += h;
-      jacobian.col(i) = (residual(moved) - r) / h;
-    }
-    const Eigen::Vector3d step = jacobian.completeOrthogonalDecomposition().solve(-r);
-    DubinsWord next = w;
-    for (int i = 0; i < 3; ++i) next.lengths[i] = std::max(0.0, w.lengths[i] + step[i]);
-    const Eigen::Vector3d rn = residual(next);
-    if (!(rn.norm() < r.norm())) break;
-    w = next, r = rn;
-  }
+// OMPL 1.5.2's lengths can miss the goal by a few 1e-6 rho (near-opposite headings; a goal a hair outside the
+// turning circle, answered with a pure arc). The circle through the arc's start, tangent to it there, that passes
+// through `goal` ends it on the goal exactly, with a radius within a relative 1e-5 of rho for such errors.
+void end_arc_on(ArcSegment& arc, const Vec2& goal) {
+  const double side = arc.sweep >= 0.0 ? 1.0 : -1.0;
+  const Vec2 p = arc.center + arc.radius * Vec2(std::cos(arc.start_angle), std::sin(arc.start_angle));
+  const Vec2 inward = (arc.center - p) / arc.radius;  // towards the centre, perpendicular to the start tangent
+  const Vec2 d = goal - p;
+  const double along = d.dot(inward);
+  if (!(along > 0.0)) return;
+  const double r = d.squaredNorm() / (2.0 * along);
+  if (!(std::abs(r / arc.radius - 1.0) < 1e-4)) return;  // not a rounding error: leave it to the verifier
+  const Vec2 c = p + r * inward;
+  const double start = std::atan2(p.y() - c.y(), p.x() - c.x());
+  double sweep = std::atan2(goal.y() - c.y(), goal.x() - c.x()) - start;
+  sweep = arc.sweep + std::remainder(sweep - arc.sweep, kTwoPi);  // the same turn, give or take rounding
+  // The arc's end heading moves by the change of its sweep: keep it far below the profile's 2e-5 rad corner tolerance.
+  if (side * sweep < 0.0 || std::abs(sweep - arc.sweep) > 1e-5) return;
+  arc.center = c, arc.radius = r, arc.start_angle = start, arc.sweep = sweep;
 }
 
 }  // namespace
@@ -166,10 +159,7 @@ Pose2 DubinsGeometry::end_pose(const Pose2& a, const DubinsWord& w, double rho) 
 }
 
 std::vector<Segment> DubinsGeometry::segments(const Pose2& a, const Pose2& b, double z0, double z1) const {
-  DubinsWord w = word(a, b);
-  // Geometry must meet the goal exactly; lengths alone (word(), length()) need not, and stay as fast as OMPL.
-  const Pose2 from{a.x, a.y, w.start_heading}, to{b.x, b.y, b.heading + (w.start_heading - a.heading)};
-  land_on_goal(from, to, rho_, w);
+  const DubinsWord w = word(a, b);
   const double total = w.length();
   std::vector<Segment> out;
   Pose2 p{a.x, a.y, w.start_heading};
@@ -199,8 +189,22 @@ std::vector<Segment> DubinsGeometry::segments(const Pose2& a, const Pose2& b, do
     p = q;
     done += l;
   }
-  // OMPL's lengths meet the goal to about 1e-6 rho; a final line ends exactly on it.
-  if (auto* line = out.empty() ? nullptr : std::get_if<LineSegment>(&out.back())) line->to = Vec3(b.x, b.y, z1);
+  // The path ends exactly on the goal. The last part of at least 1 m (or the first part) absorbs the error: a line
+  // by moving its end, an arc by fitting its circle; the short parts after it (OMPL's rounding can leave a final
+  // turn of a few micrometres) move along with its end.
+  if (out.empty()) return out;  // a == b
+  std::size_t j = out.size() - 1;
+  while (j > 0 && survplan::length(out[j]) < 1.0) --j;
+  const Vec3 shift_from = end_point(out[j]);
+  const Vec3 after = end_point(out.back()) - shift_from;  // what the parts after j add
+  const Vec2 target(b.x - after.x(), b.y - after.y());
+  if (auto* line = std::get_if<LineSegment>(&out[j])) line->to = Vec3(target.x(), target.y(), line->to.z());
+  if (auto* arc = std::get_if<ArcSegment>(&out[j])) end_arc_on(*arc, target);
+  const Vec3 moved = end_point(out[j]) - shift_from;
+  for (std::size_t k = j + 1; k < out.size(); ++k) {
+    if (auto* line = std::get_if<LineSegment>(&out[k])) line->from += moved, line->to += moved;
+    if (auto* arc = std::get_if<ArcSegment>(&out[k])) arc->center += moved.head<2>();
+  }
   return out;
 }
 
