@@ -102,7 +102,8 @@ TEST(Dubins, EveryWordEndsExactlyOnTheGoal) {
   EXPECT_LT(worst, 1e-9);
   // Cases found by a search of millions of adversarial pairs at rho = 12.5 m (a 100-s memetic run of Fig. 5 met one
   // with 2.1e-5 m, which the verifier rejected as a gap): near-opposite headings (OMPL's word ends 7.4e-6 m off),
-  // a goal 1.8e-6 m outside the turning circle (a pure arc 2.4e-5 m short), a final arc of 7.6e-6 m.
+  // a goal 1.8e-6 m outside the turning circle (a pure arc 2.4e-5 m short), a final arc of 7.6e-6 m, and the leg
+  // of that memetic tour.
   const DubinsGeometry g(12.5);
   const std::vector<std::pair<Pose2, Pose2>> cases{
       {{2.0395402369870332, 1.119158644745486, -2.028987455061614},
@@ -110,7 +111,9 @@ TEST(Dubins, EveryWordEndsExactlyOnTheGoal) {
       {{10.411747375094567, 13.35557384106481, 2.8850952638503804},
        {18.507426620192089, 36.935725617944335, -0.40493445018740182}},
       {{-11.976342167543869, 7.6755719077014426, -3.1398163855462742},
-       {-8.7690255758837701, 32.251159042970002, -6.5445079237430948}}};
+       {-8.7690255758837701, 32.251159042970002, -6.5445079237430948}},
+      // The memetic run's leg: a long left arc, then 1.9 m of right turn that ended 2.1e-5 m beside the goal.
+      {{27.5, 47.0, -0.09862501576311844 + M_PI / 2}, {10.0, 36.5, 0.8677338877683214 - M_PI / 2}}};
   for (const auto& [from, to] : cases) {
     const Vec3 end = end_point(g.segments(from, to, 5.0, 5.0).back());
     EXPECT_LT(std::hypot(end.x() - to.x, end.y() - to.y), 1e-9);

@@ -1,5 +1,6 @@
 #include "survplan/baselines/dubins.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include <fmt/format.h>
@@ -189,21 +190,28 @@ std::vector<Segment> DubinsGeometry::segments(const Pose2& a, const Pose2& b, do
     p = q;
     done += l;
   }
-  // The path ends exactly on the goal. The last part of at least 1 m (or the first part) absorbs the error: a line
-  // by moving its end, an arc by fitting its circle; the short parts after it (OMPL's rounding can leave a final
-  // turn of a few micrometres) move along with its end.
+  // The path ends exactly on the goal: one part absorbs the error - a line by moving its end, an arc by fitting its
+  // circle - and the parts after it move along rigidly. The longest part goes first; an arc that cannot take the
+  // error within its bounds (a short arc asked to move sideways) leaves it to the next.
   if (out.empty()) return out;  // a == b
-  std::size_t j = out.size() - 1;
-  while (j > 0 && survplan::length(out[j]) < 1.0) --j;
-  const Vec3 shift_from = end_point(out[j]);
-  const Vec3 after = end_point(out.back()) - shift_from;  // what the parts after j add
-  const Vec2 target(b.x - after.x(), b.y - after.y());
-  if (auto* line = std::get_if<LineSegment>(&out[j])) line->to = Vec3(target.x(), target.y(), line->to.z());
-  if (auto* arc = std::get_if<ArcSegment>(&out[j])) end_arc_on(*arc, target);
-  const Vec3 moved = end_point(out[j]) - shift_from;
-  for (std::size_t k = j + 1; k < out.size(); ++k) {
-    if (auto* line = std::get_if<LineSegment>(&out[k])) line->from += moved, line->to += moved;
-    if (auto* arc = std::get_if<ArcSegment>(&out[k])) arc->center += moved.head<2>();
+  std::vector<std::size_t> parts(out.size());
+  for (std::size_t k = 0; k < parts.size(); ++k) parts[k] = k;
+  std::sort(parts.begin(), parts.end(), [&](std::size_t x, std::size_t y) {
+    return survplan::length(out[x]) > survplan::length(out[y]);
+  });
+  const Vec2 goal(b.x, b.y);
+  for (const std::size_t j : parts) {
+    const Vec3 end = end_point(out.back());
+    if (std::hypot(end.x() - goal.x(), end.y() - goal.y()) < 1e-12 * std::max(1.0, rho_)) break;
+    const Vec3 before = end_point(out[j]);
+    const Vec2 target = goal - (end - before).head<2>();  // where part j must end for the path to end on the goal
+    if (auto* line = std::get_if<LineSegment>(&out[j])) line->to = Vec3(target.x(), target.y(), line->to.z());
+    if (auto* arc = std::get_if<ArcSegment>(&out[j])) end_arc_on(*arc, target);
+    const Vec3 moved = end_point(out[j]) - before;
+    for (std::size_t k = j + 1; k < out.size(); ++k) {
+      if (auto* line = std::get_if<LineSegment>(&out[k])) line->from += moved, line->to += moved;
+      if (auto* arc = std::get_if<ArcSegment>(&out[k])) arc->center += moved.head<2>();
+    }
   }
   return out;
 }
