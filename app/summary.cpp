@@ -9,6 +9,7 @@
 #include <tuple>
 
 #include "survplan/core/error.hpp"
+#include "survplan/solvers/solver.hpp"
 
 namespace survplan::app {
 namespace {
@@ -28,7 +29,7 @@ std::vector<SettingSummary> summarise(const std::vector<ResultRow>& rows) {
     const auto key = setting_key(r.at("instance"), r.at("config"), r.at("rho"), r.at("delta"));
     auto [it, added] = index.emplace(key, out.size());
     if (added) {
-      out.push_back({r.at("instance"), r.at("config"), r.at("rho"), r.at("delta")});
+      out.push_back({r.at("instance"), r.at("solver"), r.at("config"), r.at("rho"), r.at("delta")});
       tte.emplace_back();
       length.emplace_back();
       cpu.emplace_back();
@@ -56,14 +57,16 @@ std::vector<SettingSummary> summarise(const std::vector<ResultRow>& rows) {
     std::sort(c.begin(), c.end());
     out[i].median_cpu_s = c.size() % 2 ? c[c.size() / 2] : 0.5 * (c[c.size() / 2 - 1] + c[c.size() / 2]);
   }
-  // Rows arrive in order of completion; the table goes by instance, delta and rho (as numbers), and keeps the
-  // configurations in the order they first appear.
-  std::map<std::string, std::size_t> config_rank;
-  for (const auto& s : out) config_rank.emplace(s.config, config_rank.size());
+  // Rows arrive in order of completion; the table goes by instance, delta and rho (as numbers), then solver in the
+  // registry's order (som-bezier first), then configuration label: the same table however the trials interleaved.
+  const auto names = solver_names();
+  const auto rank = [&](const SettingSummary& x) {
+    return static_cast<std::size_t>(std::find(names.begin(), names.end(), x.solver) - names.begin());
+  };
   const auto number = [](const std::string& v) { return v.empty() ? -1.0 : std::stod(v); };
   std::stable_sort(out.begin(), out.end(), [&](const SettingSummary& a, const SettingSummary& b) {
-    return std::make_tuple(a.instance, number(a.delta), number(a.rho), config_rank[a.config]) <
-           std::make_tuple(b.instance, number(b.delta), number(b.rho), config_rank[b.config]);
+    return std::make_tuple(a.instance, number(a.delta), number(a.rho), rank(a), a.config) <
+           std::make_tuple(b.instance, number(b.delta), number(b.rho), rank(b), b.config);
   });
   return out;
 }

@@ -9,12 +9,12 @@ namespace survplan::app {
 
 /// The trials of one setting: instance, solver configuration, rho, delta.
 struct SettingSummary {
-  std::string instance, config, rho, delta;
+  std::string instance, solver, config, rho, delta;
   std::size_t trials = 0, feasible = 0, errors = 0;
   double mean_tte_s = 0.0, best_tte_s = 0.0, mean_length_m = 0.0, median_cpu_s = 0.0;  ///< over feasible trials
 };
 
-/// Sorted by instance, delta and rho; configurations in order of first appearance.
+/// Sorted by instance, delta and rho (as numbers), solver (registry order) and configuration label.
 std::vector<SettingSummary> summarise(const std::vector<ResultRow>& rows);
 std::string format_summary(const std::vector<SettingSummary>& settings);
 

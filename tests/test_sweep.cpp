@@ -325,20 +325,25 @@ TEST(Summary, ThresholdsCatchASlowerMeanAnInfeasibleTrialAndAMissingSetting) {
   EXPECT_NE(own[0].find("not feasible"), std::string::npos);
 }
 
-TEST(Summary, SettingsGoByDeltaAndRhoAsNumbers) {
-  auto row = [](const std::string& config, const std::string& rho, const std::string& delta) {
+TEST(Summary, TheTableIsTheSameHoweverTheTrialsInterleaved) {
+  auto row = [](const std::string& solver, const std::string& config, const std::string& rho,
+                const std::string& delta) {
     ResultRow r;
     for (const auto& c : result_columns()) r.emplace(c, "1");
-    r["instance"] = "p", r["config"] = config, r["rho"] = rho, r["delta"] = delta, r["feasible"] = "true";
+    r["instance"] = "p", r["solver"] = solver, r["config"] = config, r["rho"] = rho, r["delta"] = delta;
+    r["feasible"] = "true";
     return r;
   };
-  // In order of completion, as a parallel sweep writes them.
-  const auto s = summarise({row("lio", "12.5", "5"), row("som-bezier", "", "5"), row("lio", "5", "0.5"),
-                            row("lio", "5", "5"), row("som-bezier", "", "0.5")});
+  // In order of completion, as a parallel sweep writes them: deltas and rhos sort as numbers, solvers by the
+  // registry (som-bezier first), configurations of one solver by label.
+  const auto s = summarise({row("memetic", "memetic-2s", "5", "5"), row("lio", "lio", "12.5", "5"),
+                            row("som-bezier", "som-bezier", "", "5"), row("lio", "lio", "5", "0.5"),
+                            row("memetic", "memetic-10s", "5", "5"), row("lio", "lio", "5", "5"),
+                            row("som-bezier", "som-bezier", "", "0.5")});
   std::vector<std::string> order;
   for (const auto& x : s) order.push_back(x.config + "/" + x.rho + "/" + x.delta);
   EXPECT_EQ(order, (std::vector<std::string>{"som-bezier//0.5", "lio/5/0.5", "som-bezier//5", "lio/5/5",
-                                             "lio/12.5/5"}));
+                                             "memetic-10s/5/5", "memetic-2s/5/5", "lio/12.5/5"}));
 }
 
 TEST(OmplLog, OneLogPerGridPointWithTheReferenceInEveryRho) {
