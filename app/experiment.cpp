@@ -172,10 +172,12 @@ void read_solvers(const Reader& r, const json& list, bool grid_has_rho, Experime
     if (s.uses_rho && grid_has_rho && s.params.count("rho"))
       r.fail(field + ".params.rho", "rho is swept by grid.rho; set it in one place");
     try {
-      Parameters check(s.solver, specs, s.params);
+      const Parameters check(s.solver, specs, s.params);
+      if (s.uses_rho && !grid_has_rho) s.rho = check.number("rho");
     } catch (const InputError& err) {
       r.fail(field + ".params", err.what());
     }
+    if (s.rho && !(*s.rho > 0.0)) r.fail(field + ".params.rho", fmt::format("expected a positive number, got {}", *s.rho));
     for (const auto& limit : limits) {
       ExperimentSolver c = s;
       c.time_limit_s = limit;
@@ -248,22 +250,8 @@ std::vector<Trial> expand_trials(const Experiment& e) {
   for (const auto& inst : e.instances)
     for (double delta : e.delta)
       for (const auto& s : e.solvers) {
-        std::vector<std::optional<double>> rhos{std::nullopt};
-        if (s.uses_rho) {
-          rhos.clear();
-          if (!e.rho.empty()) {
-            for (double rho : e.rho) rhos.emplace_back(rho);
-          } else {
-            // The solver's own rho (its parameter or its default), so the row says what was flown.
-            const auto it = s.params.find("rho");
-            if (it != s.params.end()) {
-              rhos.emplace_back(std::stod(it->second));
-            } else {
-              for (const auto& p : make_solver(s.solver)->parameters())
-                if (p.name == "rho") rhos.emplace_back(std::stod(p.default_value));
-            }
-          }
-        }
+        std::vector<std::optional<double>> rhos{s.rho};
+        if (s.uses_rho && !e.rho.empty()) rhos.assign(e.rho.begin(), e.rho.end());
         for (const auto& rho : rhos)
           for (int t = 1; t <= s.trials.value_or(inst.trials); ++t) {
             Trial trial;

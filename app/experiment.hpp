@@ -25,6 +25,7 @@ struct ExperimentSolver {
   std::map<std::string, std::string> params;
   std::optional<double> time_limit_s;
   bool uses_rho = false;  ///< the solver has a `rho` parameter, so the grid's rho applies to it
+  std::optional<double> rho;  ///< without grid.rho: the rho it runs at (its parameter or default), for the rows
   bool keep_solutions = false;
   std::optional<int> trials;  ///< overrides the instances' trials (e.g. fewer runs of a long time limit)
 };

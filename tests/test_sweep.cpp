@@ -92,6 +92,9 @@ TEST(Experiment, ErrorsNameTheFileAndTheField) {
                 .find("nowhere.txt"),
             std::string::npos);
   EXPECT_NE(error_of("{not json").find("exp.json: not valid JSON"), std::string::npos);
+  EXPECT_NE(error_of(minimal("").replace(minimal("").find("\"aa\""), 4, R"({"solver": "aa", "params": {"rho": "wide"}})"))
+                .find("'solvers[0].params': aa: parameter rho='wide' is not a finite number"),
+            std::string::npos);
 }
 
 TEST(Experiment, RhoAppliesOnlyToSolversThatHaveIt) {
