@@ -24,6 +24,11 @@ const std::vector<std::string>& key_columns() {
   return columns;
 }
 
+const std::vector<std::string>& machine_columns() {
+  static const std::vector<std::string> columns{"cpu_s", "wall_s", "host"};
+  return columns;
+}
+
 namespace {
 
 std::string quoted(const std::string& field) {

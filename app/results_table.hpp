@@ -11,6 +11,10 @@ const std::vector<std::string>& result_columns();
 /// The columns that identify a trial: a resumed sweep skips a trial whose key is already in the file.
 const std::vector<std::string>& key_columns();
 
+/// The columns that depend on the machine and the moment (cpu_s, wall_s, host): two runs of one trial agree on
+/// every other column.
+const std::vector<std::string>& machine_columns();
+
 /// One row: column name -> text exactly as in the file.
 using ResultRow = std::map<std::string, std::string>;
 

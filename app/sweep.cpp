@@ -92,38 +92,35 @@ Action add_merge(CLI::App& app) {
     for (const auto& in : o->inputs)
       if (std::filesystem::exists(o->out) && std::filesystem::equivalent(in, o->out))
         throw InputError(fmt::format("--out: {} is also an input; write the merge to a new file", o->out));
-    std::map<std::string, std::pair<std::string, std::string>> seen;  // key -> (where, line)
+    std::map<std::string, std::pair<std::string, ResultRow>> seen;  // key -> (where, row)
     std::string text = csv_header();
-    std::size_t rows = 0, duplicates = 0;
+    std::size_t duplicates = 0;
     std::vector<ResultRow> merged;
     for (const auto& in : o->inputs) {
       ResultFile file = read_results(in);
       if (file.partial_tail)
         fmt::print(stderr, "survplan merge: {}: ignoring an incomplete last line\n", in);
       for (std::size_t i = 0; i < file.rows.size(); ++i) {
-        const std::string line = csv_line(file.rows[i]);
         const std::string where = fmt::format("{}:{}", in, file.lines[i]);
-        const auto [it, added] = seen.emplace(row_key(file.rows[i]), std::make_pair(where, line));
+        const auto [it, added] = seen.emplace(row_key(file.rows[i]), std::make_pair(where, file.rows[i]));
         if (!added) {
-          ResultRow a = file.rows[i], b;
-          const auto fields = split_csv_line(it->second.second.substr(0, it->second.second.size() - 1));
-          for (std::size_t k = 0; k < result_columns().size(); ++k) b.emplace(result_columns()[k], fields[k]);
-          // The same trial twice: fine if it is a copy (timings aside), an error if the results differ.
-          for (const char* volatile_column : {"cpu_s", "wall_s", "host"}) a.erase(volatile_column), b.erase(volatile_column);
+          // The same trial twice: fine if it is a copy (machine and timings aside), an error if the results differ.
+          ResultRow a = file.rows[i], b = it->second.second;
+          for (const auto& column : machine_columns()) a.erase(column), b.erase(column);
           if (a != b)
             throw InputError(fmt::format("{}: the same trial as {} with a different result", where, it->second.first));
           ++duplicates;
           continue;
         }
-        text += line;
+        text += csv_line(file.rows[i]);
         merged.push_back(file.rows[i]);
-        ++rows;
       }
     }
     std::ofstream out(o->out);
     if (!(out << text)) throw InputError(fmt::format("{}: cannot write", o->out));
     out.close();
-    fmt::print("{}: {} rows from {} files ({} duplicates dropped)\n", o->out, rows, o->inputs.size(), duplicates);
+    fmt::print("{}: {} rows from {} files ({} duplicates dropped)\n", o->out, merged.size(), o->inputs.size(),
+               duplicates);
     if (!o->ompl_log.empty()) report_logs(write_ompl_logs(merged, o->ompl_log));
     return kOk;
   };
