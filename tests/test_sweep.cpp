@@ -54,6 +54,14 @@ std::map<std::string, ResultRow> stable_rows(const std::string& file) {
   return out;
 }
 
+/// A row of every column set to `fill`, then `fields` over it.
+ResultRow make_row(const std::map<std::string, std::string>& fields, const std::string& fill) {
+  ResultRow r;
+  for (const auto& c : result_columns()) r.emplace(c, fill);
+  for (const auto& [column, value] : fields) r[column] = value;
+  return r;
+}
+
 /// Empty when equal, else the first differing trial and column (gtest would print every row).
 std::string difference(const std::map<std::string, ResultRow>& a, const std::map<std::string, ResultRow>& b) {
   if (a.size() != b.size()) return "row counts " + std::to_string(a.size()) + " and " + std::to_string(b.size());
@@ -151,8 +159,7 @@ TEST(ResultsTable, LinesRoundTripThroughQuoting) {
 
 TEST(ResultsTable, ReadingReportsATornLineAndABadRow) {
   const fs::path dir = fresh_dir("table");
-  ResultRow row;
-  for (const auto& c : result_columns()) row.emplace(c, "1");
+  const ResultRow row = make_row({}, "1");
   {
     std::ofstream f(dir / "r.csv");
     f << csv_header() << csv_line(row) << "1,2,3";
@@ -287,17 +294,9 @@ TEST(Sweep, AFailingTrialIsARowAndTheSweepGoesOn) {
 
 TEST(Summary, ThresholdsCatchASlowerMeanAnInfeasibleTrialAndAMissingSetting) {
   auto row = [](const std::string& config, const std::string& tte, const std::string& feasible) {
-    ResultRow r;
-    for (const auto& c : result_columns()) r.emplace(c, "");
-    r["instance"] = "p";
-    r["config"] = config;
-    r["delta"] = "0";
-    r["tte_s"] = tte;
-    r["length_m"] = "100";
-    r["cpu_s"] = "1";
-    r["feasible"] = feasible;
-    r["status"] = feasible == "true" ? "ok" : "infeasible";
-    return r;
+    return make_row({{"instance", "p"}, {"config", config}, {"delta", "0"}, {"tte_s", tte}, {"length_m", "100"},
+                     {"cpu_s", "1"}, {"feasible", feasible}, {"status", feasible == "true" ? "ok" : "infeasible"}},
+                    "");
   };
   const auto settings = summarise({row("a", "100", "true"), row("a", "104", "true"), row("b", "50", "true"),
                                    row("c", "70", "true"), row("c", "71", "false")});
@@ -331,11 +330,9 @@ TEST(Summary, ThresholdsCatchASlowerMeanAnInfeasibleTrialAndAMissingSetting) {
 TEST(Summary, TheTableIsTheSameHoweverTheTrialsInterleaved) {
   auto row = [](const std::string& solver, const std::string& config, const std::string& rho,
                 const std::string& delta) {
-    ResultRow r;
-    for (const auto& c : result_columns()) r.emplace(c, "1");
-    r["instance"] = "p", r["solver"] = solver, r["config"] = config, r["rho"] = rho, r["delta"] = delta;
-    r["feasible"] = "true";
-    return r;
+    return make_row({{"instance", "p"}, {"solver", solver}, {"config", config}, {"rho", rho}, {"delta", delta},
+                     {"feasible", "true"}},
+                    "1");
   };
   // In order of completion, as a parallel sweep writes them: deltas and rhos sort as numbers, solvers by the
   // registry (som-bezier first), configurations of one solver by label.
@@ -351,15 +348,9 @@ TEST(Summary, TheTableIsTheSameHoweverTheTrialsInterleaved) {
 
 TEST(OmplLog, OneLogPerGridPointWithTheReferenceInEveryRho) {
   auto row = [](const std::string& config, const std::string& rho, const std::string& delta) {
-    ResultRow r;
-    for (const auto& c : result_columns()) r.emplace(c, "1");
-    r["experiment"] = "e";
-    r["config"] = config;
-    r["rho"] = rho;
-    r["delta"] = delta;
-    r["feasible"] = "true";
-    r["time_limit_s"] = "";
-    return r;
+    return make_row({{"experiment", "e"}, {"config", config}, {"rho", rho}, {"delta", delta}, {"feasible", "true"},
+                     {"time_limit_s", ""}},
+                    "1");
   };
   const fs::path dir = fresh_dir("ompl");
   const auto files = write_ompl_logs(
