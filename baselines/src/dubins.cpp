@@ -32,6 +32,11 @@ DubinsGeometry::~DubinsGeometry() { delete ompl_; }
 
 namespace {
 
+/// The centre of the circle a vehicle at `p` turns on: side +1 left, -1 right.
+Vec2 turning_centre(const Pose2& p, double side, double rho) {
+  return {p.x - side * rho * std::sin(p.heading), p.y + side * rho * std::cos(p.heading)};
+}
+
 // A goal a rounding error away from the straight ray or a pure arc of `a`: the Dubins distance is discontinuous
 // there (a goal a hair inside the turning circle needs a loop), and OMPL 1.5.2 can land on the wrong side of it.
 // Returns true and the simple word when b is within tolerance of such a goal.
@@ -47,7 +52,8 @@ bool simple_word(const Pose2& a, const Pose2& b, double rho, DubinsWord& out) {
     return true;
   }
   for (const double side : {1.0, -1.0}) {
-    const double cx = a.x - side * rho * sa, cy = a.y + side * rho * ca;
+    const Vec2 c = turning_centre(a, side, rho);
+    const double cx = c.x(), cy = c.y();
     if (std::abs(std::hypot(b.x - cx, b.y - cy) - rho) >= tol_pos) continue;
     double phi = side * (std::atan2(b.y - cy, b.x - cx) - std::atan2(a.y - cy, a.x - cx));
     phi = std::fmod(std::fmod(phi, kTwoPi) + kTwoPi, kTwoPi);
@@ -152,9 +158,9 @@ Pose2 DubinsGeometry::end_pose(const Pose2& a, const DubinsWord& w, double rho) 
     }
     const double turn = (w.kinds[i] == DubinsWord::Left ? 1.0 : -1.0) * l / rho;
     const double side = w.kinds[i] == DubinsWord::Left ? 1.0 : -1.0;
-    const double cx = p.x - side * rho * std::sin(p.heading), cy = p.y + side * rho * std::cos(p.heading);
+    const Vec2 c = turning_centre(p, side, rho);
     p.heading += turn;
-    p.x = cx + side * rho * std::sin(p.heading), p.y = cy - side * rho * std::cos(p.heading);
+    p.x = c.x() + side * rho * std::sin(p.heading), p.y = c.y() - side * rho * std::cos(p.heading);
   }
   return p;
 }
@@ -180,7 +186,7 @@ std::vector<Segment> DubinsGeometry::segments(const Pose2& a, const Pose2& b, do
     } else {
       const double side = w.kinds[i] == DubinsWord::Left ? 1.0 : -1.0;
       ArcSegment arc;
-      arc.center = Vec2(p.x - side * rho_ * std::sin(p.heading), p.y + side * rho_ * std::cos(p.heading));
+      arc.center = turning_centre(p, side, rho_);
       arc.radius = rho_;
       arc.start_angle = std::atan2(p.y - arc.center.y(), p.x - arc.center.x());
       arc.sweep = side * l / rho_;

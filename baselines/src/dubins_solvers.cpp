@@ -1,6 +1,7 @@
 #include "survplan/baselines/dubins_solvers.hpp"
 
 #include <chrono>
+#include <string>
 
 #include "survplan/baselines/dubins_tour.hpp"
 #include "survplan/core/error.hpp"
@@ -28,7 +29,8 @@ std::vector<ParameterSpec> LocalIterativeOptimization::parameters() const {
           {"position_step", "0.5", "first step of a waypoint's angle on its disk [rad], likewise adaptive"},
           {"min_step", "1e-3", "a variable is done when its step falls below this (rad, or share of the radius)"},
           {"max_passes", "200", "the most passes over the waypoints"},
-          {"scan", "16", "headings and disk angles tried evenly around the circle before each climb (0: none)"}};
+          {"scan", std::to_string(kLioScan),
+           "headings and disk angles tried evenly around the circle before the first pass's climbs (0: none)"}};
 }
 
 // LIO (Vana, Faigl, IROS 2015) from the AA tour: local_optimise (dubins_tour.hpp).

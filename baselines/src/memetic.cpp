@@ -172,7 +172,7 @@ SolverResult Memetic::solve(const Problem& problem, const SolverOptions& options
   // The population: the tour `lio` returns (both directions of the ETSP(N) order, locally optimised), and its
   // random relatives.
   LocalSteps lio_steps;
-  lio_steps.scan = 16;  // as `lio` runs by default
+  lio_steps.scan = kLioScan;
   const DubinsTour seed_tour = lio_tour(problem, g, lio_steps);
   std::vector<Genome> pop{search.from_tour(seed_tour)};
   const std::size_t size = static_cast<std::size_t>(pop_factor) * n;

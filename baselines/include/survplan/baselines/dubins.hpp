@@ -37,7 +37,8 @@ public:
   DubinsWord word(const Pose2& a, const Pose2& b) const;
   double length(const Pose2& a, const Pose2& b) const { return word(a, b).length(); }
   /// Its segments (arcs and lines; parts shorter than 1e-12 m are left out), climbing linearly from z0 to z1 along
-  /// the path's length: a helix on the arcs.
+  /// the path's length: a helix on the arcs. They end on b's position: OMPL's lengths can miss it by a few 1e-6 rho,
+  /// and the longest part that can take the error (an arc within 1e-4 of rho and 1e-5 rad) absorbs it.
   std::vector<Segment> segments(const Pose2& a, const Pose2& b, double z0, double z1) const;
   /// Where the path leaving a's position with w.start_heading ends.
   static Pose2 end_pose(const Pose2& a, const DubinsWord& w, double rho);

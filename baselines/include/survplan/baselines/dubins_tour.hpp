@@ -35,19 +35,24 @@ std::vector<std::size_t> etsp_order(const Problem& problem);
 /// it; the edges between are Dubins paths; with an odd count the closing edge too, its start heading at the depot.
 DubinsTour alternating_tour(const std::vector<std::size_t>& order, const std::vector<Vec3>& w);
 
+/// The first-pass scan `lio` runs with by default (its parameter `scan`), and the memetic algorithm's seed with it.
+inline constexpr int kLioScan = 16;
+
 struct LocalSteps {
   double heading = 0.5;   ///< first step of a heading [rad]
   double position = 0.5;  ///< first step of a waypoint's angle on its disk [rad]
   double minimum = 1e-3;  ///< a variable is done when its step falls below this
   int max_passes = 200;
-  int scan = 0;  ///< before each climb of an angle, try this many values evenly around the circle; 0: none
+  int scan = 0;  ///< in the first pass, before climbing an angle, try this many values evenly around it; 0: none
 };
 
 /// LIO's hill climbing on a tour (Vana, Faigl, IROS 2015): each waypoint's heading and, inside a neighbourhood,
 /// its angle on the disk and share of the radius; one variable at a time, a step up, else down; the step doubles
 /// after a success (up to pi) and halves after a failure; each move judged by the two Dubins paths it touches.
-/// With `scan`, an angle first jumps to the best of `scan` evenly spaced values (out of a loop a small step cannot
-/// leave). Passes until one gains less than 1e-9 of the length, `max_passes`, or the deadline. Returns the passes.
+/// With `scan`, in the first pass an angle first jumps to the best of `scan` evenly spaced values (out of a loop a
+/// small step cannot leave). Later climbs of a variable start from twice its largest successful step; a waypoint
+/// that did not move, between neighbours that did not, is skipped. Passes until one gains less than 1e-9 of the
+/// length, `max_passes`, or the deadline. Returns the passes.
 int local_optimise(const Problem& problem, const DubinsGeometry& g, DubinsTour& tour, const LocalSteps& steps,
                    std::optional<std::chrono::steady_clock::time_point> deadline = std::nullopt);
 
