@@ -18,6 +18,8 @@ include(cmake/Warnings.cmake)
 add_subdirectory(core)
 add_subdirectory(solvers)
 add_subdirectory(baselines)
+add_subdirectory(registry)
+add_subdirectory(sweep)
 add_subdirectory(app)
 
 if(SURVPLAN_BUILD_TESTS)

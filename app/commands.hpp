@@ -1,15 +1,24 @@
 #pragma once
 // The subcommands of `survplan`. Each registers its options on the app and returns the action to run.
 #include <functional>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
 namespace survplan::app {
 
-// Exit codes of every subcommand.
+// Exit codes of every subcommand (docs/reliability.md).
 inline constexpr int kOk = 0;
-inline constexpr int kInfeasible = 1;
-inline constexpr int kBadInput = 2;
+inline constexpr int kInfeasible = 1;  ///< infeasible, a regression, or no tour within the time limit
+inline constexpr int kBadInput = 2;    ///< bad input: files, flags, parameters; the message names what and where
+inline constexpr int kInternalError = 3;  ///< a bug of the program, never the input's fault
+
+/// Throws InputError (exit 2) when an output path is one of the inputs or another output: `--out inst.txt` must not
+/// replace the instance it reads. Empty paths are ignored. Each pair is (flag or argument name, path).
+void refuse_same_paths(const std::vector<std::pair<std::string, std::string>>& inputs,
+                       const std::vector<std::pair<std::string, std::string>>& outputs);
 
 using Action = std::function<int()>;
 

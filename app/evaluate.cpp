@@ -1,6 +1,9 @@
 #include <fmt/format.h>
 
+#include <cmath>
+
 #include "commands.hpp"
+#include "survplan/core/error.hpp"
 #include "survplan/core/solution.hpp"
 #include "survplan/core/velocity_profile.hpp"
 
@@ -8,24 +11,33 @@ namespace survplan::app {
 
 Action add_evaluate(CLI::App& app) {
   struct Options {
-    std::string solution, trajectory;
+    std::string solution, out, trajectory;
     double dt = 0.01;
     int samples = 200;
   };
   auto o = std::make_shared<Options>();
   app.add_option("SOLUTION", o->solution, "Solution file (survplan-solution/1 JSON)")->required();
-  app.add_option("--trajectory", o->trajectory, "Write the time-sampled trajectory CSV here");
+  app.add_option("--out", o->out,
+                 "Write the evaluated solution here instead of back into SOLUTION (replaced if it exists)");
+  app.add_option("--trajectory", o->trajectory, "Write the time-sampled trajectory CSV here (replaced if it exists)");
   app.add_option("--dt", o->dt, "Time step of the trajectory CSV [s]")->check(CLI::PositiveNumber);
   app.add_option("--samples", o->samples, "Profile samples per segment")->check(CLI::Range(2, 1000000));
   return [o] {
+    const std::string out = o->out.empty() ? o->solution : o->out;
+    refuse_same_paths({{"SOLUTION", o->solution}}, {{"--trajectory", o->trajectory}});
+    refuse_same_paths({}, {{"--out", out}, {"--trajectory", o->trajectory}});
     Solution s = read_solution(o->solution);
     VelocityProfiler profiler(s.limits, {o->samples});
     const Trajectory trajectory = profiler.trajectory(s.path);
     s.tte_s = trajectory.duration();
     s.length_m = s.path.length();
-    write_solution(s, o->solution);
+    if (!std::isfinite(s.tte_s) || !std::isfinite(s.length_m))
+      throw InputError(fmt::format("{}: the path's {} is not finite (TTE {} s, length {} m)", o->solution,
+                                   std::isfinite(s.length_m) ? "travel time" : "length", s.tte_s, s.length_m));
+    write_solution(s, out);
     if (!o->trajectory.empty()) write_trajectory_csv(trajectory.sample(o->dt), o->trajectory);
-    fmt::print("{}: TTE {:.3f} s, length {:.3f} m, {} segments\n", o->solution, s.tte_s, s.length_m, s.path.size());
+    fmt::print("{}: TTE {:.3f} s, length {:.3f} m, {} segments{}\n", o->solution, s.tte_s, s.length_m,
+               s.path.size(), out != o->solution ? fmt::format(" (written to {})", out) : "");
     return kOk;
   };
 }

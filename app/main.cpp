@@ -44,7 +44,7 @@ int main(int argc, char** argv) {
     return kBadInput;
   } catch (const std::exception& e) {
     std::cerr << "survplan: internal error: " << e.what() << '\n';
-    return 3;
+    return kInternalError;
   }
   return kBadInput;
 }

@@ -9,25 +9,17 @@
 #include <thread>
 
 #include "commands.hpp"
-#include "experiment.hpp"
-#include "ompl_log.hpp"
-#include "summary.hpp"
 #include "survplan/core/error.hpp"
-#include "sweep_runner.hpp"
+#include "survplan/core/files.hpp"
+#include "survplan/sweep/experiment.hpp"
+#include "survplan/sweep/ompl_log.hpp"
+#include "survplan/sweep/results_file.hpp"
+#include "survplan/sweep/summary.hpp"
+#include "survplan/sweep/sweep.hpp"
 
 namespace survplan::app {
+using namespace survplan::sweep;
 namespace {
-
-std::vector<ResultRow> read_all(const std::vector<std::string>& files) {
-  std::vector<ResultRow> rows;
-  for (const auto& f : files) {
-    ResultFile file = read_results(f);
-    if (file.partial_tail)
-      fmt::print(stderr, "survplan: {}: ignoring an incomplete last line (resume the sweep to redo it)\n", f);
-    for (auto& r : file.rows) rows.push_back(std::move(r));
-  }
-  return rows;
-}
 
 void report_logs(const std::vector<std::string>& files) {
   if (files.empty()) return;
@@ -66,7 +58,9 @@ Action add_sweep(CLI::App& app) {
       fmt::print("{}: {} trials, {} instances x {} delta x solvers [", e.name, trials.size(), e.instances.size(),
                  e.delta.size());
       for (std::size_t i = 0; i < e.solvers.size(); ++i) fmt::print("{}{}", i ? ", " : "", e.solvers[i].config);
-      fmt::print("]{}\n", e.rho.empty() ? "" : fmt::format(" x {} rho for the Dubins solvers", e.rho.size()));
+      fmt::print("]");
+      for (const auto& axis : e.axes) fmt::print(" x {} {}", axis.values.size(), axis.parameter);
+      fmt::print("\n");
       return kOk;
     }
     if (o->out.empty()) throw InputError("--out: required (the results CSV)");
@@ -74,7 +68,7 @@ Action add_sweep(CLI::App& app) {
     fmt::print("{}: {} trials in {}{}: {} run now, {} already there; {} infeasible, {} errors\n", e.name, c.total,
                o->out, options.shard ? fmt::format(" (shard {})", o->shard) : "", c.ran, c.skipped, c.infeasible,
                c.errors);
-    if (!o->ompl_log.empty()) report_logs(write_ompl_logs(read_results(o->out).rows, o->ompl_log));
+    if (!o->ompl_log.empty()) report_logs(write_ompl_logs(read_results(o->out).records, o->ompl_log));
     return c.infeasible + c.errors == 0 ? kOk : kInfeasible;
   };
 }
@@ -92,33 +86,29 @@ Action add_merge(CLI::App& app) {
     for (const auto& in : o->inputs)
       if (std::filesystem::exists(o->out) && std::filesystem::equivalent(in, o->out))
         throw InputError(fmt::format("--out: {} is also an input; write the merge to a new file", o->out));
-    std::map<std::string, std::pair<std::string, ResultRow>> seen;  // key -> (where, row)
+    std::map<std::string, std::pair<std::string, TrialRecord>> seen;  // key -> (where, record)
     std::string text = csv_header();
     std::size_t duplicates = 0;
-    std::vector<ResultRow> merged;
+    std::vector<TrialRecord> merged;
     for (const auto& in : o->inputs) {
-      ResultFile file = read_results(in);
-      if (file.partial_tail)
-        fmt::print(stderr, "survplan merge: {}: ignoring an incomplete last line\n", in);
-      for (std::size_t i = 0; i < file.rows.size(); ++i) {
+      const ResultFile file = read_results(in);
+      if (file.partial_tail) fmt::print(stderr, "survplan merge: {}: ignoring an incomplete last line\n", in);
+      for (std::size_t i = 0; i < file.records.size(); ++i) {
+        const TrialRecord& r = file.records[i];
         const std::string where = fmt::format("{}:{}", in, file.lines[i]);
-        const auto [it, added] = seen.emplace(row_key(file.rows[i]), std::make_pair(where, file.rows[i]));
+        const auto [it, added] = seen.emplace(trial_key(r), std::make_pair(where, r));
         if (!added) {
           // The same trial twice: fine if it is a copy (machine and timings aside), an error if the results differ.
-          ResultRow a = file.rows[i], b = it->second.second;
-          for (const auto& column : machine_columns()) a.erase(column), b.erase(column);
-          if (a != b)
+          if (!same_result(r, it->second.second))
             throw InputError(fmt::format("{}: the same trial as {} with a different result", where, it->second.first));
           ++duplicates;
           continue;
         }
-        text += csv_line(file.rows[i]);
-        merged.push_back(file.rows[i]);
+        text += csv_line(r);
+        merged.push_back(r);
       }
     }
-    std::ofstream out(o->out);
-    if (!(out << text)) throw InputError(fmt::format("{}: cannot write", o->out));
-    out.close();
+    write_file_atomically(o->out, text);
     fmt::print("{}: {} rows from {} files ({} duplicates dropped)\n", o->out, merged.size(), o->inputs.size(),
                duplicates);
     if (!o->ompl_log.empty()) report_logs(write_ompl_logs(merged, o->ompl_log));
@@ -137,19 +127,20 @@ Action add_summary(CLI::App& app) {
   app.add_option("--thresholds", o->thresholds,
                  "Fail (exit 1) when a setting of this file is missing, not all feasible, or its mean TTE is worse "
                  "than the threshold by more than --tolerance");
-  app.add_option("--tolerance", o->tolerance, "Relative slack of --thresholds (default 0.02)")
-      ->check(CLI::NonNegativeNumber);
+  app.add_option("--tolerance", o->tolerance, "Relative slack of --thresholds (default 0.02)");
   app.add_option("--write-thresholds", o->write_thresholds, "Write the settings' mean TTE as a thresholds file");
   return [o] {
-    const auto settings = summarise(read_all(o->inputs));
+    const auto settings = summarise(read_all_results(o->inputs, "summary"));
     fmt::print("{}", format_summary(settings));
+    for (const auto& s : settings)
+      if (s.duplicates > 0)
+        fmt::print(stderr, "survplan summary: warning: {} {} rho={} delta={}: {} trials appear more than once (counted "
+                           "once; were two sweeps writing one file?)\n",
+                   s.instance, s.config, s.rho.empty() ? "-" : s.rho, s.delta, s.duplicates);
     bool ok = true;
     for (const auto& s : settings)
       if (s.feasible < s.trials) ok = false;
-    if (!o->write_thresholds.empty()) {
-      std::ofstream out(o->write_thresholds);
-      if (!(out << format_thresholds(settings))) throw InputError(fmt::format("{}: cannot write", o->write_thresholds));
-    }
+    if (!o->write_thresholds.empty()) write_file_atomically(o->write_thresholds, format_thresholds(settings));
     if (!o->thresholds.empty()) {
       const auto regressions = check_thresholds(settings, o->thresholds, o->tolerance);
       for (const auto& r : regressions) fmt::print("REGRESSION {}\n", r);

@@ -2,8 +2,6 @@ add_executable(survplan_bench_tte bench_tte.cpp)
 target_link_libraries(survplan_bench_tte PRIVATE survplan::core benchmark::benchmark survplan_warnings)
 target_compile_definitions(survplan_bench_tte PRIVATE SURVPLAN_INSTANCES="${PROJECT_SOURCE_DIR}/instances")
 
-add_executable(survplan_bench_solver solver_quality.cpp)
-target_link_libraries(survplan_bench_solver PRIVATE survplan::solvers CLI11::CLI11 fmt::fmt survplan_warnings)
 
 add_executable(survplan_bench_etsp etsp_time.cpp)
 target_link_libraries(survplan_bench_etsp PRIVATE survplan::baselines survplan_warnings)

@@ -1,8 +1,11 @@
 add_library(survplan_core
   src/bezier.cpp
+  src/files.cpp
   src/instance.cpp
   src/instance_generator.cpp
+  src/json_fields.cpp
   src/limits.cpp
+  src/numbers.cpp
   src/path.cpp
   src/segment.cpp
   src/smooth_chain.cpp

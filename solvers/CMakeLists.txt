@@ -1,4 +1,4 @@
-# The solver interface (parameters, options, results) every method implements.
+# The solver interface (typed parameters, the one solve flow, results) every method implements.
 add_library(survplan_solver_api src/solver.cpp)
 add_library(survplan::solver_api ALIAS survplan_solver_api)
 set_target_properties(survplan_solver_api PROPERTIES EXPORT_NAME solver_api OUTPUT_NAME survplan_solver_api)
@@ -8,11 +8,11 @@ target_include_directories(survplan_solver_api PUBLIC
 target_link_libraries(survplan_solver_api PUBLIC survplan::core PRIVATE fmt::fmt nlohmann_json::nlohmann_json
   $<BUILD_INTERFACE:survplan_warnings>)
 
-# SOM-Bezier and the registry of every solver by name (the baselines included).
-add_library(survplan_solvers src/registry.cpp src/som_bezier.cpp)
+# SOM-Bezier: the interface and the core only (no OMPL, no GLPK).
+add_library(survplan_solvers src/som_bezier.cpp)
 add_library(survplan::solvers ALIAS survplan_solvers)
 set_target_properties(survplan_solvers PROPERTIES EXPORT_NAME solvers OUTPUT_NAME survplan_solvers)
-target_link_libraries(survplan_solvers PUBLIC survplan::solver_api survplan::baselines PRIVATE fmt::fmt
+target_link_libraries(survplan_solvers PUBLIC survplan::solver_api PRIVATE fmt::fmt
   $<BUILD_INTERFACE:survplan_warnings>)
 
 install(TARGETS survplan_solver_api survplan_solvers EXPORT survplanTargets

@@ -34,7 +34,7 @@ expect("verify 3D instance against a 2D tour" 1 "location 1 at .* from the path"
 expect("slower limits make it too fast" 1 "horizontal speed exceeds 4 m/s" verify ${INSTANCES}/paper22-2d.txt
        ${WORK}/tour.json ${WORK}/tour.csv --limits 4,2,1,1)
 file(WRITE ${WORK}/broken.json "{\"format\": \"survplan-solution/1\", \"solver\": \"x\"}")
-expect("broken solution" 2 "broken.json: limits: missing" evaluate ${WORK}/broken.json)
+expect("broken solution" 2 "broken.json: field 'limits': missing" evaluate ${WORK}/broken.json)
 file(WRITE ${WORK}/bad.csv "t,x,y,z,vx,vy,vz,ax,ay,az\n0,1,2,3,0,0,0,0,0,0\n0.01,1,2,x,0,0,0,0,0,0\n")
 expect("broken trajectory" 2 "bad.csv:3: column z is not a finite number" verify ${INSTANCES}/paper22-2d.txt
        ${WORK}/tour.json ${WORK}/bad.csv)
@@ -47,7 +47,7 @@ expect("unknown solver" 2 "unknown solver 'nope'" solve ${INSTANCES}/paper22-2d.
 expect("unknown parameter" 2 "unknown parameter 'epoks'" solve ${INSTANCES}/paper22-2d.txt --param epoks=3)
 expect("parameter without value" 2 "expected key=value" solve ${INSTANCES}/paper22-2d.txt --param epochs)
 expect("negative delta" 2 "" solve ${INSTANCES}/paper22-2d.txt --delta -1)
-expect("list parameters" 0 "lio_passes" solve ${INSTANCES}/paper22-2d.txt --list-params)
+expect("list parameters" 0 "local_passes" solve ${INSTANCES}/paper22-2d.txt --list-params)
 
 # sweep, merge, summary: bad input is exit 2 naming the file and field; a regression is exit 1.
 expect("sweep: missing experiment" 2 "nothing.json: cannot open the experiment file" sweep ${WORK}/nothing.json

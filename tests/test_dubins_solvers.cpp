@@ -3,12 +3,15 @@
 #include <fstream>
 #include <sstream>
 
+#include <nlohmann/json.hpp>
+
 #include "survplan/baselines/dubins_tour.hpp"
 #include "survplan/baselines/etsp.hpp"
 #include "survplan/core/error.hpp"
 #include "survplan/core/instance.hpp"
+#include "survplan/core/velocity_profile.hpp"
 #include "survplan/core/verification.hpp"
-#include "survplan/solvers/solver.hpp"
+#include "survplan/registry/registry.hpp"
 
 namespace survplan {
 namespace {
@@ -30,8 +33,7 @@ TEST(DubinsSolvers, PaperInstanceToursAreVerifiedAndLioImprovesOnAa) {
     for (const auto* r : {&aa, &lio}) {
       EXPECT_TRUE(r->stats.feasible) << r->stats.message;
       EXPECT_TRUE(verify(p, r->solution).ok());
-      ASSERT_TRUE(r->solution.rho.has_value());
-      EXPECT_EQ(*r->solution.rho, 5.0);
+      EXPECT_EQ(nlohmann::json::parse(r->solution.parameters_json).at("rho"), 5.0) << "rho is kept once, as a parameter";
       // No Dubins tour is shorter than the Euclidean tour through the centres less what the disks can save.
       EXPECT_GE(r->solution.length_m, 261.71 - 2.0 * 22 * delta - 1e-6);
     }
@@ -106,7 +108,10 @@ TEST(DubinsSolvers, GradientSearchShortensAndKeepsWaypointsInTheirDisks) {
   const int passes = gradient_optimise(p, g, tour, {});
   EXPECT_GT(passes, 1);
   EXPECT_LT(tour_length(g, tour), 0.95 * before);  // 366.1 m from 398.9 m when measured
-  const Solution s = dubins_solution(p, g, tour, "gradient", "{}", 1);
+  const Plan plan = dubins_plan(g, tour, passes);
+  Solution s;
+  s.sequence = plan.sequence, s.waypoints = plan.waypoints, s.path = plan.path;
+  s.tte_s = VelocityProfiler(p.limits).travel_time(s.path);
   EXPECT_TRUE(verify(p, s).ok());
   // A second run from its result finds (almost) nothing more.
   const double after = tour_length(g, tour);

@@ -13,10 +13,9 @@ namespace {
 Solution sample_solution() {
   Solution s;
   s.solver = "test";
-  s.parameters_json = R"({"epochs": 3})";
+  s.parameters_json = R"({"epochs": 3, "rho": 5.0})";
   s.instance = "instances/paper22-2d.txt";
   s.delta = 2.5;
-  s.rho = 5.0;
   s.seed = 42;
   s.sequence = {0, 1};
   s.waypoints = {Vec3(0, 0, 5), Vec3(10, 0, 5)};
@@ -47,16 +46,26 @@ TEST(Solution, JsonRoundTrip) {
   const Solution b = solution_from_json(nlohmann::json::parse(j.dump()), "x");
   EXPECT_EQ(b.solver, a.solver);
   EXPECT_EQ(nlohmann::json::parse(b.parameters_json)["epochs"], 3);
-  EXPECT_EQ(b.rho, a.rho);
+  EXPECT_EQ(nlohmann::json::parse(b.parameters_json)["rho"], 5.0);
+  EXPECT_FALSE(j.contains("rho")) << "rho is kept once, among the parameters";
   EXPECT_EQ(b.seed, 42u);
   EXPECT_EQ(b.sequence, a.sequence);
   ASSERT_EQ(b.path.size(), 3u);
   EXPECT_EQ(std::get<CubicBezier>(b.path.segments[0]).b[2], Vec3(7, 1, 5));
   EXPECT_EQ(std::get<ArcSegment>(b.path.segments[2]).sweep, 1.5);
   EXPECT_EQ(b.tte_s, 12.5);
-  nlohmann::json no_rho = j;
-  no_rho["rho"] = nullptr;
-  EXPECT_FALSE(solution_from_json(no_rho, "x").rho.has_value());
+}
+
+TEST(Solution, AFileWithRhoOfItsOwnStillReads) {
+  // Files before rho became an ordinary parameter had a top-level "rho" (null for Bezier solvers).
+  nlohmann::json j = nlohmann::json::parse(to_json(sample_solution()).dump());
+  j["parameters"] = {{"epochs", 3}};
+  j["rho"] = 7.5;
+  EXPECT_EQ(nlohmann::json::parse(solution_from_json(j, "old.json").parameters_json)["rho"], 7.5);
+  j["rho"] = nullptr;
+  EXPECT_FALSE(nlohmann::json::parse(solution_from_json(j, "old.json").parameters_json).contains("rho"));
+  j["rho"] = -1.0;
+  EXPECT_EQ(read_error(j), "s.json: field 'rho': expected a positive number, got -1");
 }
 
 TEST(Solution, ErrorsNameTheField) {
@@ -66,21 +75,21 @@ TEST(Solution, ErrorsNameTheField) {
     j[nlohmann::json::json_pointer(pointer)] = value;
     return read_error(j);
   };
-  EXPECT_EQ(with("/format", "other/2"), "s.json: format: expected \"survplan-solution/1\"");
-  EXPECT_EQ(with("/path/0/control_points/2/1", "x"), "s.json: path[0].control_points[2][1]: expected a number");
-  EXPECT_EQ(with("/path/1/kind", "spline"), "s.json: path[1].kind: unknown segment kind 'spline' (bezier, line or arc)");
-  EXPECT_EQ(with("/path/2/radius", -1.0), "s.json: path[2].radius: must be positive");
+  EXPECT_EQ(with("/format", "other/2"), "s.json: field 'format': expected \"survplan-solution/1\"");
+  EXPECT_EQ(with("/path/0/control_points/2/1", "x"), "s.json: field 'path[0].control_points[2][1]': expected a number");
+  EXPECT_EQ(with("/path/1/kind", "spline"), "s.json: field 'path[1].kind': unknown segment kind 'spline' (bezier, line or arc)");
+  EXPECT_EQ(with("/path/2/radius", -1.0), "s.json: field 'path[2].radius': must be positive");
   EXPECT_EQ(with("/limits/a_vert", 0.0),
-            "s.json: limits: vehicle limit a_vert must be finite and positive, got 0");
-  EXPECT_EQ(with("/delta", -0.1), "s.json: delta: must not be negative");
-  EXPECT_EQ(with("/path", nlohmann::json::array()), "s.json: path: expected a non-empty array of segments");
-  EXPECT_EQ(with("/sequence/1", -3), "s.json: sequence[1]: expected an index");
+            "s.json: field 'limits': vehicle limit a_vert must be finite and positive, got 0");
+  EXPECT_EQ(with("/delta", -0.1), "s.json: field 'delta': must not be negative");
+  EXPECT_EQ(with("/path", nlohmann::json::array()), "s.json: field 'path': expected a non-empty array of segments");
+  EXPECT_EQ(with("/sequence/1", -3), "s.json: field 'sequence[1]': expected an index");
   nlohmann::json j = good;
   j["path"][0].erase("control_points");
-  EXPECT_EQ(read_error(j), "s.json: path[0].control_points: missing");
+  EXPECT_EQ(read_error(j), "s.json: field 'path[0].control_points': missing");
   j = good;
   j.erase("limits");
-  EXPECT_EQ(read_error(j), "s.json: limits: missing");
+  EXPECT_EQ(read_error(j), "s.json: field 'limits': missing");
 }
 
 TEST(Solution, FileErrors) {

@@ -7,7 +7,7 @@
 #include "survplan/core/error.hpp"
 #include "survplan/core/instance.hpp"
 #include "survplan/core/verification.hpp"
-#include "survplan/solvers/solver.hpp"
+#include "survplan/registry/registry.hpp"
 
 namespace survplan {
 namespace {

@@ -6,17 +6,19 @@
 #include <fstream>
 #include <set>
 
-#include "experiment.hpp"
-#include "ompl_log.hpp"
-#include "results_table.hpp"
-#include "summary.hpp"
 #include "survplan/core/error.hpp"
 #include "survplan/core/solution.hpp"
-#include "sweep_runner.hpp"
+#include "survplan/core/trajectory.hpp"
+#include "survplan/sweep/experiment.hpp"
+#include "survplan/sweep/ompl_log.hpp"
+#include "survplan/sweep/results_file.hpp"
+#include "survplan/sweep/summary.hpp"
+#include "survplan/sweep/sweep.hpp"
+#include "survplan/sweep/trial_runner.hpp"
 
 namespace fs = std::filesystem;
 using namespace survplan;
-using namespace survplan::app;
+using namespace survplan::sweep;
 
 namespace {
 
@@ -44,26 +46,32 @@ fs::path fresh_dir(const std::string& name) {
 }
 
 /// The rows keyed by trial, without the columns that depend on the machine and the moment.
-std::map<std::string, ResultRow> stable_rows(const std::string& file) {
-  std::map<std::string, ResultRow> out;
-  for (auto row : read_results(file).rows) {
-    for (const char* c : {"cpu_s", "wall_s", "host"}) row.erase(c);
+std::map<std::string, Fields> stable_rows(const std::string& file) {
+  std::map<std::string, Fields> out;
+  for (const auto& record : read_results(file).records) {
+    Fields row = to_fields(record);
+    for (const auto& c : machine_columns()) row.erase(c);
     row["solution_file"] = fs::path(row["solution_file"]).filename().string();  // folder named after the CSV
-    out.emplace(row_key(row), row);
+    out.emplace(trial_key(record), row);
   }
   return out;
 }
 
-/// A row of every column set to `fill`, then `fields` over it.
-ResultRow make_row(const std::map<std::string, std::string>& fields, const std::string& fill) {
-  ResultRow r;
-  for (const auto& c : result_columns()) r.emplace(c, fill);
-  for (const auto& [column, value] : fields) r[column] = value;
-  return r;
+/// A valid record (a feasible trial, each call another trial number) with `fields` over it, through the same
+/// checks as a row read from a file.
+TrialRecord make_row(const Fields& fields) {
+  static int trial = 0;
+  TrialRecord base;
+  base.experiment = "e", base.instance = "p", base.solver = "aa", base.config = "aa", base.n = 22;
+  base.trial = ++trial, base.status = "ok", base.feasible = true;
+  base.tte_s = 1.0, base.length_m = 1.0, base.cpu_s = 1.0, base.wall_s = 1.0;
+  Fields f = to_fields(base);
+  for (const auto& [column, value] : fields) f[column] = value;
+  return record_from_fields(f, "test");
 }
 
 /// Empty when equal, else the first differing trial and column (gtest would print every row).
-std::string difference(const std::map<std::string, ResultRow>& a, const std::map<std::string, ResultRow>& b) {
+std::string difference(const std::map<std::string, Fields>& a, const std::map<std::string, Fields>& b) {
   if (a.size() != b.size()) return "row counts " + std::to_string(a.size()) + " and " + std::to_string(b.size());
   for (const auto& [key, row] : a) {
     const auto it = b.find(key);
@@ -78,7 +86,7 @@ std::string difference(const std::map<std::string, ResultRow>& a, const std::map
 
 TEST(Experiment, ErrorsNameTheFileAndTheField) {
   EXPECT_NE(error_of(minimal(R"(, "gird": {})")).find("exp.json: field 'gird': unknown field"), std::string::npos);
-  EXPECT_NE(error_of(R"({"name": "t", "trials": 0})").find("field 'trials': expected a positive integer"),
+  EXPECT_NE(error_of(R"({"name": "t", "trials": 0})").find("field 'trials': expected a whole number in [1, 1000000]"),
             std::string::npos);
   EXPECT_NE(error_of(minimal(R"(, "grid": {"delta": [0, -1]})")).find("'grid.delta[1]': expected a non-negative"),
             std::string::npos);
@@ -101,7 +109,7 @@ TEST(Experiment, ErrorsNameTheFileAndTheField) {
             std::string::npos);
   EXPECT_NE(error_of("{not json").find("exp.json: not valid JSON"), std::string::npos);
   EXPECT_NE(error_of(minimal("").replace(minimal("").find("\"aa\""), 4, R"({"solver": "aa", "params": {"rho": "wide"}})"))
-                .find("'solvers[0].params': aa: parameter rho='wide' is not a finite number"),
+                .find("'solvers[0].params': aa: parameter rho='wide': expected a number in (0, 100000]"),
             std::string::npos);
 }
 
@@ -120,6 +128,7 @@ TEST(Experiment, RhoAppliesOnlyToSolversThatHaveIt) {
   std::set<std::string> keys;
   for (const auto& t : trials) {
     EXPECT_EQ(t.rho.has_value(), t.solver->solver == "memetic");
+    EXPECT_EQ(t.config, t.solver->config);
     EXPECT_EQ(t.seed, 10u + static_cast<unsigned>(t.trial) - 1u);
     keys.insert(t.solver->config + (t.rho ? std::to_string(*t.rho) : "") + std::to_string(t.delta) +
                 std::to_string(t.trial));
@@ -145,7 +154,7 @@ TEST(Experiment, ShardsPartitionTheTrials) {
 }
 
 TEST(ResultsTable, LinesRoundTripThroughQuoting) {
-  ResultRow row;
+  Fields row;
   for (const auto& c : result_columns()) row.emplace(c, c);
   row["message"] = "bad \"value\", at line 3\nand more";
   row["tte_s"] = "";
@@ -159,13 +168,13 @@ TEST(ResultsTable, LinesRoundTripThroughQuoting) {
 
 TEST(ResultsTable, ReadingReportsATornLineAndABadRow) {
   const fs::path dir = fresh_dir("table");
-  const ResultRow row = make_row({}, "1");
+  const TrialRecord row = make_row({});
   {
     std::ofstream f(dir / "r.csv");
     f << csv_header() << csv_line(row) << "1,2,3";
   }
   const ResultFile file = read_results((dir / "r.csv").string());
-  EXPECT_EQ(file.rows.size(), 1u);
+  EXPECT_EQ(file.records.size(), 1u);
   EXPECT_TRUE(file.partial_tail);
   EXPECT_EQ(file.complete_bytes, csv_header().size() + csv_line(row).size());
   {
@@ -203,16 +212,23 @@ TEST(Sweep, SameRowsWithOneOrTwoJobsAndEveryTrialVerified) {
   const auto a = stable_rows((dir / "one.csv").string()), b = stable_rows((dir / "two.csv").string());
   ASSERT_EQ(a.size(), 30u);
   EXPECT_EQ(difference(a, b), "");
-  for (const auto& row : read_results((dir / "two.csv").string()).rows) {
-    EXPECT_EQ(row.at("status"), "ok");
-    EXPECT_GT(std::stod(row.at("tte_s")), 40.0);
-    if (row.at("solver") == "som-bezier") {
-      // The kept solution is where the row says and carries the row's TTE.
-      const Solution s = read_solution((dir / row.at("solution_file")).string());
-      EXPECT_DOUBLE_EQ(s.tte_s, std::stod(row.at("tte_s")));
-      EXPECT_TRUE(fs::exists(fs::path(dir / row.at("solution_file")).parent_path() / s.instance));
+  for (const auto& row : read_results((dir / "two.csv").string()).records) {
+    EXPECT_EQ(row.status, "ok");
+    EXPECT_GT(*row.tte_s, 40.0);
+    if (row.solver == "som-bezier") {
+      // The kept solution is where the row says and carries the row's TTE; its trajectory and sampled path are
+      // beside it, for the plots.
+      const KeptFiles kept = kept_files((dir / row.solution_file).string());
+      const Solution s = read_solution(kept.solution);
+      EXPECT_DOUBLE_EQ(s.tte_s, *row.tte_s);
+      EXPECT_TRUE(fs::exists(fs::path(kept.solution).parent_path() / s.instance));
+      const auto trajectory = read_trajectory_csv(kept.trajectory);
+      EXPECT_NEAR(trajectory.back().t, s.tte_s, 1e-6 * s.tte_s);
+      std::ifstream path(kept.path);
+      const auto lines = std::count(std::istreambuf_iterator<char>(path), std::istreambuf_iterator<char>(), '\n');
+      EXPECT_EQ(lines, 1 + static_cast<long>(s.path.size()) * (kPathSamples + 1));
     } else {
-      EXPECT_EQ(row.at("solution_file"), "");
+      EXPECT_EQ(row.solution_file, "");
     }
   }
 }
@@ -264,16 +280,58 @@ TEST(Sweep, ShardsRunDisjointTrialsThatMakeTheWhole) {
   EXPECT_EQ(keys.size(), 30u);
 }
 
+TEST(Experiment, BadParameterValuesAreRefusedBeforeAnyTrialRuns) {
+  const std::string head = R"({"name": "t", "trials": 1, "instances": ["../../instances/paper22-2d.txt"], )";
+  EXPECT_NE(error_of(head + R"("solvers": [{"solver": "som-bezier", "params": {"epochs": "abc"}}]})")
+                .find("'solvers[0].params': som-bezier: parameter epochs='abc': expected an integer in [1, 100000]"),
+            std::string::npos)
+      << error_of(head + R"("solvers": [{"solver": "som-bezier", "params": {"epochs": "abc"}}]})");
+  EXPECT_NE(error_of(head + R"("solvers": [{"solver": "som-bezier", "params": {"epochs": 0}}]})")
+                .find("parameter epochs='0'"),
+            std::string::npos);
+  // A grid axis is any solver parameter; each of its values is checked for every solver that has it.
+  EXPECT_NE(error_of(head + R"("grid": {"epochs": [10, -1]}, "solvers": ["som-bezier", "som-dubins"]})")
+                .find("field 'grid': at epochs=-1 for solvers[0]: som-bezier: parameter epochs='-1'"),
+            std::string::npos)
+      << error_of(head + R"("grid": {"epochs": [10, -1]}, "solvers": ["som-bezier", "som-dubins"]})");
+  EXPECT_NE(error_of(head + R"("grid": {"epoks": [10]}, "solvers": ["som-bezier"]})")
+                .find("'grid.epoks': no solver of the experiment has a parameter 'epoks'"),
+            std::string::npos);
+  EXPECT_NE(error_of(head + R"("grid": {"tangent_max": [0.01]}, "solvers": ["som-bezier"]})")
+                .find("tangent_max=0.01 must exceed tangent_min=0.05"),
+            std::string::npos);
+  EXPECT_NE(error_of(head + R"("grid": {"epochs": 5}, "solvers": [{"solver": "som-bezier", "params": {"epochs": 3}}]})")
+                .find("set it in one place"),
+            std::string::npos);
+}
+
+TEST(Experiment, AnyParameterIsAGridAxisAndLabelsTheConfiguration) {
+  const Experiment e = parse_experiment(
+      R"({"name": "t", "trials": 2, "instances": ["../../instances/paper22-2d.txt"],
+          "grid": {"local_passes": [1, 3], "rho": [5, 8]}, "solvers": ["som-bezier", "aa"]})",
+      "exp.json", kData);
+  const auto trials = expand_trials(e);
+  // som-bezier: 2 values of local_passes x 2 trials; aa: 2 rho x 2 trials.
+  ASSERT_EQ(trials.size(), 8u);
+  EXPECT_EQ(trials[0].config, "som-bezier-local_passes1");
+  EXPECT_EQ(trials[0].params.at("local_passes"), "1");
+  EXPECT_FALSE(trials[0].rho.has_value());
+  EXPECT_EQ(trials[2].config, "som-bezier-local_passes3");
+  EXPECT_EQ(trials[4].config, "aa");
+  EXPECT_EQ(*trials[4].rho, 5.0);
+  EXPECT_EQ(*trials[6].rho, 8.0);
+}
+
 TEST(Sweep, AFailingTrialIsARowAndTheSweepGoesOn) {
-  // som-bezier rejects epochs = 0 when it runs (the experiment's check only knows the parameter's name).
+  // The memetic algorithm runs for 5 s; the experiment kills every trial after 0.5 s.
   const fs::path dir = fresh_dir("fail");
   {
-    std::ofstream f(dir / "bad.txt");
+    std::ofstream f(dir / "small.txt");
     f << "0 0 5\n10 0 5\n10 10 5\n0 10 5\n";
   }
   const Experiment e = parse_experiment(
-      R"({"name": "f", "trials": 2, "instances": ["bad.txt"], "grid": {"delta": [0]},
-          "solvers": [{"solver": "som-bezier", "params": {"epochs": 0}}, "aa"]})",
+      R"({"name": "f", "trials": 2, "instances": ["small.txt"], "trial_timeout_s": 0.5,
+          "solvers": [{"solver": "memetic", "time_limit_s": 5}, "aa"]})",
       "f.json", dir.string());
   SweepOptions o;
   o.progress = false;
@@ -281,22 +339,22 @@ TEST(Sweep, AFailingTrialIsARowAndTheSweepGoesOn) {
   const SweepCounts c = run_sweep(e, o);
   EXPECT_EQ(c.errors, 2u);
   EXPECT_EQ(c.ran, 4u);
-  for (const auto& row : read_results(o.out).rows) {
-    if (row.at("solver") == "som-bezier") {
-      EXPECT_EQ(row.at("status"), "error");
-      EXPECT_EQ(row.at("feasible"), "false");
-      EXPECT_NE(row.at("message").find("epochs must be at least 1"), std::string::npos) << row.at("message");
+  for (const auto& row : read_results(o.out).records) {
+    if (row.solver == "memetic") {
+      EXPECT_EQ(row.status, "error");
+      EXPECT_FALSE(row.feasible);
+      EXPECT_NE(row.message.find("killed after the trial timeout of 0.5 s"), std::string::npos) << row.message;
     } else {
-      EXPECT_EQ(row.at("status"), "ok");
+      EXPECT_EQ(row.status, "ok");
     }
   }
 }
 
 TEST(Summary, ThresholdsCatchASlowerMeanAnInfeasibleTrialAndAMissingSetting) {
   auto row = [](const std::string& config, const std::string& tte, const std::string& feasible) {
-    return make_row({{"instance", "p"}, {"config", config}, {"delta", "0"}, {"tte_s", tte}, {"length_m", "100"},
-                     {"cpu_s", "1"}, {"feasible", feasible}, {"status", feasible == "true" ? "ok" : "infeasible"}},
-                    "");
+    return make_row({{"instance", "p"}, {"config", config}, {"delta", "0"}, {"rho", ""}, {"tte_s", tte},
+                     {"length_m", "100"}, {"cpu_s", "1"}, {"feasible", feasible},
+                     {"status", feasible == "true" ? "ok" : "infeasible"}});
   };
   const auto settings = summarise({row("a", "100", "true"), row("a", "104", "true"), row("b", "50", "true"),
                                    row("c", "70", "true"), row("c", "71", "false")});
@@ -330,9 +388,7 @@ TEST(Summary, ThresholdsCatchASlowerMeanAnInfeasibleTrialAndAMissingSetting) {
 TEST(Summary, TheTableIsTheSameHoweverTheTrialsInterleaved) {
   auto row = [](const std::string& solver, const std::string& config, const std::string& rho,
                 const std::string& delta) {
-    return make_row({{"instance", "p"}, {"solver", solver}, {"config", config}, {"rho", rho}, {"delta", delta},
-                     {"feasible", "true"}},
-                    "1");
+    return make_row({{"instance", "p"}, {"solver", solver}, {"config", config}, {"rho", rho}, {"delta", delta}});
   };
   // In order of completion, as a parallel sweep writes them: deltas and rhos sort as numbers, solvers by the
   // registry (som-bezier first), configurations of one solver by label.
@@ -348,9 +404,7 @@ TEST(Summary, TheTableIsTheSameHoweverTheTrialsInterleaved) {
 
 TEST(OmplLog, OneLogPerGridPointWithTheReferenceInEveryRho) {
   auto row = [](const std::string& config, const std::string& rho, const std::string& delta) {
-    return make_row({{"experiment", "e"}, {"config", config}, {"rho", rho}, {"delta", delta}, {"feasible", "true"},
-                     {"time_limit_s", ""}},
-                    "1");
+    return make_row({{"experiment", "e"}, {"config", config}, {"rho", rho}, {"delta", delta}, {"time_limit_s", ""}});
   };
   const fs::path dir = fresh_dir("ompl");
   const auto files = write_ompl_logs(
@@ -360,7 +414,7 @@ TEST(OmplLog, OneLogPerGridPointWithTheReferenceInEveryRho) {
   EXPECT_EQ(fs::path(files[0]).filename(), "log-1.log");
   std::ifstream in(files[1]);
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  EXPECT_NE(text.find("Experiment e_1_rho8_delta0\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("Experiment e_p_rho8_delta0\n"), std::string::npos) << text;
   EXPECT_NE(text.find("rho REAL = 8\n"), std::string::npos);
   EXPECT_NE(text.find("2 planners\nsom-bezier\n"), std::string::npos) << text;
   EXPECT_NE(text.find("solved BOOLEAN\n"), std::string::npos);

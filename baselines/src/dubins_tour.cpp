@@ -3,14 +3,15 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <numbers>
 #include <limits>
 
 #include "survplan/baselines/etsp.hpp"
 #include "survplan/core/error.hpp"
-#include "survplan/core/velocity_profile.hpp"
-#include "survplan/core/verification.hpp"
 
 namespace survplan {
+
+constexpr double kPi = std::numbers::pi;
 
 double tour_length(const DubinsGeometry& g, const DubinsTour& tour) {
   double sum = 0.0;
@@ -46,7 +47,7 @@ Vec3 best_in_disk(const Vec3& a, const Vec3& b, const Vec3& c, double r) {
   // Otherwise the optimum is on the circle: golden section on the angle around the direction to p.
   const double mid = std::atan2(p.y() - c.y(), p.x() - c.x());
   auto at = [&](double t) { return Vec3(c.x() + r * std::cos(t), c.y() + r * std::sin(t), c.z()); };
-  double lo = mid - M_PI / 2, hi = mid + M_PI / 2;
+  double lo = mid - kPi / 2, hi = mid + kPi / 2;
   const double g = 0.5 * (std::sqrt(5.0) - 1.0);
   double x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo), f1 = cost(at(x1)), f2 = cost(at(x2));
   for (int it = 0; it < 80; ++it) {
@@ -59,12 +60,13 @@ Vec3 best_in_disk(const Vec3& a, const Vec3& b, const Vec3& c, double r) {
 
 }  // namespace
 
-std::vector<Vec3> shorten_in_neighbourhoods(const Problem& problem, const std::vector<std::size_t>& order) {
+std::vector<Vec3> shorten_in_neighbourhoods(const Problem& problem, const std::vector<std::size_t>& order,
+                                            const Deadline& deadline) {
   const std::size_t n = order.size();
   std::vector<Vec3> w;
   for (const auto i : order) w.push_back(problem.instance.locations[i].position);
   if (n < 2) return w;
-  for (int sweep = 0; sweep < 1000; ++sweep) {
+  for (int sweep = 0; sweep < 1000 && !deadline.expired(); ++sweep) {
     double gain = 0.0;
     for (std::size_t k = 0; k < n; ++k) {
       const Vec3& a = w[(k + n - 1) % n];
@@ -86,10 +88,10 @@ double heading_to(const Vec3& a, const Vec3& b) { return std::atan2(b.y() - a.y(
 }  // namespace
 
 // The exact ETSP order of the locations by horizontal distance, depot first.
-std::vector<std::size_t> etsp_order(const Problem& problem) {
+std::vector<std::size_t> etsp_order(const Problem& problem, const Deadline& deadline) {
   std::vector<Vec3> flat;
   for (const auto& l : problem.instance.locations) flat.emplace_back(l.position.x(), l.position.y(), 0.0);
-  return solve_tsp(euclidean_distances(flat)).order;
+  return solve_tsp(euclidean_distances(flat), deadline).order;
 }
 
 
@@ -109,8 +111,6 @@ DubinsTour alternating_tour(const std::vector<std::size_t>& order, const std::ve
 }
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 // What the local searches move: per waypoint its heading and, inside a neighbourhood, its place in polar form
 // around the location (angle, share of the radius); and the length of the two Dubins paths a waypoint touches.
@@ -150,14 +150,10 @@ private:
   std::vector<double> angle_, share_, radius_;
 };
 
-bool past(const std::optional<std::chrono::steady_clock::time_point>& deadline) {
-  return deadline && std::chrono::steady_clock::now() >= *deadline;
-}
-
 }  // namespace
 
 int local_optimise(const Problem& problem, const DubinsGeometry& g, DubinsTour& tour, const LocalSteps& steps,
-                   std::optional<std::chrono::steady_clock::time_point> deadline) {
+                   const Deadline& deadline) {
   TourVariables v(problem, g, tour);
   const std::size_t n = v.size();
   if (n < 2) return 0;
@@ -202,11 +198,12 @@ int local_optimise(const Problem& problem, const DubinsGeometry& g, DubinsTour& 
   double length = tour_length(g, tour);
   int passes = 0;
   while (passes < steps.max_passes) {
-    if (past(deadline)) break;
+    if (deadline.expired()) break;
     ++passes;
     scanning = passes == 1;
     double gain = 0.0;
     for (std::size_t k = 0; k < n; ++k) {
+      if (k % 16 == 0 && deadline.expired()) break;
       // A waypoint that did not move, between neighbours that did not either, would not move again: skip it.
       if (!dirty[k]) continue;
       double moved = climb(k, v.heading(k), first[3 * k], 0.0, 0.0, true);
@@ -224,16 +221,20 @@ int local_optimise(const Problem& problem, const DubinsGeometry& g, DubinsTour& 
   return passes;
 }
 
-DubinsTour lio_tour(const Problem& problem, const DubinsGeometry& g, const LocalSteps& steps, int* passes) {
+DubinsTour lio_tour(const Problem& problem, const DubinsGeometry& g, const LocalSteps& steps, const Deadline& deadline,
+                    int* passes) {
   // The ETSP fixes the cycle, not the direction, and Dubins paths are not symmetric: optimise both, keep the shorter.
-  const std::vector<std::size_t> forward = etsp_order(problem);
+  // The sequencing gets a third of the time, each direction half of what is left.
+  const std::vector<std::size_t> forward = etsp_order(problem, deadline.share(1.0 / 3.0));
   std::vector<std::size_t> backward{forward.front()};
   backward.insert(backward.end(), forward.rbegin(), forward.rend() - 1);
   DubinsTour best;
   double best_length = std::numeric_limits<double>::infinity();
+  bool first = true;
   for (const std::vector<std::size_t>& order : {forward, backward}) {
-    DubinsTour tour = alternating_tour(order, shorten_in_neighbourhoods(problem, order));
-    const int made = local_optimise(problem, g, tour, steps);
+    DubinsTour tour = alternating_tour(order, shorten_in_neighbourhoods(problem, order, deadline));
+    const int made = local_optimise(problem, g, tour, steps, first ? deadline.share(0.5) : deadline);
+    first = false;
     if (passes) *passes += made;
     const double length = tour_length(g, tour);
     if (length < best_length) best_length = length, best = std::move(tour);
@@ -242,7 +243,7 @@ DubinsTour lio_tour(const Problem& problem, const DubinsGeometry& g, const Local
 }
 
 int gradient_optimise(const Problem& problem, const DubinsGeometry& g, DubinsTour& tour, const GradientSteps& steps,
-                      std::optional<std::chrono::steady_clock::time_point> deadline) {
+                      const Deadline& deadline) {
   TourVariables v(problem, g, tour);
   const std::size_t n = v.size();
   if (n < 2) return 0;
@@ -250,10 +251,11 @@ int gradient_optimise(const Problem& problem, const DubinsGeometry& g, DubinsTou
   double length = tour_length(g, tour);
   int passes = 0;
   while (passes < steps.max_passes) {
-    if (past(deadline)) break;
+    if (deadline.expired()) break;
     ++passes;
     double gain = 0.0;
     for (std::size_t k = 0; k < n; ++k) {
+      if (k % 16 == 0 && deadline.expired()) break;
       // The waypoint's variables; the share only where the neighbourhood has room.
       std::array<double*, 3> x{&v.heading(k), &v.angle(k), &v.share(k)};
       const std::size_t dims = v.movable(k) ? 3 : 1;
@@ -301,44 +303,19 @@ int gradient_optimise(const Problem& problem, const DubinsGeometry& g, DubinsTou
   return passes;
 }
 
-Solution dubins_solution(const Problem& problem, const DubinsGeometry& g, const DubinsTour& tour,
-                         const std::string& solver, const std::string& parameters_json, std::uint64_t seed) {
-  Solution s;
-  s.solver = solver;
-  s.parameters_json = parameters_json;
-  s.limits = problem.limits;
-  s.delta = problem.delta;
-  s.rho = g.rho();
-  s.seed = seed;
-  s.sequence = tour.order;
+Plan dubins_plan(const DubinsGeometry& g, const DubinsTour& tour, int iterations) {
+  Plan plan;
+  plan.sequence = tour.order;
   for (std::size_t k = 0; k < tour.poses.size(); ++k) {
-    s.waypoints.emplace_back(tour.poses[k].x, tour.poses[k].y, tour.altitude[k]);
+    plan.waypoints.emplace_back(tour.poses[k].x, tour.poses[k].y, tour.altitude[k]);
   }
-  s.path = tour_path(g, tour);
-  s.length_m = s.path.length();
-  s.tte_s = VelocityProfiler(problem.limits).travel_time(s.path);
-  return s;
+  plan.path = tour_path(g, tour);
+  plan.iterations = iterations;
+  return plan;
 }
 
-double rho_parameter(const Parameters& params) {
-  const double rho = params.number("rho");
-  if (!(rho > 0.0)) throw InputError("parameter rho (turning radius) must be positive");
-  return rho;
-}
-
-SolverResult dubins_result(const Problem& problem, const DubinsGeometry& g, const DubinsTour& tour,
-                           const std::string& solver, const std::string& parameters_json, std::uint64_t seed,
-                           double cpu_start, std::chrono::steady_clock::time_point wall_start, int iterations) {
-  SolverResult r;
-  r.solution = dubins_solution(problem, g, tour, solver, parameters_json, seed);
-  r.stats.epochs = iterations;
-  r.stats.cpu_s = thread_cpu_seconds() - cpu_start;
-  r.stats.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  r.solution.cpu_time_s = r.stats.cpu_s;
-  const VerificationReport report = verify(problem, r.solution);
-  r.stats.feasible = report.ok();
-  if (!report.ok()) r.stats.message = report.violations.front();
-  return r;
+ParameterSpec rho_spec() {
+  return ParameterSpec::real("rho", 5.0, 0.0, kMaxRho, "turning radius of the Dubins vehicle [m]", true);
 }
 
 }  // namespace survplan

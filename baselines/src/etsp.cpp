@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <limits>
 #include <cmath>
 #include <limits>
 #include <numeric>
@@ -68,7 +69,7 @@ struct Search {
   std::vector<std::size_t> heuristic;
   bool heuristic_given = false;
   int cuts = 0;
-  std::chrono::steady_clock::time_point deadline;
+  Deadline deadline;
 
   // Adds sum over the cut delta(S) of x_e >= 2.
   void add_cut(glp_prob* lp, const std::vector<std::size_t>& s) {
@@ -130,7 +131,7 @@ struct Search {
 
   static void callback(glp_tree* tree, void* info) {
     auto* self = static_cast<Search*>(info);
-    if (std::chrono::steady_clock::now() > self->deadline) {
+    if (self->deadline.expired()) {
       glp_ios_terminate(tree);
       return;
     }
@@ -239,13 +240,18 @@ TspTour held_karp(const DistanceMatrix& dist) {
   return out;
 }
 
-TspTour solve_tsp(const DistanceMatrix& dist, double time_limit_s) {
+TspTour solve_tsp(const DistanceMatrix& dist, const Deadline& deadline) {
   const std::size_t n = dist.n;
   if (n <= kHeldKarpMax) return held_karp(dist);
-  Search search{dist, Edges(n), {}, false, 0,
-                std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                                      std::chrono::duration<double>(time_limit_s))};
-  search.heuristic = local_search_tour(dist);  // the first incumbent
+  // The first incumbent; beyond kExactMax, or when the deadline leaves no time for the LP, the answer.
+  Search search{dist, Edges(0), local_search_tour(dist, deadline.share(0.5)), false, 0, deadline};
+  if (n > kExactMax || deadline.expired()) {
+    TspTour out;
+    out.order = search.heuristic;
+    out.length = tour_length(dist, out.order);
+    return out;
+  }
+  search.edges = Edges(n);
   glp_prob* lp = glp_create_prob();
   glp_set_obj_dir(lp, GLP_MIN);
   const int cols = static_cast<int>(search.edges.list.size());
@@ -264,13 +270,27 @@ TspTour solve_tsp(const DistanceMatrix& dist, double time_limit_s) {
     glp_set_row_bnds(lp, static_cast<int>(v) + 1, GLP_FX, 2.0, 2.0);
     glp_set_mat_row(lp, static_cast<int>(v) + 1, static_cast<int>(ind.size()) - 1, ind.data(), val.data());
   }
+  // GLPK's own time limits [ms] stop a long LP solve between the deadline checks.
+  const auto milliseconds = [&]() {
+    return deadline.limited() ? static_cast<int>(std::min(1e9, std::max(1.0, 1000.0 * deadline.remaining_s())))
+                              : std::numeric_limits<int>::max();
+  };
   glp_smcp simplex;
   glp_init_smcp(&simplex);
   simplex.msg_lev = GLP_MSG_OFF;
   // Root cutting: re-solve the LP while subtour cuts are violated.
-  for (int round = 0; round < 1000; ++round) {
-    glp_simplex(lp, &simplex);
+  for (int round = 0; round < 1000 && !deadline.expired(); ++round) {
+    simplex.tm_lim = milliseconds();
+    if (glp_simplex(lp, &simplex) != 0 || glp_get_status(lp) != GLP_OPT) break;
     if (search.separate(lp) == 0) break;
+  }
+  if (deadline.expired()) {
+    glp_delete_prob(lp);
+    TspTour out;
+    out.order = search.heuristic;
+    out.length = tour_length(dist, out.order);
+    out.cuts = search.cuts;
+    return out;
   }
   glp_iocp mip;
   glp_init_iocp(&mip);
@@ -280,6 +300,7 @@ TspTour solve_tsp(const DistanceMatrix& dist, double time_limit_s) {
   mip.cb_info = &search;
   mip.mip_gap = 0.0;
   mip.tol_obj = 1e-7;
+  mip.tm_lim = milliseconds();
   const int status = glp_intopt(lp, &mip);
   TspTour out;
   const int mip_status = glp_mip_status(lp);

@@ -1,18 +1,14 @@
 #include "survplan/baselines/memetic.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <random>
 
 #include "survplan/baselines/dubins_tour.hpp"
 #include "survplan/baselines/etsp.hpp"
-#include "survplan/core/error.hpp"
 
 namespace survplan {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 // A genome: the visiting order (depot first) and, per location, its visiting point in polar form around the
 // location (angle, share of the radius) and the heading there.
@@ -135,49 +131,44 @@ private:
 }  // namespace
 
 std::vector<ParameterSpec> Memetic::parameters() const {
-  return {{"rho", "5", "turning radius of the Dubins vehicle [m]"},
-          {"population", "20", "population size per location (the paper's 20 n)"},
-          {"crossover", "0.9", "probability that a child is a crossover of two parents"},
-          {"mutation", "0.3", "probability of a sequence mutation of a child"},
-          {"local_search", "0.05", "probability of local optimisation of a child (always for a child within 2 % of the best)"},
-          {"local_passes", "2", "passes of the local optimisation of a child"},
-          {"gradient", "0", "local optimisation of a child: 0 LIO's hill climbing (measured stronger), 1 the paper's approximate gradient on visiting points and headings"},
-          {"generations", "0", "stop after this many children (0: only the time limit)"},
-          {"default_time_limit", "10", "time limit [s] when --time-limit is not given"}};
+  using P = ParameterSpec;
+  return {rho_spec(),
+          P::integer("population", 20, 1, 10000, "population size per location (the paper's 20 n)"),
+          P::real("crossover", 0.9, 0.0, 1.0, "probability that a child is a crossover of two parents"),
+          P::real("mutation", 0.3, 0.0, 1.0, "probability of a sequence mutation of a child"),
+          P::real("local_search", 0.05, 0.0, 1.0, "probability of local optimisation of a child (always for a child within 2 % of the best)"),
+          P::integer("local_passes", 2, 0, 10000, "passes of the local optimisation of a child"),
+          P::boolean("gradient", false, "local optimisation of a child: false, LIO's hill climbing (measured stronger); true, the paper's approximate gradient on visiting points and headings"),
+          P::integer("generations", 0, 0, 1000000000, "stop after this many children (0: only the time limit)"),
+          P::real("default_time_limit", 10.0, 0.0, 1e7, "time limit [s] when --time-limit is not given", true)};
 }
 
-SolverResult Memetic::solve(const Problem& problem, const SolverOptions& options) {
-  const auto wall_start = std::chrono::steady_clock::now();
-  const double cpu_start = thread_cpu_seconds();
-  problem.validate();
-  const Parameters params(name(), parameters(), options.params);
-  const double rho = rho_parameter(params);
-  const int pop_factor = params.integer("population");
-  const double pc = params.number("crossover"), pm = params.number("mutation"), pl = params.number("local_search");
-  const int local_passes = params.integer("local_passes"), generations = params.integer("generations");
-  const int gradient = params.integer("gradient");
-  const double limit = options.time_limit_s.value_or(params.number("default_time_limit"));
-  if (pop_factor < 1 || pc < 0 || pc > 1 || pm < 0 || pm > 1 || pl < 0 || pl > 1 || local_passes < 0 ||
-      generations < 0 || !(limit > 0.0) || (gradient != 0 && gradient != 1)) {
-    throw InputError("memetic: population >= 1, probabilities in [0, 1], passes and generations >= 0, limit > 0, "
-                     "gradient 0 or 1");
-  }
-  // The result is built and verified after the search; keep 2 % of the budget for that and the final polish.
-  const auto deadline = wall_start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                         std::chrono::duration<double>(0.98 * limit));
-  const DubinsGeometry g(rho);
-  Search search(problem, g, options.seed);
+std::optional<double> Memetic::default_time_limit(const Parameters& params) const {
+  return params.real("default_time_limit");
+}
+
+Plan Memetic::plan(const PlanContext& c) const {
+  const Problem& problem = c.problem;
+  const Parameters& params = c.params;
+  const std::size_t pop_factor = static_cast<std::size_t>(params.integer("population"));
+  const double pc = params.real("crossover"), pm = params.real("mutation"), pl = params.real("local_search");
+  const int local_passes = static_cast<int>(params.integer("local_passes"));
+  const long long generations = params.integer("generations");
+  const bool gradient = params.boolean("gradient");
+  const Deadline& deadline = c.deadline;
+  const DubinsGeometry g(params.real("rho"));
+  Search search(problem, g, c.seed);
   const std::size_t n = problem.instance.size();
 
-  // The population: the tour `lio` returns (both directions of the ETSP(N) order, locally optimised), and its
-  // random relatives.
+  // The population: the tour `lio` returns (both directions of the ETSP(N) order, locally optimised, within a
+  // third of the time), and its random relatives.
   LocalSteps lio_steps;
   lio_steps.scan = kLioScan;
-  const DubinsTour seed_tour = lio_tour(problem, g, lio_steps);
+  const DubinsTour seed_tour = lio_tour(problem, g, lio_steps, deadline.share(1.0 / 3.0));
   std::vector<Genome> pop{search.from_tour(seed_tour)};
-  const std::size_t size = static_cast<std::size_t>(pop_factor) * n;
+  const std::size_t size = pop_factor * n;
   std::uniform_int_distribution<int> reversals(0, 3);
-  while (pop.size() < size && std::chrono::steady_clock::now() < deadline) {
+  while (pop.size() < size && !deadline.expired()) {
     pop.push_back(search.relative(pop.front(), 1 + reversals(search.rng())));
   }
   auto best_of = [&]() { return std::min_element(pop.begin(), pop.end(), [](auto& a, auto& b) { return a.length < b.length; }); };
@@ -186,7 +177,7 @@ SolverResult Memetic::solve(const Problem& problem, const SolverOptions& options
   std::uniform_int_distribution<std::size_t> pick(0, pop.size() - 1);
   std::bernoulli_distribution cross(pc), polish(pl);
   int children = 0;
-  while (std::chrono::steady_clock::now() < deadline && (generations == 0 || children < generations)) {
+  while (!deadline.expired() && (generations == 0 || children < generations)) {
     ++children;
     auto tournament = [&]() -> const Genome& {
       const Genome& a = pop[pick(search.rng())];
@@ -210,9 +201,7 @@ SolverResult Memetic::solve(const Problem& problem, const SolverOptions& options
     if (child.length < worst->length && !duplicate) *worst = child;
     if (child.length < best.length) best = child;
   }
-
-  return dubins_result(problem, g, search.tour_of(best), name(), params.json(), options.seed, cpu_start, wall_start,
-                       children);
+  return dubins_plan(g, search.tour_of(best), children);
 }
 
 }  // namespace survplan

@@ -19,7 +19,7 @@ double tour_length(const std::vector<Vec3>& points, const std::vector<std::size_
   return sum;
 }
 
-std::vector<std::size_t> local_search_tour(const DistanceMatrix& dist) {
+std::vector<std::size_t> local_search_tour(const DistanceMatrix& dist, const Deadline& deadline) {
   const std::size_t n = dist.n;
   std::vector<std::size_t> tour{0};
   if (n == 0) return {};
@@ -38,10 +38,11 @@ std::vector<std::size_t> local_search_tour(const DistanceMatrix& dist) {
   if (n < 4) return tour;
   auto d = [&](std::size_t a, std::size_t b) { return dist(tour[a % n], tour[b % n]); };
   constexpr double kGain = 1e-10;
-  for (bool improved = true; improved;) {
+  for (bool improved = true; improved && !deadline.expired();) {
     improved = false;
     // 2-opt: reverse tour[i+1..j] when edges (i,i+1),(j,j+1) are longer than (i,j),(i+1,j+1).
     for (std::size_t i = 0; i + 2 < n; ++i) {
+      if (i % 64 == 0 && deadline.expired()) break;
       for (std::size_t j = i + 2; j < n; ++j) {
         if (i == 0 && j == n - 1) continue;
         if (d(i, i + 1) + d(j, j + 1) - d(i, j) - d(i + 1, j + 1) > kGain) {
@@ -53,6 +54,7 @@ std::vector<std::size_t> local_search_tour(const DistanceMatrix& dist) {
     // Or-opt: move a run of 1 to 3 locations (never the depot) to another edge, either way round.
     for (std::size_t len = 1; len <= 3 && !improved; ++len) {
       for (std::size_t i = 1; i + len <= n && !improved; ++i) {
+        if (i % 64 == 0 && deadline.expired()) break;
         const std::size_t prev = i - 1, last = i + len - 1, next = (i + len) % n;
         const double removed = d(prev, i) + d(last, next) - d(prev, next);
         std::vector<std::size_t> rest;
@@ -82,8 +84,8 @@ std::vector<std::size_t> local_search_tour(const DistanceMatrix& dist) {
   return tour;
 }
 
-std::vector<std::size_t> local_search_tour(const std::vector<Vec3>& points) {
-  return local_search_tour(euclidean_distances(points));
+std::vector<std::size_t> local_search_tour(const std::vector<Vec3>& points, const Deadline& deadline) {
+  return local_search_tour(euclidean_distances(points), deadline);
 }
 
 }  // namespace survplan

@@ -1,8 +1,8 @@
 #include "survplan/baselines/som_dubins.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
+#include <numbers>
 #include <random>
 
 #include "survplan/baselines/dubins_tour.hpp"
@@ -11,7 +11,7 @@
 namespace survplan {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+constexpr double kPi = std::numbers::pi;
 
 struct RingNode {
   Vec3 position;
@@ -22,33 +22,35 @@ struct RingNode {
 }  // namespace
 
 std::vector<ParameterSpec> SomDubins::parameters() const {
-  return {{"rho", "5", "turning radius of the Dubins vehicle [m]"},
-          {"epochs", "100", "the most learning epochs"},
-          {"mu", "0.5", "learning rate"},
-          {"alpha", "0.1", "gain decrease per epoch"},
-          {"gain_per_location", "12.41", "initial gain sigma = gain_per_location * n + gain_offset"},
-          {"gain_offset", "0.6", "see gain_per_location"},
-          {"target_ratio", "0.9", "the adaptation target lies at target_ratio * delta from the location"}};
+  using P = ParameterSpec;
+  return {rho_spec(),
+          P::integer("epochs", 100, 1, 100000, "the most learning epochs"),
+          P::real("mu", 0.5, 0.0, 1.0, "learning rate", true),
+          P::real("alpha", 0.1, 0.0, 0.99, "gain decrease per epoch"),
+          P::real("gain_per_location", 12.41, 0.0, 1e6, "initial gain sigma = gain_per_location * n + gain_offset"),
+          P::real("gain_offset", 0.6, -1e6, 1e6, "see gain_per_location; the initial gain must be positive"),
+          P::real("target_ratio", 0.9, 0.0, 1.0, "the adaptation target lies at target_ratio * delta from the location", true)};
+}
+
+void SomDubins::check(const Parameters& p) const {
+  if (!(p.real("gain_per_location") * 2.0 + p.real("gain_offset") > 0.0))
+    throw InputError("som-dubins: the initial gain gain_per_location * n + gain_offset must be positive");
 }
 
 // The growing SOM for the TSP with neighbourhoods: the winner of a location is a new neuron at the closest point of
 // the ring's polyline; the ring adapts towards the point of the location's ball on the way (eqs. 10 and 11 of the
 // Bezier paper, the same schedule); non-winners are removed after each epoch. The winners, moved into their balls,
 // are the waypoints in ring order; headings and points then follow LIO's local optimisation of the Dubins tour.
-SolverResult SomDubins::solve(const Problem& problem, const SolverOptions& options) {
-  const auto wall_start = std::chrono::steady_clock::now();
-  const double cpu_start = thread_cpu_seconds();
-  problem.validate();
-  const Parameters params(name(), parameters(), options.params);
-  const DubinsGeometry g(rho_parameter(params));
-  const int epochs = params.integer("epochs");
-  const double mu = params.number("mu"), alpha = params.number("alpha"), ratio = params.number("target_ratio");
-  if (epochs < 1 || !(mu > 0.0 && mu <= 1.0) || !(alpha >= 0.0 && alpha < 1.0) || !(ratio > 0.0 && ratio <= 1.0)) {
-    throw InputError("som-dubins: epochs >= 1, mu in (0, 1], alpha in [0, 1), target_ratio in (0, 1]");
-  }
+// At the deadline: the ring of the last complete epoch; none before the first ends.
+Plan SomDubins::plan(const PlanContext& c) const {
+  const Problem& problem = c.problem;
+  const Parameters& params = c.params;
+  const DubinsGeometry g(params.real("rho"));
+  const int epochs = static_cast<int>(params.integer("epochs"));
+  const double mu = params.real("mu"), alpha = params.real("alpha"), ratio = params.real("target_ratio");
   const auto& locs = problem.instance.locations;
   const std::size_t n = locs.size();
-  std::mt19937_64 rng(options.seed);
+  std::mt19937_64 rng(c.seed);
   double mean = 0.0;
   for (const auto& l : locs) mean += (l.position - problem.instance.depot()).norm();
   mean /= static_cast<double>(n);
@@ -57,14 +59,17 @@ SolverResult SomDubins::solve(const Problem& problem, const SolverOptions& optio
     const double a = 2.0 * kPi * static_cast<double>(k) / static_cast<double>(2 * n);
     ring.push_back({problem.instance.depot() + std::max(1e-3, 0.25 * mean) * Vec3(std::cos(a), std::sin(a), 0.0)});
   }
-  double sigma = params.number("gain_per_location") * static_cast<double>(n) + params.number("gain_offset");
+  double sigma = params.real("gain_per_location") * static_cast<double>(n) + params.real("gain_offset");
   std::vector<std::size_t> order(n);
   for (std::size_t i = 0; i < n; ++i) order[i] = i;
-  int epoch = 0;
+  int epoch = 0, complete = 0;
+  bool timed_out = false;
+  std::vector<RingNode> last;  // the ring after the last complete epoch
   for (epoch = 1; epoch <= epochs; ++epoch) {
     for (std::size_t i = n; i > 1; --i) std::swap(order[i - 1], order[static_cast<std::size_t>(rng() % i)]);
     for (auto& nu : ring) nu.location = -1;
     for (const std::size_t loc : order) {
+      if (c.deadline.expired()) break;
       const Vec3& s = locs[loc].position;
       const std::size_t m = ring.size();
       std::size_t best_k = 0;
@@ -100,7 +105,13 @@ SolverResult SomDubins::solve(const Problem& problem, const SolverOptions& optio
         ring[j].position += mu * std::exp(-dist * dist / (sigma * sigma)) * (ring[w].target - ring[j].position);
       }
     }
+    if (c.deadline.expired()) {
+      timed_out = true;
+      break;
+    }
     std::erase_if(ring, [](const RingNode& nu) { return nu.location < 0; });
+    last = ring;
+    complete = epoch;
     sigma *= 1.0 - alpha;
     bool close = true;
     for (const auto& nu : ring) {
@@ -110,6 +121,12 @@ SolverResult SomDubins::solve(const Problem& problem, const SolverOptions& optio
     }
     if (close) break;
   }
+  if (last.empty()) {
+    Plan none;
+    none.timed_out = true;
+    return none;
+  }
+  ring = std::move(last);
   // Waypoints: the winners moved into their balls, in ring order from the depot's winner.
   const std::size_t depot = static_cast<std::size_t>(
       std::find_if(ring.begin(), ring.end(), [](const RingNode& nu) { return nu.location == 0; }) - ring.begin());
@@ -127,8 +144,10 @@ SolverResult SomDubins::solve(const Problem& problem, const SolverOptions& optio
   }
   // Headings as AA sets them on this order, then LIO's local optimisation of headings and points.
   DubinsTour tour = alternating_tour(visit, points);
-  local_optimise(problem, g, tour, {});
-  return dubins_result(problem, g, tour, name(), params.json(), options.seed, cpu_start, wall_start, epoch);
+  local_optimise(problem, g, tour, {}, c.deadline);
+  Plan plan = dubins_plan(g, tour, complete);
+  plan.timed_out = timed_out || c.deadline.expired();
+  return plan;
 }
 
 }  // namespace survplan

@@ -6,7 +6,9 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "survplan/core/files.hpp"
 #include "survplan/core/error.hpp"
+#include "survplan/core/json_fields.hpp"
 
 namespace survplan {
 namespace {
@@ -33,40 +35,7 @@ ordered_json segment_json(const Segment& s) {
           {"z", ordered_json::array({a.z0, a.z1})}};
 }
 
-// Typed access that names the offending field.
-class Reader {
-public:
-  explicit Reader(std::string source) : source_(std::move(source)) {}
-
-  [[noreturn]] void fail(const std::string& where, const std::string& what) const {
-    throw InputError(fmt::format("{}: {}: {}", source_, where, what));
-  }
-  const json& field(const json& obj, const char* key, const std::string& where) const {
-    if (!obj.is_object()) fail(where, "expected an object");
-    const auto it = obj.find(key);
-    if (it == obj.end()) fail(where.empty() ? key : where + "." + key, "missing");
-    return *it;
-  }
-  double number(const json& v, const std::string& where) const {
-    if (!v.is_number()) fail(where, "expected a number");
-    const double d = v.get<double>();
-    if (!std::isfinite(d)) fail(where, "not finite");
-    return d;
-  }
-  double number(const json& obj, const char* key, const std::string& where) const {
-    return number(field(obj, key, where), join(where, key));
-  }
-  Vec3 vec3(const json& v, const std::string& where) const {
-    if (!v.is_array() || v.size() != 3) fail(where, "expected [x, y, z]");
-    return {number(v[0], where + "[0]"), number(v[1], where + "[1]"), number(v[2], where + "[2]")};
-  }
-  static std::string join(const std::string& where, const char* key) { return where.empty() ? key : where + "." + key; }
-
-private:
-  std::string source_;
-};
-
-Segment segment_from_json(const Reader& r, const json& j, const std::string& where) {
+Segment segment_from_json(const JsonFields& r, const json& j, const std::string& where) {
   const json& kind = r.field(j, "kind", where);
   if (!kind.is_string()) r.fail(where + ".kind", "expected a string");
   const std::string k = kind.get<std::string>();
@@ -86,10 +55,10 @@ Segment segment_from_json(const Reader& r, const json& j, const std::string& whe
     const json& c = r.field(j, "center", where);
     if (!c.is_array() || c.size() != 2) r.fail(where + ".center", "expected [x, y]");
     a.center = {r.number(c[0], where + ".center[0]"), r.number(c[1], where + ".center[1]")};
-    a.radius = r.number(j, "radius", where);
+    a.radius = r.number(r.field(j, "radius", where), where + ".radius");
     if (a.radius <= 0.0) r.fail(where + ".radius", "must be positive");
-    a.start_angle = r.number(j, "start_angle", where);
-    a.sweep = r.number(j, "sweep", where);
+    a.start_angle = r.number(r.field(j, "start_angle", where), where + ".start_angle");
+    a.sweep = r.number(r.field(j, "sweep", where), where + ".sweep");
     const json& z = r.field(j, "z", where);
     if (!z.is_array() || z.size() != 2) r.fail(where + ".z", "expected [z0, z1]");
     a.z0 = r.number(z[0], where + ".z[0]");
@@ -112,7 +81,6 @@ ordered_json to_json(const Solution& s) {
                  {"v_vert", s.limits.v_vert},
                  {"a_vert", s.limits.a_vert}};
   j["delta"] = s.delta;
-  j["rho"] = s.rho ? ordered_json(*s.rho) : ordered_json(nullptr);
   j["seed"] = s.seed;
   j["sequence"] = s.sequence;
   j["waypoints"] = ordered_json::array();
@@ -126,7 +94,7 @@ ordered_json to_json(const Solution& s) {
 }
 
 Solution solution_from_json(const json& j, const std::string& source) {
-  const Reader r(source);
+  const JsonFields r(source);
   Solution s;
   const json& format = r.field(j, "format", "");
   if (!format.is_string() || format.get<std::string>() != kSolutionFormat) {
@@ -144,16 +112,22 @@ Solution solution_from_json(const json& j, const std::string& source) {
     s.instance = it->get<std::string>();
   }
   const json& limits = r.field(j, "limits", "");
-  s.limits = {r.number(limits, "v_horiz", "limits"), r.number(limits, "a_horiz", "limits"),
-              r.number(limits, "v_vert", "limits"), r.number(limits, "a_vert", "limits")};
+  const auto limit = [&](const char* key) { return r.number(r.field(limits, key, "limits"), JsonFields::join("limits", key)); };
+  s.limits = {limit("v_horiz"), limit("a_horiz"), limit("v_vert"), limit("a_vert")};
   try {
     s.limits.validate();
   } catch (const InputError& e) {
     r.fail("limits", e.what());
   }
-  s.delta = r.number(j, "delta", "");
+  s.delta = r.number(r.field(j, "delta", ""), "delta");
   if (s.delta < 0.0) r.fail("delta", "must not be negative");
-  if (const auto it = j.find("rho"); it != j.end() && !it->is_null()) s.rho = r.number(*it, "rho");
+  // Files before rho became an ordinary parameter held it twice, also as a field of its own: fold it in.
+  if (const auto it = j.find("rho"); it != j.end() && !it->is_null()) {
+    const double rho = r.positive(*it, "rho");
+    json params = json::parse(s.parameters_json);
+    if (!params.contains("rho")) params["rho"] = rho;
+    s.parameters_json = params.dump();
+  }
   if (const auto it = j.find("seed"); it != j.end() && !it->is_null()) {
     if (!it->is_number_unsigned()) r.fail("seed", "expected a non-negative whole number");
     s.seed = it->get<std::uint64_t>();
@@ -185,22 +159,11 @@ Solution solution_from_json(const json& j, const std::string& source) {
 }
 
 Solution read_solution(const std::string& file) {
-  std::ifstream in(file);
-  if (!in) throw InputError(fmt::format("{}: cannot open solution file", file));
-  json j;
-  try {
-    j = json::parse(in);
-  } catch (const json::parse_error& e) {
-    throw InputError(fmt::format("{}: not valid JSON: {}", file, e.what()));
-  }
-  return solution_from_json(j, file);
+  return solution_from_json(JsonFields(file).parse(read_text_file(file, "solution file")), file);
 }
 
 void write_solution(const Solution& solution, const std::string& file) {
-  std::ofstream out(file);
-  if (!out) throw InputError(fmt::format("{}: cannot open for writing", file));
-  out << to_json(solution).dump(2) << '\n';
-  if (!out) throw InputError(fmt::format("{}: write failed", file));
+  write_file_atomically(file, to_json(solution).dump(2) + "\n");
 }
 
 }  // namespace survplan

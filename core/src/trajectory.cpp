@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "survplan/core/error.hpp"
+#include "survplan/core/files.hpp"
 
 namespace survplan {
 
@@ -96,16 +97,21 @@ std::vector<TrajectoryState> Trajectory::sample(double dt) const {
   return states;
 }
 
-void write_trajectory_csv(const std::vector<TrajectoryState>& states, const std::string& file) {
-  std::ofstream out(file);
-  if (!out) throw InputError(fmt::format("{}: cannot open for writing", file));
-  out << "t,x,y,z,vx,vy,vz,ax,ay,az\n";
+std::string trajectory_csv(const std::vector<TrajectoryState>& states, int digits) {
+  std::string out = "t,x,y,z,vx,vy,vz,ax,ay,az\n";
+  const auto put = [&](double v, char end) {
+    fmt::format_to(std::back_inserter(out), "{:.{}g}{}", v, digits, end);
+  };
   for (const auto& s : states) {
-    out << fmt::format("{:.12g},{:.12g},{:.12g},{:.12g},{:.12g},{:.12g},{:.12g},{:.12g},{:.12g},{:.12g}\n", s.t,
-                       s.position.x(), s.position.y(), s.position.z(), s.velocity.x(), s.velocity.y(),
-                       s.velocity.z(), s.acceleration.x(), s.acceleration.y(), s.acceleration.z());
+    put(s.t, ',');
+    for (const Vec3* v : {&s.position, &s.velocity, &s.acceleration})
+      for (int c = 0; c < 3; ++c) put((*v)[c], v == &s.acceleration && c == 2 ? '\n' : ',');
   }
-  if (!out) throw InputError(fmt::format("{}: write failed", file));
+  return out;
+}
+
+void write_trajectory_csv(const std::vector<TrajectoryState>& states, const std::string& file, int digits) {
+  write_file_atomically(file, trajectory_csv(states, digits));
 }
 
 std::vector<TrajectoryState> read_trajectory_csv(const std::string& file) {

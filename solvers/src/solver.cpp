@@ -1,5 +1,7 @@
 #include "survplan/solvers/solver.hpp"
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <ctime>
 
@@ -7,75 +9,227 @@
 #include <nlohmann/json.hpp>
 
 #include "survplan/core/error.hpp"
+#include "survplan/core/numbers.hpp"
+#include "survplan/core/velocity_profile.hpp"
+#include "survplan/core/verification.hpp"
 
 namespace survplan {
+namespace {
+
+ParameterSpec spec_of(std::string name, ParameterSpec::Type type, std::string value, std::string description) {
+  ParameterSpec s;
+  s.name = std::move(name);
+  s.type = type;
+  s.default_value = std::move(value);
+  s.description = std::move(description);
+  return s;
+}
+
+}  // namespace
+
+ParameterSpec ParameterSpec::integer(std::string name, long long value, long long min, long long max,
+                                     std::string description) {
+  ParameterSpec s = spec_of(std::move(name), Type::Integer, std::to_string(value), std::move(description));
+  s.min = static_cast<double>(min), s.max = static_cast<double>(max);
+  return s;
+}
+
+ParameterSpec ParameterSpec::real(std::string name, double value, double min, double max, std::string description,
+                                  bool min_open) {
+  ParameterSpec s = spec_of(std::move(name), Type::Real, format_number(value), std::move(description));
+  s.min = min, s.max = max, s.min_open = min_open;
+  return s;
+}
+
+ParameterSpec ParameterSpec::boolean(std::string name, bool value, std::string description) {
+  return spec_of(std::move(name), Type::Boolean, value ? "true" : "false", std::move(description));
+}
+
+ParameterSpec ParameterSpec::choice(std::string name, std::string value, std::vector<std::string> choices,
+                                    std::string description) {
+  ParameterSpec s = spec_of(std::move(name), Type::Choice, std::move(value), std::move(description));
+  s.choices = std::move(choices);
+  return s;
+}
+
+std::string ParameterSpec::range() const {
+  switch (type) {
+    case Type::Integer:
+      return fmt::format("an integer in [{}, {}]", static_cast<long long>(min), static_cast<long long>(max));
+    case Type::Real:
+      return fmt::format("a number in {}{}, {}]", min_open ? "(" : "[", format_number(min), format_number(max));
+    case Type::Boolean:
+      return "true or false (or 1 or 0)";
+    case Type::Choice: {
+      std::string list;
+      for (const auto& c : choices) list += (list.empty() ? "" : ", ") + c;
+      return "one of " + list;
+    }
+  }
+  return {};
+}
+
+namespace {
+
+ParameterValue parse_value(const std::string& solver, const ParameterSpec& spec, const std::string& text) {
+  const auto refuse = [&]() -> ParameterValue {
+    throw InputError(fmt::format("{}: parameter {}='{}': expected {}", solver, spec.name, text, spec.range()));
+  };
+  switch (spec.type) {
+    case ParameterSpec::Type::Integer:
+    case ParameterSpec::Type::Real: {
+      double v = 0.0;
+      try {
+        v = parse_number(text, spec.name);
+      } catch (const InputError&) {
+        return refuse();
+      }
+      if (spec.type == ParameterSpec::Type::Integer && v != std::floor(v)) return refuse();
+      if (v < spec.min || v > spec.max || (spec.min_open && v == spec.min)) return refuse();
+      return v;
+    }
+    case ParameterSpec::Type::Boolean:
+      if (text == "true" || text == "1") return 1.0;
+      if (text == "false" || text == "0") return 0.0;
+      return refuse();
+    case ParameterSpec::Type::Choice:
+      if (std::find(spec.choices.begin(), spec.choices.end(), text) == spec.choices.end()) return refuse();
+      return text;
+  }
+  return refuse();
+}
+
+}  // namespace
 
 Parameters::Parameters(const std::string& solver, const std::vector<ParameterSpec>& specs,
                        const std::map<std::string, std::string>& given)
-    : solver_(solver) {
-  for (const auto& s : specs) values_[s.name] = s.default_value;
-  for (const auto& [key, value] : given) {
+    : solver_(solver), specs_(specs) {
+  for (const auto& s : specs) values_[s.name] = parse_value(solver, s, s.default_value);
+  for (const auto& [key, text] : given) {
     if (!values_.count(key)) {
       std::string known;
       for (const auto& s : specs) known += (known.empty() ? "" : ", ") + s.name;
       throw InputError(fmt::format("{}: unknown parameter '{}' (known: {})", solver, key, known));
     }
-    values_[key] = value;
+    values_[key] = parse_value(solver, spec(key), text);
   }
 }
 
-double Parameters::number(const std::string& key) const {
-  const std::string& text = values_.at(key);
-  std::size_t used = 0;
-  double v = 0.0;
-  try {
-    v = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used == 0 || used != text.size() || !std::isfinite(v)) {
-    throw InputError(fmt::format("{}: parameter {}='{}' is not a finite number", solver_, key, text));
-  }
-  return v;
+const ParameterSpec& Parameters::spec(const std::string& key) const {
+  const auto it = std::find_if(specs_.begin(), specs_.end(), [&](const ParameterSpec& s) { return s.name == key; });
+  if (it == specs_.end()) throw std::logic_error(fmt::format("{}: no parameter '{}'", solver_, key));
+  return *it;
 }
 
-int Parameters::integer(const std::string& key) const {
-  const double v = number(key);
-  if (v != std::floor(v) || std::abs(v) > 1e9) {
-    throw InputError(fmt::format("{}: parameter {}='{}' is not a whole number", solver_, key, values_.at(key)));
+double Parameters::real(const std::string& key) const { return std::get<double>(values_.at(spec(key).name)); }
+long long Parameters::integer(const std::string& key) const { return static_cast<long long>(real(key)); }
+bool Parameters::boolean(const std::string& key) const { return real(key) != 0.0; }
+const std::string& Parameters::choice(const std::string& key) const {
+  return std::get<std::string>(values_.at(spec(key).name));
+}
+
+std::string Parameters::text(const std::string& key) const {
+  const ParameterSpec& s = spec(key);
+  switch (s.type) {
+    case ParameterSpec::Type::Integer: return std::to_string(integer(key));
+    case ParameterSpec::Type::Real: return format_number(real(key));
+    case ParameterSpec::Type::Boolean: return boolean(key) ? "true" : "false";
+    case ParameterSpec::Type::Choice: return choice(key);
   }
-  return static_cast<int>(v);
+  return {};
 }
 
 std::string Parameters::json() const {
   nlohmann::ordered_json j = nlohmann::ordered_json::object();
   for (const auto& [key, value] : values_) {
-    std::size_t used = 0;
-    try {
-      const double v = std::stod(value, &used);
-      if (used == value.size()) {
-        j[key] = v;
-        continue;
-      }
-    } catch (const std::exception&) {
+    const ParameterSpec& s = spec(key);
+    switch (s.type) {
+      case ParameterSpec::Type::Integer: j[key] = integer(key); break;
+      case ParameterSpec::Type::Real: j[key] = real(key); break;
+      case ParameterSpec::Type::Boolean: j[key] = boolean(key); break;
+      case ParameterSpec::Type::Choice: j[key] = choice(key); break;
     }
-    j[key] = value;
   }
   return j.dump();
 }
 
 void parse_parameter(const std::string& text, std::map<std::string, std::string>& params) {
   const auto eq = text.find('=');
-  if (eq == std::string::npos || eq == 0) {
-    throw InputError(fmt::format("--param '{}': expected key=value", text));
-  }
-  params[text.substr(0, eq)] = text.substr(eq + 1);
+  if (eq == std::string::npos || eq == 0) throw InputError(fmt::format("--param '{}': expected key=value", text));
+  const std::string key = text.substr(0, eq);
+  if (!params.emplace(key, text.substr(eq + 1)).second)
+    throw InputError(fmt::format("--param {}: given twice", key));
 }
 
 double thread_cpu_seconds() {
   timespec ts{};
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+double epilogue_reserve_s(double time_limit_s, std::size_t locations) {
+  // Measured: profile and verification of a 2000-location tour take about 0.05 s here (docs/performance.md);
+  // 100 us per location keeps a margin of two on a slower or busier machine.
+  const double estimate = 0.02 * time_limit_s + 1e-4 * static_cast<double>(locations);
+  return std::min(estimate, 0.5 * time_limit_s);
+}
+
+Parameters Solver::read_parameters(const std::map<std::string, std::string>& given) const {
+  Parameters params(name(), parameters(), given);
+  check(params);
+  return params;
+}
+
+SolverResult Solver::solve(const Problem& problem, const SolverOptions& options) const {
+  using Clock = std::chrono::steady_clock;
+  const auto wall_start = Clock::now();
+  const double cpu_start = thread_cpu_seconds();
+  problem.validate();
+  if (options.time_limit_s && !(std::isfinite(*options.time_limit_s) && *options.time_limit_s > 0.0))
+    throw InputError(fmt::format("{}: the time limit must be a positive number of seconds, got {}", name(),
+                                 *options.time_limit_s));
+  const Parameters params = read_parameters(options.params);
+  const std::optional<double> limit = options.time_limit_s ? options.time_limit_s : default_time_limit(params);
+  Deadline deadline;
+  if (limit) {
+    const double budget = *limit - epilogue_reserve_s(*limit, problem.instance.size());
+    deadline = Deadline::at(wall_start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(budget)));
+  }
+
+  SolverResult result;
+  SolverStats& stats = result.stats;
+  const Plan plan = this->plan(PlanContext{problem, params, options.seed, deadline, stats.tte_evaluations});
+  stats.epochs = plan.iterations;
+  stats.timed_out = plan.timed_out;
+
+  Solution& s = result.solution;
+  s.solver = name();
+  s.parameters_json = params.json();
+  s.limits = problem.limits;
+  s.delta = problem.delta;
+  s.seed = options.seed;
+  s.sequence = plan.sequence;
+  s.waypoints = plan.waypoints;
+  s.path = plan.path;
+  if (!s.path.empty()) {
+    s.tte_s = VelocityProfiler(problem.limits).travel_time(s.path);
+    s.length_m = s.path.length();
+    ++stats.tte_evaluations;
+  }
+  stats.cpu_s = thread_cpu_seconds() - cpu_start;
+  s.cpu_time_s = stats.cpu_s;
+  if (s.path.empty()) {
+    stats.message = !plan.message.empty() ? plan.message
+                    : limit             ? fmt::format("no feasible tour within {} s", *limit)
+                                        : "no tour found";
+  } else {
+    const VerificationReport report = verify(problem, s);
+    stats.feasible = report.ok();
+    if (!report.ok())
+      stats.message = fmt::format("{} violations; first: {}", report.violations.size(), report.violations.front());
+  }
+  stats.wall_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
+  return result;
 }
 
 }  // namespace survplan

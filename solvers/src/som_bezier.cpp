@@ -3,8 +3,8 @@
 #include "survplan/solvers/som_bezier.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
+#include <numbers>
 #include <optional>
 #include <random>
 
@@ -12,60 +12,45 @@
 
 #include "survplan/core/error.hpp"
 #include "survplan/core/velocity_profile.hpp"
-#include "survplan/core/verification.hpp"
 
 namespace survplan {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+constexpr double kPi = std::numbers::pi;
 
 struct Settings {
-  int epochs, ring_factor, samples, lio_samples, lio_refinement, lio_passes, lio_window, lio_max_steps;
+  int epochs, ring_factor, samples, local_samples, local_refinement, local_passes, local_window, local_max_steps;
   double mu, alpha, gain_per_location, gain_offset, ring_radius, target_ratio, angle_step, tangent_min,
-      tangent_max, length_step, convergence, lio_growth;
+      tangent_max, length_step, convergence, local_growth;
   bool final_polish;
 };
 
+// Each value is in its declared range (Parameters); what is left are the relations between them.
 Settings read_settings(const Parameters& p, const VehicleLimits& limits) {
+  const auto whole = [&](const char* key) { return static_cast<int>(p.integer(key)); };
   Settings s{};
-  s.epochs = p.integer("epochs");
-  s.ring_factor = p.integer("ring_factor");
-  s.samples = p.integer("samples");
-  s.lio_samples = p.integer("lio_samples");
-  s.lio_refinement = p.integer("lio_refinement");
-  s.lio_passes = p.integer("lio_passes");
-  s.lio_window = p.integer("lio_window");
-  s.lio_max_steps = p.integer("lio_max_steps");
-  s.mu = p.number("mu");
-  s.alpha = p.number("alpha");
-  s.gain_per_location = p.number("gain_per_location");
-  s.gain_offset = p.number("gain_offset");
-  s.ring_radius = p.number("ring_radius");
-  s.target_ratio = p.number("target_ratio");
-  s.angle_step = p.number("angle_step") * kPi;
-  s.tangent_min = p.number("tangent_min");
-  s.tangent_max = p.number("tangent_max");
+  s.epochs = whole("epochs");
+  s.ring_factor = whole("ring_factor");
+  s.samples = whole("samples");
+  s.local_samples = whole("local_samples");
+  s.local_refinement = whole("local_refinement");
+  s.local_passes = whole("local_passes");
+  s.local_window = whole("local_window");
+  s.local_max_steps = whole("local_max_steps");
+  s.mu = p.real("mu");
+  s.alpha = p.real("alpha");
+  s.gain_per_location = p.real("gain_per_location");
+  s.gain_offset = p.real("gain_offset");
+  s.ring_radius = p.real("ring_radius");
+  s.target_ratio = p.real("target_ratio");
+  s.angle_step = p.real("angle_step") * std::numbers::pi;
+  s.tangent_min = p.real("tangent_min");
+  s.tangent_max = p.real("tangent_max");
   if (s.tangent_max == 0.0) s.tangent_max = limits.v_horiz * limits.v_horiz / limits.a_horiz;
-  s.length_step = p.number("length_step") * (s.tangent_max - s.tangent_min);
-  s.convergence = p.number("convergence");
-  s.lio_growth = p.number("lio_growth");
-  s.final_polish = p.integer("final_polish") != 0;
-  auto require = [](bool ok, const std::string& what) {
-    if (!ok) throw InputError("som-bezier: " + what);
-  };
-  require(s.epochs >= 1, "epochs must be at least 1");
-  require(s.ring_factor >= 1, "ring_factor must be at least 1");
-  require(s.samples >= 2 && s.lio_samples >= 2, "samples and lio_samples must be at least 2");
-  require(s.lio_refinement >= 1 && s.lio_refinement <= 4096, "lio_refinement must be in [1, 4096]");
-  require(s.lio_passes >= 0 && s.lio_window >= 1 && s.lio_max_steps >= 0, "lio_passes, lio_window, lio_max_steps");
-  require(s.mu > 0.0 && s.mu <= 1.0, "mu must be in (0, 1]");
-  require(s.alpha >= 0.0 && s.alpha < 1.0, "alpha must be in [0, 1)");
-  require(s.gain_per_location * 2.0 + s.gain_offset > 0.0, "the initial gain must be positive");
-  require(s.ring_radius > 0.0, "ring_radius must be positive");
-  require(s.lio_growth >= 1.0 && s.lio_growth <= 8.0, "lio_growth must be in [1, 8]");
-  require(s.target_ratio > 0.0 && s.target_ratio <= 1.0, "target_ratio must be in (0, 1]");
-  require(s.angle_step > 0.0 && s.length_step > 0.0, "angle_step and length_step must be positive");
-  require(s.tangent_min > 0.0 && s.tangent_max > s.tangent_min, "need 0 < tangent_min < tangent_max");
+  s.length_step = p.real("length_step") * (s.tangent_max - s.tangent_min);
+  s.convergence = p.real("convergence");
+  s.local_growth = p.real("local_growth");
+  s.final_polish = p.boolean("final_polish");
   return s;
 }
 
@@ -79,22 +64,23 @@ struct Node {
 double heading_of(const Vec3& d) { return std::atan2(d.y(), d.x()); }
 double climb_of(const Vec3& d) { return std::atan2(d.z(), std::hypot(d.x(), d.y())); }
 
-// Local iterative optimisation (LIO) of theta, psi, l_a, l_b of every neuron: hill climbing of one variable at a
-// time, each candidate scored by the travel time of the window of curves around the neuron.
-class Lio {
+// The paper's step 4, local optimisation of the chain (the paper calls it LIO; not the Dubins baseline `lio`):
+// theta, psi, l_a, l_b of every neuron by hill climbing of one variable at a time, each candidate scored by the
+// travel time of the window of curves around the neuron.
+class ChainOptimiser {
 public:
-  Lio(const Settings& s, const VehicleLimits& limits, bool planar, std::int64_t& evaluations)
-      : s_(s), planar_(planar), profiler_(limits, {s.lio_samples, s.lio_refinement}), evaluations_(evaluations) {}
+  ChainOptimiser(const Settings& s, const VehicleLimits& limits, bool planar, std::int64_t& evaluations)
+      : s_(s), planar_(planar), profiler_(limits, {s.local_samples, s.local_refinement}), evaluations_(evaluations) {}
 
-  // Passes over the ring; stops early once `deadline` (if any) has passed.
-  void run(std::vector<Node>& ring, std::size_t depot, int passes,
-           std::optional<std::chrono::steady_clock::time_point> deadline = std::nullopt) {
+  // Passes over the ring; false when the deadline stopped it.
+  bool run(std::vector<Node>& ring, std::size_t depot, int passes, const Deadline& deadline) {
     for (int pass = 0; pass < passes; ++pass) {
       for (std::size_t i = 0; i < ring.size(); ++i) {
-        if (deadline && std::chrono::steady_clock::now() >= *deadline) return;
+        if (deadline.expired()) return false;
         optimise(ring, depot, i);
       }
     }
+    return true;
   }
 
 private:
@@ -102,7 +88,7 @@ private:
   // window's other ends are left free (BoundarySpeeds::kFreeSpeed), as in the authors' code.
   double window_time(const std::vector<Node>& ring, std::size_t depot, std::size_t i) {
     const std::size_t m = ring.size();
-    const std::size_t w = std::min<std::size_t>(static_cast<std::size_t>(s_.lio_window), std::max<std::size_t>(1, m / 2));
+    const std::size_t w = std::min<std::size_t>(static_cast<std::size_t>(s_.local_window), std::max<std::size_t>(1, m / 2));
     const std::size_t first = (i + m * w - w) % m;
     constexpr double kFree = BoundarySpeeds::kFreeSpeed;
     double total = 0.0;
@@ -133,8 +119,8 @@ private:
       int steps = 0;
       for (const double direction : {1.0, -1.0}) {
         bool moved = false;
-        double stride = step;  // grows by lio_growth after each success, back to `step` after a failure
-        while (steps < s_.lio_max_steps) {
+        double stride = step;  // grows by local_growth after each success, back to `step` after a failure
+        while (steps < s_.local_max_steps) {
           const double old = value;
           double next = value + direction * stride;
           if (wraps) next = std::remainder(next, 2.0 * kPi);
@@ -144,7 +130,7 @@ private:
           const double t = window_time(ring, depot, i);
           if (t < best - 1e-12) {
             best = t, moved = any = true, ++steps;
-            stride = std::min(stride * s_.lio_growth, step * 64.0);
+            stride = std::min(stride * s_.local_growth, step * 64.0);
           } else {
             value = old;
             if (stride == step) break;
@@ -181,17 +167,19 @@ Path chain_from(const std::vector<Node>& ring, std::size_t depot) {
 
 class Learner {
 public:
-  Learner(const Problem& problem, const Settings& settings, std::uint64_t seed, SolverStats& stats)
+  Learner(const Problem& problem, const Settings& settings, std::uint64_t seed, std::int64_t& evaluations)
       : p_(problem),
         s_(settings),
         rng_(seed),
         planar_(problem.instance.planar()),
-        stats_(stats),
-        lio_(settings, problem.limits, planar_, stats.tte_evaluations),
+        evaluations_(evaluations),
+        optimiser_(settings, problem.limits, planar_, evaluations),
         tour_profiler_(problem.limits, {settings.samples}) {}
 
-  // Epochs until termination (paper Sec. III, steps 1-6); returns the best feasible ring seen, depot first.
-  std::vector<Node> learn(std::optional<std::chrono::steady_clock::time_point> deadline) {
+  // Epochs until termination (paper Sec. III, steps 1-6); returns the best feasible ring seen, depot first, or
+  // none when the deadline came before the first epoch ended. An epoch cut short by the deadline while it
+  // presents the locations is dropped (its ring lacks winners); one cut short in the local optimisation counts.
+  std::vector<Node> learn(const Deadline& deadline) {
     init_ring();
     const std::size_t n = p_.instance.size();
     double sigma = s_.gain_per_location * static_cast<double>(n) + s_.gain_offset;
@@ -200,21 +188,31 @@ public:
     for (int epoch = 1; epoch <= s_.epochs; ++epoch) {
       shuffle(order);
       for (auto& node : ring_) node.location = -1;
-      for (const std::size_t loc : order) present(loc, sigma);
+      for (const std::size_t loc : order) {
+        if (deadline.expired()) return stop();
+        present(loc, sigma);
+      }
       regenerate();
-      lio_.run(ring_, depot_index(), s_.lio_passes, deadline);
+      const bool finished = optimiser_.run(ring_, depot_index(), s_.local_passes, deadline);
       sigma *= 1.0 - s_.alpha;
-      stats_.epochs = epoch;
+      epochs_ = epoch;
       keep_if_best();
+      if (!finished) return stop();
       if (converged()) break;
-      if (deadline && std::chrono::steady_clock::now() >= *deadline) break;
     }
     return best_;
   }
 
   bool planar() const { return planar_; }
+  int epochs() const { return epochs_; }
+  bool timed_out() const { return timed_out_; }
 
 private:
+  std::vector<Node> stop() {
+    timed_out_ = true;
+    return best_;
+  }
+
   void shuffle(std::vector<std::size_t>& v) {
     for (std::size_t i = v.size(); i > 1; --i) {
       const std::size_t j = static_cast<std::size_t>(rng_() % i);
@@ -332,7 +330,7 @@ private:
       node.neuron.position = p_.into_neighbourhood(static_cast<std::size_t>(node.location), node.neuron.position);
     }
     const double tte = tour_profiler_.travel_time(chain_from(candidate, 0));
-    ++stats_.tte_evaluations;
+    ++evaluations_;
     if (best_.empty() || tte < best_tte_) best_ = std::move(candidate), best_tte_ = tte;
   }
 
@@ -351,87 +349,73 @@ private:
   const Settings& s_;
   std::mt19937_64 rng_;
   bool planar_;
-  SolverStats& stats_;
-  Lio lio_;
+  std::int64_t& evaluations_;
+  ChainOptimiser optimiser_;
   VelocityProfiler tour_profiler_;
   std::vector<Node> ring_, best_;
   double best_tte_ = 0.0;
+  int epochs_ = 0;
+  bool timed_out_ = false;
 };
 
 }  // namespace
 
 std::vector<ParameterSpec> SomBezier::parameters() const {
+  using P = ParameterSpec;
+  constexpr double kMaxLength = 1e4;  // [m]: tangent lengths beyond this model no multi-rotor tour
   return {
-      {"epochs", "100", "i_max, the most learning epochs (Sec. III, step 6)"},
-      {"mu", "0.5", "learning rate of eq. 10"},
-      {"alpha", "0.1", "gain decrease per epoch, sigma = (1 - alpha) sigma"},
-      {"gain_per_location", "12.41", "initial learning gain sigma = gain_per_location * n + gain_offset"},
-      {"gain_offset", "0.6", "see gain_per_location"},
-      {"ring_factor", "10", "initial neurons per location (the authors' code: 10)"},
-      {"ring_radius", "0.25", "initial ring radius as a share of the mean depot-to-location distance"},
-      {"target_ratio", "0.9", "s_p lies at target_ratio * delta from the location, towards the winner"},
-      {"samples", "200", "profile samples per curve for the tour's TTE"},
-      {"lio_samples", "25", "profile samples per curve inside the local optimisation (docs/som-bezier.md)"},
-      {"lio_refinement", "4", "most refinement of near-cusp curves inside the local optimisation (pessimistic)"},
-      {"lio_passes", "3", "local optimisation passes over the ring after each epoch"},
-      {"lio_window", "1", "curves on each side of a neuron in the window that scores its candidates"},
-      {"lio_growth", "1", "step growth after each successful step (1: the paper's fixed steps)"},
-      {"lio_max_steps", "200", "the most hill-climbing steps per neuron and pass"},
-      {"angle_step", "0.01", "step of theta and psi, in units of pi"},
-      {"length_step", "0.005", "step of l_a and l_b, a share of [tangent_min, tangent_max]"},
-      {"tangent_min", "0.05", "shortest tangent length [m]"},
-      {"tangent_max", "0", "longest tangent length [m]; 0 means v_horiz^2 / a_horiz"},
-      {"convergence", "0.001", "winners this close to s_p [m] end the learning"},
-      {"final_polish", "1", "1: run the local optimisation again on the returned feasible ring"},
+      P::integer("epochs", 100, 1, 100000, "i_max, the most learning epochs (Sec. III, step 6)"),
+      P::real("mu", 0.5, 0.0, 1.0, "learning rate of eq. 10", true),
+      P::real("alpha", 0.1, 0.0, 0.99, "gain decrease per epoch, sigma = (1 - alpha) sigma"),
+      P::real("gain_per_location", 12.41, 0.0, 1e6, "initial learning gain sigma = gain_per_location * n + gain_offset"),
+      P::real("gain_offset", 0.6, -1e6, 1e6, "see gain_per_location; the initial gain must be positive"),
+      P::integer("ring_factor", 10, 1, 1000, "initial neurons per location (the authors' code: 10)"),
+      P::real("ring_radius", 0.25, 0.0, 100.0, "initial ring radius as a share of the mean depot-to-location distance", true),
+      P::real("target_ratio", 0.9, 0.0, 1.0, "s_p lies at target_ratio * delta from the location, towards the winner", true),
+      P::integer("samples", 200, 2, 100000, "profile samples per curve when the learner compares whole tours"),
+      P::integer("local_samples", 25, 2, 100000, "profile samples per curve inside the local optimisation (docs/som-bezier.md)"),
+      P::integer("local_refinement", 4, 1, 4096, "most refinement of near-cusp curves inside the local optimisation (pessimistic)"),
+      P::integer("local_passes", 3, 0, 10000, "local optimisation passes over the ring after each epoch (step 4)"),
+      P::integer("local_window", 1, 1, 10000, "curves on each side of a neuron in the window that scores its candidates"),
+      P::real("local_growth", 1.0, 1.0, 8.0, "step growth after each successful step (1: the paper's fixed steps)"),
+      P::integer("local_max_steps", 200, 0, 1000000, "the most hill-climbing steps per neuron and pass"),
+      P::real("angle_step", 0.01, 0.0, 1.0, "step of theta and psi, in units of pi", true),
+      P::real("length_step", 0.005, 0.0, 1.0, "step of l_a and l_b, a share of [tangent_min, tangent_max]", true),
+      P::real("tangent_min", 0.05, 0.0, kMaxLength, "shortest tangent length [m]", true),
+      P::real("tangent_max", 0.0, 0.0, kMaxLength, "longest tangent length [m]; 0 means v_horiz^2 / a_horiz"),
+      P::real("convergence", 0.001, 0.0, 1000.0, "winners this close to s_p [m] end the learning"),
+      P::boolean("final_polish", true, "run the local optimisation again on the returned feasible ring"),
   };
 }
 
-SolverResult SomBezier::solve(const Problem& problem, const SolverOptions& options) {
-  const auto wall_start = std::chrono::steady_clock::now();
-  const double cpu_start = thread_cpu_seconds();
-  problem.validate();
-  const Parameters params(name(), parameters(), options.params);
-  const Settings settings = read_settings(params, problem.limits);
-  if (options.time_limit_s && !(*options.time_limit_s > 0.0)) {
-    throw InputError(fmt::format("som-bezier: time limit must be positive, got {}", *options.time_limit_s));
-  }
-  SolverResult result;
-  SolverStats& stats = result.stats;
-  Learner learner(problem, settings, options.seed, stats);
-  std::optional<std::chrono::steady_clock::time_point> deadline;
-  if (options.time_limit_s) {
-    deadline = wall_start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                std::chrono::duration<double>(*options.time_limit_s));
-  }
-  std::vector<Node> ring = learner.learn(deadline);
-  if (settings.final_polish) {
-    // The positions are final; only tangents and headings move. The waypoint stays inside its neighbourhood.
-    Lio lio(settings, problem.limits, learner.planar(), stats.tte_evaluations);
-    lio.run(ring, 0, settings.lio_passes, deadline);
-  }
+void SomBezier::check(const Parameters& p) const {
+  if (!(p.real("gain_per_location") * 2.0 + p.real("gain_offset") > 0.0))
+    throw InputError("som-bezier: the initial gain gain_per_location * n + gain_offset must be positive");
+  const double t_max = p.real("tangent_max");
+  if (t_max != 0.0 && !(t_max > p.real("tangent_min")))
+    throw InputError(fmt::format("som-bezier: tangent_max={} must exceed tangent_min={} (or be 0)", t_max,
+                                 p.real("tangent_min")));
+}
 
-  Solution& s = result.solution;
-  s.solver = name();
-  s.parameters_json = params.json();
-  s.limits = problem.limits;
-  s.delta = problem.delta;
-  s.seed = options.seed;
-  for (const auto& node : ring) {
-    s.sequence.push_back(static_cast<std::size_t>(node.location));
-    s.waypoints.push_back(node.neuron.position);
+Plan SomBezier::plan(const PlanContext& c) const {
+  const Settings settings = read_settings(c.params, c.problem.limits);
+  Learner learner(c.problem, settings, c.seed, c.tte_evaluations);
+  std::vector<Node> ring = learner.learn(c.deadline);
+  Plan plan;
+  plan.iterations = learner.epochs();
+  plan.timed_out = learner.timed_out();
+  if (ring.empty()) return plan;  // the deadline came before the first epoch ended
+  if (settings.final_polish && !plan.timed_out) {
+    // The positions are final; only tangents and headings move. The waypoint stays inside its neighbourhood.
+    ChainOptimiser optimiser(settings, c.problem.limits, learner.planar(), c.tte_evaluations);
+    plan.timed_out = !optimiser.run(ring, 0, settings.local_passes, c.deadline);
   }
-  s.path = chain_from(ring, 0);
-  VelocityProfiler profiler(problem.limits, {settings.samples});
-  s.tte_s = profiler.travel_time(s.path);
-  s.length_m = s.path.length();
-  ++stats.tte_evaluations;
-  stats.cpu_s = thread_cpu_seconds() - cpu_start;
-  stats.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  s.cpu_time_s = stats.cpu_s;
-  const VerificationReport report = verify(problem, s);
-  stats.feasible = report.ok();
-  if (!report.ok()) stats.message = report.violations.front();
-  return result;
+  for (const auto& node : ring) {
+    plan.sequence.push_back(static_cast<std::size_t>(node.location));
+    plan.waypoints.push_back(node.neuron.position);
+  }
+  plan.path = chain_from(ring, 0);
+  return plan;
 }
 
 }  // namespace survplan

@@ -10,14 +10,18 @@ class AlternatingAlgorithm : public Solver {
 public:
   std::string name() const override { return "aa"; }
   std::vector<ParameterSpec> parameters() const override;
-  SolverResult solve(const Problem& problem, const SolverOptions& options) override;
+
+protected:
+  Plan plan(const PlanContext& context) const override;
 };
 
 class LocalIterativeOptimization : public Solver {
 public:
   std::string name() const override { return "lio"; }
   std::vector<ParameterSpec> parameters() const override;
-  SolverResult solve(const Problem& problem, const SolverOptions& options) override;
+
+protected:
+  Plan plan(const PlanContext& context) const override;
 };
 
 }  // namespace survplan

@@ -1,14 +1,12 @@
 #pragma once
 // A closed Dubins tour: one pose per waypoint in visiting order, consecutive poses joined by shortest Dubins paths.
 // What AA and LIO optimise, and how they turn into a solution of the common file.
-#include <chrono>
-#include <optional>
 #include <string>
 #include <vector>
 
 #include "survplan/baselines/dubins.hpp"
+#include "survplan/core/deadline.hpp"
 #include "survplan/core/instance.hpp"
-#include "survplan/core/solution.hpp"
 #include "survplan/solvers/solver.hpp"
 
 namespace survplan {
@@ -27,10 +25,12 @@ Path tour_path(const DubinsGeometry& g, const DubinsTour& tour);
 /// Waypoints inside the neighbourhoods that shorten the Euclidean tour in the given order (the ETSP with
 /// neighbourhoods of AA): each waypoint in turn moves to the point of its disk (horizontal, at the location's
 /// altitude) closest to the polyline through its neighbours, until no move shortens the tour by 1e-9 m.
-std::vector<Vec3> shorten_in_neighbourhoods(const Problem& problem, const std::vector<std::size_t>& order);
+std::vector<Vec3> shorten_in_neighbourhoods(const Problem& problem, const std::vector<std::size_t>& order,
+                                            const Deadline& deadline = {});
 
-/// The exact Euclidean TSP order of the locations by horizontal distance, depot first.
-std::vector<std::size_t> etsp_order(const Problem& problem);
+/// The Euclidean TSP order of the locations by horizontal distance, depot first: exact up to kExactMax locations
+/// when the deadline allows (solve_tsp), else the best local search tour by then.
+std::vector<std::size_t> etsp_order(const Problem& problem, const Deadline& deadline = {});
 /// AA (Savla, Frazzoli, Bullo) through waypoints w in `order`: every other edge flown straight, both headings along
 /// it; the edges between are Dubins paths; with an odd count the closing edge too, its start heading at the depot.
 DubinsTour alternating_tour(const std::vector<std::size_t>& order, const std::vector<Vec3>& w);
@@ -54,11 +54,12 @@ struct LocalSteps {
 /// that did not move, between neighbours that did not, is skipped. Passes until one gains less than 1e-9 of the
 /// length, `max_passes`, or the deadline. Returns the passes.
 int local_optimise(const Problem& problem, const DubinsGeometry& g, DubinsTour& tour, const LocalSteps& steps,
-                   std::optional<std::chrono::steady_clock::time_point> deadline = std::nullopt);
+                   const Deadline& deadline = {});
 
 /// LIO's tour: AA on the ETSP(N) order in both directions, each locally optimised; the shorter. Adds the passes
-/// made to `passes` when given.
-DubinsTour lio_tour(const Problem& problem, const DubinsGeometry& g, const LocalSteps& steps, int* passes = nullptr);
+/// made to `passes` when given. At the deadline the best tour so far (at worst the AA tour).
+DubinsTour lio_tour(const Problem& problem, const DubinsGeometry& g, const LocalSteps& steps,
+                    const Deadline& deadline = {}, int* passes = nullptr);
 
 struct GradientSteps {
   double initial = 0.5;       ///< first step along the normalised negative gradient
@@ -72,21 +73,14 @@ struct GradientSteps {
 /// backtracking step along its negative; passes until one gains less than 1e-9 of the length, `max_passes`, or
 /// the deadline. Returns the passes made.
 int gradient_optimise(const Problem& problem, const DubinsGeometry& g, DubinsTour& tour, const GradientSteps& steps,
-                      std::optional<std::chrono::steady_clock::time_point> deadline = std::nullopt);
+                      const Deadline& deadline = {});
 
-/// The common solution file for a Dubins tour; TTE by the common profile, length of the path.
-Solution dubins_solution(const Problem& problem, const DubinsGeometry& g, const DubinsTour& tour,
-                         const std::string& solver, const std::string& parameters_json, std::uint64_t seed);
+/// The plan of a Dubins tour: its waypoints and path, for the common solve flow to evaluate and verify.
+Plan dubins_plan(const DubinsGeometry& g, const DubinsTour& tour, int iterations);
 
-}  // namespace survplan
-
-namespace survplan {
-
-/// The solver parameter "rho", checked to be positive.
-double rho_parameter(const Parameters& params);
-/// A Dubins solver's result: the solution file of the tour, its statistics, and the verifier's verdict.
-SolverResult dubins_result(const Problem& problem, const DubinsGeometry& g, const DubinsTour& tour,
-                           const std::string& solver, const std::string& parameters_json, std::uint64_t seed,
-                           double cpu_start, std::chrono::steady_clock::time_point wall_start, int iterations);
+/// The largest turning radius the Dubins solvers take [m] (docs/reliability.md: the model's coordinate range).
+inline constexpr double kMaxRho = 1e5;
+/// The parameter "rho" every Dubins solver declares: a number in (0, kMaxRho].
+ParameterSpec rho_spec();
 
 }  // namespace survplan

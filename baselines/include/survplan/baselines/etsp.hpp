@@ -3,6 +3,7 @@
 // branch-and-cut on GLPK with subtour elimination beyond.
 #include <vector>
 
+#include "survplan/core/deadline.hpp"
 #include "survplan/core/vec.hpp"
 
 namespace survplan {
@@ -26,12 +27,16 @@ struct TspTour {
   int cuts = 0;          ///< subtour cuts the branch-and-cut added
 };
 
-/// The shortest closed tour through all n points. Held-Karp up to kHeldKarpMax points, branch-and-cut beyond:
-/// degree constraints, subtour cuts from connected components and minimum cuts of every LP solution, GLPK's
-/// branching, and the 2-opt/Or-opt tour of local_search_tour (sequencing.hpp) as the first incumbent.
-TspTour solve_tsp(const DistanceMatrix& dist, double time_limit_s = 600.0);
-
 inline constexpr std::size_t kHeldKarpMax = 12;
+/// Beyond this many points the branch-and-cut is not tried (its LP has n(n-1)/2 columns); the local search's tour
+/// is the answer, `optimal` false.
+inline constexpr std::size_t kExactMax = 300;
+
+/// The shortest closed tour through all n points. Held-Karp up to kHeldKarpMax points, branch-and-cut up to
+/// kExactMax: degree constraints, subtour cuts from connected components and minimum cuts of every LP solution,
+/// GLPK's branching, and the 2-opt/Or-opt tour of local_search_tour (sequencing.hpp, given half the time left) as
+/// the first incumbent. At the deadline the best tour found so far, `optimal` false.
+TspTour solve_tsp(const DistanceMatrix& dist, const Deadline& deadline = {});
 TspTour held_karp(const DistanceMatrix& dist);
 
 }  // namespace survplan

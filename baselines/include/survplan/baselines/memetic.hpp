@@ -10,7 +10,10 @@ class Memetic : public Solver {
 public:
   std::string name() const override { return "memetic"; }
   std::vector<ParameterSpec> parameters() const override;
-  SolverResult solve(const Problem& problem, const SolverOptions& options) override;
+
+protected:
+  Plan plan(const PlanContext& context) const override;
+  std::optional<double> default_time_limit(const Parameters& params) const override;
 };
 
 }  // namespace survplan

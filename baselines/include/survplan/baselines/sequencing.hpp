@@ -12,8 +12,8 @@ double tour_length(const std::vector<Vec3>& points, const std::vector<std::size_
 double tour_length(const DistanceMatrix& dist, const std::vector<std::size_t>& order);
 
 /// A good, not proven optimal, tour: nearest neighbour from location 0, then 2-opt and Or-opt moves until
-/// none shortens it. Starts at 0. Deterministic.
-std::vector<std::size_t> local_search_tour(const DistanceMatrix& dist);
-std::vector<std::size_t> local_search_tour(const std::vector<Vec3>& points);
+/// none shortens it or the deadline passes. Starts at 0. Deterministic without a deadline.
+std::vector<std::size_t> local_search_tour(const DistanceMatrix& dist, const Deadline& deadline = {});
+std::vector<std::size_t> local_search_tour(const std::vector<Vec3>& points, const Deadline& deadline = {});
 
 }  // namespace survplan

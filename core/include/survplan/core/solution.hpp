@@ -16,11 +16,10 @@ inline constexpr const char* kSolutionFormat = "survplan-solution/1";
 
 struct Solution {
   std::string solver;
-  std::string parameters_json = "{}";  ///< the solver's parameters, a JSON object kept as text
+  std::string parameters_json = "{}";  ///< the solver's parameters (rho among them), a JSON object kept as text
   std::string instance;                ///< the instance file it was solved on
   VehicleLimits limits;
   double delta = 0.0;
-  std::optional<double> rho;  ///< Dubins turning radius; none for Bézier solvers
   std::uint64_t seed = 0;
   std::vector<std::size_t> sequence;  ///< visiting order, indices into the instance, depot first
   std::vector<Vec3> waypoints;        ///< where each location of `sequence` is seen

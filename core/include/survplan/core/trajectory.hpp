@@ -42,8 +42,9 @@ private:
   std::vector<Knot> knots_;
 };
 
-/// CSV with header t,x,y,z,vx,vy,vz,ax,ay,az (12 significant digits).
-void write_trajectory_csv(const std::vector<TrajectoryState>& states, const std::string& file);
+/// CSV with header t,x,y,z,vx,vy,vz,ax,ay,az (`digits` significant digits; 12 by default), written atomically.
+void write_trajectory_csv(const std::vector<TrajectoryState>& states, const std::string& file, int digits = 12);
+std::string trajectory_csv(const std::vector<TrajectoryState>& states, int digits = 12);
 /// Reads that CSV; throws InputError naming file, line and column of a bad value.
 std::vector<TrajectoryState> read_trajectory_csv(const std::string& file);
 

@@ -1,13 +1,15 @@
 #pragma once
-// The interface every method of the project implements: SOM-Bézier and the Dubins baselines alike.
+// The interface every method of the project implements: SOM-Bézier and the Dubins baselines alike. Solver::solve is
+// the one solve flow (validate, read the typed parameters, start the clock and the deadline, plan, evaluate with the
+// common profile, verify once); a method only implements plan().
 #include <cstdint>
-#include <functional>
 #include <map>
-#include <memory>
 #include <optional>
 #include <string>
+#include <variant>
 #include <vector>
 
+#include "survplan/core/deadline.hpp"
 #include "survplan/core/instance.hpp"
 #include "survplan/core/solution.hpp"
 
@@ -15,16 +17,17 @@ namespace survplan {
 
 struct SolverOptions {
   std::uint64_t seed = 1;
-  std::optional<double> time_limit_s;         ///< wall-clock budget; a solver stops and returns its best by then
-  std::map<std::string, std::string> params;  ///< the solver's own parameters, key=value as documented
+  std::optional<double> time_limit_s;         ///< wall-clock budget of the whole solve, verification included
+  std::map<std::string, std::string> params;  ///< the solver's parameters as text, key=value (rho among them)
 };
 
 struct SolverStats {
-  int epochs = 0;                   ///< learning epochs or iterations
+  int epochs = 0;                    ///< learning epochs or iterations
   std::int64_t tte_evaluations = 0;  ///< travel time evaluations (windows and tours)
   double wall_s = 0.0, cpu_s = 0.0;
-  bool feasible = false;  ///< the returned solution passed the verifier
-  std::string message;    ///< why it is infeasible, or empty
+  bool feasible = false;    ///< the returned solution passed the verifier
+  bool timed_out = false;   ///< the deadline stopped the method before it finished
+  std::string message;      ///< why it is infeasible, or empty
 };
 
 struct SolverResult {
@@ -32,9 +35,76 @@ struct SolverResult {
   SolverStats stats;
 };
 
-/// A documented parameter of a solver.
+/// A documented, typed parameter of a solver: its type, default and allowed range.
 struct ParameterSpec {
-  std::string name, default_value, description;
+  enum class Type { Integer, Real, Boolean, Choice };
+  std::string name;
+  Type type = Type::Real;
+  std::string default_value;  ///< as text, in the parameter's own type
+  std::string description;
+  double min = 0.0, max = 0.0;  ///< Integer and Real: the closed range, but for `min_open`
+  bool min_open = false;        ///< Real: the range excludes `min` (a positive number)
+  std::vector<std::string> choices;  ///< Choice: the allowed values
+
+  static ParameterSpec integer(std::string name, long long value, long long min, long long max, std::string description);
+  static ParameterSpec real(std::string name, double value, double min, double max, std::string description,
+                            bool min_open = false);
+  static ParameterSpec boolean(std::string name, bool value, std::string description);
+  static ParameterSpec choice(std::string name, std::string value, std::vector<std::string> choices,
+                              std::string description);
+  /// "integer in [1, 1000]", "real in (0, 1]", "true or false", "one of a, b".
+  std::string range() const;
+};
+
+/// A parameter's value: a number (Integer, Real, Boolean as 0/1) or a choice.
+using ParameterValue = std::variant<double, std::string>;
+
+/// A solver's parameters, each parsed by its type and checked against its range. Throws InputError
+/// "<solver>: parameter <name>='<text>': expected <range>" or names the unknown key and the known ones.
+class Parameters {
+public:
+  Parameters(const std::string& solver, const std::vector<ParameterSpec>& specs,
+             const std::map<std::string, std::string>& given);
+  double real(const std::string& key) const;
+  long long integer(const std::string& key) const;
+  bool boolean(const std::string& key) const;
+  const std::string& choice(const std::string& key) const;
+  bool has(const std::string& key) const { return values_.count(key) != 0; }
+  /// Each parameter with its typed value, as a JSON object (for the solution file).
+  std::string json() const;
+  /// The value as text, in canonical form (for labels, file names and the CSV).
+  std::string text(const std::string& key) const;
+  const std::string& solver() const { return solver_; }
+
+private:
+  const ParameterSpec& spec(const std::string& key) const;
+  std::string solver_;
+  std::vector<ParameterSpec> specs_;
+  std::map<std::string, ParameterValue> values_;
+};
+
+/// Parses "key=value" into `params`; throws InputError on a missing '=' or a key given twice.
+void parse_parameter(const std::string& text, std::map<std::string, std::string>& params);
+
+/// What a method's planning step returns: a closed tour from the depot (waypoints in visiting order and the path
+/// through them), or an empty path and why none was found.
+struct Plan {
+  std::vector<std::size_t> sequence;  ///< location indices, depot first
+  std::vector<Vec3> waypoints;        ///< where each location of `sequence` is seen
+  Path path;
+  int iterations = 0;         ///< epochs, passes or generations made
+  bool timed_out = false;     ///< the deadline cut the search short
+  std::string message;        ///< with an empty path: why
+};
+
+/// What solve() hands the method's plan(): the problem, its parameters, the seed, the deadline every long loop
+/// checks, and the counter of travel time evaluations.
+struct PlanContext {
+  const Problem& problem;
+  const Parameters& params;
+  std::uint64_t seed;
+  Deadline deadline;
+  std::int64_t& tte_evaluations;
 };
 
 class Solver {
@@ -42,35 +112,31 @@ public:
   virtual ~Solver() = default;
   virtual std::string name() const = 0;
   virtual std::vector<ParameterSpec> parameters() const = 0;
-  /// Solves; same problem, options and build give the same solution, whatever else runs. Throws InputError for
-  /// bad parameters. The result's stats.feasible says whether the solution passed the verifier.
-  virtual SolverResult solve(const Problem& problem, const SolverOptions& options) = 0;
+
+  /// The one solve flow. Same problem, options and build give the same solution when no time limit cuts it short.
+  /// Throws InputError for a bad problem, time limit or parameter. With a time limit T it returns within
+  /// max(5 %, 0.2 s) of T, with the best tour found so far or stats.message "no feasible tour within T s".
+  SolverResult solve(const Problem& problem, const SolverOptions& options) const;
+
+  /// The parameters of `given`, typed and checked, cross-checks of the method included (what `solve` and the
+  /// experiment reader refuse before anything runs).
+  Parameters read_parameters(const std::map<std::string, std::string>& given) const;
+
+protected:
+  /// The method itself. It checks `context.deadline` in every loop that can run long and returns its best tour
+  /// when it passes.
+  virtual Plan plan(const PlanContext& context) const = 0;
+  /// Checks between parameters beyond each one's range (e.g. tangent_min < tangent_max); throws InputError.
+  virtual void check(const Parameters&) const {}
+  /// The time limit of a method that always needs one (the memetic algorithm) when the caller gives none.
+  virtual std::optional<double> default_time_limit(const Parameters&) const { return std::nullopt; }
 };
-
-/// Typed access to SolverOptions::params against a solver's specs; unknown keys and bad values throw InputError
-/// naming the key.
-class Parameters {
-public:
-  Parameters(const std::string& solver, const std::vector<ParameterSpec>& specs,
-             const std::map<std::string, std::string>& given);
-  double number(const std::string& key) const;
-  int integer(const std::string& key) const;
-  /// All parameters with their values, as a JSON object (for the solution file).
-  std::string json() const;
-
-private:
-  std::string solver_;
-  std::map<std::string, std::string> values_;
-};
-
-/// Parses "key=value" into `params`; throws InputError on a missing '='.
-void parse_parameter(const std::string& text, std::map<std::string, std::string>& params);
-
-/// The solvers by name ("som-bezier", ...): nullptr for an unknown name.
-std::unique_ptr<Solver> make_solver(const std::string& name);
-std::vector<std::string> solver_names();
 
 /// CPU time of the calling thread [s].
 double thread_cpu_seconds();
+
+/// The time a solve keeps back from its limit for the common evaluation and verification of what the method
+/// returns: 2 % of the limit plus an estimate for a tour of n locations (docs/performance.md).
+double epilogue_reserve_s(double time_limit_s, std::size_t locations);
 
 }  // namespace survplan

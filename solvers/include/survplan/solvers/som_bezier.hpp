@@ -9,7 +9,10 @@ class SomBezier : public Solver {
 public:
   std::string name() const override { return "som-bezier"; }
   std::vector<ParameterSpec> parameters() const override;
-  SolverResult solve(const Problem& problem, const SolverOptions& options) override;
+
+protected:
+  Plan plan(const PlanContext& context) const override;
+  void check(const Parameters& params) const override;
 };
 
 }  // namespace survplan

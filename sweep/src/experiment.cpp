@@ -1,4 +1,4 @@
-#include "experiment.hpp"
+#include "survplan/sweep/experiment.hpp"
 
 #include <fmt/format.h>
 
@@ -14,51 +14,27 @@
 #include <nlohmann/json.hpp>
 
 #include "survplan/core/error.hpp"
-#include "survplan/solvers/solver.hpp"
+#include "survplan/core/files.hpp"
+#include "survplan/core/json_fields.hpp"
+#include "survplan/core/numbers.hpp"
+#include "survplan/registry/registry.hpp"
 
-namespace survplan::app {
+namespace survplan::sweep {
 namespace {
 
 using nlohmann::json;
 
-struct Reader {
-  std::string source;
-
-  [[noreturn]] void fail(const std::string& field, const std::string& what) const {
-    throw InputError(fmt::format("{}: field '{}': {}", source, field, what));
-  }
-  void only_keys(const json& object, const std::string& field, std::initializer_list<const char*> keys) const {
-    for (const auto& [key, value] : object.items())
-      if (std::none_of(keys.begin(), keys.end(), [&](const char* k) { return key == k; }))
-        fail(field.empty() ? key : field + "." + key, "unknown field");
-  }
-  double number(const json& j, const std::string& field) const {
-    if (!j.is_number()) fail(field, "expected a number");
-    const double v = j.get<double>();
-    if (!std::isfinite(v)) fail(field, "expected a finite number");
-    return v;
-  }
-  double positive(const json& j, const std::string& field) const {
-    const double v = number(j, field);
-    if (v <= 0.0) fail(field, fmt::format("expected a positive number, got {}", v));
-    return v;
-  }
+// The experiment file's own checks on top of the common field reader.
+struct Reader : JsonFields {
+  using JsonFields::JsonFields;
   int positive_integer(const json& j, const std::string& field) const {
-    if (!j.is_number_integer() || j.get<long long>() <= 0 || j.get<long long>() > 1'000'000)
-      fail(field, "expected a positive integer");
-    return j.get<int>();
-  }
-  std::string string(const json& j, const std::string& field) const {
-    if (!j.is_string() || j.get<std::string>().empty()) fail(field, "expected a non-empty string");
-    return j.get<std::string>();
+    return static_cast<int>(integer(j, field, 1, 1'000'000));
   }
   /// A number or a list of numbers.
   std::vector<double> numbers(const json& j, const std::string& field, bool strictly_positive) const {
     std::vector<double> out;
     auto one = [&](const json& v, const std::string& f) {
-      const double x = strictly_positive ? positive(v, f) : number(v, f);
-      if (!strictly_positive && x < 0.0) fail(f, fmt::format("expected a non-negative number, got {}", x));
-      out.push_back(x);
+      out.push_back(strictly_positive ? positive(v, f) : non_negative(v, f));
     };
     if (j.is_array()) {
       if (j.empty()) fail(field, "expected at least one value");
@@ -69,8 +45,6 @@ struct Reader {
     return out;
   }
 };
-
-std::string format_number(double v) { return fmt::format("{}", v); }
 
 void read_instances(const Reader& r, const json& list, const std::string& folder, int default_trials,
                     Experiment& e) {
@@ -121,16 +95,42 @@ void read_instances(const Reader& r, const json& list, const std::string& folder
   }
 }
 
+// A parameter value of the file as the text the solver's typed parameters read.
 std::string param_text(const json& v, const Reader& r, const std::string& field) {
   if (v.is_string()) return v.get<std::string>();
-  if (v.is_number_integer()) return std::to_string(v.get<long long>());
+  if (v.is_number_integer()) return v.is_number_unsigned() ? std::to_string(v.get<std::uint64_t>())
+                                                           : std::to_string(v.get<long long>());
   if (v.is_number()) return format_number(r.number(v, field));
-  if (v.is_boolean()) return v.get<bool>() ? "1" : "0";
-  r.fail(field, "expected a string or a number");
+  if (v.is_boolean()) return v.get<bool>() ? "true" : "false";
+  r.fail(field, "expected a string, a number or true/false");
 }
 
-void read_solvers(const Reader& r, const json& list, bool grid_has_rho, Experiment& e) {
+// The grid points of one solver: every combination of the values of the axes that apply to it.
+std::vector<std::map<std::string, std::string>> grid_points(const Experiment& e, const ExperimentSolver& s) {
+  std::vector<std::map<std::string, std::string>> points{{}};
+  for (const auto& axis : e.axes) {
+    if (std::find(s.axes.begin(), s.axes.end(), axis.parameter) == s.axes.end()) continue;
+    std::vector<std::map<std::string, std::string>> next;
+    for (const auto& point : points)
+      for (const auto& value : axis.values) {
+        auto p = point;
+        p[axis.parameter] = value;
+        next.push_back(std::move(p));
+      }
+    points = std::move(next);
+  }
+  return points;
+}
+
+std::string describe(const std::map<std::string, std::string>& point) {
+  std::string out;
+  for (const auto& [k, v] : point) out += fmt::format("{}{}={}", out.empty() ? "" : " ", k, v);
+  return out;
+}
+
+void read_solvers(const Reader& r, const json& list, Experiment& e) {
   if (!list.is_array() || list.empty()) r.fail("solvers", "expected a non-empty list");
+  std::vector<bool> axis_used(e.axes.size(), false);
   for (std::size_t i = 0; i < list.size(); ++i) {
     const std::string field = fmt::format("solvers[{}]", i);
     const json& item = list[i];
@@ -141,9 +141,10 @@ void read_solvers(const Reader& r, const json& list, bool grid_has_rho, Experime
       s.solver = r.string(item, field);
     } else if (item.is_object()) {
       r.only_keys(item, field, {"solver", "config", "params", "time_limit_s", "keep_solutions", "trials"});
-      if (!item.contains("solver")) r.fail(field + ".solver", "missing");
-      s.solver = r.string(item["solver"], field + ".solver");
+      s.solver = r.string(r.field(item, "solver", field), field + ".solver");
       if (item.contains("config")) config = r.string(item["config"], field + ".config");
+      if (config.find_first_of(",\"\n\t /") != std::string::npos)
+        r.fail(field + ".config", "no commas, quotes, slashes or white space");
       if (item.contains("params")) {
         if (!item["params"].is_object()) r.fail(field + ".params", "expected an object of key: value");
         for (const auto& [k, v] : item["params"].items())
@@ -154,30 +155,40 @@ void read_solvers(const Reader& r, const json& list, bool grid_has_rho, Experime
         for (double t : r.numbers(item["time_limit_s"], field + ".time_limit_s", true)) limits.emplace_back(t);
       }
       if (item.contains("trials")) s.trials = r.positive_integer(item["trials"], field + ".trials");
-      if (item.contains("keep_solutions")) {
-        if (!item["keep_solutions"].is_boolean()) r.fail(field + ".keep_solutions", "expected true or false");
-        s.keep_solutions = item["keep_solutions"].get<bool>();
-      }
+      if (item.contains("keep_solutions")) s.keep_solutions = r.boolean(item["keep_solutions"], field + ".keep_solutions");
     } else {
       r.fail(field, "expected a solver name or an object with 'solver'");
     }
-    const auto solver = make_solver(s.solver);
+    const std::unique_ptr<Solver> solver = make_solver(s.solver);
     if (!solver) {
       std::string names;
       for (const auto& n : solver_names()) names += (names.empty() ? "" : ", ") + n;
       r.fail(field + ".solver", fmt::format("unknown solver '{}' (known: {})", s.solver, names));
     }
     const auto specs = solver->parameters();
-    s.uses_rho = std::any_of(specs.begin(), specs.end(), [](const ParameterSpec& p) { return p.name == "rho"; });
-    if (s.uses_rho && grid_has_rho && s.params.count("rho"))
-      r.fail(field + ".params.rho", "rho is swept by grid.rho; set it in one place");
+    for (std::size_t a = 0; a < e.axes.size(); ++a) {
+      const std::string& name = e.axes[a].parameter;
+      if (std::none_of(specs.begin(), specs.end(), [&](const ParameterSpec& p) { return p.name == name; })) continue;
+      if (s.params.count(name))
+        r.fail(field + ".params." + name, fmt::format("{} is swept by grid.{}; set it in one place", name, name));
+      s.axes.push_back(name);
+      axis_used[a] = true;
+    }
+    // Every grid point's parameters, typed and checked now, so that no trial fails on a bad value later.
     try {
-      const Parameters check(s.solver, specs, s.params);
-      if (s.uses_rho && !grid_has_rho) s.rho = check.number("rho");
+      solver->read_parameters(s.params);
     } catch (const InputError& err) {
       r.fail(field + ".params", err.what());
     }
-    if (s.rho && !(*s.rho > 0.0)) r.fail(field + ".params.rho", fmt::format("expected a positive number, got {}", *s.rho));
+    for (const auto& point : grid_points(e, s)) {
+      auto all = s.params;
+      all.insert(point.begin(), point.end());
+      try {
+        solver->read_parameters(all);
+      } catch (const InputError& err) {
+        r.fail("grid", fmt::format("at {} for {}: {}", describe(point), field, err.what()));
+      }
+    }
     for (const auto& limit : limits) {
       ExperimentSolver c = s;
       c.time_limit_s = limit;
@@ -189,33 +200,27 @@ void read_solvers(const Reader& r, const json& list, bool grid_has_rho, Experime
       e.solvers.push_back(std::move(c));
     }
   }
+  for (std::size_t a = 0; a < e.axes.size(); ++a)
+    if (!axis_used[a])
+      r.fail("grid." + e.axes[a].parameter,
+             fmt::format("no solver of the experiment has a parameter '{}'", e.axes[a].parameter));
 }
 
 }  // namespace
 
 Experiment parse_experiment(const std::string& json_text, const std::string& source, const std::string& folder) {
   const Reader r{source};
-  json j;
-  try {
-    j = json::parse(json_text);
-  } catch (const json::parse_error& err) {
-    throw InputError(fmt::format("{}: not valid JSON: {}", source, err.what()));
-  }
+  const json j = r.parse(json_text);
   if (!j.is_object()) throw InputError(source + ": expected a JSON object");
   r.only_keys(j, "", {"name", "description", "trials", "first_seed", "limits", "instances", "solvers", "grid",
                       "trial_timeout_s"});
   Experiment e;
   e.file = source;
-  if (!j.contains("name")) r.fail("name", "missing");
-  e.name = r.string(j["name"], "name");
+  e.name = r.string(r.field(j, "name", ""), "name");
   if (e.name.find_first_of(" ,\"\n\t") != std::string::npos) r.fail("name", "no spaces, commas or quotes");
   if (j.contains("description")) e.description = r.string(j["description"], "description");
-  if (!j.contains("trials")) r.fail("trials", "missing");
-  const int trials = r.positive_integer(j["trials"], "trials");
-  if (j.contains("first_seed")) {
-    if (!j["first_seed"].is_number_unsigned()) r.fail("first_seed", "expected a non-negative integer");
-    e.first_seed = j["first_seed"].get<std::uint64_t>();
-  }
+  const int trials = r.positive_integer(r.field(j, "trials", ""), "trials");
+  if (j.contains("first_seed")) e.first_seed = r.unsigned_integer(j["first_seed"], "first_seed");
   if (j.contains("limits")) {
     try {
       e.limits = VehicleLimits::parse(r.string(j["limits"], "limits"));
@@ -226,23 +231,39 @@ Experiment parse_experiment(const std::string& json_text, const std::string& sou
   if (j.contains("trial_timeout_s")) e.trial_timeout_s = r.positive(j["trial_timeout_s"], "trial_timeout_s");
   const json grid = j.value("grid", json::object());
   if (!grid.is_object()) r.fail("grid", "expected an object");
-  r.only_keys(grid, "grid", {"rho", "delta"});
-  if (grid.contains("rho")) e.rho = r.numbers(grid["rho"], "grid.rho", true);
   e.delta = grid.contains("delta") ? r.numbers(grid["delta"], "grid.delta", false) : std::vector<double>{0.0};
-  if (!j.contains("instances")) r.fail("instances", "missing");
-  read_instances(r, j["instances"], folder, trials, e);
-  if (!j.contains("solvers")) r.fail("solvers", "missing");
-  read_solvers(r, j["solvers"], !e.rho.empty(), e);
+  // Every other key is a solver parameter; rho first, as its own CSV column, then the rest in file order.
+  std::vector<std::string> names;
+  if (grid.contains("rho")) names.push_back("rho");
+  for (const auto& [key, value] : grid.items())
+    if (key != "delta" && key != "rho") names.push_back(key);
+  for (const auto& name : names) {
+    const json& values = grid[name];
+    GridAxis axis{name, {}};
+    const std::string field = "grid." + name;
+    if (name.find_first_of(",\"\n\t /=") != std::string::npos) r.fail(field, "not a parameter name");
+    if (name == "rho") {
+      for (double v : r.numbers(values, field, true)) axis.values.push_back(format_number(v));
+    } else if (values.is_array()) {
+      if (values.empty()) r.fail(field, "expected at least one value");
+      for (std::size_t i = 0; i < values.size(); ++i)
+        axis.values.push_back(param_text(values[i], r, fmt::format("{}[{}]", field, i)));
+    } else {
+      axis.values.push_back(param_text(values, r, field));
+    }
+    for (const auto& v : axis.values)
+      if (v.find_first_of(",\"\n\t /") != std::string::npos) r.fail(field, fmt::format("value '{}' would break the configuration label", v));
+    e.axes.push_back(std::move(axis));
+  }
+  read_instances(r, r.field(j, "instances", ""), folder, trials, e);
+  read_solvers(r, r.field(j, "solvers", ""), e);
   return e;
 }
 
 Experiment read_experiment(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(fmt::format("{}: cannot open the experiment file", path));
-  std::stringstream text;
-  text << in.rdbuf();
+  const std::string text = read_text_file(path, "the experiment file");
   const auto folder = std::filesystem::path(path).parent_path().string();
-  return parse_experiment(text.str(), path, folder.empty() ? "." : folder);
+  return parse_experiment(text, path, folder.empty() ? "." : folder);
 }
 
 std::vector<Trial> expand_trials(const Experiment& e) {
@@ -250,38 +271,43 @@ std::vector<Trial> expand_trials(const Experiment& e) {
   for (const auto& inst : e.instances)
     for (double delta : e.delta)
       for (const auto& s : e.solvers) {
-        std::vector<std::optional<double>> rhos{s.rho};
-        if (s.uses_rho && !e.rho.empty()) rhos.assign(e.rho.begin(), e.rho.end());
-        for (const auto& rho : rhos)
+        const auto solver = require_solver(s.solver, s.config);
+        for (const auto& point : grid_points(e, s)) {
+          Trial base;
+          base.instance = &inst;
+          base.solver = &s;
+          base.delta = delta;
+          base.params = s.params;
+          base.params.insert(point.begin(), point.end());
+          base.config = s.config;
+          for (const auto& [name, value] : point)
+            if (name != "rho") base.config += "-" + name + value;
+          const Parameters params = solver->read_parameters(base.params);
+          if (params.has("rho")) base.rho = params.real("rho");
           for (int t = 1; t <= s.trials.value_or(inst.trials); ++t) {
-            Trial trial;
+            Trial trial = base;
             trial.index = out.size();
-            trial.instance = &inst;
-            trial.solver = &s;
-            trial.rho = rho;
-            trial.delta = delta;
             trial.trial = t;
             trial.seed = e.first_seed + static_cast<std::uint64_t>(t - 1);
-            out.push_back(trial);
+            out.push_back(std::move(trial));
           }
+        }
       }
   return out;
 }
 
 std::pair<int, int> parse_shard(const std::string& text) {
   const auto slash = text.find('/');
-  int k = 0, n = 0;
+  long long k = 0, n = 0;
   try {
-    if (slash == std::string::npos) throw std::invalid_argument("no slash");
-    std::size_t used_k = 0, used_n = 0;
-    k = std::stoi(text.substr(0, slash), &used_k);
-    n = std::stoi(text.substr(slash + 1), &used_n);
-    if (used_k != slash || used_n != text.size() - slash - 1) throw std::invalid_argument("trailing text");
-  } catch (const std::exception&) {
+    if (slash == std::string::npos) throw InputError("no slash");
+    k = parse_integer(text.substr(0, slash), "--shard", -1'000'000'000, 1'000'000'000);
+    n = parse_integer(text.substr(slash + 1), "--shard", -1'000'000'000, 1'000'000'000);
+  } catch (const InputError&) {
     throw InputError(fmt::format("--shard: expected K/N (e.g. 3/8), got '{}'", text));
   }
   if (n < 1 || k < 1 || k > n) throw InputError(fmt::format("--shard: need 1 <= K <= N, got '{}'", text));
-  return {k, n};
+  return {static_cast<int>(k), static_cast<int>(n)};
 }
 
-}  // namespace survplan::app
+}  // namespace survplan::sweep

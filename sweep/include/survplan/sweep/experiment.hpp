@@ -9,7 +9,7 @@
 #include "survplan/core/instance.hpp"
 #include "survplan/core/limits.hpp"
 
-namespace survplan::app {
+namespace survplan::sweep {
 
 struct ExperimentInstance {
   std::string name;  ///< file stem: the CSV's `instance`; unique within the experiment
@@ -22,12 +22,18 @@ struct ExperimentInstance {
 struct ExperimentSolver {
   std::string solver;  ///< registry name
   std::string config;  ///< label of this configuration: the CSV's `config`
-  std::map<std::string, std::string> params;
+  std::map<std::string, std::string> params;  ///< fixed parameters, as text
   std::optional<double> time_limit_s;
-  bool uses_rho = false;  ///< the solver has a `rho` parameter, so the grid's rho applies to it
-  std::optional<double> rho;  ///< without grid.rho: the rho it runs at (its parameter or default), for the rows
+  std::vector<std::string> axes;  ///< the grid axes (parameter names) that apply to it, in grid order
   bool keep_solutions = false;
   std::optional<int> trials;  ///< overrides the instances' trials (e.g. fewer runs of a long time limit)
+};
+
+/// A grid axis other than delta: a solver parameter and its values (as text), applied to every solver that has
+/// the parameter. rho has a column of its own in the CSV; any other axis labels the configuration.
+struct GridAxis {
+  std::string parameter;
+  std::vector<std::string> values;
 };
 
 struct Experiment {
@@ -36,7 +42,8 @@ struct Experiment {
   VehicleLimits limits;
   std::vector<ExperimentInstance> instances;
   std::vector<ExperimentSolver> solvers;
-  std::vector<double> rho, delta;
+  std::vector<double> delta;
+  std::vector<GridAxis> axes;  ///< rho first when swept, then the others in file order
   std::optional<double> trial_timeout_s;  ///< a trial still running after this long is killed and recorded
 };
 
@@ -45,21 +52,25 @@ struct Trial {
   std::size_t index = 0;  ///< position in the full expansion; sharding takes index mod N
   const ExperimentInstance* instance = nullptr;
   const ExperimentSolver* solver = nullptr;
-  std::optional<double> rho;  ///< none for solvers without a rho parameter
+  std::string config;                         ///< the solver's label, with its non-rho axis values
+  std::map<std::string, std::string> params;  ///< every parameter given to the solver: fixed and axis values
+  std::optional<double> rho;                  ///< the solver's rho (given or default); none without one
   double delta = 0.0;
   int trial = 1;  ///< 1-based
   std::uint64_t seed = 1;
 };
 
-/// Reads and checks an experiment file: every field, solver name, parameter and instance, before anything runs.
-/// Throws InputError naming the file and the field.
+/// Reads and checks an experiment file: every field, solver name, parameter value (type, range and the method's
+/// cross-checks, for every grid point) and instance, before anything runs. Throws InputError naming the file
+/// and the field.
 Experiment read_experiment(const std::string& path);
 Experiment parse_experiment(const std::string& json_text, const std::string& source, const std::string& folder);
 
-/// All trials in a fixed order: instance, delta, rho, solver, trial. Pointers refer into `experiment`.
+/// All trials in a fixed order: instance, delta, solver, its grid points (rho first), trial. Pointers refer into
+/// `experiment`.
 std::vector<Trial> expand_trials(const Experiment& experiment);
 
 /// "K/N" with 1 <= K <= N; throws InputError otherwise.
 std::pair<int, int> parse_shard(const std::string& text);
 
-}  // namespace survplan::app
+}  // namespace survplan::sweep

@@ -3,26 +3,28 @@
 #include <string>
 #include <vector>
 
-#include "results_table.hpp"
+#include "survplan/sweep/trial_record.hpp"
 
-namespace survplan::app {
+namespace survplan::sweep {
 
 /// The trials of one setting: instance, solver configuration, rho, delta.
 struct SettingSummary {
-  std::string instance, solver, config, rho, delta;
+  std::string instance, solver, config, rho, delta;  ///< as the CSV spells them (rho empty without one)
   std::size_t trials = 0, feasible = 0, errors = 0;
+  std::size_t duplicates = 0;  ///< rows of a trial already counted (two sweeps wrote one file): not counted again
   double mean_tte_s = 0.0, best_tte_s = 0.0, mean_length_m = 0.0, median_cpu_s = 0.0;  ///< over feasible trials
 };
 
 /// Sorted by instance, delta and rho (as numbers), solver (registry order) and configuration label.
-std::vector<SettingSummary> summarise(const std::vector<ResultRow>& rows);
+std::vector<SettingSummary> summarise(const std::vector<TrialRecord>& records);
 std::string format_summary(const std::vector<SettingSummary>& settings);
 
 /// The thresholds file: instance,config,rho,delta,mean_tte_s (results/README.md).
 std::string format_thresholds(const std::vector<SettingSummary>& settings);
 /// One message per regression: a setting of the thresholds missing from the results, a trial that is not
-/// feasible, or a mean TTE above threshold * (1 + tolerance). Throws InputError for a malformed thresholds file.
+/// feasible, or a mean TTE above threshold * (1 + tolerance). Throws InputError for a malformed thresholds file or
+/// a tolerance that is not a finite non-negative number.
 std::vector<std::string> check_thresholds(const std::vector<SettingSummary>& settings,
                                           const std::string& thresholds_file, double tolerance);
 
-}  // namespace survplan::app
+}  // namespace survplan::sweep

@@ -1,17 +1,20 @@
-#include "summary.hpp"
+#include "survplan/sweep/summary.hpp"
 
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
+#include <set>
+#include <sstream>
 #include <map>
 #include <tuple>
 
 #include "survplan/core/error.hpp"
-#include "survplan/solvers/solver.hpp"
+#include "survplan/core/files.hpp"
+#include "survplan/core/numbers.hpp"
+#include "survplan/registry/registry.hpp"
 
-namespace survplan::app {
+namespace survplan::sweep {
 namespace {
 
 std::string setting_key(const std::string& instance, const std::string& config, const std::string& rho,
@@ -21,27 +24,33 @@ std::string setting_key(const std::string& instance, const std::string& config, 
 
 }  // namespace
 
-std::vector<SettingSummary> summarise(const std::vector<ResultRow>& rows) {
+std::vector<SettingSummary> summarise(const std::vector<TrialRecord>& records) {
   std::vector<SettingSummary> out;
   std::map<std::string, std::size_t> index;
+  std::set<std::string> seen;
   std::vector<std::vector<double>> tte, length, cpu;
-  for (const auto& r : rows) {
-    const auto key = setting_key(r.at("instance"), r.at("config"), r.at("rho"), r.at("delta"));
+  for (const auto& r : records) {
+    const std::string rho = r.rho ? format_number(*r.rho) : "", delta = format_number(r.delta);
+    const auto key = setting_key(r.instance, r.config, rho, delta);
     auto [it, added] = index.emplace(key, out.size());
     if (added) {
-      out.push_back({r.at("instance"), r.at("solver"), r.at("config"), r.at("rho"), r.at("delta")});
+      out.push_back({r.instance, r.solver, r.config, rho, delta});
       tte.emplace_back();
       length.emplace_back();
       cpu.emplace_back();
     }
     SettingSummary& s = out[it->second];
+    if (!seen.insert(trial_key(r)).second) {
+      ++s.duplicates;
+      continue;
+    }
     ++s.trials;
-    if (r.at("status") == "error") ++s.errors;
-    if (r.at("feasible") != "true") continue;
+    if (r.status == "error") ++s.errors;
+    if (!r.feasible) continue;
     ++s.feasible;
-    tte[it->second].push_back(std::stod(r.at("tte_s")));
-    length[it->second].push_back(std::stod(r.at("length_m")));
-    cpu[it->second].push_back(std::stod(r.at("cpu_s")));
+    tte[it->second].push_back(*r.tte_s);
+    length[it->second].push_back(*r.length_m);
+    cpu[it->second].push_back(*r.cpu_s);
   }
   for (std::size_t i = 0; i < out.size(); ++i) {
     if (tte[i].empty()) continue;
@@ -63,7 +72,7 @@ std::vector<SettingSummary> summarise(const std::vector<ResultRow>& rows) {
   const auto rank = [&](const SettingSummary& x) {
     return static_cast<std::size_t>(std::find(names.begin(), names.end(), x.solver) - names.begin());
   };
-  const auto number = [](const std::string& v) { return v.empty() ? -1.0 : std::stod(v); };
+  const auto number = [](const std::string& v) { return v.empty() ? -1.0 : parse_number(v, "summary"); };
   std::stable_sort(out.begin(), out.end(), [&](const SettingSummary& a, const SettingSummary& b) {
     return std::make_tuple(a.instance, number(a.delta), number(a.rho), rank(a), a.config) <
            std::make_tuple(b.instance, number(b.delta), number(b.rho), rank(b), b.config);
@@ -101,8 +110,9 @@ std::string format_thresholds(const std::vector<SettingSummary>& settings) {
 
 std::vector<std::string> check_thresholds(const std::vector<SettingSummary>& settings,
                                           const std::string& thresholds_file, double tolerance) {
-  std::ifstream in(thresholds_file);
-  if (!in) throw InputError(fmt::format("{}: cannot open the thresholds file", thresholds_file));
+  if (!(std::isfinite(tolerance) && tolerance >= 0.0))
+    throw InputError(fmt::format("--tolerance: expected a finite non-negative number, got {}", tolerance));
+  std::istringstream in(read_text_file(thresholds_file, "the thresholds file"));
   std::map<std::string, const SettingSummary*> by_key;
   for (const auto& s : settings) by_key[setting_key(s.instance, s.config, s.rho, s.delta)] = &s;
   std::vector<std::string> regressions;
@@ -120,11 +130,10 @@ std::vector<std::string> check_thresholds(const std::vector<SettingSummary>& set
     const auto fields = split_csv_line(line);
     double threshold = 0.0;
     try {
-      if (fields.size() != 5) throw std::invalid_argument("fields");
-      std::size_t used = 0;
-      threshold = std::stod(fields[4], &used);
-      if (used != fields[4].size() || !(threshold > 0.0)) throw std::invalid_argument("value");
-    } catch (const std::exception&) {
+      if (fields.size() != 5) throw InputError("fields");
+      threshold = parse_number(fields[4], "mean_tte_s");
+      if (!(threshold > 0.0)) throw InputError("value");
+    } catch (const InputError&) {
       throw InputError(fmt::format("{}:{}: expected 5 fields ending in a positive mean_tte_s", thresholds_file,
                                    number));
     }
@@ -147,4 +156,4 @@ std::vector<std::string> check_thresholds(const std::vector<SettingSummary>& set
   return regressions;
 }
 
-}  // namespace survplan::app
+}  // namespace survplan::sweep

@@ -1,4 +1,4 @@
-#include "ompl_log.hpp"
+#include "survplan/sweep/ompl_log.hpp"
 
 #include <fmt/chrono.h>
 #include <fmt/format.h>
@@ -11,8 +11,10 @@
 #include <map>
 
 #include "survplan/core/error.hpp"
+#include "survplan/core/files.hpp"
+#include "survplan/core/numbers.hpp"
 
-namespace survplan::app {
+namespace survplan::sweep {
 namespace {
 
 struct RunProperty {
@@ -28,7 +30,7 @@ constexpr RunProperty kRunProperties[] = {
     {"seed", "INTEGER", "seed"},       {"epochs", "INTEGER", "epochs"},     {"tte evaluations", "INTEGER", "tte_evaluations"},
 };
 
-std::string value_of(const ResultRow& row, const RunProperty& p) {
+std::string value_of(const Fields& row, const RunProperty& p) {
   const std::string& v = row.at(p.column);
   if (std::string(p.type) == "BOOLEAN") return v == "true" ? "1" : "0";
   return v;
@@ -42,19 +44,18 @@ std::string cpu_info() {
   return "unknown";
 }
 
-void write_log(const std::vector<const ResultRow*>& rows, const std::string& rho, const std::string& file) {
-  const ResultRow& first = *rows.front();
+void write_log(const std::vector<const TrialRecord*>& records, const std::string& rho, const std::string& file) {
+  const Fields first = to_fields(*records.front());
   std::vector<std::string> planners;
-  std::map<std::string, std::vector<const ResultRow*>> by_planner;
+  std::map<std::string, std::vector<Fields>> by_planner;
   double total = 0.0, time_limit = 0.0;
   std::uint64_t min_seed = UINT64_MAX;
-  for (const ResultRow* r : rows) {
-    const std::string& config = r->at("config");
-    if (!by_planner.count(config)) planners.push_back(config);
-    by_planner[config].push_back(r);
-    if (!r->at("wall_s").empty()) total += std::stod(r->at("wall_s"));
-    if (!r->at("time_limit_s").empty()) time_limit = std::max(time_limit, std::stod(r->at("time_limit_s")));
-    min_seed = std::min<std::uint64_t>(min_seed, std::stoull(r->at("seed")));
+  for (const TrialRecord* r : records) {
+    if (!by_planner.count(r->config)) planners.push_back(r->config);
+    by_planner[r->config].push_back(to_fields(*r));
+    total += r->wall_s.value_or(0.0);
+    time_limit = std::max(time_limit, r->time_limit_s.value_or(0.0));
+    min_seed = std::min<std::uint64_t>(min_seed, r->seed);
   }
   std::size_t runs_per_planner = 0;
   for (const auto& [name, list] : by_planner) runs_per_planner = std::max(runs_per_planner, list.size());
@@ -94,40 +95,39 @@ void write_log(const std::vector<const ResultRow*>& rows, const std::string& rho
     for (const auto& p : kRunProperties) out += fmt::format("{} {}\n", p.name, p.type);
     const auto& list = by_planner[planner];
     out += fmt::format("{} runs\n", list.size());
-    for (const ResultRow* r : list) {
-      for (const auto& p : kRunProperties) out += value_of(*r, p) + "; ";
+    for (const Fields& r : list) {
+      for (const auto& p : kRunProperties) out += value_of(r, p) + "; ";
       out += "\n";
     }
     out += ".\n";
   }
-  std::ofstream f(file);
-  if (!(f << out)) throw InputError(fmt::format("{}: cannot write the OMPL log", file));
+  write_file_atomically(file, out);
 }
 
 }  // namespace
 
-std::vector<std::string> write_ompl_logs(const std::vector<ResultRow>& rows, const std::string& path) {
+std::vector<std::string> write_ompl_logs(const std::vector<TrialRecord>& records, const std::string& path) {
   // A solver without rho (SOM-Bezier) belongs to every rho of its (instance, delta): it is the reference the
   // Dubins solvers are compared with at each radius.
-  const auto base_key = [](const ResultRow& r) {
-    return r.at("experiment") + '\x1f' + r.at("instance") + '\x1f' + r.at("delta");
+  const auto base_key = [](const TrialRecord& r) {
+    return r.experiment + '\x1f' + r.instance + '\x1f' + format_number(r.delta);
   };
+  const auto rho_of = [](const TrialRecord& r) { return r.rho ? format_number(*r.rho) : std::string(); };
   std::map<std::string, std::vector<std::string>> rhos_of;  // base key -> rho values, in order
-  for (const auto& r : rows) {
+  for (const auto& r : records) {
     auto& list = rhos_of[base_key(r)];
-    if (!r.at("rho").empty() && std::find(list.begin(), list.end(), r.at("rho")) == list.end())
-      list.push_back(r.at("rho"));
+    if (r.rho && std::find(list.begin(), list.end(), rho_of(r)) == list.end()) list.push_back(rho_of(r));
   }
   std::vector<std::string> points;
-  std::map<std::string, std::vector<const ResultRow*>> by_point;
-  auto add = [&](const std::string& key, const ResultRow& r) {
+  std::map<std::string, std::vector<const TrialRecord*>> by_point;
+  auto add = [&](const std::string& key, const TrialRecord& r) {
     if (!by_point.count(key)) points.push_back(key);
     by_point[key].push_back(&r);
   };
-  for (const auto& r : rows) {
+  for (const auto& r : records) {
     const auto& rhos = rhos_of[base_key(r)];
-    if (!r.at("rho").empty() || rhos.empty()) {
-      add(base_key(r) + '\x1f' + r.at("rho"), r);
+    if (r.rho || rhos.empty()) {
+      add(base_key(r) + '\x1f' + rho_of(r), r);
     } else {
       for (const auto& rho : rhos) add(base_key(r) + '\x1f' + rho, r);
     }
@@ -145,4 +145,4 @@ std::vector<std::string> write_ompl_logs(const std::vector<ResultRow>& rows, con
   return files;
 }
 
-}  // namespace survplan::app
+}  // namespace survplan::sweep

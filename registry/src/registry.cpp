@@ -1,8 +1,11 @@
-// Every solver of the project by name.
+#include "survplan/registry/registry.hpp"
+
+#include <fmt/format.h>
+
 #include "survplan/baselines/dubins_solvers.hpp"
 #include "survplan/baselines/memetic.hpp"
 #include "survplan/baselines/som_dubins.hpp"
-#include "survplan/solvers/solver.hpp"
+#include "survplan/core/error.hpp"
 #include "survplan/solvers/som_bezier.hpp"
 
 namespace survplan {
@@ -11,11 +14,21 @@ std::unique_ptr<Solver> make_solver(const std::string& name) {
   if (name == "som-bezier") return std::make_unique<SomBezier>();
   if (name == "aa") return std::make_unique<AlternatingAlgorithm>();
   if (name == "lio") return std::make_unique<LocalIterativeOptimization>();
-  if (name == "memetic") return std::make_unique<Memetic>();
   if (name == "som-dubins") return std::make_unique<SomDubins>();
+  if (name == "memetic") return std::make_unique<Memetic>();
   return nullptr;
 }
 
 std::vector<std::string> solver_names() { return {"som-bezier", "aa", "lio", "som-dubins", "memetic"}; }
+
+std::unique_ptr<Solver> require_solver(const std::string& name, const std::string& what) {
+  auto solver = make_solver(name);
+  if (!solver) {
+    std::string names;
+    for (const auto& n : solver_names()) names += (names.empty() ? "" : ", ") + n;
+    throw InputError(fmt::format("{}: unknown solver '{}' (known: {})", what, name, names));
+  }
+  return solver;
+}
 
 }  // namespace survplan

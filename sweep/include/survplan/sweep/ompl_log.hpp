@@ -4,13 +4,13 @@
 #include <string>
 #include <vector>
 
-#include "results_table.hpp"
+#include "survplan/sweep/trial_record.hpp"
 
-namespace survplan::app {
+namespace survplan::sweep {
 
 /// One log per grid point (instance, rho, delta): its variables are the experiment properties, each solver
 /// configuration a planner, each trial a run. One point: `path` itself; more: `path` with "-<k>" before the
 /// extension, k = 1, 2, ... Returns the files written.
-std::vector<std::string> write_ompl_logs(const std::vector<ResultRow>& rows, const std::string& path);
+std::vector<std::string> write_ompl_logs(const std::vector<TrialRecord>& records, const std::string& path);
 
-}  // namespace survplan::app
+}  // namespace survplan::sweep

@@ -1,0 +1,19 @@
+#pragma once
+// Every method of the project by name: the one place that knows both SOM-Bézier (solvers/) and the Dubins
+// baselines (baselines/). The command line, the sweep and the tests find solvers here.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "survplan/solvers/solver.hpp"
+
+namespace survplan {
+
+/// The solver called `name` ("som-bezier", "aa", "lio", "som-dubins", "memetic"); nullptr for an unknown name.
+std::unique_ptr<Solver> make_solver(const std::string& name);
+/// Every name, in the order tables list them.
+std::vector<std::string> solver_names();
+/// The solver called `name`; throws InputError naming `what` (a flag or field) and the known names otherwise.
+std::unique_ptr<Solver> require_solver(const std::string& name, const std::string& what);
+
+}  // namespace survplan

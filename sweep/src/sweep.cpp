@@ -1,0 +1,107 @@
+#include "survplan/sweep/sweep.hpp"
+
+#include <fmt/format.h>
+
+#include <filesystem>
+#include <set>
+
+#include <nlohmann/json.hpp>
+
+#include "survplan/core/error.hpp"
+#include "survplan/sweep/process_pool.hpp"
+#include "survplan/sweep/progress.hpp"
+#include "survplan/sweep/results_file.hpp"
+#include "survplan/sweep/trial_runner.hpp"
+
+namespace survplan::sweep {
+namespace fs = std::filesystem;
+
+namespace {
+
+// Resume: the keys of the trials already in the file, after dropping a line cut off mid-write. Returns whether the
+// file needs its header.
+bool read_done(const Experiment& e, const SweepOptions& o, std::set<std::string>& done) {
+  const bool exists = fs::exists(o.out) && fs::file_size(o.out) > 0;
+  if (exists && !o.resume)
+    throw InputError(fmt::format("{}: exists; pass --resume to continue it, or choose another --out", o.out));
+  if (!exists) return true;
+  const ResultFile file = read_results(o.out);
+  bool header = false;
+  if (file.partial_tail) {
+    fs::resize_file(o.out, file.complete_bytes);
+    fmt::print(stderr, "survplan sweep: {}: dropped an incomplete last line (a trial cut off mid-write)\n", o.out);
+    header = file.complete_bytes == 0;
+  }
+  for (std::size_t i = 0; i < file.records.size(); ++i) {
+    if (file.records[i].experiment != e.name)
+      throw InputError(fmt::format("{}:{}: a row of experiment '{}', not '{}'", o.out, file.lines[i],
+                                   file.records[i].experiment, e.name));
+    done.insert(trial_key(file.records[i]));
+  }
+  return header;
+}
+
+}  // namespace
+
+SweepCounts run_sweep(const Experiment& e, const SweepOptions& o) {
+  if (o.jobs < 1) throw InputError(fmt::format("--jobs: expected at least 1, got {}", o.jobs));
+  const std::vector<Trial> all = expand_trials(e);
+  if (!fs::path(o.out).parent_path().empty()) fs::create_directories(fs::path(o.out).parent_path());
+  const ResultsLock lock(o.out);  // before reading: two resumed sweeps would both run what is missing
+  std::set<std::string> done;
+  const bool header = read_done(e, o, done);
+  ResultsAppender out(o.out);
+  if (header) out.append(csv_header());
+
+  SweepCounts counts;
+  std::vector<const Trial*> pending;
+  for (const auto& t : all) {
+    if (o.shard && static_cast<int>(t.index % static_cast<std::size_t>(o.shard->second)) != o.shard->first - 1)
+      continue;
+    ++counts.total;
+    if (done.count(trial_key(trial_record(e, t)))) {
+      ++counts.skipped;
+      continue;
+    }
+    pending.push_back(&t);
+  }
+
+  const std::string results_dir = fs::path(o.out).parent_path().string();
+  Progress progress(e.name, counts.total, counts.skipped, pending.size(), o.jobs, o.progress);
+  progress.report();
+  const auto work = [&](std::size_t k) {
+    const Trial& t = *pending[k];
+    const std::string keep = t.solver->keep_solutions ? kept_solution_name(o.out, t) : "";
+    return nlohmann::json(to_fields(run_trial(e, t, results_dir, keep))).dump() + "\n";
+  };
+  const auto finished = [&](const JobOutcome& outcome) {
+    const Trial& t = *pending[outcome.job];
+    TrialRecord row;
+    try {
+      if (!outcome.completed) throw std::runtime_error(outcome.failure);
+      row = record_from_fields(nlohmann::json::parse(outcome.output).get<Fields>(), "trial process");
+    } catch (const std::exception& err) {
+      row = trial_record(e, t);
+      row.status = "error";
+      row.feasible = false;
+      row.message = outcome.completed ? fmt::format("unreadable answer of the trial process: {}", err.what())
+                                      : outcome.failure;
+      row.wall_s = outcome.wall_s;
+    }
+    out.append(csv_line(row));
+    ++counts.ran;
+    const bool error = row.status == "error", infeasible = row.status == "infeasible";
+    counts.errors += error ? 1 : 0;
+    counts.infeasible += infeasible ? 1 : 0;
+    progress.finished(outcome.wall_s, infeasible, error);
+    if (error)
+      progress.note(fmt::format("survplan sweep: {} {} delta {} trial {}: error: {}", row.instance, row.config,
+                                row.delta, row.trial, row.message));
+    progress.report();
+  };
+  run_in_processes(pending.size(), work, finished, {o.jobs, e.trial_timeout_s, [&] { progress.report(); }});
+  progress.report(true);
+  return counts;
+}
+
+}  // namespace survplan::sweep
