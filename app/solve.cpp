@@ -62,9 +62,9 @@ Action add_solve(CLI::App& app) {
       write_trajectory_csv(profiler.trajectory(r.solution.path).sample(o->dt), o->trajectory);
     }
     fmt::print("{} on {} (delta {} m, seed {}): TTE {:.3f} s, length {:.3f} m, {} epochs, {} TTE evaluations, "
-               "{:.3f} s CPU, {}\n",
+               "{:.3f} s CPU, {:.3f} s wall, {}\n",
                o->solver, o->instance, o->delta, options.seed, r.solution.tte_s, r.solution.length_m, r.stats.epochs,
-               r.stats.tte_evaluations, r.stats.cpu_s, r.stats.feasible ? "feasible" : "INFEASIBLE");
+               r.stats.tte_evaluations, r.stats.cpu_s, r.stats.wall_s, r.stats.feasible ? "feasible" : "INFEASIBLE");
     if (!r.stats.feasible) {
       fmt::print("reason: {}\n", r.stats.message);
       return kInfeasible;

@@ -9,6 +9,7 @@ add_executable(survplan_tests
   test_dubins.cpp
   test_etsp.cpp
   test_dubins_solvers.cpp
+  test_time_limit.cpp
   test_sweep.cpp)
 target_link_libraries(survplan_tests PRIVATE survplan::sweep survplan::registry survplan::core survplan::solvers survplan::baselines GTest::gtest_main
   nlohmann_json::nlohmann_json survplan_warnings)
@@ -29,3 +30,6 @@ add_test(NAME sweep_kill_resume COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sweep_kill_t
 # The figure scripts on a small sweep (Debian's python3 with matplotlib).
 add_test(NAME plots COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/plots_test.sh $<TARGET_FILE:survplan>
   ${CMAKE_CURRENT_SOURCE_DIR}/data/sweep-small.json ${CMAKE_CURRENT_BINARY_DIR}/plots)
+if(SURVPLAN_SANITIZE)
+  target_compile_definitions(survplan_tests PRIVATE SURVPLAN_SANITIZED)
+endif()

@@ -19,10 +19,16 @@ double Path::length() const {
 PathPoint Path::closest_point(const Vec3& q) const {
   PathPoint best;
   best.closest.distance = std::numeric_limits<double>::infinity();
+  // The segment of the least lower bound first: its distance prunes almost every other segment by its bound.
+  std::vector<double> bound(segments.size());
+  std::size_t first = 0;
   for (std::size_t i = 0; i < segments.size(); ++i) {
-    if (const auto* c = std::get_if<CubicBezier>(&segments[i])) {
-      if (distance_lower_bound(*c, q) >= best.closest.distance) continue;
-    }
+    bound[i] = distance_lower_bound(segments[i], q);
+    if (bound[i] < bound[first]) first = i;
+  }
+  if (!segments.empty()) best = {first, survplan::closest_point(segments[first], q)};
+  for (std::size_t i = 0; i < segments.size(); ++i) {
+    if (i == first || bound[i] >= best.closest.distance) continue;
     const ClosestPoint cp = survplan::closest_point(segments[i], q);
     if (cp.distance < best.closest.distance) best = {i, cp};
   }

@@ -83,6 +83,16 @@ ClosestPoint closest_on_arc(const ArcSegment& arc, const Vec3& q) {
 
 }  // namespace
 
+double distance_lower_bound(const Segment& s, const Vec3& q) {
+  if (const auto* c = std::get_if<CubicBezier>(&s)) return distance_lower_bound(*c, q);
+  if (const auto* l = std::get_if<LineSegment>(&s)) return closest_on_line(*l, q).distance;
+  const auto& a = std::get<ArcSegment>(s);
+  // Every point of the arc lies on the cylinder of its radius, between its two altitudes.
+  const double radial = std::abs((q.head<2>() - a.center).norm() - a.radius);
+  const double below = std::min(a.z0, a.z1) - q.z(), above = q.z() - std::max(a.z0, a.z1);
+  return std::hypot(radial, std::max({0.0, below, above}));
+}
+
 ClosestPoint closest_point(const Segment& s, const Vec3& q) {
   if (const auto* c = std::get_if<CubicBezier>(&s)) return closest_point(*c, q);
   if (const auto* l = std::get_if<LineSegment>(&s)) return closest_on_line(*l, q);

@@ -331,6 +331,21 @@ double VelocityProfiler::run(std::size_t m, SegmentAt&& segment_at, BoundarySpee
     intervals_[s] = cached(s, c) ? sampled_[s].count : c ? intervals_for(*c, dips_[s]) : k;
     first_[s + 1] = first_[s] + intervals_[s] + 1;
   }
+  if (first_[m] > kMaxProfileSamples) {
+    // A long or cusp-ridden path: refine near-cusps less, so that memory and time stay bounded. Less refinement
+    // is pessimistic, never optimistic (docs/tte.md, "Near-cusps").
+    std::size_t cap = static_cast<std::size_t>(options_.max_refinement);
+    auto total = [&](std::size_t c) {
+      std::size_t sum = m;
+      for (std::size_t s = 0; s < m; ++s) sum += std::min(intervals_[s], k * c);
+      return sum;
+    };
+    while (cap > 1 && total(cap) > kMaxProfileSamples) cap /= 2;
+    for (std::size_t s = 0; s < m; ++s) {
+      if (intervals_[s] > k * cap) intervals_[s] = k * cap, sampled_[s].valid = false;
+      first_[s + 1] = first_[s] + intervals_[s] + 1;
+    }
+  }
   resize(first_[m], m);
   // Constant altitude throughout: the horizontal-only kernels apply (docs/tte.md, "The planar case").
   bool planar = true;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <fmt/format.h>
 
@@ -33,17 +34,42 @@ struct LimitWatch {
   }
 };
 
-double distance_to_polyline(const std::vector<TrajectoryState>& states, const Vec3& q) {
-  double best = std::numeric_limits<double>::infinity();
-  for (std::size_t k = 0; k + 1 < states.size(); ++k) {
-    const Vec3& a = states[k].position;
-    const Vec3 d = states[k + 1].position - a;
-    const double len2 = d.squaredNorm();
-    const double u = len2 > 0.0 ? std::clamp((q - a).dot(d) / len2, 0.0, 1.0) : 0.0;
-    best = std::min(best, (a + u * d - q).norm());
+// The sampled trajectory as a polyline in chunks of consecutive samples, each with its bounding box, so that a
+// distance query skips every chunk whose box is farther than the best so far: O(chunks) instead of O(samples).
+class Polyline {
+public:
+  explicit Polyline(const std::vector<TrajectoryState>& states) : states_(states) {
+    for (std::size_t first = 0; first + 1 < states.size(); first += kChunk) {
+      const std::size_t last = std::min(first + kChunk, states.size() - 1);
+      Vec3 lo = states[first].position, hi = lo;
+      for (std::size_t k = first; k <= last; ++k) lo = lo.cwiseMin(states[k].position), hi = hi.cwiseMax(states[k].position);
+      chunks_.push_back({first, last, lo, hi});
+    }
   }
-  return best;
-}
+  double distance(const Vec3& q) const {
+    double best = std::numeric_limits<double>::infinity();
+    for (const auto& c : chunks_) {
+      if ((c.lo - q).cwiseMax(q - c.hi).cwiseMax(Vec3::Zero()).norm() >= best) continue;
+      for (std::size_t k = c.first; k < c.last; ++k) {
+        const Vec3& a = states_[k].position;
+        const Vec3 d = states_[k + 1].position - a;
+        const double len2 = d.squaredNorm();
+        const double u = len2 > 0.0 ? std::clamp((q - a).dot(d) / len2, 0.0, 1.0) : 0.0;
+        best = std::min(best, (a + u * d - q).norm());
+      }
+    }
+    return best;
+  }
+
+private:
+  static constexpr std::size_t kChunk = 64;
+  struct Chunk {
+    std::size_t first, last;  // samples first..last, last shared with the next chunk
+    Vec3 lo, hi;
+  };
+  const std::vector<TrajectoryState>& states_;
+  std::vector<Chunk> chunks_;
+};
 
 }  // namespace
 
@@ -168,15 +194,26 @@ void verify_trajectory(const Problem& problem, const Solution& solution, const s
                               duration, solution.tte_s, 100.0 * std::abs(duration / solution.tte_s - 1.0),
                               100.0 * tol.duration));
   }
+  // Between two samples dt apart the vehicle strays at most a dt^2 / 8 from their chord (a: its acceleration
+  // bound), so a coarse sampling widens the slack by that much.
+  double dt_max = 0.0;
+  for (std::size_t k = 0; k + 1 < states.size(); ++k) dt_max = std::max(dt_max, states[k + 1].t - states[k].t);
+  const double a_max = std::hypot(lim.a_horiz, lim.a_vert) * (1.0 + tol.acceleration);
+  const double reach = std::max(tol.trajectory_reach_m, a_max * dt_max * dt_max / 8.0);
+  const Polyline polyline(states);
   for (std::size_t i = 0; i < problem.instance.size(); ++i) {
     const Vec3& s = problem.instance.locations[i].position;
     const double r = problem.radius(i);
-    const double d = distance_to_polyline(states, s);
-    if (d > r + tol.trajectory_reach_m) {
+    const double d = polyline.distance(s);
+    if (d > r + reach) {
       out.push_back(fmt::format("trajectory passes location {} at {} at {:.6g} m, beyond its radius {:.6g} m", i,
                                 xyz(s), d, r));
     }
   }
+}
+
+double verification_dt(double duration, double dt) {
+  return std::max(dt, duration / static_cast<double>(kMaxVerifySamples));
 }
 
 VerificationReport verify(const Problem& problem, const Solution& solution, const std::vector<TrajectoryState>* states,
@@ -187,7 +224,8 @@ VerificationReport verify(const Problem& problem, const Solution& solution, cons
     verify_trajectory(problem, solution, *states, report, tol);
   } else if (!solution.path.empty()) {
     VelocityProfiler profiler(problem.limits);
-    const auto sampled = profiler.trajectory(solution.path).sample(dt);
+    const Trajectory trajectory = profiler.trajectory(solution.path);
+    const auto sampled = trajectory.sample(verification_dt(trajectory.duration(), dt));
     verify_trajectory(problem, solution, sampled, report, tol);
   }
   return report;

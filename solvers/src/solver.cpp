@@ -168,9 +168,9 @@ double thread_cpu_seconds() {
 }
 
 double epilogue_reserve_s(double time_limit_s, std::size_t locations) {
-  // Measured: profile and verification of a 2000-location tour take about 0.05 s here (docs/performance.md);
-  // 100 us per location keeps a margin of two on a slower or busier machine.
-  const double estimate = 0.02 * time_limit_s + 1e-4 * static_cast<double>(locations);
+  // Measured here (docs/performance.md): verification costs at most about 0.2 s (kMaxVerifySamples) and the
+  // profile and path checks about 100 us per location; twice that keeps a margin on a busier machine.
+  const double estimate = 0.02 * time_limit_s + 0.15 + 2e-4 * static_cast<double>(locations);
   return std::min(estimate, 0.5 * time_limit_s);
 }
 
@@ -211,8 +211,10 @@ SolverResult Solver::solve(const Problem& problem, const SolverOptions& options)
   s.sequence = plan.sequence;
   s.waypoints = plan.waypoints;
   s.path = plan.path;
+  std::optional<Trajectory> trajectory;  // one profile: its duration is the TTE, its samples are verified
   if (!s.path.empty()) {
-    s.tte_s = VelocityProfiler(problem.limits).travel_time(s.path);
+    trajectory = VelocityProfiler(problem.limits).trajectory(s.path);
+    s.tte_s = trajectory->duration();
     s.length_m = s.path.length();
     ++stats.tte_evaluations;
   }
@@ -223,7 +225,8 @@ SolverResult Solver::solve(const Problem& problem, const SolverOptions& options)
                     : limit             ? fmt::format("no feasible tour within {} s", *limit)
                                         : "no tour found";
   } else {
-    const VerificationReport report = verify(problem, s);
+    const auto states = trajectory->sample(verification_dt(s.tte_s));
+    const VerificationReport report = verify(problem, s, &states);
     stats.feasible = report.ok();
     if (!report.ok())
       stats.message = fmt::format("{} violations; first: {}", report.violations.size(), report.violations.front());

@@ -46,6 +46,9 @@ Vec3 end_point(const Segment& s);
 double length(const Segment& s);
 /// "bezier", "line" or "arc": the kind's name in solution files.
 std::string_view kind_name(const Segment& s);
+/// A lower bound of the distance from q to the segment, far cheaper than closest_point: the box of the control
+/// points of a Bézier curve, the exact distance to a line, the cylinder shell and z range of an arc.
+double distance_lower_bound(const Segment& s, const Vec3& q);
 /// Closest point of the segment to q (exact for Bézier and line; arcs by sampling and golden-section refinement).
 ClosestPoint closest_point(const Segment& s, const Vec3& q);
 

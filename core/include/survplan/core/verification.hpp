@@ -37,7 +37,14 @@ void verify_path(const Problem& problem, const Solution& solution, VerificationR
 /// duration equal to the solution's tte_s, and every location reached by the sampled polyline.
 void verify_trajectory(const Problem& problem, const Solution& solution, const std::vector<TrajectoryState>& states,
                        VerificationReport& report, const VerificationTolerances& tol = {});
-/// Both; the trajectory is exported from the solution's path at `dt` when none is given.
+/// The most samples verify() takes of a trajectory it exports itself: a longer tour is sampled coarser than `dt`
+/// (every 0.04 s for a 10 000-s tour), so that verification costs at most about 0.2 s.
+inline constexpr std::size_t kMaxVerifySamples = 250'000;
+
+/// The step at which verify() samples a trajectory of `duration` seconds: max(dt, duration / kMaxVerifySamples).
+double verification_dt(double duration, double dt = 0.01);
+
+/// Both; the trajectory is exported from the solution's path at verification_dt(duration, dt) when none is given.
 VerificationReport verify(const Problem& problem, const Solution& solution,
                           const std::vector<TrajectoryState>* states = nullptr, double dt = 0.01,
                           const VerificationTolerances& tol = {});

@@ -1,0 +1,64 @@
+// The deadline: with --time-limit T every solver returns within max(5 %, 0.2 s) of T, with a verified tour or the
+// message that it has none. On 500 locations (the paper's density) only aa finishes by itself within 2 s.
+#include <gtest/gtest.h>
+
+#include <chrono>
+
+#include <cmath>
+#include <limits>
+
+#include "survplan/core/error.hpp"
+#include "survplan/core/instance_generator.hpp"
+#include "survplan/core/verification.hpp"
+#include "survplan/registry/registry.hpp"
+
+namespace survplan {
+namespace {
+
+#ifdef SURVPLAN_SANITIZED
+constexpr double kSlack = 1.5;  // ASan and UBSan make the final evaluation several times slower
+#else
+constexpr double kSlack = 0.2;  // max(5 % of 2 s, 0.2 s)
+#endif
+
+class TimeLimit : public testing::TestWithParam<std::string> {};
+
+TEST_P(TimeLimit, ReturnsWithinTheLimitOn500Locations) {
+  // 22 locations per 100 m x 60 m, as the paper's instance: 476 m x 286 m for 500.
+  const Problem p{random_instance(500, 476.0, 286.0, 5.0, 5.0, 1), 2.5, {}};
+  SolverOptions o;
+  o.time_limit_s = 2.0;
+  const auto start = std::chrono::steady_clock::now();
+  const SolverResult r = make_solver(GetParam())->solve(p, o);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_LE(wall, 2.0 + kSlack) << GetParam();
+  EXPECT_NEAR(r.stats.wall_s, wall, 0.05);
+  if (r.stats.feasible) {
+    EXPECT_TRUE(verify(p, r.solution).ok());
+    EXPECT_EQ(r.solution.sequence.size(), p.instance.size());
+  } else {
+    EXPECT_EQ(r.stats.message, "no feasible tour within 2 s") << GetParam();
+    EXPECT_TRUE(r.solution.path.empty());
+  }
+}
+
+std::string test_name(const testing::TestParamInfo<std::string>& solver) {
+  std::string name = solver.param;
+  for (char& c : name)
+    if (c == '-') c = '_';
+  return name;
+}
+
+INSTANTIATE_TEST_SUITE_P(EverySolver, TimeLimit, testing::ValuesIn(solver_names()), test_name);
+
+TEST(TimeLimit, ABadLimitIsRefused) {
+  const Problem p{random_instance(5, 50.0, 50.0, 5.0, 5.0, 1), 0.0, {}};
+  SolverOptions o;
+  for (const double bad : {0.0, -1.0, std::numeric_limits<double>::infinity(), std::nan("")}) {
+    o.time_limit_s = bad;
+    EXPECT_THROW(make_solver("aa")->solve(p, o), InputError) << bad;
+  }
+}
+
+}  // namespace
+}  // namespace survplan
