@@ -23,6 +23,7 @@ void refuse_same_paths(const std::vector<std::pair<std::string, std::string>>& i
 using Action = std::function<int()>;
 
 Action add_evaluate(CLI::App& app);
+Action add_export(CLI::App& app);
 Action add_verify(CLI::App& app);
 Action add_chain(CLI::App& app);
 Action add_solve(CLI::App& app);

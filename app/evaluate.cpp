@@ -6,6 +6,7 @@
 #include "survplan/core/error.hpp"
 #include "survplan/core/solution.hpp"
 #include "survplan/core/velocity_profile.hpp"
+#include "survplan/sweep/trial_runner.hpp"
 
 namespace survplan::app {
 
@@ -38,6 +39,20 @@ Action add_evaluate(CLI::App& app) {
     if (!o->trajectory.empty()) write_trajectory_csv(trajectory.sample(o->dt), o->trajectory);
     fmt::print("{}: TTE {:.3f} s, length {:.3f} m, {} segments{}\n", o->solution, s.tte_s, s.length_m,
                s.path.size(), out != o->solution ? fmt::format(" (written to {})", out) : "");
+    return kOk;
+  };
+}
+
+Action add_export(CLI::App& app) {
+  auto files = std::make_shared<std::vector<std::string>>();
+  app.add_option("SOLUTION", *files, "Solution files (survplan-solution/1 JSON)")->required();
+  return [files] {
+    for (const auto& file : *files) {
+      const sweep::KeptFiles kept = sweep::kept_files(file);
+      refuse_same_paths({{"SOLUTION", file}}, {{"trajectory", kept.trajectory}, {"path", kept.path}});
+      sweep::write_kept_files(read_solution(file), kept);
+      fmt::print("{}: {} and {}\n", file, kept.trajectory, kept.path);
+    }
     return kOk;
   };
 }

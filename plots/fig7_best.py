@@ -19,7 +19,7 @@ def main():
         row = sd.best([r for r in rows if r["delta"] == delta])
         solution = sd.read_solution(sd.solution_path(row))
         sd.draw_locations(ax, sd.read_instance(solution["instance_path"]), delta)
-        p = sd.sample_path(solution)
+        p = sd.read_path(sd.kept_files(sd.solution_path(row))["path"])
         ax.plot(p[:, 0], p[:, 1], color="tab:red", lw=1.8)
         ax.set_aspect("equal")
         ax.set_xlabel("x [m]")

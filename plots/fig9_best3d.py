@@ -26,7 +26,7 @@ def main():
             row = sd.best([r for r in rows if r["n"] == n and (r["altitude_lo"], r["altitude_hi"]) == rg])
             solution = sd.read_solution(sd.solution_path(row))
             sd.draw_locations(ax, sd.read_instance(solution["instance_path"]), row["delta"])
-            p = sd.sample_path(solution)
+            p = sd.read_path(sd.kept_files(sd.solution_path(row))["path"])
             segments = np.stack([p[:-1, :2], p[1:, :2]], axis=1)
             lines = LineCollection(segments, cmap="RdYlGn_r", norm=norm, linewidth=1.8)
             lines.set_array(0.5 * (p[:-1, 2] + p[1:, 2]))

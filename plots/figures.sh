@@ -1,11 +1,11 @@
 #!/usr/bin/env bash
-# Draws the paper's Figs. 5-10 from the sweep CSVs (and the solution files they keep) as PNG and PDF.
-# Usage: plots/figures.sh [RESULTS_DIR] [OUT_DIR] [SURVPLAN]   (defaults: results results/figures build/release/app/survplan)
+# Draws the paper's Figs. 5-10 as PNG and PDF from the sweep CSVs and the files they keep (solutions, their
+# trajectories and sampled paths): data only, no program runs.
+# Usage: plots/figures.sh [RESULTS_DIR] [OUT_DIR]   (defaults: results results/figures)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 results=${1:-results}
 out=${2:-$results/figures}
-survplan=${3:-build/release/app/survplan}
 py=/usr/bin/python3  # Debian's, with matplotlib and numpy
 for f in fig5-rho fig6-delta fig8-altitude; do
   [ -f "$results/$f.csv" ] || { echo "figures.sh: $results/$f.csv is missing (bench/reference_run.sh makes it)" >&2; exit 2; }
@@ -15,4 +15,4 @@ $py plots/fig6_delta.py "$results/fig6-delta.csv" "$out"
 $py plots/fig7_best.py "$results/fig6-delta.csv" "$out"
 $py plots/fig8_altitude.py "$results/fig8-altitude.csv" "$out"
 $py plots/fig9_best3d.py "$results/fig8-altitude.csv" "$out"
-$py plots/fig10_profiles.py "$results/fig8-altitude.csv" "$out" --survplan "$survplan"
+$py plots/fig10_profiles.py "$results/fig8-altitude.csv" "$out"

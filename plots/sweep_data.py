@@ -1,5 +1,7 @@
-"""What the figure scripts share: reading sweep CSVs (results/README.md), solution files and trajectories,
-sampling a solution's path, and saving a figure as PNG and PDF. Only the standard library, numpy, matplotlib."""
+"""The one reader of the figure scripts: sweep CSVs (results/README.md), the files the sweep keeps beside a
+solution (its trajectory and sampled path, which the C++ profile and geometry wrote), instance text, and saving a
+figure as PNG and PDF. The scripts read data only: they never sample curves or run the program.
+Only the standard library, numpy, matplotlib."""
 import argparse
 import csv
 import json
@@ -115,24 +117,24 @@ def read_instance(path):
     return rows
 
 
-def sample_path(solution, per_segment=60):
-    """Points (k x 3) along the solution's path: Bézier curves (paper eq. 1), lines and helix arcs."""
-    points = []
-    for seg in solution["path"]:
-        t = np.linspace(0.0, 1.0, per_segment)
-        if seg["kind"] == "bezier":
-            b = np.array(seg["control_points"])
-            basis = np.stack([(1 - t) ** 3, 3 * t * (1 - t) ** 2, 3 * t ** 2 * (1 - t), t ** 3], axis=1)
-            points.append(basis @ b)
-        elif seg["kind"] == "line":
-            a, c = np.array(seg["from"]), np.array(seg["to"])
-            points.append(a + np.outer(t, c - a))
-        else:
-            angle = seg["start_angle"] + t * seg["sweep"]
-            z0, z1 = seg["z"]
-            points.append(np.column_stack([seg["center"][0] + seg["radius"] * np.cos(angle),
-                                           seg["center"][1] + seg["radius"] * np.sin(angle), z0 + t * (z1 - z0)]))
-    return np.concatenate(points)
+def kept_files(solution_file):
+    """The files the sweep writes beside a kept solution X.json: X.trajectory.csv and X.path.csv."""
+    stem = solution_file[:-len(".json")] if solution_file.endswith(".json") else solution_file
+    files = {"solution": solution_file, "trajectory": stem + ".trajectory.csv", "path": stem + ".path.csv"}
+    for kind in ("trajectory", "path"):
+        if not os.path.exists(files[kind]):
+            sys.exit(f"{files[kind]}: missing; `survplan export {solution_file}` writes it")
+    return files
+
+
+def read_path(path):
+    """Points (k x 3) along a solution's path from its X.path.csv (segment,u,x,y,z)."""
+    with open(path, newline="") as f:
+        reader = csv.reader(f)
+        header = next(reader)
+        if header != ["segment", "u", "x", "y", "z"]:
+            sys.exit(f"{path}: not a sampled path (header {header})")
+        return np.array([[float(v) for v in row[2:]] for row in reader])
 
 
 def read_trajectory(path):
@@ -140,17 +142,19 @@ def read_trajectory(path):
     with open(path, newline="") as f:
         reader = csv.reader(f)
         header = next(reader)
+        if header != ["t", "x", "y", "z", "vx", "vy", "vz", "ax", "ay", "az"]:
+            sys.exit(f"{path}: not a trajectory CSV (header {header})")
         data = np.array([[float(v) for v in row] for row in reader])
     return {name: data[:, i] for i, name in enumerate(header)}
 
 
-def draw_locations(ax, locations, delta):
+def draw_locations(ax, locations, delta, colour="black", size=3.5):
     from matplotlib.patches import Circle
     for i, (x, y, _, radius) in enumerate(locations):
         r = radius if radius is not None else (0.0 if i == 0 else delta)
         if r > 0:
             ax.add_patch(Circle((x, y), r, color="gold", alpha=0.35, lw=0))
-        ax.plot(x, y, "s" if i == 0 else "o", color="darkred" if i == 0 else "black", ms=3.5, zorder=3)
+        ax.plot(x, y, "s" if i == 0 else "o", color="darkred" if i == 0 else colour, ms=size, zorder=3)
 
 
 def save(fig, out_dir, name):

@@ -20,7 +20,15 @@ namespace survplan {
 void write_file_atomically(const std::string& path, const std::string& text) {
   namespace fs = std::filesystem;
   const fs::path target(path);
-  if (fs::is_directory(target)) throw InputError(fmt::format("{}: is a directory, not a file to write", path));
+  std::error_code ec;
+  const auto status = fs::status(target, ec);
+  if (fs::is_directory(status)) throw InputError(fmt::format("{}: is a directory, not a file to write", path));
+  if (fs::exists(status) && !fs::is_regular_file(status)) {
+    // A device or a pipe (/dev/stdout, /dev/null): written in place; renaming over it would replace it.
+    std::ofstream out(path, std::ios::binary);
+    if (!(out << text) || !out.flush()) throw InputError(fmt::format("{}: write failed", path));
+    return;
+  }
   const fs::path folder = target.parent_path().empty() ? fs::path(".") : target.parent_path();
   const std::string pattern = (folder / fmt::format(".{}.XXXXXX", target.filename().string())).string();
   std::vector<char> name(pattern.begin(), pattern.end());

@@ -41,7 +41,7 @@ std::string path_csv(const Path& path, int per_segment) {
     for (int i = 0; i <= per_segment; ++i) {
       const double u = static_cast<double>(i) / per_segment;
       const Vec3 p = position(path.segments[k], u);
-      fmt::format_to(std::back_inserter(out), "{},{:.6g},{:.9g},{:.9g},{:.9g}\n", k, u, p.x(), p.y(), p.z());
+      fmt::format_to(std::back_inserter(out), "{},{:.4g},{:.7g},{:.7g},{:.7g}\n", k, u, p.x(), p.y(), p.z());
     }
   return out;
 }

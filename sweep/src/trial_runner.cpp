@@ -59,6 +59,12 @@ KeptFiles kept_files(const std::string& solution_file) {
   return {solution_file, stem.string() + ".trajectory.csv", stem.string() + ".path.csv"};
 }
 
+void write_kept_files(const Solution& solution, const KeptFiles& files) {
+  VelocityProfiler profiler(solution.limits);
+  write_trajectory_csv(profiler.trajectory(solution.path).sample(kTrajectoryDt), files.trajectory, kTrajectoryDigits);
+  write_path_csv(solution.path, kPathSamples, files.path);
+}
+
 TrialRecord run_trial(const Experiment& e, const Trial& t, const std::string& results_dir, const std::string& keep_as) {
   using Clock = std::chrono::steady_clock;
   TrialRecord row = trial_record(e, t);
@@ -88,9 +94,7 @@ TrialRecord run_trial(const Experiment& e, const Trial& t, const std::string& re
       s.instance = fs::relative(t.instance->path, fs::path(files.solution).parent_path()).generic_string();
       fs::create_directories(fs::path(files.solution).parent_path());
       write_solution(s, files.solution);
-      VelocityProfiler profiler(problem.limits);
-      write_trajectory_csv(profiler.trajectory(s.path).sample(kTrajectoryDt), files.trajectory, kTrajectoryDigits);
-      write_path_csv(s.path, kPathSamples, files.path);
+      write_kept_files(s, files);
       row.solution_file = keep_as;
     }
   } catch (const std::exception& err) {

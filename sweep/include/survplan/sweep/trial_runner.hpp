@@ -3,6 +3,7 @@
 // files. Exceptions become a row with status "error".
 #include <string>
 
+#include "survplan/core/solution.hpp"
 #include "survplan/sweep/experiment.hpp"
 #include "survplan/sweep/trial_record.hpp"
 
@@ -21,9 +22,11 @@ struct KeptFiles {
   std::string solution, trajectory, path;
 };
 KeptFiles kept_files(const std::string& solution_file);
-inline constexpr double kTrajectoryDt = 0.1;
-inline constexpr int kTrajectoryDigits = 7;
-inline constexpr int kPathSamples = 24;
+/// Writes the trajectory and the sampled path of `solution` where `files` says (not the solution itself).
+void write_kept_files(const Solution& solution, const KeptFiles& files);
+inline constexpr double kTrajectoryDt = 0.2;
+inline constexpr int kTrajectoryDigits = 6;
+inline constexpr int kPathSamples = 12;
 
 /// Runs the trial. With `keep_as` (relative to `results_dir`) the solution, its trajectory and its sampled path are
 /// written there and the row names the solution.
