@@ -7,6 +7,7 @@
 #include "commands.hpp"
 #include "survplan/baselines/sequencing.hpp"
 #include "survplan/core/error.hpp"
+#include "survplan/core/numbers.hpp"
 #include "survplan/core/instance.hpp"
 #include "survplan/core/smooth_chain.hpp"
 #include "survplan/core/solution.hpp"
@@ -21,14 +22,7 @@ std::vector<std::size_t> parse_order(const std::string& text, std::size_t n) {
   std::stringstream in(text);
   std::string cell;
   while (std::getline(in, cell, ',')) {
-    std::size_t used = 0;
-    unsigned long v = 0;
-    try {
-      v = std::stoul(cell, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used == 0 || used != cell.size()) throw InputError(fmt::format("--order: '{}' is not an index", cell));
+    const auto v = static_cast<std::size_t>(parse_unsigned(cell, "--order"));
     if (v >= n) throw InputError(fmt::format("--order: index {} is out of range 0..{}", v, n - 1));
     if (seen[v]) throw InputError(fmt::format("--order: index {} appears twice", v));
     seen[v] = true;

@@ -4,6 +4,7 @@
 
 #include "commands.hpp"
 #include "survplan/core/error.hpp"
+#include "survplan/core/numbers.hpp"
 #include "survplan/core/instance.hpp"
 #include "survplan/core/instance_generator.hpp"
 
@@ -18,10 +19,8 @@ std::pair<double, double> parse_pair(const std::string& text, char sep, const ch
     throw InputError(fmt::format("{} '{}': expected two numbers separated by '{}'", flag, text, sep));
   }
   try {
-    std::size_t ua = 0, ub = 0;
-    x = std::stod(a, &ua), y = std::stod(b, &ub);
-    if (ua != a.size() || ub != b.size()) throw std::invalid_argument("trailing");
-  } catch (const std::exception&) {
+    x = parse_number(a, flag), y = parse_number(b, flag);
+  } catch (const InputError&) {
     throw InputError(fmt::format("{} '{}': expected two numbers separated by '{}'", flag, text, sep));
   }
   return {x, y};

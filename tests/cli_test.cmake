@@ -16,7 +16,7 @@ function(expect name code pattern)
 endfunction()
 
 file(WRITE ${WORK}/bad.txt "# depot\n0 0 5\n1 two 5\n")
-expect("malformed instance names its line" 2 "bad.txt:3: 'two' is not a number" chain ${WORK}/bad.txt)
+expect("malformed instance names its line" 2 "bad.txt:3: expected a finite number, got 'two'" chain ${WORK}/bad.txt)
 file(WRITE ${WORK}/one.txt "0 0 5\n")
 expect("one location is too few" 2 "at least 2 are needed" chain ${WORK}/one.txt)
 expect("missing file" 2 "cannot open instance file" chain ${WORK}/none.txt)

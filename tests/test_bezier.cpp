@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <numbers>
+
 #include <cmath>
 
 #include "random_cases.hpp"
@@ -47,7 +49,7 @@ TEST(Bezier, HorizontalCurvatureMatchesNumericTurningRate) {
     const double speed = std::hypot(d.x(), d.y());
     if (speed < 1e-2) continue;
     double dh = heading(t + h) - heading(t - h);
-    dh = std::remainder(dh, 2 * M_PI);
+    dh = std::remainder(dh, 2 * std::numbers::pi);
     const double numeric = std::abs(dh / (2 * h)) / speed;
     const double closed = c.horizontal_curvature(t);
     ASSERT_NEAR(closed, numeric, 1e-5 * (1 + numeric)) << test::describe(c) << " t=" << t;

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <numbers>
+
 #include <cmath>
 #include <random>
 
@@ -10,7 +12,7 @@ namespace survplan {
 namespace {
 
 double pose_error(const Pose2& a, const Pose2& b) {
-  return std::hypot(a.x - b.x, a.y - b.y) + std::abs(std::remainder(a.heading - b.heading, 2 * M_PI));
+  return std::hypot(a.x - b.x, a.y - b.y) + std::abs(std::remainder(a.heading - b.heading, 2 * std::numbers::pi));
 }
 
 TEST(Dubins, StraightAheadIsALine) {
@@ -23,14 +25,14 @@ TEST(Dubins, StraightAheadIsALine) {
 
 TEST(Dubins, UTurnIsAHalfCircle) {
   const DubinsGeometry g(2.0);
-  EXPECT_NEAR(g.length({0, 0, 0}, {0, 4, M_PI}), 2.0 * M_PI, 1e-9);
-  EXPECT_NEAR(g.length({0, 0, 0}, {0, -4, M_PI}), 2.0 * M_PI, 1e-9);
+  EXPECT_NEAR(g.length({0, 0, 0}, {0, 4, std::numbers::pi}), 2.0 * std::numbers::pi, 1e-9);
+  EXPECT_NEAR(g.length({0, 0, 0}, {0, -4, std::numbers::pi}), 2.0 * std::numbers::pi, 1e-9);
 }
 
 // Goals on the turning circle, a rounding error away from a pure arc: OMPL 1.5.2 can add a full turn there.
 TEST(Dubins, PureArcsNeverGainAFullTurn) {
   std::mt19937_64 rng(5);
-  std::uniform_real_distribution<double> angle(0.01, 2 * M_PI - 0.01), heading(-M_PI, M_PI), tiny(-1e-8, 1e-8);
+  std::uniform_real_distribution<double> angle(0.01, 2 * std::numbers::pi - 0.01), heading(-std::numbers::pi, std::numbers::pi), tiny(-1e-8, 1e-8);
   for (int k = 0; k < 20000; ++k) {
     const double rho = 0.5 + k % 7, phi = angle(rng), h = heading(rng);
     const Pose2 a{1.0, -2.0, h};
@@ -48,7 +50,7 @@ TEST(Dubins, PureArcsNeverGainAFullTurn) {
 
 TEST(Dubins, SegmentsReachTheGoalContinuouslyAndSmoothly) {
   std::mt19937_64 rng(6);
-  std::uniform_real_distribution<double> xy(-30, 30), heading(-M_PI, M_PI);
+  std::uniform_real_distribution<double> xy(-30, 30), heading(-std::numbers::pi, std::numbers::pi);
   for (int k = 0; k < 500; ++k) {
     const double rho = 1.0 + k % 5;
     const DubinsGeometry g(rho);
@@ -87,7 +89,7 @@ TEST(Dubins, EveryWordEndsExactlyOnTheGoal) {
   // Large radii against short distances (the Fig. 5 sweep: rho 12.5 m among locations 5-10 m apart) give long
   // words; OMPL's lengths then miss the goal by up to a few 1e-5 m, more than the verifier's gap tolerance.
   std::mt19937_64 rng(12);
-  std::uniform_real_distribution<double> xy(-12, 12), heading(-M_PI, M_PI);
+  std::uniform_real_distribution<double> xy(-12, 12), heading(-std::numbers::pi, std::numbers::pi);
   double worst = 0.0;
   for (int k = 0; k < 20000; ++k) {
     const double rho = k % 2 ? 12.5 : 5.0;
@@ -113,7 +115,7 @@ TEST(Dubins, EveryWordEndsExactlyOnTheGoal) {
       {{-11.976342167543869, 7.6755719077014426, -3.1398163855462742},
        {-8.7690255758837701, 32.251159042970002, -6.5445079237430948}},
       // The memetic run's leg: a long left arc, then 1.9 m of right turn that ended 2.1e-5 m beside the goal.
-      {{27.5, 47.0, -0.09862501576311844 + M_PI / 2}, {10.0, 36.5, 0.8677338877683214 - M_PI / 2}}};
+      {{27.5, 47.0, -0.09862501576311844 + std::numbers::pi / 2}, {10.0, 36.5, 0.8677338877683214 - std::numbers::pi / 2}}};
   for (const auto& [from, to] : cases) {
     const Vec3 end = end_point(g.segments(from, to, 5.0, 5.0).back());
     EXPECT_LT(std::hypot(end.x() - to.x, end.y() - to.y), 1e-9);
@@ -145,12 +147,12 @@ TEST(Dubins, NeverLetsOmplAbort) {
   EXPECT_LT(std::abs(w.start_heading - a.heading), 1e-5);
   const Pose2 end = DubinsGeometry::end_pose(a, w, 0.25);
   EXPECT_LT(std::hypot(end.x - b.x, end.y - b.y), 1e-9);
-  EXPECT_LT(std::abs(std::remainder(end.heading - b.heading, 2 * M_PI)), 1e-5);
+  EXPECT_LT(std::abs(std::remainder(end.heading - b.heading, 2 * std::numbers::pi)), 1e-5);
   // Many random long paths with nearly full first turns.
   std::mt19937_64 rng(9);
   std::uniform_real_distribution<double> u(-1, 1);
   for (int k = 0; k < 20000; ++k) {
-    const Pose2 p{20 * u(rng), 20 * u(rng), M_PI * u(rng)}, q{20 * u(rng), 20 * u(rng), M_PI * u(rng)};
+    const Pose2 p{20 * u(rng), 20 * u(rng), std::numbers::pi * u(rng)}, q{20 * u(rng), 20 * u(rng), std::numbers::pi * u(rng)};
     ASSERT_GT(g.length(p, q), 0.0);
   }
 }

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <numbers>
+
 #include <fstream>
 #include <sstream>
 
@@ -150,7 +152,7 @@ TEST(DubinsTte, ClosedFormAgreesWithTheCommonProfile) {
   const Path quarter{{ArcSegment{Vec2(0, 0), rho, 0.0, 20.0 / rho, 0.0, 0.0}}};  // a long arc, 20 m
   const VehicleLimits lim{};
   const double v = std::sqrt(rho * lim.a_horiz);
-  const double ramp_s = M_PI * rho / 4.0, ramp_t = 0.5 * std::sqrt(rho / lim.a_horiz) * 2.6220575542921198;
+  const double ramp_s = std::numbers::pi * rho / 4.0, ramp_t = 0.5 * std::sqrt(rho / lim.a_horiz) * 2.6220575542921198;
   const double expect = 2.0 * ramp_t + (20.0 - 2.0 * ramp_s) / v;
   EXPECT_NEAR(dubins_travel_time(quarter, lim), expect, 1e-9);
   EXPECT_NEAR(VelocityProfiler(lim).travel_time(quarter), expect, 0.005 * expect);

@@ -45,10 +45,10 @@ TEST(Instance, CommentsAndBlankLinesAreSkipped) {
 }
 
 TEST(Instance, ErrorsNameTheLineAndTheProblem) {
-  EXPECT_EQ(parse_error("0 0 0\n1 x 0\n"), "bad.txt:2: 'x' is not a number");
-  EXPECT_EQ(parse_error("0 0 0\n1 2e 0\n"), "bad.txt:2: '2e' is not a number");
-  EXPECT_EQ(parse_error("0 0 0\n1 nan 0\n"), "bad.txt:2: 'nan' is not finite");
-  EXPECT_EQ(parse_error("0 0 0\n# c\n1 inf 0\n"), "bad.txt:3: 'inf' is not finite");
+  EXPECT_EQ(parse_error("0 0 0\n1 x 0\n"), "bad.txt:2: expected a finite number, got 'x'");
+  EXPECT_EQ(parse_error("0 0 0\n1 2e 0\n"), "bad.txt:2: expected a finite number, got '2e'");
+  EXPECT_EQ(parse_error("0 0 0\n1 nan 0\n"), "bad.txt:2: expected a finite number, got 'nan'");
+  EXPECT_EQ(parse_error("0 0 0\n# c\n1 inf 0\n"), "bad.txt:3: expected a finite number, got 'inf'");
   EXPECT_EQ(parse_error("0 0 0\n1\n"), "bad.txt:2: expected 2 to 4 columns (x y [z [radius]]), found 1");
   EXPECT_EQ(parse_error("0 0 0 1 1\n1 1\n"), "bad.txt:1: expected 2 to 4 columns (x y [z [radius]]), found 5");
   EXPECT_EQ(parse_error("0 0 0\n1 1 1 -0.5\n"), "bad.txt:2: negative sensing radius -0.5");

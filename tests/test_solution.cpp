@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <numbers>
+
 #include <fstream>
 
 #include <nlohmann/json.hpp>
@@ -21,7 +23,7 @@ Solution sample_solution() {
   s.waypoints = {Vec3(0, 0, 5), Vec3(10, 0, 5)};
   s.path.segments = {CubicBezier{{Vec3(0, 0, 5), Vec3(3, 1, 5), Vec3(7, 1, 5), Vec3(10, 0, 5)}},
                      LineSegment{Vec3(10, 0, 5), Vec3(12, 0, 6)},
-                     ArcSegment{Vec2(12, 3), 3.0, -M_PI / 2, 1.5, 6.0, 5.0}};
+                     ArcSegment{Vec2(12, 3), 3.0, -std::numbers::pi / 2, 1.5, 6.0, 5.0}};
   s.tte_s = 12.5;
   s.length_m = 20.0;
   s.cpu_time_s = 0.01;

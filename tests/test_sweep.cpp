@@ -223,7 +223,7 @@ TEST(Sweep, SameRowsWithOneOrTwoJobsAndEveryTrialVerified) {
       EXPECT_DOUBLE_EQ(s.tte_s, *row.tte_s);
       EXPECT_TRUE(fs::exists(fs::path(kept.solution).parent_path() / s.instance));
       const auto trajectory = read_trajectory_csv(kept.trajectory);
-      EXPECT_NEAR(trajectory.back().t, s.tte_s, 1e-6 * s.tte_s);
+      EXPECT_NEAR(trajectory.back().t, s.tte_s, 1e-5 * s.tte_s);  // 6 significant digits
       std::ifstream path(kept.path);
       const auto lines = std::count(std::istreambuf_iterator<char>(path), std::istreambuf_iterator<char>(), '\n');
       EXPECT_EQ(lines, 1 + static_cast<long>(s.path.size()) * (kPathSamples + 1));

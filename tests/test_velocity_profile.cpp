@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <numbers>
+
 #include <cmath>
 
 #include "random_cases.hpp"
@@ -203,7 +205,7 @@ TEST(VelocityProfile, HelixMatchesAOneDimensionalReference) {
   // speed <= min(vh / ch, vv / cz, sqrt(ah R) / ch), and acceleration alpha with (alpha ch)^2 + (v^2 ch^2 / R)^2
   // <= ah^2 and |alpha cz| <= av, where ch, cz are the horizontal and vertical shares of the path length.
   const VehicleLimits lim{};
-  const double radius = 10.0, climb = 20.0, sweep = 2 * M_PI;
+  const double radius = 10.0, climb = 20.0, sweep = 2 * std::numbers::pi;
   const double horizontal = radius * sweep, length = std::hypot(horizontal, climb);
   const double ch = horizontal / length, cz = climb / length;
   const double vmax = std::min({lim.v_horiz / ch, lim.v_vert / cz, std::sqrt(lim.a_horiz * radius) / ch});

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <vector>
 
 #include "survplan/core/error.hpp"
@@ -9,7 +10,7 @@
 namespace survplan {
 namespace {
 
-constexpr double kHalfPi = 1.57079632679489661923;
+constexpr double kHalfPi = std::numbers::pi / 2.0;
 
 // I(a, b) = integral of sin(phi)^(-1/2) over [a, b] in [0, pi/2], with phi = x^2 to remove the singularity at 0.
 double inverse_sqrt_sine(double a, double b) {

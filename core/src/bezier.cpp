@@ -183,6 +183,7 @@ Vec3 heading_direction(double theta, double psi) {
   return {std::cos(theta) * std::cos(psi), std::sin(theta) * std::cos(psi), std::sin(psi)};
 }
 
+// Eqs. 13-14 give both tangents of a neuron one direction, so consecutive curves meet eq. 5 by construction.
 CubicBezier curve_between(const Neuron& from, const Neuron& to) {
   return CubicBezier{{from.position, from.position + from.l_a * heading_direction(from.theta, from.psi),
                       to.position - to.l_b * heading_direction(to.theta, to.psi), to.position}};

@@ -8,6 +8,8 @@
 #include <fmt/format.h>
 
 #include "survplan/core/error.hpp"
+#include "survplan/core/files.hpp"
+#include "survplan/core/numbers.hpp"
 
 namespace survplan {
 namespace {
@@ -25,16 +27,7 @@ std::vector<double> numbers(const std::string& line, const std::string& where) {
   std::istringstream in(line);
   std::string token;
   while (in >> token) {
-    std::size_t used = 0;
-    double v = 0.0;
-    try {
-      v = std::stod(token, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used == 0 || used != token.size()) throw InputError(fmt::format("{}: '{}' is not a number", where, token));
-    if (!std::isfinite(v)) throw InputError(fmt::format("{}: '{}' is not finite", where, token));
-    out.push_back(v);
+    out.push_back(parse_number(token, where));
   }
   return out;
 }
@@ -136,27 +129,22 @@ Instance parse_instance(const std::string& text, const std::string& source) {
 }
 
 Instance read_instance(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(fmt::format("{}: cannot open instance file", path));
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return parse_instance(buffer.str(), path);
+  return parse_instance(read_text_file(path, "instance file"), path);
 }
 
 void write_instance(const Instance& instance, const std::string& path, const std::string& comment) {
-  std::ofstream out(path);
-  if (!out) throw InputError(fmt::format("{}: cannot open for writing", path));
+  std::string out;
   if (!comment.empty()) {
     std::istringstream lines(comment);
     std::string line;
-    while (std::getline(lines, line)) out << "# " << line << '\n';
+    while (std::getline(lines, line)) out += "# " + line + '\n';
   }
   for (const auto& l : instance.locations) {
-    out << fmt::format("{:.10g} {:.10g} {:.10g}", l.position.x(), l.position.y(), l.position.z());
-    if (l.radius) out << fmt::format(" {:.10g}", *l.radius);
-    out << '\n';
+    out += fmt::format("{:.10g} {:.10g} {:.10g}", l.position.x(), l.position.y(), l.position.z());
+    if (l.radius) out += fmt::format(" {:.10g}", *l.radius);
+    out += '\n';
   }
-  if (!out) throw InputError(fmt::format("{}: write failed", path));
+  write_file_atomically(path, out);
 }
 
 double Problem::radius(std::size_t i) const {

@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "survplan/core/error.hpp"
+#include "survplan/core/numbers.hpp"
 
 namespace survplan {
 
@@ -25,17 +26,11 @@ VehicleLimits VehicleLimits::parse(const std::string& text) {
   std::stringstream in(text);
   std::string cell;
   while (std::getline(in, cell, ',')) {
-    std::size_t used = 0;
-    double value = 0.0;
     try {
-      value = std::stod(cell, &used);
-    } catch (const std::exception&) {
-      used = 0;
+      v.push_back(parse_number(cell, "limits"));
+    } catch (const InputError&) {
+      throw InputError(fmt::format("limits '{}': '{}' is not a finite number (expected vh,ah,vv,av)", text, cell));
     }
-    if (used == 0 || used != cell.size()) {
-      throw InputError(fmt::format("limits '{}': '{}' is not a number (expected vh,ah,vv,av)", text, cell));
-    }
-    v.push_back(value);
   }
   if (v.size() != 4) {
     throw InputError(fmt::format("limits '{}': expected 4 comma-separated values vh,ah,vv,av, got {}", text, v.size()));

@@ -9,6 +9,7 @@
 
 #include "survplan/core/error.hpp"
 #include "survplan/core/files.hpp"
+#include "survplan/core/numbers.hpp"
 
 namespace survplan {
 
@@ -115,8 +116,7 @@ void write_trajectory_csv(const std::vector<TrajectoryState>& states, const std:
 }
 
 std::vector<TrajectoryState> read_trajectory_csv(const std::string& file) {
-  std::ifstream in(file);
-  if (!in) throw InputError(fmt::format("{}: cannot open trajectory file", file));
+  std::istringstream in(read_text_file(file, "trajectory file"));
   std::string line;
   if (!std::getline(in, line)) throw InputError(fmt::format("{}: empty trajectory file", file));
   if (!line.empty() && line.back() == '\r') line.pop_back();
@@ -136,13 +136,9 @@ std::vector<TrajectoryState> read_trajectory_csv(const std::string& file) {
     int c = 0;
     while (std::getline(row, cell, ',')) {
       if (c >= 10) throw InputError(fmt::format("{}:{}: more than 10 columns", file, number));
-      std::size_t used = 0;
       try {
-        v[c] = std::stod(cell, &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      if (used == 0 || used != cell.size() || !std::isfinite(v[c])) {
+        v[c] = parse_number(cell, "");
+      } catch (const InputError&) {
         throw InputError(fmt::format("{}:{}: column {} is not a finite number: '{}'", file, number, columns[c], cell));
       }
       ++c;

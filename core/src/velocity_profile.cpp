@@ -410,6 +410,7 @@ double VelocityProfiler::passes(std::size_t m) {
   const double *bkq = bkq_.data(), *bkinv = bkinv_.data(), *bzinv = bzinv_.data();
   const double ah2 = limits_.a_horiz * limits_.a_horiz;
   // Largest w_i that brakes to wn over interval i; largest w_i+1 reached from wi over interval i.
+  // `root` is eq. 9: the tangential acceleration the radial one leaves, a_tan^2 = a_horiz^2 - w^2 kappa_h^2 (w = v^2).
   auto brake = [&](std::size_t i, double wn) {
     const double c = cc[i];
     if constexpr (Planar) {
@@ -475,6 +476,8 @@ double VelocityProfiler::passes(std::size_t m) {
   return time;
 }
 
+// Eq. 6, the objective of Problem 2.1: the TTE of the closed tour, one profile over all its curves (the sum of the
+// curves' times, their joint speeds shared), at rest at the depot at both ends.
 double VelocityProfiler::travel_time(const Path& path) {
   if (path.empty()) return 0.0;
   return run(path.size(), [&](std::size_t s) -> const Segment& { return path.segments[s]; }, {0.0, 0.0});

@@ -96,11 +96,14 @@ void verify_path(const Problem& problem, const Solution& solution, VerificationR
   for (std::size_t k = 0; k + 1 < path.size(); ++k) {
     const Segment& a = path.segments[k];
     const Segment& b = path.segments[k + 1];
+    // Eq. 2: each curve ends where the next starts.
     if (const double gap = (end_point(a) - start_point(b)).norm(); gap > tol.gap_m) {
       out.push_back(fmt::format("gap of {:.6g} m between path[{}] and path[{}] at {}", gap, k, k + 1,
                                 xyz(end_point(a))));
     }
     if (std::holds_alternative<CubicBezier>(a) && std::holds_alternative<CubicBezier>(b)) {
+      // Eqs. 3-5: the arriving tangent t_b = B3 - B2 and the leaving t_a = B1 - B0 (eq. 3) of lengths l_b, l_a
+      // (eq. 4) point the same way, l_a t_b = l_b t_a (eq. 5); dX/dtau is 3 t at the ends.
       const Vec3 ta = derivative(a, 1.0), tb = derivative(b, 0.0);
       const double angle = std::atan2(ta.cross(tb).norm(), ta.dot(tb));
       if (ta.norm() == 0.0 || tb.norm() == 0.0 || angle > tol.g1_rad) {
