@@ -60,9 +60,9 @@ TEST(Dubins, SegmentsReachTheGoalContinuouslyAndSmoothly) {
     EXPECT_GE(w.length(), std::hypot(b.x - a.x, b.y - a.y) - 1e-9);
     const auto segs = g.segments(a, b, 5.0, 9.0);
     ASSERT_FALSE(segs.empty());
-    double total = 0.0;
+    double total = 0.0;  // 3D length: the 4 m climb spread linearly over the horizontal length
     for (std::size_t i = 0; i < segs.size(); ++i) {
-      total += std::hypot(length(segs[i]), 0.0);
+      total += length(segs[i]);
       if (i + 1 < segs.size()) {
         ASSERT_LT((end_point(segs[i]) - start_point(segs[i + 1])).norm(), 1e-9) << k;
         const Vec3 t1 = derivative(segs[i], 1.0), t2 = derivative(segs[i + 1], 0.0);
@@ -82,6 +82,7 @@ TEST(Dubins, SegmentsReachTheGoalContinuouslyAndSmoothly) {
                                                            : std::abs(std::get<ArcSegment>(s).sweep) * rho;
     }
     EXPECT_NEAR(horizontal, w.length(), 1e-6);
+    EXPECT_NEAR(total, std::hypot(w.length(), 4.0), 1e-6) << k;
   }
 }
 

@@ -28,18 +28,28 @@ Problem paper(const char* file, double delta) {
   return {read_instance(std::string(SURVPLAN_INSTANCES) + "/" + file), delta, {}};
 }
 
-TEST(DubinsSolvers, PaperInstanceToursAreVerifiedAndLioImprovesOnAa) {
-  for (const double delta : {0.0, 2.5}) {
-    const Problem p = paper("paper22-2d.txt", delta);
+TEST(DubinsSolvers, PaperInstanceToursAreVerifiedAndKeepTheirMeasuredLengths) {
+  // AA and LIO are deterministic; their lengths at rho = 5 m as the headline sweep measured them (results/
+  // thresholds.csv and its CSV: aa 425.1 and 398.9 m, lio 348.5 and 294.4 m at delta 0 and 2.5). 2 % either way:
+  // a 3 % longer tour fails, and so does one 3 % shorter, which would more likely be broken geometry than progress.
+  const struct {
+    double delta, aa, lio;
+  } measured[] = {{0.0, 425.1, 348.5}, {2.5, 398.9, 294.4}};
+  for (const auto& m : measured) {
+    const Problem p = paper("paper22-2d.txt", m.delta);
     const SolverResult aa = run("aa", p, 5.0), lio = run("lio", p, 5.0);
     for (const auto* r : {&aa, &lio}) {
       EXPECT_TRUE(r->stats.feasible) << r->stats.message;
       EXPECT_TRUE(verify(p, r->solution).ok());
       EXPECT_EQ(nlohmann::json::parse(r->solution.parameters_json).at("rho"), 5.0) << "rho is kept once, as a parameter";
-      // No Dubins tour is shorter than the Euclidean tour through the centres less what the disks can save.
-      EXPECT_GE(r->solution.length_m, 261.71 - 2.0 * 22 * delta - 1e-6);
     }
-    EXPECT_LE(lio.solution.length_m, aa.solution.length_m + 1e-9) << delta;
+    // A Dubins path is never shorter than the straight line: at delta = 0 no tour beats the ETSP's 261.71 m.
+    if (m.delta == 0.0) {
+      EXPECT_GE(lio.solution.length_m, 261.71);
+    }
+    EXPECT_NEAR(aa.solution.length_m, m.aa, 0.02 * m.aa) << m.delta;
+    EXPECT_NEAR(lio.solution.length_m, m.lio, 0.02 * m.lio) << m.delta;
+    EXPECT_LE(lio.solution.length_m, aa.solution.length_m + 1e-9) << m.delta;
     EXPECT_GT(lio.solution.tte_s, 54.8);
   }
 }

@@ -55,14 +55,28 @@ TEST(SomBezier, SameSeedSameSolution) {
   EXPECT_NE(without_time(a.solution), without_time(c.solution));
 }
 
-TEST(SomBezier, PaperInstance2DIsVerifiedAndBeatsTheCatmullRomTour) {
-  for (const double delta : {0.0, 2.5, 5.0}) {
-    const Problem p = paper("paper22-2d.txt", delta);
-    const auto r = solve(p, 1);
-    expect_verified(p, r);
-    // A Catmull-Rom chain through the centres takes 77.8 s; the paper's best at delta = 2.5 is 68.8 s.
-    EXPECT_LT(r.solution.tte_s, delta == 0.0 ? 77.8 : 68.8) << delta;
-    EXPECT_GE(r.solution.tte_s, delta == 0.0 ? 54.8 : 0.0) << "below the physical bound of shared/anchors.md";
+TEST(SomBezier, PaperInstance2DMeansStayWhereTheyWereMeasured) {
+  // Seeds 1-5 at the defaults: the means of the headline sweep (results/thresholds.csv; 75.87, 65.02, 51.66 s).
+  // The solver is deterministic per seed, so these reproduce exactly; the bounds allow 2 % either way: a 3 %
+  // regression fails, and so does a sudden 3 % gain, which would more likely be an optimistic profile than
+  // progress (then measure again and update the thresholds, the docs and these numbers together).
+  const struct {
+    double delta, mean;
+  } measured[] = {{0.0, 75.867}, {2.5, 65.021}, {5.0, 51.662}};
+  for (const auto& m : measured) {
+    const Problem p = paper("paper22-2d.txt", m.delta);
+    double sum = 0.0;
+    for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+      const auto r = solve(p, seed);
+      expect_verified(p, r);
+      // shared/anchors.md: no tour that starts and ends at rest through the 22 centres is faster than 54.8 s.
+      if (m.delta == 0.0) {
+        EXPECT_GE(r.solution.tte_s, 54.8) << "below the physical bound";
+      }
+      sum += r.solution.tte_s;
+    }
+    EXPECT_LE(sum / 5.0, 1.02 * m.mean) << "delta " << m.delta;
+    EXPECT_GE(sum / 5.0, 0.98 * m.mean) << "delta " << m.delta;
   }
 }
 

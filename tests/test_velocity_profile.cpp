@@ -84,6 +84,92 @@ double dense_reference_2d(const Path& path, int per_curve, const VehicleLimits& 
   return t;
 }
 
+// The same procedure in 3D, written from the model's statement alone (docs/tte.md): along a dense polyline in arc
+// length with unit tangent T and curvature vector k (finite differences), velocity v T and acceleration a T + v^2 k;
+// the horizontal and vertical parts of both within their limits. For w = v^2 each sample has an interval of
+// feasible tangential accelerations a; w is capped where it is empty, and the passes step w by 2 ds a.
+struct Accelerations {
+  double lo, hi;
+};
+double dense_reference_3d(const Path& path, int per_curve, const VehicleLimits& lim) {
+  std::vector<Vec3> pts;
+  for (const auto& s : path.segments)
+    for (int i = pts.empty() ? 0 : 1; i <= per_curve; ++i) pts.push_back(position(s, 1.0 * i / per_curve));
+  const std::size_t n = pts.size();
+  std::vector<double> ds(n - 1);
+  std::vector<Vec3> tangent(n), kappa(n, Vec3::Zero());
+  for (std::size_t i = 0; i + 1 < n; ++i) ds[i] = (pts[i + 1] - pts[i]).norm();
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t a = i == 0 ? 0 : i - 1, b = i + 1 == n ? i : i + 1;
+    tangent[i] = (pts[b] - pts[a]).normalized();
+  }
+  for (std::size_t i = 1; i + 1 < n; ++i) {
+    const Vec3 t0 = (pts[i] - pts[i - 1]).normalized(), t1 = (pts[i + 1] - pts[i]).normalized();
+    kappa[i] = (t1 - t0) / (0.5 * (ds[i - 1] + ds[i]));
+  }
+  auto accelerations = [&](std::size_t i, double w) -> Accelerations {
+    const Vec3& t = tangent[i];
+    const Vec3& k = kappa[i];
+    double lo = -1e300, hi = 1e300;
+    // Horizontal: |a t_h + w k_h|^2 <= a_horiz^2, a quadratic in a.
+    const double tt = t.x() * t.x() + t.y() * t.y(), tk = t.x() * k.x() + t.y() * k.y();
+    const double kk = k.x() * k.x() + k.y() * k.y();
+    const double ah2 = lim.a_horiz * lim.a_horiz;
+    if (tt > 1e-18) {
+      const double disc = w * w * tk * tk - tt * (w * w * kk - ah2);
+      if (disc < 0.0) return {1.0, -1.0};
+      lo = (-w * tk - std::sqrt(disc)) / tt, hi = (-w * tk + std::sqrt(disc)) / tt;
+    } else if (w * w * kk > ah2) {
+      return {1.0, -1.0};
+    }
+    // Vertical: |a t_z + w k_z| <= a_vert.
+    if (std::abs(t.z()) > 1e-12) {
+      double a = (-lim.a_vert - w * k.z()) / t.z(), b = (lim.a_vert - w * k.z()) / t.z();
+      if (a > b) std::swap(a, b);
+      lo = std::max(lo, a), hi = std::min(hi, b);
+    } else if (std::abs(w * k.z()) > lim.a_vert) {
+      return {1.0, -1.0};
+    }
+    return {lo, hi};
+  };
+  std::vector<double> w(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec3& t = tangent[i];
+    const double th2 = t.x() * t.x() + t.y() * t.y(), tz2 = t.z() * t.z();
+    double cap = std::min(th2 > 0 ? lim.v_horiz * lim.v_horiz / th2 : 1e300, tz2 > 0 ? lim.v_vert * lim.v_vert / tz2 : 1e300);
+    if (accelerations(i, cap).lo > accelerations(i, cap).hi) {
+      double a = 0.0, b = cap;  // the set of feasible w is an interval from 0
+      for (int it = 0; it < 100; ++it) {
+        const double m = 0.5 * (a + b);
+        (accelerations(i, m).lo <= accelerations(i, m).hi ? a : b) = m;
+      }
+      cap = a;
+    }
+    w[i] = cap;
+  }
+  w.front() = w.back() = 0.0;
+  for (std::size_t i = 0; i + 1 < n; ++i) w[i + 1] = std::min(w[i + 1], w[i] + 2 * ds[i] * std::max(0.0, accelerations(i, w[i]).hi));
+  for (std::size_t i = n - 1; i > 0; --i)
+    w[i - 1] = std::min(w[i - 1], w[i] + 2 * ds[i - 1] * std::max(0.0, -accelerations(i, w[i]).lo));
+  double time = 0;
+  for (std::size_t i = 0; i + 1 < n; ++i) time += 2 * ds[i] / (std::sqrt(w[i]) + std::sqrt(w[i + 1]));
+  return time;
+}
+
+TEST(VelocityProfile, AgreesWithAnIndependentDenseEstimateIn3D) {
+  std::mt19937_64 rng(12);
+  const VehicleLimits lim{};
+  VelocityProfiler p(lim);
+  double worst = 0.0;
+  for (int k = 0; k < 12; ++k) {
+    const Path tour = test::random_tour(rng, 8 + k % 6, 10.0);
+    const double ours = p.travel_time(tour), dense = dense_reference_3d(tour, 20000, lim);
+    EXPECT_NEAR(ours, dense, 0.004 * dense) << "tour " << k;  // measured: at most 0.15 % apart
+    worst = std::max(worst, std::abs(ours / dense - 1.0));
+  }
+  std::printf("largest relative difference to the dense 3D estimate: %.5f\n", worst);
+}
+
 TEST(VelocityProfile, AgreesWithAnIndependentDenseEstimateIn2D) {
   std::mt19937_64 rng(11);
   const VehicleLimits lim{};
