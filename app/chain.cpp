@@ -10,6 +10,7 @@
 #include "survplan/core/numbers.hpp"
 #include "survplan/core/instance.hpp"
 #include "survplan/core/smooth_chain.hpp"
+#include "survplan/core/verification.hpp"
 #include "survplan/core/solution.hpp"
 #include "survplan/core/velocity_profile.hpp"
 
@@ -51,6 +52,7 @@ Action add_chain(CLI::App& app) {
   app.add_option("--trajectory", o->trajectory, "Write the time-sampled trajectory CSV here");
   app.add_option("--dt", o->dt, "Time step of the trajectory CSV [s]")->check(CLI::PositiveNumber);
   return [o] {
+    refuse_same_paths({{"INSTANCE", o->instance}}, {{"--out", o->out}, {"--trajectory", o->trajectory}});
     const auto start = std::clock();
     const Instance instance = read_instance(o->instance);
     const VehicleLimits limits = o->limits.empty() ? VehicleLimits{} : VehicleLimits::parse(o->limits);
@@ -71,8 +73,16 @@ Action add_chain(CLI::App& app) {
     s.cpu_time_s = static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC;
     if (!o->out.empty()) write_solution(s, o->out);
     if (!o->trajectory.empty()) write_trajectory_csv(trajectory.sample(o->dt), o->trajectory);
-    fmt::print("{}: catmull-rom tour, TTE {:.3f} s, length {:.3f} m, {} curves\n", o->instance, s.tte_s, s.length_m,
-               s.path.size());
+    // The same verdict as `survplan verify` on what was written (delta 0: the chain passes through the centres).
+    const Problem problem{instance, 0.0, limits};
+    const auto states = trajectory.sample(verification_dt(s.tte_s));
+    const VerificationReport report = verify(problem, s, &states);
+    fmt::print("{}: catmull-rom tour, TTE {:.3f} s, length {:.3f} m, {} curves, {}\n", o->instance, s.tte_s,
+               s.length_m, s.path.size(), report.ok() ? "feasible" : "INFEASIBLE");
+    if (!report.ok()) {
+      fmt::print("reason: {} violations; first: {}\n", report.violations.size(), report.violations.front());
+      return kInfeasible;
+    }
     return kOk;
   };
 }

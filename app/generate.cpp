@@ -42,6 +42,7 @@ Action add_generate(CLI::App& app) {
   app.add_option("--altitude", o->altitude, "Altitude range low,high [m]; the depot takes low");
   app.add_option("--seed", o->seed, "Random seed");
   return [o] {
+    refuse_same_paths({{"--from", o->from}}, {{"--out", o->out}});
     const auto [z_low, z_high] = parse_pair(o->altitude, ',', "--altitude");
     Instance inst;
     std::string how;

@@ -3,6 +3,7 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -64,6 +65,7 @@ Action add_sweep(CLI::App& app) {
       return kOk;
     }
     if (o->out.empty()) throw InputError("--out: required (the results CSV)");
+    refuse_same_paths({{"EXPERIMENT", o->experiment}}, {{"--out", o->out}, {"--ompl-log", o->ompl_log}});
     const SweepCounts c = run_sweep(e, options);
     fmt::print("{}: {} trials in {}{}: {} run now, {} already there; {} infeasible, {} errors\n", e.name, c.total,
                o->out, options.shard ? fmt::format(" (shard {})", o->shard) : "", c.ran, c.skipped, c.infeasible,
@@ -83,9 +85,9 @@ Action add_merge(CLI::App& app) {
   app.add_option("--out", o->out, "The merged file")->required();
   app.add_option("--ompl-log", o->ompl_log, "Also write OMPL benchmark logs of the merged rows");
   return [o] {
-    for (const auto& in : o->inputs)
-      if (std::filesystem::exists(o->out) && std::filesystem::equivalent(in, o->out))
-        throw InputError(fmt::format("--out: {} is also an input; write the merge to a new file", o->out));
+    std::vector<std::pair<std::string, std::string>> inputs;
+    for (const auto& in : o->inputs) inputs.emplace_back("CSV", in);
+    refuse_same_paths(inputs, {{"--out", o->out}, {"--ompl-log", o->ompl_log}});
     std::map<std::string, std::pair<std::string, TrialRecord>> seen;  // key -> (where, record)
     std::string text = csv_header();
     std::size_t duplicates = 0;
@@ -130,6 +132,11 @@ Action add_summary(CLI::App& app) {
   app.add_option("--tolerance", o->tolerance, "Relative slack of --thresholds (default 0.02)");
   app.add_option("--write-thresholds", o->write_thresholds, "Write the settings' mean TTE as a thresholds file");
   return [o] {
+    std::vector<std::pair<std::string, std::string>> inputs{{"--thresholds", o->thresholds}};
+    for (const auto& in : o->inputs) inputs.emplace_back("CSV", in);
+    refuse_same_paths(inputs, {{"--write-thresholds", o->write_thresholds}});
+    if (!(std::isfinite(o->tolerance) && o->tolerance >= 0.0))
+      throw InputError(fmt::format("--tolerance: expected a finite non-negative number, got {}", o->tolerance));
     const auto settings = summarise(read_all_results(o->inputs, "summary"));
     fmt::print("{}", format_summary(settings));
     for (const auto& s : settings)

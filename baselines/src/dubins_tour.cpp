@@ -311,6 +311,7 @@ Plan dubins_plan(const DubinsGeometry& g, const DubinsTour& tour, int iterations
   }
   plan.path = tour_path(g, tour);
   plan.iterations = iterations;
+  if (plan.path.empty()) plan.message = "every waypoint is at the depot: the tour has no length, there is nothing to fly";
   return plan;
 }
 

@@ -72,12 +72,12 @@ void write_file_atomically(const std::string& path, const std::string& text) {
 std::string read_text_file(const std::string& path, const std::string& what, std::size_t max_bytes) {
   namespace fs = std::filesystem;
   std::error_code ec;
-  if (fs::is_directory(path, ec)) throw InputError(fmt::format("{}: is a directory, not {}", path, what));
+  if (fs::is_directory(path, ec)) throw InputError(fmt::format("{}: is a directory; expected {}", path, what));
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(fmt::format("{}: cannot open {}", path, what));
   const auto size = fs::file_size(path, ec);
   if (!ec && size > max_bytes)
-    throw InputError(fmt::format("{}: {} bytes, larger than the {} bytes a {} may have", path, size, max_bytes, what));
+    throw InputError(fmt::format("{}: {} bytes, more than the {} bytes the program reads as {}", path, size, max_bytes, what));
   std::ostringstream text;
   text << in.rdbuf();
   if (in.bad()) throw InputError(fmt::format("{}: cannot read {}", path, what));

@@ -9,6 +9,7 @@
 
 #include "survplan/core/error.hpp"
 #include "survplan/core/files.hpp"
+#include "survplan/core/input_limits.hpp"
 #include "survplan/core/numbers.hpp"
 
 namespace survplan {
@@ -121,6 +122,19 @@ bool Instance::planar() const {
 Instance parse_instance(const std::string& text, const std::string& source) {
   Instance instance = is_tsplib(text) ? parse_tsplib(text, source) : parse_text(text, source);
   if (instance.locations.empty()) throw InputError(fmt::format("{}: no locations (empty file?)", source));
+  if (instance.size() > kMaxLocations)
+    throw InputError(fmt::format("{}: {} locations, more than the {} the model supports", source, instance.size(),
+                                 kMaxLocations));
+  for (std::size_t i = 0; i < instance.size(); ++i) {
+    const Location& l = instance.locations[i];
+    if (l.position.cwiseAbs().maxCoeff() > kMaxCoordinate)
+      throw InputError(fmt::format("{}: location {} at ({}, {}, {}): a coordinate beyond +-{:g} m, the range the "
+                                   "model supports",
+                                   source, i, l.position.x(), l.position.y(), l.position.z(), kMaxCoordinate));
+    if (l.radius && *l.radius > kMaxRadius)
+      throw InputError(fmt::format("{}: location {}: radius {} beyond the {:g} m the model supports", source, i,
+                                   *l.radius, kMaxRadius));
+  }
   if (instance.size() < 2) {
     throw InputError(fmt::format("{}: {} location found, at least 2 are needed (the depot and one more)", source,
                                  instance.size()));
@@ -129,7 +143,7 @@ Instance parse_instance(const std::string& text, const std::string& source) {
 }
 
 Instance read_instance(const std::string& path) {
-  return parse_instance(read_text_file(path, "instance file"), path);
+  return parse_instance(read_text_file(path, "the instance file"), path);
 }
 
 void write_instance(const Instance& instance, const std::string& path, const std::string& comment) {
@@ -164,6 +178,8 @@ void Problem::validate() const {
   if (!std::isfinite(delta) || delta < 0.0) {
     throw InputError(fmt::format("sensing distance delta must be finite and non-negative, got {}", delta));
   }
+  if (delta > kMaxRadius)
+    throw InputError(fmt::format("sensing distance delta {} is beyond the {:g} m the model supports", delta, kMaxRadius));
   limits.validate();
 }
 

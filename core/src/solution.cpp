@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "survplan/core/files.hpp"
+#include "survplan/core/input_limits.hpp"
 #include "survplan/core/error.hpp"
 #include "survplan/core/json_fields.hpp"
 
@@ -33,6 +34,27 @@ ordered_json segment_json(const Segment& s) {
           {"start_angle", a.start_angle},
           {"sweep", a.sweep},
           {"z", ordered_json::array({a.z0, a.z1})}};
+}
+
+// A point within the coordinate range the model supports (input_limits.hpp).
+void check_point(const JsonFields& r, const Vec3& p, const std::string& where) {
+  if (p.cwiseAbs().maxCoeff() > kMaxCoordinate)
+    r.fail(where, fmt::format("a coordinate beyond +-{:g} m, the range the model supports", kMaxCoordinate));
+}
+
+void check_segment(const JsonFields& r, const Segment& s, const std::string& where) {
+  if (const auto* c = std::get_if<CubicBezier>(&s)) {
+    for (std::size_t i = 0; i < 4; ++i) check_point(r, c->b[i], fmt::format("{}.control_points[{}]", where, i));
+  } else if (const auto* l = std::get_if<LineSegment>(&s)) {
+    check_point(r, l->from, where + ".from");
+    check_point(r, l->to, where + ".to");
+  } else {
+    const auto& a = std::get<ArcSegment>(s);
+    check_point(r, Vec3(a.center.x(), a.center.y(), a.z0), where + ".center");
+    check_point(r, Vec3(a.radius, 0.0, a.z1), where + ".radius");
+    if (std::abs(a.sweep) > kMaxArcSweep)
+      r.fail(where + ".sweep", fmt::format("|sweep| {} beyond the {:g} rad the model supports", a.sweep, kMaxArcSweep));
+  }
 }
 
 Segment segment_from_json(const JsonFields& r, const json& j, const std::string& where) {
@@ -121,6 +143,7 @@ Solution solution_from_json(const json& j, const std::string& source) {
   }
   s.delta = r.number(r.field(j, "delta", ""), "delta");
   if (s.delta < 0.0) r.fail("delta", "must not be negative");
+  if (s.delta > kMaxRadius) r.fail("delta", fmt::format("beyond the {:g} m the model supports", kMaxRadius));
   // Files before rho became an ordinary parameter held it twice, also as a field of its own: fold it in.
   if (const auto it = j.find("rho"); it != j.end() && !it->is_null()) {
     const double rho = r.positive(*it, "rho");
@@ -141,12 +164,19 @@ Solution solution_from_json(const json& j, const std::string& source) {
   }
   if (const auto it = j.find("waypoints"); it != j.end()) {
     if (!it->is_array()) r.fail("waypoints", "expected an array of points");
-    for (std::size_t i = 0; i < it->size(); ++i) s.waypoints.push_back(r.vec3((*it)[i], fmt::format("waypoints[{}]", i)));
+    for (std::size_t i = 0; i < it->size(); ++i) {
+      s.waypoints.push_back(r.vec3((*it)[i], fmt::format("waypoints[{}]", i)));
+      check_point(r, s.waypoints.back(), fmt::format("waypoints[{}]", i));
+    }
   }
   const json& path = r.field(j, "path", "");
   if (!path.is_array() || path.empty()) r.fail("path", "expected a non-empty array of segments");
+  if (path.size() > kMaxSegments)
+    r.fail("path", fmt::format("{} segments, more than the {} the model supports", path.size(), kMaxSegments));
   for (std::size_t i = 0; i < path.size(); ++i) {
-    s.path.segments.push_back(segment_from_json(r, path[i], fmt::format("path[{}]", i)));
+    const std::string where = fmt::format("path[{}]", i);
+    s.path.segments.push_back(segment_from_json(r, path[i], where));
+    check_segment(r, s.path.segments.back(), where);
   }
   auto optional_number = [&](const char* key) {
     const auto it = j.find(key);
@@ -159,7 +189,7 @@ Solution solution_from_json(const json& j, const std::string& source) {
 }
 
 Solution read_solution(const std::string& file) {
-  return solution_from_json(JsonFields(file).parse(read_text_file(file, "solution file")), file);
+  return solution_from_json(JsonFields(file).parse(read_text_file(file, "the solution file")), file);
 }
 
 void write_solution(const Solution& solution, const std::string& file) {

@@ -9,6 +9,7 @@
 
 #include "survplan/core/error.hpp"
 #include "survplan/core/files.hpp"
+#include "survplan/core/input_limits.hpp"
 #include "survplan/core/numbers.hpp"
 
 namespace survplan {
@@ -87,6 +88,11 @@ std::vector<TrajectoryState> Trajectory::sample(double dt) const {
   if (!(dt > 0.0) || !std::isfinite(dt)) throw InputError(fmt::format("time step must be positive, got {}", dt));
   std::vector<TrajectoryState> states;
   const double total = duration();
+  if (!std::isfinite(total)) throw InputError(fmt::format("the trajectory's duration is not finite ({} s)", total));
+  if (total / dt > static_cast<double>(kMaxTrajectorySamples))
+    throw InputError(fmt::format("a trajectory of {:.6g} s sampled every {:g} s would have {:.3g} states, more than "
+                                 "the {} the program writes; choose a larger time step",
+                                 total, dt, total / dt, kMaxTrajectorySamples));
   const auto steps = static_cast<std::size_t>(std::floor(total / dt));
   states.reserve(steps + 2);
   for (std::size_t k = 0; k <= steps; ++k) {
@@ -116,7 +122,7 @@ void write_trajectory_csv(const std::vector<TrajectoryState>& states, const std:
 }
 
 std::vector<TrajectoryState> read_trajectory_csv(const std::string& file) {
-  std::istringstream in(read_text_file(file, "trajectory file"));
+  std::istringstream in(read_text_file(file, "the trajectory file"));
   std::string line;
   if (!std::getline(in, line)) throw InputError(fmt::format("{}: empty trajectory file", file));
   if (!line.empty() && line.back() == '\r') line.pop_back();

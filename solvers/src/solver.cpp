@@ -170,7 +170,7 @@ double thread_cpu_seconds() {
 double epilogue_reserve_s(double time_limit_s, std::size_t locations) {
   // Measured here (docs/performance.md): verification costs at most about 0.2 s (kMaxVerifySamples) and the
   // profile and path checks about 100 us per location; twice that keeps a margin on a busier machine.
-  const double estimate = 0.02 * time_limit_s + 0.15 + 2e-4 * static_cast<double>(locations);
+  const double estimate = 0.02 * time_limit_s + 0.2 + 2e-4 * static_cast<double>(locations);
   return std::min(estimate, 0.5 * time_limit_s);
 }
 
@@ -220,7 +220,9 @@ SolverResult Solver::solve(const Problem& problem, const SolverOptions& options)
   }
   stats.cpu_s = thread_cpu_seconds() - cpu_start;
   s.cpu_time_s = stats.cpu_s;
-  if (s.path.empty()) {
+  if (!s.path.empty() && !(std::isfinite(s.tte_s) && std::isfinite(s.length_m))) {
+    stats.message = fmt::format("the tour's TTE ({} s) or length ({} m) is not finite", s.tte_s, s.length_m);
+  } else if (s.path.empty()) {
     stats.message = !plan.message.empty() ? plan.message
                     : limit             ? fmt::format("no feasible tour within {} s", *limit)
                                         : "no tour found";

@@ -22,7 +22,7 @@ struct Settings {
   int epochs, ring_factor, samples, local_samples, local_refinement, local_passes, local_window, local_max_steps;
   double mu, alpha, gain_per_location, gain_offset, ring_radius, target_ratio, angle_step, tangent_min,
       tangent_max, length_step, convergence, local_growth;
-  bool final_polish;
+  bool final_polish, keep_best, split_insertion, closest_waypoints, fixed_steps;
 };
 
 // Each value is in its declared range (Parameters); what is left are the relations between them.
@@ -51,6 +51,10 @@ Settings read_settings(const Parameters& p, const VehicleLimits& limits) {
   s.convergence = p.real("convergence");
   s.local_growth = p.real("local_growth");
   s.final_polish = p.boolean("final_polish");
+  s.keep_best = p.boolean("keep_best");
+  s.split_insertion = p.choice("insertion") == "split";
+  s.closest_waypoints = p.choice("waypoints") == "closest";
+  s.fixed_steps = p.choice("local_steps") == "fixed";
   return s;
 }
 
@@ -116,6 +120,9 @@ private:
     double best = window_time(ring, depot, i);
     bool any = false;
     auto climb = [&](double& value, double step, double lo, double hi, bool wraps) {
+      // The authors' rule (`local_steps` = relative): a step of 0.005 of the variable's value.
+      if (!s_.fixed_steps) step = 0.005 * std::abs(value);
+      if (!(step > 0.0)) return;
       int steps = 0;
       for (const double direction : {1.0, -1.0}) {
         bool moved = false;
@@ -196,7 +203,9 @@ public:
       const bool finished = optimiser_.run(ring_, depot_index(), s_.local_passes, deadline);
       sigma *= 1.0 - s_.alpha;
       epochs_ = epoch;
-      keep_if_best();
+      // An epoch the deadline cut short is kept only when there is nothing else: timing it costs as much as a
+      // whole tour's profile, time the deadline no longer has.
+      if (finished || best_.empty()) keep_if_best();
       if (!finished) return stop();
       if (converged()) break;
     }
@@ -284,6 +293,7 @@ private:
     if (tau >= 1.0 - 1e-9 && ring_[next].location < 0) return next;
     tau = std::clamp(tau, 1e-6, 1.0 - 1e-6);
     const CubicBezier c = curve_between(ring_[k].neuron, ring_[next].neuron);
+    if (!s_.split_insertion) return insert_by_bisector(k, c.position(tau));
     const auto [left, right] = c.split(tau);
     Node node;
     Vec3 tangent = right.b[1] - left.b[2];
@@ -296,6 +306,25 @@ private:
     node.neuron.l_a = std::max((right.b[1] - right.b[0]).norm(), s_.tangent_min);
     ring_[k].neuron.l_a = std::max((left.b[1] - left.b[0]).norm(), s_.tangent_min);
     ring_[next].neuron.l_b = std::max((right.b[3] - right.b[2]).norm(), s_.tangent_min);
+    ring_.insert(ring_.begin() + static_cast<std::ptrdiff_t>(k) + 1, node);
+    return k + 1;
+  }
+
+  // The authors' insertion (`insertion` = bisector): the new neuron at p heads along the chord-weighted bisector
+  // of the directions to its neighbours (next - prev), tangent lengths min(v_h^2 / a_h, d / 2.5) from the
+  // distances d to them; the neighbours keep theirs, so the chain changes.
+  std::size_t insert_by_bisector(std::size_t k, const Vec3& p) {
+    const std::size_t m = ring_.size(), next = (k + 1) % m;
+    const Vec3& before = ring_[k].neuron.position;
+    const Vec3& after = ring_[next].neuron.position;
+    Vec3 direction = after - before;
+    if (direction.norm() <= 1e-12) direction = Vec3(std::cos(ring_[k].neuron.theta), std::sin(ring_[k].neuron.theta), 0.0);
+    Node node;
+    node.neuron.position = p;
+    node.neuron.theta = heading_of(direction);
+    node.neuron.psi = planar_ ? 0.0 : climb_of(direction);
+    node.neuron.l_b = std::clamp((p - before).norm() / 2.5, s_.tangent_min, s_.tangent_max);
+    node.neuron.l_a = std::clamp((after - p).norm() / 2.5, s_.tangent_min, s_.tangent_max);
     ring_.insert(ring_.begin() + static_cast<std::ptrdiff_t>(k) + 1, node);
     return k + 1;
   }
@@ -320,18 +349,20 @@ private:
     return 0;
   }
 
-  // The feasible version of the current ring: every winner moved into its neighbourhood (the closest point of
-  // the ball; the depot exactly), the ring rotated to start at the depot. Kept if its tour is the fastest yet.
+  // Step 7, the feasible version of the current ring: every winner moved into its neighbourhood (`waypoints` =
+  // closest: the closest point of the ball; targets: its s_p, as the paper says; the depot exactly), the ring
+  // rotated to start at the depot. Kept if its tour is the fastest yet (or always, without `keep_best`).
   void keep_if_best() {
     std::vector<Node> candidate;
     const std::size_t m = ring_.size(), depot = depot_index();
     for (std::size_t k = 0; k < m; ++k) candidate.push_back(ring_[(depot + k) % m]);
     for (auto& node : candidate) {
-      node.neuron.position = p_.into_neighbourhood(static_cast<std::size_t>(node.location), node.neuron.position);
+      const auto loc = static_cast<std::size_t>(node.location);
+      node.neuron.position = p_.into_neighbourhood(loc, s_.closest_waypoints ? node.neuron.position : node.target);
     }
     const double tte = tour_profiler_.travel_time(chain_from(candidate, 0));
     ++evaluations_;
-    if (best_.empty() || tte < best_tte_) best_ = std::move(candidate), best_tte_ = tte;
+    if (best_.empty() || tte < best_tte_ || !s_.keep_best) best_ = std::move(candidate), best_tte_ = tte;
   }
 
   // Step 6: every winner negligibly close to its s_p, or inside its neighbourhood.
@@ -385,6 +416,14 @@ std::vector<ParameterSpec> SomBezier::parameters() const {
       P::real("tangent_max", 0.0, 0.0, kMaxLength, "longest tangent length [m]; 0 means v_horiz^2 / a_horiz"),
       P::real("convergence", 0.001, 0.0, 1000.0, "winners this close to s_p [m] end the learning"),
       P::boolean("final_polish", true, "run the local optimisation again on the returned feasible ring"),
+      // Where we differ from the paper and the authors' code; the other choice of each is theirs (docs/som-bezier.md).
+      P::boolean("keep_best", true, "return the fastest feasible ring of all epochs (false: the last epoch's)"),
+      P::choice("insertion", "split", {"split", "bisector"},
+                "a new winner neuron: an exact split of its curve, or the authors' bisector heading and d/2.5 lengths"),
+      P::choice("waypoints", "closest", {"closest", "targets"},
+                "feasible waypoints: the closest point of each ball, or the winners' s_p (paper step 7)"),
+      P::choice("local_steps", "fixed", {"fixed", "relative"},
+                "hill-climbing steps: angle_step and length_step, or the authors' 0.005 of the value"),
   };
 }
 

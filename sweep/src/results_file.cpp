@@ -15,7 +15,7 @@
 namespace survplan::sweep {
 
 ResultFile read_results(const std::string& path) {
-  const std::string text = read_text_file(path, "results file");
+  const std::string text = read_text_file(path, "the results file");
   if (text.find('\0') != std::string::npos)
     throw InputError(fmt::format("{}: not a text file (it holds NUL bytes); expected a survplan results CSV", path));
   ResultFile file;

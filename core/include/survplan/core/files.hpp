@@ -13,8 +13,8 @@ void write_file_atomically(const std::string& path, const std::string& text);
 /// The largest input file the program reads (instances, solutions, experiments, results, trajectories).
 inline constexpr std::size_t kMaxInputBytes = std::size_t{1} << 30;
 
-/// The whole file; `what` names it in the message ("<path>: cannot open <what>", "is a directory, not <what>",
-/// "larger than ... bytes"). Files above max_bytes are refused before they are read.
+/// The whole file; `what` names it in the message ("<path>: cannot open the instance file", "is a directory;
+/// expected the instance file"). Files above max_bytes are refused before they are read.
 std::string read_text_file(const std::string& path, const std::string& what, std::size_t max_bytes = kMaxInputBytes);
 
 }  // namespace survplan

@@ -23,7 +23,7 @@ CuspDips find_dips(const CubicBezier& curve);
 
 /// The most samples one profile holds (about 140 bytes each): beyond, near-cusp refinement is reduced (halved
 /// until the path fits), which only makes the TTE more pessimistic.
-inline constexpr std::size_t kMaxProfileSamples = std::size_t{1} << 21;
+inline constexpr std::size_t kMaxProfileSamples = std::size_t{1} << 20;
 
 struct ProfileOptions {
   int samples_per_segment = 200;  ///< uniform intervals of u per segment (the paper's 200 per Bézier curve)
