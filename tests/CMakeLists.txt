@@ -33,3 +33,11 @@ add_test(NAME plots COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/plots_test.sh $<TARGET_F
 if(SURVPLAN_SANITIZE)
   target_compile_definitions(survplan_tests PRIVATE SURVPLAN_SANITIZED)
 endif()
+
+# Inputs that crashed, hung, lost data or passed silently: exit 1 or 2 with the reason.
+add_test(NAME robustness COMMAND ${CMAKE_COMMAND} -DSURVPLAN=$<TARGET_FILE:survplan>
+  -DINSTANCES=${PROJECT_SOURCE_DIR}/instances -DWORK=${CMAKE_CURRENT_BINARY_DIR}/robustness
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/robustness_test.cmake)
+add_test(NAME no_loss COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/no_loss_test.sh $<TARGET_FILE:survplan>
+  ${PROJECT_SOURCE_DIR}/instances/paper22-2d.txt ${CMAKE_CURRENT_SOURCE_DIR}/data/sweep-small.json
+  ${CMAKE_CURRENT_BINARY_DIR}/no-loss)
