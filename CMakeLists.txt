@@ -5,6 +5,7 @@ option(SURVPLAN_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(SURVPLAN_BUILD_BENCHMARKS "Build the Google Benchmark microbenchmarks" ON)
 option(SURVPLAN_WERROR "Treat compiler warnings as errors" OFF)
 option(SURVPLAN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SURVPLAN_FUZZ "Build the libFuzzer targets (clang; scripts/fuzz.sh)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -28,6 +29,9 @@ if(SURVPLAN_BUILD_TESTS)
 endif()
 if(SURVPLAN_BUILD_BENCHMARKS)
   add_subdirectory(bench)
+endif()
+if(SURVPLAN_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 
 # Package config so that another project can find_package(survplan) and link survplan::core.

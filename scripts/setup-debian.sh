@@ -7,6 +7,7 @@ packages=(
   libompl-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev libglpk-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   python3-matplotlib python3-numpy ompl-demos
+  clang-14 libclang-rt-14-dev
 )
 missing=()
 for p in "${packages[@]}"; do

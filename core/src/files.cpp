@@ -72,7 +72,11 @@ void write_file_atomically(const std::string& path, const std::string& text) {
 std::string read_text_file(const std::string& path, const std::string& what, std::size_t max_bytes) {
   namespace fs = std::filesystem;
   std::error_code ec;
-  if (fs::is_directory(path, ec)) throw InputError(fmt::format("{}: is a directory; expected {}", path, what));
+  const auto status = fs::status(path, ec);
+  if (fs::is_directory(status)) throw InputError(fmt::format("{}: is a directory; expected {}", path, what));
+  // A device or a pipe could stream forever (/dev/zero): only regular files are read.
+  if (fs::exists(status) && !fs::is_regular_file(status))
+    throw InputError(fmt::format("{}: not a regular file; expected {}", path, what));
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(fmt::format("{}: cannot open {}", path, what));
   const auto size = fs::file_size(path, ec);

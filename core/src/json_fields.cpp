@@ -27,9 +27,11 @@ const json& JsonFields::field(const json& object, const std::string& key, const 
 }
 
 void JsonFields::only_keys(const json& object, const std::string& where, std::initializer_list<const char*> keys) const {
-  for (const auto& [key, value] : object.items())
+  for (const auto& item : object.items()) {
+    const std::string key = item.key();
     if (std::none_of(keys.begin(), keys.end(), [&](const char* k) { return key == k; }))
       fail(join(where, key), "unknown field");
+  }
 }
 
 double JsonFields::number(const json& v, const std::string& where) const {

@@ -14,8 +14,9 @@
 
 namespace survplan::sweep {
 
-ResultFile read_results(const std::string& path) {
-  const std::string text = read_text_file(path, "the results file");
+ResultFile read_results(const std::string& path) { return parse_results(read_text_file(path, "the results file"), path); }
+
+ResultFile parse_results(const std::string& text, const std::string& path) {
   if (text.find('\0') != std::string::npos)
     throw InputError(fmt::format("{}: not a text file (it holds NUL bytes); expected a survplan results CSV", path));
   ResultFile file;

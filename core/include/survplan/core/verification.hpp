@@ -38,8 +38,8 @@ void verify_path(const Problem& problem, const Solution& solution, VerificationR
 void verify_trajectory(const Problem& problem, const Solution& solution, const std::vector<TrajectoryState>& states,
                        VerificationReport& report, const VerificationTolerances& tol = {});
 /// The most samples verify() takes of a trajectory it exports itself: a longer tour is sampled coarser than `dt`
-/// (every 0.04 s for a 10 000-s tour), so that verification costs at most about 0.2 s.
-inline constexpr std::size_t kMaxVerifySamples = 250'000;
+/// (every 0.2 s for a 10 000-s tour), so that verification costs at most about 0.05 s.
+inline constexpr std::size_t kMaxVerifySamples = 50'000;
 
 /// The step at which verify() samples a trajectory of `duration` seconds: max(dt, duration / kMaxVerifySamples).
 double verification_dt(double duration, double dt = 0.01);

@@ -18,6 +18,8 @@ struct ResultFile {
 /// Reads a results file written by `survplan sweep`. Throws InputError naming the file and line when the header
 /// is not this schema, a complete line has the wrong number of fields or a bad value, or the file is not text.
 ResultFile read_results(const std::string& path);
+/// The same from the file's text; `path` names it in messages.
+ResultFile parse_results(const std::string& text, const std::string& path);
 /// Every file's records, in order; warns on stderr about a torn last line.
 std::vector<TrialRecord> read_all_results(const std::vector<std::string>& files, const std::string& command);
 

@@ -1,0 +1,11 @@
+# libFuzzer targets (clang with -fsanitize=fuzzer; scripts/fuzz.sh builds and runs them).
+foreach(target instance solution experiment results)
+  add_executable(fuzz_${target} fuzz_${target}.cpp)
+  target_compile_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
+  target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
+  target_compile_definitions(fuzz_${target} PRIVATE SURVPLAN_INSTANCES="${PROJECT_SOURCE_DIR}/instances")
+endforeach()
+target_link_libraries(fuzz_instance PRIVATE survplan::core)
+target_link_libraries(fuzz_solution PRIVATE survplan::core nlohmann_json::nlohmann_json)
+target_link_libraries(fuzz_experiment PRIVATE survplan::sweep)
+target_link_libraries(fuzz_results PRIVATE survplan::sweep)
