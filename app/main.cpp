@@ -18,7 +18,7 @@ int main(int argc, char** argv) {
   };
   add("solve", "Plan a tour with a solver and write its solution", add_solve);
   add("evaluate", "Recompute TTE and length of a solution's path and write them back", add_evaluate);
-  add("export", "Write a solution's trajectory and sampled path beside it, as the sweep does for a kept one",
+  add("export", "Write a solution's trajectory and sampled path beside it (replaced if they exist), as the sweep does",
       add_export);
   add("verify", "Check a solution (and optionally its trajectory CSV) against an instance", add_verify);
   add("generate", "Write a random instance, or new altitudes for an instance's locations", add_generate);

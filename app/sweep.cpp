@@ -43,7 +43,7 @@ Action add_sweep(CLI::App& app) {
       ->check(CLI::PositiveNumber);
   app.add_flag("--resume", o->resume, "Continue the file: skip the trials already in it");
   app.add_option("--shard", o->shard, "K/N: run only the trials whose index mod N is K-1 (e.g. a Slurm array)");
-  app.add_option("--ompl-log", o->ompl_log, "Also write OMPL benchmark logs of the whole file (one per grid point)");
+  app.add_option("--ompl-log", o->ompl_log, "Also write OMPL benchmark logs of the whole file (one per grid point; replaced if they exist)");
   app.add_flag("--quiet", o->quiet, "No progress line");
   app.add_flag("--list", o->list, "Print the number of trials and the settings, run nothing");
   return [o] {
@@ -82,8 +82,8 @@ Action add_merge(CLI::App& app) {
   };
   auto o = std::make_shared<Options>();
   app.add_option("CSV", o->inputs, "Results files of the same schema, e.g. the shards of one sweep")->required();
-  app.add_option("--out", o->out, "The merged file")->required();
-  app.add_option("--ompl-log", o->ompl_log, "Also write OMPL benchmark logs of the merged rows");
+  app.add_option("--out", o->out, "The merged file (replaced if it exists)")->required();
+  app.add_option("--ompl-log", o->ompl_log, "Also write OMPL benchmark logs of the merged rows (replaced if they exist)");
   return [o] {
     std::vector<std::pair<std::string, std::string>> inputs;
     for (const auto& in : o->inputs) inputs.emplace_back("CSV", in);
@@ -130,7 +130,7 @@ Action add_summary(CLI::App& app) {
                  "Fail (exit 1) when a setting of this file is missing, not all feasible, or its mean TTE is worse "
                  "than the threshold by more than --tolerance");
   app.add_option("--tolerance", o->tolerance, "Relative slack of --thresholds (default 0.02)");
-  app.add_option("--write-thresholds", o->write_thresholds, "Write the settings' mean TTE as a thresholds file");
+  app.add_option("--write-thresholds", o->write_thresholds, "Write the settings' mean TTE as a thresholds file (replaced if it exists)");
   return [o] {
     std::vector<std::pair<std::string, std::string>> inputs{{"--thresholds", o->thresholds}};
     for (const auto& in : o->inputs) inputs.emplace_back("CSV", in);

@@ -3,17 +3,7 @@
 file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK})
 
-function(expect name code pattern)
-  execute_process(COMMAND ${SURVPLAN} ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 20)
-  set(all "${out}${err}")
-  if(NOT rc EQUAL ${code})
-    message(SEND_ERROR "${name}: exit code ${rc}, expected ${code}\n${all}")
-  elseif(NOT all MATCHES "${pattern}")
-    message(SEND_ERROR "${name}: output does not match '${pattern}':\n${all}")
-  else()
-    message(STATUS "ok: ${name}")
-  endif()
-endfunction()
+include(${CMAKE_CURRENT_LIST_DIR}/expect.cmake)
 
 set(paper ${INSTANCES}/paper22-2d.txt)
 # 1. Aborts: coordinates and radii of 1e308 and rho = 1e308 (OMPL's assertion, vector::reserve).

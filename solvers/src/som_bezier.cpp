@@ -22,7 +22,7 @@ struct Settings {
   int epochs, ring_factor, samples, local_samples, local_refinement, local_passes, local_window, local_max_steps;
   double mu, alpha, gain_per_location, gain_offset, ring_radius, target_ratio, angle_step, tangent_min,
       tangent_max, length_step, convergence, local_growth;
-  bool final_polish, keep_best, split_insertion, closest_waypoints, fixed_steps;
+  bool final_polish, keep_best, split_insertion, closest_waypoints, fixed_steps, chord_tangents;
 };
 
 // Each value is in its declared range (Parameters); what is left are the relations between them.
@@ -55,6 +55,7 @@ Settings read_settings(const Parameters& p, const VehicleLimits& limits) {
   s.split_insertion = p.choice("insertion") == "split";
   s.closest_waypoints = p.choice("waypoints") == "closest";
   s.fixed_steps = p.choice("local_steps") == "fixed";
+  s.chord_tangents = p.choice("regeneration") == "chord";
   return s;
 }
 
@@ -333,6 +334,7 @@ private:
   // neighbour (headings kept), the start of the local optimisation.
   void regenerate() {
     std::erase_if(ring_, [](const Node& n) { return n.location < 0; });
+    if (!s_.chord_tangents) return;  // `regeneration` = keep: the winners keep the tangents they had
     const std::size_t m = ring_.size();
     for (std::size_t i = 0; i < m; ++i) {
       Neuron& n = ring_[i].neuron;
@@ -424,6 +426,8 @@ std::vector<ParameterSpec> SomBezier::parameters() const {
                 "feasible waypoints: the closest point of each ball, or the winners' s_p (paper step 7)"),
       P::choice("local_steps", "fixed", {"fixed", "relative"},
                 "hill-climbing steps: angle_step and length_step, or the authors' 0.005 of the value"),
+      P::choice("regeneration", "chord", {"chord", "keep"},
+                "after each epoch the winners' tangent lengths: a third of the chord to each neighbour, or kept"),
   };
 }
 
