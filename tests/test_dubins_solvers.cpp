@@ -3,7 +3,10 @@
 #include <numbers>
 
 #include <fstream>
+#include <random>
 #include <sstream>
+
+#include <fmt/format.h>
 
 #include <nlohmann/json.hpp>
 
@@ -215,6 +218,41 @@ TEST(Memetic, NeighbourhoodsAndThreeDimensionsGiveVerifiedTours) {
   }
   o.params.emplace("population", "0");
   EXPECT_THROW(make_solver("memetic")->solve(paper("paper22-2d.txt", 0.0), o), InputError);
+}
+
+}  // namespace
+}  // namespace survplan
+
+namespace survplan {
+namespace {
+
+// A property over random instances: own radii from 0 to 4 m, turning radii from 0.001 to 20 m, 13 to 40
+// locations (past Held-Karp, into the branch-and-cut): no Dubins solver returns a tour its verifier rejects.
+// Found by issue "Every command survives every input": a tour missing locations, from an integer point of GLPK's
+// rounding heuristic that had subtours.
+TEST(DubinsSolvers, NeverReturnAnInfeasibleTour) {
+  std::mt19937_64 rng(21);
+  std::uniform_real_distribution<double> xy(0.0, 80.0), radius(0.0, 4.0), unit(0.0, 1.0);
+  for (int k = 0; k < 8; ++k) {
+    Instance instance;
+    instance.name = "random";
+    const int n = 13 + static_cast<int>(unit(rng) * 28);
+    for (int i = 0; i < n; ++i) {
+      Location l{Vec3(xy(rng), xy(rng), 5.0), std::nullopt};
+      if (i > 0 && unit(rng) < 0.7) l.radius = radius(rng);
+      instance.locations.push_back(l);
+    }
+    const Problem p{instance, 1.0, {}};
+    const double rho = std::pow(10.0, -3.0 + unit(rng) * std::log10(20000.0));  // 0.001 .. 20 m
+    for (const char* solver : {"aa", "lio", "som-dubins", "memetic"}) {
+      SolverOptions o;
+      o.params["rho"] = fmt::format("{}", rho);
+      if (std::string(solver) == "memetic") o.params["generations"] = "50";
+      const SolverResult r = make_solver(solver)->solve(p, o);
+      EXPECT_TRUE(r.stats.feasible) << solver << ", case " << k << ", n " << n << ", rho " << rho << ": "
+                                    << r.stats.message;
+    }
+  }
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <random>
 
 #include "survplan/baselines/etsp.hpp"
+#include "survplan/baselines/sequencing.hpp"
 #include "survplan/core/instance.hpp"
 
 namespace survplan {
@@ -81,6 +82,22 @@ TEST(Etsp, PaperInstanceOptimum) {
   const TspTour t = solve_tsp(euclidean_distances(p));
   EXPECT_TRUE(t.optimal);
   EXPECT_NEAR(t.length, 261.71, 0.005);  // shared/anchors.md
+}
+
+TEST(Etsp, ACetspInstanceGivesAHamiltonianTour) {
+#ifdef SURVPLAN_SANITIZED
+  GTEST_SKIP() << "20 s in a release build; the release suite runs it";
+#endif
+  // 149 points on concentric circles: GLPK's rounding heuristic once offered an integer point with subtours,
+  // which came back as the optimal tour.
+  const auto p = points_of(std::string(SURVPLAN_TEST_DATA) + "/concentricCircles5.txt");
+  const TspTour t = solve_tsp(euclidean_distances(p));
+  ASSERT_EQ(t.order.size(), p.size());
+  std::vector<std::size_t> sorted = t.order;
+  std::sort(sorted.begin(), sorted.end());
+  for (std::size_t i = 0; i < sorted.size(); ++i) ASSERT_EQ(sorted[i], i) << "not a permutation";
+  EXPECT_NEAR(t.length, tour_length(euclidean_distances(p), t.order), 1e-9);
+  EXPECT_LE(t.length, tour_length(euclidean_distances(p), local_search_tour(p)) + 1e-9);
 }
 
 }  // namespace

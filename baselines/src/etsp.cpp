@@ -154,7 +154,8 @@ struct Search {
   }
 };
 
-// The tour of a 0/1 solution in which every point has degree 2 and there is one cycle.
+// The tour of a 0/1 solution in which every point has degree 2 and there is one cycle; empty when the solution is
+// not one Hamiltonian cycle (an integer point GLPK found without the subtour cuts of the row generation).
 std::vector<std::size_t> tour_of(glp_prob* lp, const Edges& edges) {
   const std::size_t n = edges.n;
   std::vector<std::vector<std::size_t>> adj(n);
@@ -164,11 +165,16 @@ std::vector<std::size_t> tour_of(glp_prob* lp, const Edges& edges) {
       adj[edges.list[e].second].push_back(edges.list[e].first);
     }
   }
+  for (const auto& a : adj)
+    if (a.size() != 2) return {};
   std::vector<std::size_t> order{0};
+  std::vector<char> seen(n, 0);
+  seen[0] = 1;
   std::size_t prev = n, cur = 0;
   while (order.size() < n) {
     const std::size_t next = adj[cur][0] != prev ? adj[cur][0] : adj[cur][1];
     prev = cur, cur = next;
+    if (seen[cur]++) return {};  // back at a visited point before all were visited: a subtour
     order.push_back(cur);
   }
   return order;
@@ -300,17 +306,18 @@ TspTour solve_tsp(const DistanceMatrix& dist, const Deadline& deadline) {
   mip.cb_info = &search;
   mip.mip_gap = 0.0;
   mip.tol_obj = 1e-7;
+  // GLPK's rounding heuristic would offer integer points that never met the subtour cuts (a tour with subtours
+  // passed as optimal on a 149-point instance); the only heuristic tour is ours, given in the callback.
+  mip.sr_heur = GLP_OFF;
   mip.tm_lim = milliseconds();
   const int status = glp_intopt(lp, &mip);
   TspTour out;
   const int mip_status = glp_mip_status(lp);
-  if (status == 0 && mip_status == GLP_OPT) {
-    out.order = tour_of(lp, search.edges);
-    out.optimal = true;
-  } else if (mip_status == GLP_FEAS) {
-    out.order = tour_of(lp, search.edges);
-  } else {
+  if (mip_status == GLP_OPT || mip_status == GLP_FEAS) out.order = tour_of(lp, search.edges);
+  out.optimal = !out.order.empty() && status == 0 && mip_status == GLP_OPT;
+  if (out.order.empty() || tour_length(dist, out.order) > tour_length(dist, search.heuristic)) {
     out.order = search.heuristic;
+    out.optimal = false;
   }
   glp_delete_prob(lp);
   out.length = tour_length(dist, out.order);
