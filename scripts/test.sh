@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The whole test suite: install what is missing, build with warnings as errors, run every test and the quality
-# regression check (scripts/regression.sh); then the tests again under AddressSanitizer and UndefinedBehaviorSanitizer.
+# regression check (scripts/regression.sh); then the tests again under AddressSanitizer and UndefinedBehaviorSanitizer;
+# then each libFuzzer target for 15 s on its committed corpus (scripts/fuzz.sh).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup-debian.sh
@@ -11,3 +12,4 @@ scripts/regression.sh build/release/app/survplan
 scripts/build.sh sanitize
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build/sanitize --output-on-failure -j "$jobs"
+scripts/fuzz.sh 15
