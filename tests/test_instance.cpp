@@ -44,6 +44,17 @@ TEST(Instance, CommentsAndBlankLinesAreSkipped) {
   EXPECT_EQ(i.locations[1].position, Vec3(4, 5, 6));
 }
 
+TEST(Instance, ATsplibDimensionBeyondTheRangeIsRefused) {
+  // Found by fuzz_instance: a DIMENSION of 1e300 was cast to an integer (undefined behaviour).
+  try {
+    parse_instance("NAME: x\nTYPE: TSP\nDIMENSION: 1e300\nEDGE_WEIGHT_TYPE: EUC_2D\nNODE_COORD_SECTION\n1 0 0\n", "d.tsp");
+    FAIL() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("d.tsp:3: DIMENSION must be a whole number from 1 to 100000"),
+              std::string::npos) << e.what();
+  }
+}
+
 TEST(Instance, ErrorsNameTheLineAndTheProblem) {
   EXPECT_EQ(parse_error("0 0 0\n1 x 0\n"), "bad.txt:2: expected a finite number, got 'x'");
   EXPECT_EQ(parse_error("0 0 0\n1 2e 0\n"), "bad.txt:2: expected a finite number, got '2e'");

@@ -63,8 +63,8 @@ Instance parse_tsplib(const std::string& text, const std::string& source) {
       if (key == "EDGE_WEIGHT_TYPE") type = value;
       if (key == "DIMENSION") {
         const auto v = numbers(value, where);
-        if (v.size() != 1 || v[0] < 1 || v[0] != std::floor(v[0])) {
-          throw InputError(fmt::format("{}: DIMENSION must be a positive whole number", where));
+        if (v.size() != 1 || v[0] < 1 || v[0] != std::floor(v[0]) || v[0] > static_cast<double>(kMaxLocations)) {
+          throw InputError(fmt::format("{}: DIMENSION must be a whole number from 1 to {}", where, kMaxLocations));
         }
         dimension = static_cast<std::size_t>(v[0]);
       }
