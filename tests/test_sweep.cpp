@@ -419,3 +419,14 @@ TEST(OmplLog, OneLogPerGridPointWithTheReferenceInEveryRho) {
   EXPECT_NE(text.find("2 planners\nsom-bezier\n"), std::string::npos) << text;
   EXPECT_NE(text.find("solved BOOLEAN\n"), std::string::npos);
 }
+
+TEST(Summary, ATrialTwiceIsCountedOnceAndReported) {
+  // Two sweeps writing one file without the lock would leave each trial twice: the mean must not double-count.
+  const TrialRecord a = make_row({{"config", "c"}, {"tte_s", "10"}, {"trial", "1"}});
+  const TrialRecord b = make_row({{"config", "c"}, {"tte_s", "20"}, {"trial", "2"}});
+  const auto settings = summarise({a, b, a, a});
+  ASSERT_EQ(settings.size(), 1u);
+  EXPECT_EQ(settings[0].trials, 2u);
+  EXPECT_EQ(settings[0].duplicates, 2u);
+  EXPECT_DOUBLE_EQ(settings[0].mean_tte_s, 15.0);
+}
