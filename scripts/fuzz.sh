@@ -13,13 +13,15 @@ CC=clang-14 CXX=clang++-14 cmake -S . -B build/fuzz -DCMAKE_BUILD_TYPE=RelWithDe
   -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" > /dev/null
 cmake --build build/fuzz -j "$jobs" --target fuzz_instance fuzz_solution fuzz_experiment fuzz_results
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-for target in instance solution experiment results; do
+targets=${FUZZ_TARGETS:-instance solution experiment results}
+for target in $targets; do
   work=build/fuzz/corpus-$target
   mkdir -p "$work"
+  rm -f build/fuzz/crash-$target-* build/fuzz/timeout-$target-* build/fuzz/oom-$target-*
   echo "fuzz: $target for ${seconds} s"
   build/fuzz/tests/fuzz/fuzz_$target "$work" "tests/fuzz/corpus/$target" -dict=tests/fuzz/survplan.dict \
     -max_total_time="$seconds" -runs="$runs" -timeout=1 -rss_limit_mb=2048 -max_len=8192 \
-    -artifact_prefix="build/fuzz/crash-$target-" -print_final_stats=1 2>&1 | grep -E "^stat::|Done|ERROR|SUMMARY|crash" || true
+    -artifact_prefix="build/fuzz/crash-$target-" -print_final_stats=1 2>&1 | grep -E "^stat::number|^stat::average|DONE|INITED|ERROR|SUMMARY" || true
   if ls build/fuzz/crash-$target-* > /dev/null 2>&1; then
     echo "fuzz: $target found an input that fails: $(ls build/fuzz/crash-$target-*)" >&2
     exit 1
