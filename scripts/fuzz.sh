@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets (clang 14, ASan and UBSan) and runs each on its committed corpus.
 # Usage: scripts/fuzz.sh [SECONDS per target, default 20] [RUNS per target, default unlimited]
-# Every input that ever crashed goes into tests/fuzz/corpus/<target>/ as a regression (docs/reliability.md).
+# Every input that ever failed goes into tests/fuzz/corpus/<target>/ as a regression (docs/reliability.md). The
+# timeout is 3 s: ASan and UBSan make the code 5-15 times slower than a release build, where no corpus input takes
+# 0.1 s.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-20}
@@ -20,7 +22,7 @@ for target in $targets; do
   rm -f build/fuzz/crash-$target-* build/fuzz/timeout-$target-* build/fuzz/oom-$target-*
   echo "fuzz: $target for ${seconds} s"
   build/fuzz/tests/fuzz/fuzz_$target "$work" "tests/fuzz/corpus/$target" -dict=tests/fuzz/survplan.dict \
-    -max_total_time="$seconds" -runs="$runs" -timeout=1 -rss_limit_mb=2048 -max_len=8192 \
+    -max_total_time="$seconds" -runs="$runs" -timeout=3 -rss_limit_mb=2048 -max_len=8192 \
     -artifact_prefix="build/fuzz/crash-$target-" -print_final_stats=1 2>&1 | grep -E "^stat::number|^stat::average|DONE|INITED|ERROR|SUMMARY" || true
   if ls build/fuzz/crash-$target-* > /dev/null 2>&1; then
     echo "fuzz: $target found an input that fails: $(ls build/fuzz/crash-$target-*)" >&2
