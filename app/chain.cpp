@@ -75,8 +75,7 @@ Action add_chain(CLI::App& app) {
     if (!o->trajectory.empty()) write_trajectory_csv(trajectory.sample(o->dt), o->trajectory);
     // The same verdict as `survplan verify` on what was written (delta 0: the chain passes through the centres).
     const Problem problem{instance, 0.0, limits};
-    const auto states = trajectory.sample(verification_dt(s.tte_s));
-    const VerificationReport report = verify(problem, s, &states);
+    const VerificationReport report = verify(problem, s, trajectory);
     fmt::print("{}: catmull-rom tour, TTE {:.3f} s, length {:.3f} m, {} curves, {}\n", o->instance, s.tte_s,
                s.length_m, s.path.size(), report.ok() ? "feasible" : "INFEASIBLE");
     if (!report.ok()) {

@@ -19,10 +19,8 @@ Action add_solve(CLI::App& app) {
     bool list_params = false;
   };
   auto o = std::make_shared<Options>();
-  std::string names;
-  for (const auto& n : solver_names()) names += (names.empty() ? "" : ", ") + n;
   app.add_option("INSTANCE", o->instance, "Instance file")->required();
-  app.add_option("--solver", o->solver, "Solver: " + names);
+  app.add_option("--solver", o->solver, "Solver: " + solver_list());
   app.add_option("--delta", o->delta, "Sensing distance [m]")->check(CLI::NonNegativeNumber);
   app.add_option("--seed", o->seed, "Random seed, a whole number in [0, 2^64 - 1]");
   app.add_option("--out", o->out, "Write the solution file here (replaced if it exists)");

@@ -219,18 +219,19 @@ double verification_dt(double duration, double dt) {
   return std::max(dt, duration / static_cast<double>(kMaxVerifySamples));
 }
 
+VerificationReport verify(const Problem& problem, const Solution& solution, const Trajectory& trajectory, double dt,
+                          const VerificationTolerances& tol) {
+  const auto sampled = trajectory.sample(verification_dt(trajectory.duration(), dt));
+  return verify(problem, solution, &sampled, dt, tol);
+}
+
 VerificationReport verify(const Problem& problem, const Solution& solution, const std::vector<TrajectoryState>* states,
                           double dt, const VerificationTolerances& tol) {
+  if (!states && !solution.path.empty())
+    return verify(problem, solution, VelocityProfiler(problem.limits).trajectory(solution.path), dt, tol);
   VerificationReport report;
   verify_path(problem, solution, report, tol);
-  if (states) {
-    verify_trajectory(problem, solution, *states, report, tol);
-  } else if (!solution.path.empty()) {
-    VelocityProfiler profiler(problem.limits);
-    const Trajectory trajectory = profiler.trajectory(solution.path);
-    const auto sampled = trajectory.sample(verification_dt(trajectory.duration(), dt));
-    verify_trajectory(problem, solution, sampled, report, tol);
-  }
+  if (states) verify_trajectory(problem, solution, *states, report, tol);
   return report;
 }
 

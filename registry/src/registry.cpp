@@ -21,13 +21,15 @@ std::unique_ptr<Solver> make_solver(const std::string& name) {
 
 std::vector<std::string> solver_names() { return {"som-bezier", "aa", "lio", "som-dubins", "memetic"}; }
 
+std::string solver_list() {
+  std::string names;
+  for (const auto& n : solver_names()) names += (names.empty() ? "" : ", ") + n;
+  return names;
+}
+
 std::unique_ptr<Solver> require_solver(const std::string& name, const std::string& what) {
   auto solver = make_solver(name);
-  if (!solver) {
-    std::string names;
-    for (const auto& n : solver_names()) names += (names.empty() ? "" : ", ") + n;
-    throw InputError(fmt::format("{}: unknown solver '{}' (known: {})", what, name, names));
-  }
+  if (!solver) throw InputError(fmt::format("{}: unknown solver '{}' (known: {})", what, name, solver_list()));
   return solver;
 }
 

@@ -128,17 +128,6 @@ const std::string& Parameters::choice(const std::string& key) const {
   return std::get<std::string>(values_.at(spec(key).name));
 }
 
-std::string Parameters::text(const std::string& key) const {
-  const ParameterSpec& s = spec(key);
-  switch (s.type) {
-    case ParameterSpec::Type::Integer: return std::to_string(integer(key));
-    case ParameterSpec::Type::Real: return format_number(real(key));
-    case ParameterSpec::Type::Boolean: return boolean(key) ? "true" : "false";
-    case ParameterSpec::Type::Choice: return choice(key);
-  }
-  return {};
-}
-
 std::string Parameters::json() const {
   nlohmann::ordered_json j = nlohmann::ordered_json::object();
   for (const auto& [key, value] : values_) {
@@ -168,8 +157,9 @@ double thread_cpu_seconds() {
 }
 
 double epilogue_reserve_s(double time_limit_s, std::size_t locations) {
-  // Measured here (docs/performance.md): verification costs at most about 0.2 s (kMaxVerifySamples) and the
-  // profile and path checks about 100 us per location; twice that keeps a margin on a busier machine.
+  // Measured here (docs/performance.md): the final profile and verification of a 500-location tour take 0.2-0.3 s
+  // (at most kMaxVerifySamples trajectory samples), about 0.1 ms per location; twice that keeps a margin on a
+  // busier machine.
   const double estimate = 0.02 * time_limit_s + 0.2 + 2e-4 * static_cast<double>(locations);
   return std::min(estimate, 0.5 * time_limit_s);
 }
@@ -198,7 +188,7 @@ SolverResult Solver::solve(const Problem& problem, const SolverOptions& options)
 
   SolverResult result;
   SolverStats& stats = result.stats;
-  const Plan plan = this->plan(PlanContext{problem, params, options.seed, deadline, stats.tte_evaluations});
+  Plan plan = this->plan(PlanContext{problem, params, options.seed, deadline, stats.tte_evaluations});
   stats.epochs = plan.iterations;
   stats.timed_out = plan.timed_out;
 
@@ -208,9 +198,9 @@ SolverResult Solver::solve(const Problem& problem, const SolverOptions& options)
   s.limits = problem.limits;
   s.delta = problem.delta;
   s.seed = options.seed;
-  s.sequence = plan.sequence;
-  s.waypoints = plan.waypoints;
-  s.path = plan.path;
+  s.sequence = std::move(plan.sequence);
+  s.waypoints = std::move(plan.waypoints);
+  s.path = std::move(plan.path);
   std::optional<Trajectory> trajectory;  // one profile: its duration is the TTE, its samples are verified
   if (!s.path.empty()) {
     trajectory = VelocityProfiler(problem.limits).trajectory(s.path);
@@ -227,8 +217,7 @@ SolverResult Solver::solve(const Problem& problem, const SolverOptions& options)
                     : limit             ? fmt::format("no feasible tour within {} s", *limit)
                                         : "no tour found";
   } else {
-    const auto states = trajectory->sample(verification_dt(s.tte_s));
-    const VerificationReport report = verify(problem, s, &states);
+    const VerificationReport report = verify(problem, s, *trajectory);
     stats.feasible = report.ok();
     if (!report.ok())
       stats.message = fmt::format("{} violations; first: {}", report.violations.size(), report.violations.front());

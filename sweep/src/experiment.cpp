@@ -160,11 +160,7 @@ void read_solvers(const Reader& r, const json& list, Experiment& e) {
       r.fail(field, "expected a solver name or an object with 'solver'");
     }
     const std::unique_ptr<Solver> solver = make_solver(s.solver);
-    if (!solver) {
-      std::string names;
-      for (const auto& n : solver_names()) names += (names.empty() ? "" : ", ") + n;
-      r.fail(field + ".solver", fmt::format("unknown solver '{}' (known: {})", s.solver, names));
-    }
+    if (!solver) r.fail(field + ".solver", fmt::format("unknown solver '{}' (known: {})", s.solver, solver_list()));
     const auto specs = solver->parameters();
     for (std::size_t a = 0; a < e.axes.size(); ++a) {
       const std::string& name = e.axes[a].parameter;

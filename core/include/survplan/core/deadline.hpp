@@ -33,13 +33,6 @@ public:
     if (*when_ <= now) return *this;
     return Deadline(now + std::chrono::duration_cast<Clock::duration>((*when_ - now) * share));
   }
-  /// The earlier of the two.
-  Deadline min(const Deadline& other) const {
-    if (!when_) return other;
-    if (!other.when_) return *this;
-    return *when_ <= *other.when_ ? *this : other;
-  }
-  std::optional<Clock::time_point> when() const { return when_; }
 
 private:
   explicit Deadline(Clock::time_point when) : when_(when) {}

@@ -14,7 +14,6 @@ namespace survplan {
 class JsonFields {
 public:
   explicit JsonFields(std::string source) : source_(std::move(source)) {}
-  const std::string& source() const { return source_; }
 
   [[noreturn]] void fail(const std::string& where, const std::string& what) const;
   /// "where.key", or "key" at the top.

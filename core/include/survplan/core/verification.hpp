@@ -44,7 +44,10 @@ inline constexpr std::size_t kMaxVerifySamples = 50'000;
 /// The step at which verify() samples a trajectory of `duration` seconds: max(dt, duration / kMaxVerifySamples).
 double verification_dt(double duration, double dt = 0.01);
 
-/// Both; the trajectory is exported from the solution's path at verification_dt(duration, dt) when none is given.
+/// Both, on `trajectory` (the profile of the solution's path) sampled at verification_dt(its duration, dt).
+VerificationReport verify(const Problem& problem, const Solution& solution, const Trajectory& trajectory,
+                          double dt = 0.01, const VerificationTolerances& tol = {});
+/// Both; the trajectory is the profile of the solution's path (as above) when no samples are given.
 VerificationReport verify(const Problem& problem, const Solution& solution,
                           const std::vector<TrajectoryState>* states = nullptr, double dt = 0.01,
                           const VerificationTolerances& tol = {});

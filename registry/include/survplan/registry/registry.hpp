@@ -13,6 +13,8 @@ namespace survplan {
 std::unique_ptr<Solver> make_solver(const std::string& name);
 /// Every name, in the order tables list them.
 std::vector<std::string> solver_names();
+/// The names joined by ", " (for help texts and messages).
+std::string solver_list();
 /// The solver called `name`; throws InputError naming `what` (a flag or field) and the known names otherwise.
 std::unique_ptr<Solver> require_solver(const std::string& name, const std::string& what);
 

@@ -72,8 +72,6 @@ public:
   bool has(const std::string& key) const { return values_.count(key) != 0; }
   /// Each parameter with its typed value, as a JSON object (for the solution file).
   std::string json() const;
-  /// The value as text, in canonical form (for labels, file names and the CSV).
-  std::string text(const std::string& key) const;
   const std::string& solver() const { return solver_; }
 
 private:
