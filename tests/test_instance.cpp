@@ -84,6 +84,29 @@ TEST(Instance, ReadsTsplib) {
             "bad.txt:2: EDGE_WEIGHT_TYPE 'GEO' is not supported (EUC_2D or EUC_3D)");
 }
 
+TEST(Instance, ReadsTheCetspBenchmarkFormat) {
+  // The benchmark's own file and the copy written in the text format by hand hold the same locations.
+  const Instance cetsp = read_instance(std::string(SURVPLAN_INSTANCES) + "/cetsp/concentricCircles5.txt");
+  const Instance text = read_instance(std::string(SURVPLAN_TEST_DATA) + "/concentricCircles5.txt");
+  ASSERT_EQ(cetsp.size(), 149u);
+  ASSERT_EQ(cetsp.size(), text.size());
+  for (std::size_t i = 0; i < cetsp.size(); ++i) {
+    EXPECT_EQ(cetsp.locations[i].position, text.locations[i].position) << i;
+    EXPECT_EQ(cetsp.locations[i].radius, text.locations[i].radius) << i;
+  }
+  EXPECT_EQ(cetsp.name, "concentricCircles5");
+  const Instance small = parse_instance("//c\n1 2 0 0.5 7\n3 4 0 1 7\n//Depot is 10, 20, 0\n", "x.txt");
+  ASSERT_EQ(small.size(), 3u);
+  EXPECT_EQ(small.locations[0].position, Vec3(10, 20, 0));
+  EXPECT_EQ(small.locations[0].radius, 0.0);
+  EXPECT_EQ(small.locations[2].radius, 1.0);
+  EXPECT_EQ(parse_error("1 2 0 0.5\n//Depot is 0, 0, 0\n"), "bad.txt:1: expected 5 columns (x y z radius demand), found 4");
+  EXPECT_EQ(parse_error("1 2 0 0.5 1\n//Depot is 0, 0\n"),
+            "bad.txt:2: expected the depot as 'X, Y, Z', found 2 numbers");
+  EXPECT_EQ(parse_error("1 2 0 -1 1\n//Depot is 0, 0, 0\n"), "bad.txt:1: negative radius -1");
+  EXPECT_EQ(parse_error("//Depot is 0, 0, 0\n"), "bad.txt: 1 location found, at least 2 are needed (the depot and one more)");
+}
+
 TEST(Instance, WriteThenReadRoundTrips) {
   const Instance a = parse_instance("0 0 5\n1.25 -3 7 0.5\n", "x");
   const std::string file = testing::TempDir() + "/roundtrip.txt";

@@ -35,6 +35,45 @@ std::vector<double> numbers(const std::string& line, const std::string& where) {
 
 bool is_tsplib(const std::string& text) { return text.find("NODE_COORD_SECTION") != std::string::npos; }
 
+// The CETSP benchmark files (Mennell 2009) carry their depot in a comment line "//Depot is X, Y, Z".
+constexpr const char* kCetspDepot = "//Depot is";
+bool is_cetsp(const std::string& text) { return text.find(kCetspDepot) != std::string::npos; }
+
+// `//` comments, `x y z radius demand` per location (the demand ignored), the depot in its comment; the depot
+// becomes location 0 with radius 0.
+Instance parse_cetsp(const std::string& text, const std::string& source) {
+  Instance instance;
+  instance.name = std::filesystem::path(source).stem().string();
+  instance.locations.push_back({Vec3::Zero(), 0.0});
+  bool depot = false;
+  std::istringstream in(text);
+  std::string line;
+  std::size_t number = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    const std::string t = trim(line);
+    const std::string where = fmt::format("{}:{}", source, number);
+    if (t.rfind(kCetspDepot, 0) == 0) {
+      if (depot) throw InputError(fmt::format("{}: a second depot line", where));
+      std::string coords = t.substr(std::string(kCetspDepot).size());
+      for (char& c : coords)
+        if (c == ',') c = ' ';
+      const auto v = numbers(coords, where);
+      if (v.size() != 3) throw InputError(fmt::format("{}: expected the depot as 'X, Y, Z', found {} numbers", where, v.size()));
+      instance.locations.front().position = Vec3(v[0], v[1], v[2]);
+      depot = true;
+      continue;
+    }
+    if (t.empty() || t.rfind("//", 0) == 0) continue;
+    const auto v = numbers(t, where);
+    if (v.size() != 5)
+      throw InputError(fmt::format("{}: expected 5 columns (x y z radius demand), found {}", where, v.size()));
+    if (v[3] < 0.0) throw InputError(fmt::format("{}: negative radius {}", where, v[3]));
+    instance.locations.push_back({Vec3(v[0], v[1], v[2]), v[3]});
+  }
+  return instance;
+}
+
 Instance parse_tsplib(const std::string& text, const std::string& source) {
   Instance instance;
   instance.name = std::filesystem::path(source).stem().string();
@@ -119,18 +158,21 @@ bool Instance::planar() const {
   return true;
 }
 
-Instance parse_instance(const std::string& text, const std::string& source) {
-  Instance instance = is_tsplib(text) ? parse_tsplib(text, source) : parse_text(text, source);
+void check_instance(const Instance& instance, const std::string& source) {
   if (instance.locations.empty()) throw InputError(fmt::format("{}: no locations (empty file?)", source));
   if (instance.size() > kMaxLocations)
     throw InputError(fmt::format("{}: {} locations, more than the {} the model supports", source, instance.size(),
                                  kMaxLocations));
   for (std::size_t i = 0; i < instance.size(); ++i) {
     const Location& l = instance.locations[i];
-    if (l.position.cwiseAbs().maxCoeff() > kMaxCoordinate)
+    const bool in_range = std::abs(l.position.x()) <= kMaxCoordinate && std::abs(l.position.y()) <= kMaxCoordinate &&
+                          std::abs(l.position.z()) <= kMaxCoordinate;  // false for NaN too
+    if (!in_range)
       throw InputError(fmt::format("{}: location {} at ({}, {}, {}): a coordinate beyond +-{:g} m, the range the "
                                    "model supports",
                                    source, i, l.position.x(), l.position.y(), l.position.z(), kMaxCoordinate));
+    if (l.radius && !(*l.radius >= 0.0))
+      throw InputError(fmt::format("{}: location {}: negative or undefined radius {}", source, i, *l.radius));
     if (l.radius && *l.radius > kMaxRadius)
       throw InputError(fmt::format("{}: location {}: radius {} beyond the {:g} m the model supports", source, i,
                                    *l.radius, kMaxRadius));
@@ -139,6 +181,13 @@ Instance parse_instance(const std::string& text, const std::string& source) {
     throw InputError(fmt::format("{}: {} location found, at least 2 are needed (the depot and one more)", source,
                                  instance.size()));
   }
+}
+
+Instance parse_instance(const std::string& text, const std::string& source) {
+  Instance instance = is_tsplib(text)  ? parse_tsplib(text, source)
+                      : is_cetsp(text) ? parse_cetsp(text, source)
+                                       : parse_text(text, source);
+  check_instance(instance, source);
   return instance;
 }
 

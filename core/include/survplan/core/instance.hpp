@@ -25,8 +25,12 @@ struct Instance {
 };
 
 /// Reads the text format (`x y [z [radius]]` per line, `#` comments, depot first) or, when the file holds a
-/// NODE_COORD_SECTION, TSPLIB (EUC_2D, EUC_3D). Throws InputError naming file, line and what is wrong.
+/// NODE_COORD_SECTION, TSPLIB (EUC_2D, EUC_3D); when it holds a "//Depot is X, Y, Z" line, the CETSP benchmark
+/// format (`x y z radius demand`, `//` comments; the depot becomes location 0 with radius 0). Throws InputError naming file, line and what is wrong.
 Instance read_instance(const std::string& path);
+/// What every reader checks of what it read: at least 2 and at most kMaxLocations locations, coordinates and radii
+/// finite and within the model's range (input_limits.hpp), radii not negative. Throws InputError naming `source`.
+void check_instance(const Instance& instance, const std::string& source);
 /// Parses the text format from a string; `source` names it in error messages.
 Instance parse_instance(const std::string& text, const std::string& source);
 /// Writes the text format; a location's radius is written only where it has its own.
