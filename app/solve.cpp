@@ -12,7 +12,7 @@ namespace survplan::app {
 
 Action add_solve(CLI::App& app) {
   struct Options {
-    std::string instance, solver = "som-bezier", out, trajectory, limits, seed = "1", rho;
+    std::string instance, solver = "som-bezier", out, trajectory, limits, seed = "1", rho, command;
     double delta = 0.0, dt = 0.01;
     std::optional<double> time_limit;
     std::vector<std::string> params;
@@ -20,7 +20,10 @@ Action add_solve(CLI::App& app) {
   };
   auto o = std::make_shared<Options>();
   app.add_option("INSTANCE", o->instance, "Instance file")->required();
-  app.add_option("--solver", o->solver, "Solver: " + solver_list());
+  app.add_option("--solver", o->solver, "Solver: " + solver_list() + ", or external (with --command)");
+  app.add_option("--command", o->command,
+                 "The external solver's program and arguments, split at white space; placeholders {instance} "
+                 "{delta} {limits} {seed} {time_limit} {out} {request} (docs/python.md)");
   app.add_option("--delta", o->delta, "Sensing distance [m]")->check(CLI::NonNegativeNumber);
   app.add_option("--seed", o->seed, "Random seed, a whole number in [0, 2^64 - 1]");
   app.add_option("--out", o->out, "Write the solution file here (replaced if it exists)");
@@ -34,7 +37,7 @@ Action add_solve(CLI::App& app) {
   app.add_option("--param", o->params, "Solver parameter key=value (repeatable); --list-params shows them");
   app.add_flag("--list-params", o->list_params, "List the solver's parameters and exit");
   return [o] {
-    const auto solver = require_solver(o->solver, "--solver");
+    const auto solver = require_solver(o->solver, "--solver", ExternalCommand{split_command(o->command), ""});
     if (o->list_params) {
       for (const auto& p : solver->parameters())
         fmt::print("{:<20} {:<8} {} ({})\n", p.name, p.default_value, p.description, p.range());

@@ -8,11 +8,12 @@ target_include_directories(survplan_solver_api PUBLIC
 target_link_libraries(survplan_solver_api PUBLIC survplan::core PRIVATE fmt::fmt nlohmann_json::nlohmann_json
   $<BUILD_INTERFACE:survplan_warnings>)
 
-# SOM-Bezier: the interface and the core only (no OMPL, no GLPK).
-add_library(survplan_solvers src/som_bezier.cpp)
+# SOM-Bezier, and the external solver (a program in any language): the interface and the core only (no OMPL, no
+# GLPK).
+add_library(survplan_solvers src/som_bezier.cpp src/external.cpp)
 add_library(survplan::solvers ALIAS survplan_solvers)
 set_target_properties(survplan_solvers PROPERTIES EXPORT_NAME solvers OUTPUT_NAME survplan_solvers)
-target_link_libraries(survplan_solvers PUBLIC survplan::solver_api PRIVATE fmt::fmt
+target_link_libraries(survplan_solvers PUBLIC survplan::solver_api PRIVATE fmt::fmt nlohmann_json::nlohmann_json
   $<BUILD_INTERFACE:survplan_warnings>)
 
 install(TARGETS survplan_solver_api survplan_solvers EXPORT survplanTargets

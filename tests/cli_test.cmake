@@ -38,6 +38,22 @@ expect("unknown parameter" 2 "unknown parameter 'epoks'" solve ${INSTANCES}/pape
 expect("parameter without value" 2 "expected key=value" solve ${INSTANCES}/paper22-2d.txt --param epochs)
 expect("negative delta" 2 "" solve ${INSTANCES}/paper22-2d.txt --delta -1)
 expect("list parameters" 0 "local_passes" solve ${INSTANCES}/paper22-2d.txt --list-params)
+# The external solver: survplan's own chain command as the program; its path timed and verified by the harness.
+expect("external solver" 0 "external on .*: TTE [0-9.]+ s, length 276.963 m.*feasible" solve
+       ${INSTANCES}/paper22-2d.txt --solver external --command "${SURVPLAN} chain {instance} --out {out}"
+       --out ${WORK}/external.json)
+expect("verify the external solver's output" 0 "feasible \\(0 violations\\)" verify ${INSTANCES}/paper22-2d.txt
+       ${WORK}/external.json)
+expect("external solver without a command" 2 "the external solver needs a command" solve
+       ${INSTANCES}/paper22-2d.txt --solver external)
+expect("a command for a built-in solver" 2 "a command is for the external solver only" solve
+       ${INSTANCES}/paper22-2d.txt --solver aa --command "true")
+expect("external program fails" 1 "exited with status 1" solve ${INSTANCES}/paper22-2d.txt --solver external
+       --command "false")
+expect("external program writes nothing" 1 "wrote no solution file" solve ${INSTANCES}/paper22-2d.txt
+       --solver external --command "true")
+expect("external program is killed at the limit" 1 "ran past its time limit .* and was killed" solve
+       ${INSTANCES}/paper22-2d.txt --solver external --command "sleep 20" --time-limit 1)
 
 # sweep, merge, summary: bad input is exit 2 naming the file and field; a regression is exit 1.
 expect("sweep: missing experiment" 2 "nothing.json: cannot open the experiment file" sweep ${WORK}/nothing.json

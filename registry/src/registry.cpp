@@ -6,6 +6,7 @@
 #include "survplan/baselines/memetic.hpp"
 #include "survplan/baselines/som_dubins.hpp"
 #include "survplan/core/error.hpp"
+#include "survplan/solvers/external.hpp"
 #include "survplan/solvers/som_bezier.hpp"
 
 namespace survplan {
@@ -27,9 +28,17 @@ std::string solver_list() {
   return names;
 }
 
-std::unique_ptr<Solver> require_solver(const std::string& name, const std::string& what) {
+std::unique_ptr<Solver> require_solver(const std::string& name, const std::string& what,
+                                       const ExternalCommand& command) {
+  if (name == "external") {
+    if (command.empty()) throw InputError(fmt::format("{}: the external solver needs a command", what));
+    return std::make_unique<ExternalSolver>(command);
+  }
   auto solver = make_solver(name);
-  if (!solver) throw InputError(fmt::format("{}: unknown solver '{}' (known: {})", what, name, solver_list()));
+  if (!solver)
+    throw InputError(fmt::format("{}: unknown solver '{}' (known: {}, external)", what, name, solver_list()));
+  if (!command.empty())
+    throw InputError(fmt::format("{}: a command is for the external solver only, not for '{}'", what, name));
   return solver;
 }
 

@@ -208,7 +208,7 @@ SolverResult Solver::solve(const Problem& problem, const SolverOptions& options)
     s.length_m = s.path.length();
     ++stats.tte_evaluations;
   }
-  stats.cpu_s = thread_cpu_seconds() - cpu_start;
+  stats.cpu_s = thread_cpu_seconds() - cpu_start + plan.child_cpu_s;
   s.cpu_time_s = stats.cpu_s;
   if (!s.path.empty() && !(std::isfinite(s.tte_s) && std::isfinite(s.length_m))) {
     stats.message = fmt::format("the tour's TTE ({} s) or length ({} m) is not finite", s.tte_s, s.length_m);

@@ -128,7 +128,7 @@ std::string describe(const std::map<std::string, std::string>& point) {
   return out;
 }
 
-void read_solvers(const Reader& r, const json& list, Experiment& e) {
+void read_solvers(const Reader& r, const json& list, Experiment& e, const std::string& folder) {
   if (!list.is_array() || list.empty()) r.fail("solvers", "expected a non-empty list");
   std::vector<bool> axis_used(e.axes.size(), false);
   for (std::size_t i = 0; i < list.size(); ++i) {
@@ -140,7 +140,7 @@ void read_solvers(const Reader& r, const json& list, Experiment& e) {
     if (item.is_string()) {
       s.solver = r.string(item, field);
     } else if (item.is_object()) {
-      r.only_keys(item, field, {"solver", "config", "params", "time_limit_s", "keep_solutions", "trials"});
+      r.only_keys(item, field, {"solver", "config", "params", "time_limit_s", "keep_solutions", "trials", "command"});
       s.solver = r.string(r.field(item, "solver", field), field + ".solver");
       if (item.contains("config")) config = r.string(item["config"], field + ".config");
       if (config.find_first_of(",\"\n\t /") != std::string::npos)
@@ -156,11 +156,27 @@ void read_solvers(const Reader& r, const json& list, Experiment& e) {
       }
       if (item.contains("trials")) s.trials = r.positive_integer(item["trials"], field + ".trials");
       if (item.contains("keep_solutions")) s.keep_solutions = r.boolean(item["keep_solutions"], field + ".keep_solutions");
+      if (item.contains("command")) {
+        const json& c = item["command"];
+        if (!c.is_array() || c.empty()) r.fail(field + ".command", "expected a non-empty list of strings");
+        for (std::size_t k = 0; k < c.size(); ++k)
+          s.command.argv.push_back(r.string(c[k], fmt::format("{}.command[{}]", field, k)));
+        s.command.folder = std::filesystem::absolute(folder).lexically_normal().string();
+      }
     } else {
       r.fail(field, "expected a solver name or an object with 'solver'");
     }
-    const std::unique_ptr<Solver> solver = make_solver(s.solver);
-    if (!solver) r.fail(field + ".solver", fmt::format("unknown solver '{}' (known: {})", s.solver, solver_list()));
+    const bool external = s.solver == "external";
+    if (!external && !make_solver(s.solver))
+      r.fail(field + ".solver", fmt::format("unknown solver '{}' (known: {}, external)", s.solver, solver_list()));
+    if (external && s.command.empty()) r.fail(field + ".command", "the external solver needs [program, arguments...]");
+    if (!external && !s.command.empty()) r.fail(field + ".command", "only the external solver takes a command");
+    std::unique_ptr<Solver> solver;
+    try {
+      solver = require_solver(s.solver, field + ".solver", s.command);
+    } catch (const InputError& err) {
+      r.fail(field + ".command", err.what());
+    }
     const auto specs = solver->parameters();
     for (std::size_t a = 0; a < e.axes.size(); ++a) {
       const std::string& name = e.axes[a].parameter;
@@ -252,7 +268,7 @@ Experiment parse_experiment(const std::string& json_text, const std::string& sou
     e.axes.push_back(std::move(axis));
   }
   read_instances(r, r.field(j, "instances", ""), folder, trials, e);
-  read_solvers(r, r.field(j, "solvers", ""), e);
+  read_solvers(r, r.field(j, "solvers", ""), e, folder);
   return e;
 }
 
@@ -267,7 +283,7 @@ std::vector<Trial> expand_trials(const Experiment& e) {
   for (const auto& inst : e.instances)
     for (double delta : e.delta)
       for (const auto& s : e.solvers) {
-        const auto solver = require_solver(s.solver, s.config);
+        const auto solver = require_solver(s.solver, s.config, s.command);
         for (const auto& point : grid_points(e, s)) {
           Trial base;
           base.instance = &inst;

@@ -75,7 +75,7 @@ TrialRecord run_trial(const Experiment& e, const Trial& t, const std::string& re
     options.seed = t.seed;
     options.time_limit_s = t.solver->time_limit_s;
     options.params = t.params;
-    const SolverResult r = require_solver(t.solver->solver, t.config)->solve(problem, options);
+    const SolverResult r = require_solver(t.solver->solver, t.config, t.solver->command)->solve(problem, options);
     // The solve flow verified the returned solution once; its verdict is the row's.
     row.status = r.stats.feasible ? "ok" : "infeasible";
     row.feasible = r.stats.feasible;

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "survplan/solvers/external.hpp"
 #include "survplan/solvers/solver.hpp"
 
 namespace survplan {
@@ -16,6 +17,9 @@ std::vector<std::string> solver_names();
 /// The names joined by ", " (for help texts and messages).
 std::string solver_list();
 /// The solver called `name`; throws InputError naming `what` (a flag or field) and the known names otherwise.
-std::unique_ptr<Solver> require_solver(const std::string& name, const std::string& what);
+/// "external" is a program run by the harness (solvers/external.hpp): it needs `command`, which no other solver
+/// takes.
+std::unique_ptr<Solver> require_solver(const std::string& name, const std::string& what,
+                                       const ExternalCommand& command = {});
 
 }  // namespace survplan

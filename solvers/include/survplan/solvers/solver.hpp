@@ -93,6 +93,7 @@ struct Plan {
   int iterations = 0;         ///< epochs, passes or generations made
   bool timed_out = false;     ///< the deadline cut the search short
   std::string message;        ///< with an empty path: why
+  double child_cpu_s = 0.0;   ///< CPU time of the processes the method ran (an external program), added to cpu_s
 };
 
 /// What solve() hands the method's plan(): the problem, its parameters, the seed, the deadline every long loop

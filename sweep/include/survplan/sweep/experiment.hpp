@@ -8,6 +8,7 @@
 
 #include "survplan/core/instance.hpp"
 #include "survplan/core/limits.hpp"
+#include "survplan/solvers/external.hpp"
 
 namespace survplan::sweep {
 
@@ -27,6 +28,7 @@ struct ExperimentSolver {
   std::vector<std::string> axes;  ///< the grid axes (parameter names) that apply to it, in grid order
   bool keep_solutions = false;
   std::optional<int> trials;  ///< overrides the instances' trials (e.g. fewer runs of a long time limit)
+  ExternalCommand command;    ///< the external solver's program, run in the experiment file's folder
 };
 
 /// A grid axis other than delta: a solver parameter and its values (as text), applied to every solver that has

@@ -1,0 +1,234 @@
+#include "survplan/solvers/external.hpp"
+
+#include <fcntl.h>
+#include <sys/prctl.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cerrno>
+#include <csignal>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include "survplan/core/error.hpp"
+#include "survplan/core/files.hpp"
+#include "survplan/core/numbers.hpp"
+
+namespace survplan {
+namespace fs = std::filesystem;
+namespace {
+
+// A fresh folder for one run of the program, removed with everything in it.
+struct TemporaryFolder {
+  fs::path path;
+  TemporaryFolder() {
+    std::string pattern = (fs::temp_directory_path() / "survplan-external-XXXXXX").string();
+    if (::mkdtemp(pattern.data()) == nullptr)
+      throw std::runtime_error(fmt::format("external solver: cannot create a temporary folder: {}", std::strerror(errno)));
+    path = pattern;
+  }
+  ~TemporaryFolder() {
+    std::error_code ignored;
+    fs::remove_all(path, ignored);
+  }
+  TemporaryFolder(const TemporaryFolder&) = delete;
+  TemporaryFolder& operator=(const TemporaryFolder&) = delete;
+};
+
+// Each "{name}" of `text` replaced by its value; throws InputError for an unknown name (with `values` empty, only
+// checks the names).
+std::string substitute(const std::string& text, const std::map<std::string, std::string>& values) {
+  std::string out;
+  std::size_t i = 0;
+  while (i < text.size()) {
+    const auto open = text.find('{', i);
+    if (open == std::string::npos) break;
+    const auto close = text.find('}', open);
+    if (close == std::string::npos) break;
+    const std::string key = text.substr(open + 1, close - open - 1);
+    const bool known = std::find(std::begin(kExternalPlaceholders), std::end(kExternalPlaceholders), key) !=
+                       std::end(kExternalPlaceholders);
+    if (!known)
+      throw InputError(fmt::format("external solver: unknown placeholder '{{{}}}' in '{}' (known: {{instance}}, "
+                                   "{{delta}}, {{limits}}, {{seed}}, {{time_limit}}, {{out}}, {{request}})",
+                                   key, text));
+    out += text.substr(i, open - i);
+    const auto it = values.find(key);
+    out += it != values.end() ? it->second : text.substr(open, close - open + 1);
+    i = close + 1;
+  }
+  return out + text.substr(std::min(i, text.size()));
+}
+
+std::string last_line(const fs::path& log) {
+  std::ifstream in(log);
+  std::string line, last;
+  while (std::getline(in, line))
+    if (line.find_first_not_of(" \t\r") != std::string::npos) last = line;
+  if (last.size() > 300) last = last.substr(0, 300) + "...";
+  return last;
+}
+
+double seconds(const timeval& t) { return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec); }
+
+}  // namespace
+
+ExternalSolver::ExternalSolver(ExternalCommand command) : command_(std::move(command)) {
+  if (command_.argv.empty() || command_.argv.front().empty())
+    throw InputError("external solver: the command is empty (give the program and its arguments)");
+  for (const auto& argument : command_.argv) (void)substitute(argument, {});
+}
+
+std::vector<std::string> split_command(const std::string& text) {
+  std::istringstream in(text);
+  std::vector<std::string> out;
+  std::string word;
+  while (in >> word) out.push_back(word);
+  return out;
+}
+
+Plan ExternalSolver::plan(const PlanContext& context) const {
+  const Problem& problem = context.problem;
+  TemporaryFolder folder;
+  const fs::path instance_file = folder.path / "instance.txt", out_file = folder.path / "solution.json",
+                 request_file = folder.path / "request.json", log_file = folder.path / "output.log";
+
+  // The program sees every radius explicitly, so it needs no rule for which radius applies where.
+  Instance instance = problem.instance;
+  for (std::size_t i = 0; i < instance.size(); ++i) instance.locations[i].radius = problem.radius(i);
+  write_instance(instance, instance_file.string(), "written by survplan for an external solver");
+
+  const VehicleLimits& l = problem.limits;
+  const std::string limits = fmt::format("{},{},{},{}", format_number(l.v_horiz), format_number(l.a_horiz),
+                                         format_number(l.v_vert), format_number(l.a_vert));
+  const bool limited = context.deadline.limited();
+  const double budget = context.deadline.remaining_s();
+  const std::map<std::string, std::string> values{
+      {"instance", instance_file.string()}, {"delta", format_number(problem.delta)},
+      {"limits", limits},                   {"seed", std::to_string(context.seed)},
+      {"time_limit", limited ? format_number(budget) : "none"},
+      {"out", out_file.string()},           {"request", request_file.string()}};
+  nlohmann::ordered_json request;
+  request["instance"] = instance_file.string();
+  request["delta"] = problem.delta;
+  request["limits"] = {{"v_horiz", l.v_horiz}, {"a_horiz", l.a_horiz}, {"v_vert", l.v_vert}, {"a_vert", l.a_vert}};
+  request["seed"] = context.seed;
+  request["time_limit_s"] = limited ? nlohmann::ordered_json(budget) : nlohmann::ordered_json(nullptr);
+  request["out"] = out_file.string();
+  write_file_atomically(request_file.string(), request.dump(2) + "\n");
+
+  std::vector<std::string> arguments;
+  for (const auto& a : command_.argv) arguments.push_back(substitute(a, values));
+  std::vector<char*> argv;
+  for (auto& a : arguments) argv.push_back(a.data());
+  argv.push_back(nullptr);
+
+  // Everything the child needs is ready before fork: it only redirects, and execs.
+  const int in_fd = ::open(request_file.c_str(), O_RDONLY | O_CLOEXEC);
+  const int log_fd = ::open(log_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (in_fd < 0 || log_fd < 0) {
+    if (in_fd >= 0) ::close(in_fd);
+    if (log_fd >= 0) ::close(log_fd);
+    throw std::runtime_error(fmt::format("external solver: cannot open its files in {}", folder.path.string()));
+  }
+  const std::string folder_to_run_in = command_.folder;
+  const pid_t parent = ::getpid();
+  const pid_t pid = ::fork();
+  if (pid < 0) {
+    ::close(in_fd);
+    ::close(log_fd);
+    throw std::runtime_error(fmt::format("external solver: fork: {}", std::strerror(errno)));
+  }
+  if (pid == 0) {
+    // Its own process group (killed as a whole at the deadline), and it dies with the harness.
+    ::setpgid(0, 0);
+    ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+    if (::getppid() != parent) ::_exit(127);
+    if (!folder_to_run_in.empty() && ::chdir(folder_to_run_in.c_str()) != 0) {
+      const char* what = "survplan: cannot enter the external program's folder\n";
+      (void)!::write(log_fd, what, std::strlen(what));
+      ::_exit(127);
+    }
+    ::dup2(in_fd, 0);
+    ::dup2(log_fd, 1);
+    ::dup2(log_fd, 2);
+    ::execvp(argv[0], argv.data());
+    const char* what = "survplan: cannot run the external program: ";
+    (void)!::write(2, what, std::strlen(what));
+    (void)!::write(2, std::strerror(errno), std::strlen(std::strerror(errno)));
+    (void)!::write(2, "\n", 1);
+    ::_exit(127);
+  }
+  ::setpgid(pid, pid);  // also here, so that a kill right after fork reaches the group
+  ::close(in_fd);
+  ::close(log_fd);
+
+  Plan plan;
+  int status = 0;
+  rusage usage{};
+  bool killed = false;
+  auto pause = std::chrono::microseconds(500);
+  for (;;) {
+    const pid_t done = ::wait4(pid, &status, WNOHANG, &usage);
+    if (done == pid) break;
+    if (done < 0 && errno != EINTR) throw std::runtime_error(fmt::format("external solver: wait: {}", std::strerror(errno)));
+    if (context.deadline.expired()) {
+      ::kill(-pid, SIGKILL);
+      while (::wait4(pid, &status, 0, &usage) < 0 && errno == EINTR) {
+      }
+      killed = true;
+      break;
+    }
+    std::this_thread::sleep_for(std::min(pause, std::chrono::microseconds(static_cast<long>(
+                                                    std::min(1e6 * context.deadline.remaining_s() + 100.0, 2e4)))));
+    pause = std::min(pause * 2, std::chrono::microseconds(20'000));
+  }
+  ::kill(-pid, SIGKILL);  // whatever the program left running in its group
+  plan.child_cpu_s = seconds(usage.ru_utime) + seconds(usage.ru_stime);
+  const std::string program = fs::path(command_.argv.front()).filename().string();
+  if (killed) {
+    plan.timed_out = true;
+    plan.message = fmt::format("the external program {} ran past its time limit of {:.3g} s and was killed", program,
+                               budget);
+    return plan;
+  }
+  if (WIFSIGNALED(status)) {
+    plan.message = fmt::format("the external program {} was killed by signal {} ({})", program, WTERMSIG(status),
+                               strsignal(WTERMSIG(status)));
+    return plan;
+  }
+  if (WEXITSTATUS(status) != 0) {
+    const std::string why = last_line(log_file);
+    plan.message = fmt::format("the external program {} exited with status {}{}{}", program, WEXITSTATUS(status),
+                               why.empty() ? "" : ": ", why);
+    return plan;
+  }
+  if (!fs::exists(out_file)) {
+    plan.message = fmt::format("the external program {} exited with status 0 but wrote no solution file ({{out}})",
+                               program);
+    return plan;
+  }
+  try {
+    Solution s = read_solution(out_file.string());
+    if (s.path.empty()) {
+      plan.message = fmt::format("the external program {} wrote a solution with an empty path", program);
+      return plan;
+    }
+    plan.sequence = std::move(s.sequence);
+    plan.waypoints = std::move(s.waypoints);
+    plan.path = std::move(s.path);
+  } catch (const InputError& e) {
+    plan.message = fmt::format("the external program {} wrote a solution that cannot be read: {}", program, e.what());
+  }
+  return plan;
+}
+
+}  // namespace survplan
