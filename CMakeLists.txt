@@ -6,6 +6,12 @@ option(SURVPLAN_BUILD_BENCHMARKS "Build the Google Benchmark microbenchmarks" ON
 option(SURVPLAN_WERROR "Treat compiler warnings as errors" OFF)
 option(SURVPLAN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SURVPLAN_FUZZ "Build the libFuzzer targets (clang; scripts/fuzz.sh)" OFF)
+option(SURVPLAN_PYTHON "Build the Python module (pybind11; docs/python.md)" ON)
+if(SURVPLAN_PYTHON)
+  # The libraries go into a shared module too; without interposition, -fPIC code inlines as -fPIE code does.
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  add_compile_options(-fno-semantic-interposition)
+endif()
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -22,6 +28,9 @@ add_subdirectory(baselines)
 add_subdirectory(registry)
 add_subdirectory(sweep)
 add_subdirectory(app)
+if(SURVPLAN_PYTHON)
+  add_subdirectory(python)
+endif()
 
 if(SURVPLAN_BUILD_TESTS)
   enable_testing()

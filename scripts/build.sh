@@ -6,7 +6,7 @@ config=${1:-release}
 jobs=$(nproc 2>/dev/null || echo 2)
 case "$config" in
   release) flags=(-DCMAKE_BUILD_TYPE=Release -DSURVPLAN_WERROR=ON) ;;
-  sanitize) flags=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DSURVPLAN_SANITIZE=ON -DSURVPLAN_BUILD_BENCHMARKS=OFF) ;;
+  sanitize) flags=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DSURVPLAN_SANITIZE=ON -DSURVPLAN_BUILD_BENCHMARKS=OFF -DSURVPLAN_PYTHON=OFF) ;;
   *) echo "build: unknown configuration '$config' (release or sanitize)" >&2; exit 2 ;;
 esac
 cmake -S . -B "build/$config" "${flags[@]}" >/dev/null

@@ -11,7 +11,7 @@ runs=${2:--1}
 jobs=$(nproc 2>/dev/null || echo 2)
 flags="-fsanitize=address,undefined -fno-sanitize-recover=all -fsanitize=fuzzer-no-link -fno-omit-frame-pointer -g -O1"
 CC=clang-14 CXX=clang++-14 cmake -S . -B build/fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSURVPLAN_FUZZ=ON \
-  -DSURVPLAN_BUILD_TESTS=OFF -DSURVPLAN_BUILD_BENCHMARKS=OFF -DCMAKE_CXX_FLAGS="$flags" \
+  -DSURVPLAN_BUILD_TESTS=OFF -DSURVPLAN_BUILD_BENCHMARKS=OFF -DSURVPLAN_PYTHON=OFF -DCMAKE_CXX_FLAGS="$flags" \
   -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" > /dev/null
 cmake --build build/fuzz -j "$jobs" --target fuzz_instance fuzz_solution fuzz_experiment fuzz_results
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1

@@ -43,3 +43,15 @@ add_test(NAME no_loss COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/no_loss_test.sh $<TARG
   ${CMAKE_CURRENT_BINARY_DIR}/no-loss)
 add_test(NAME corpus_commands COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/corpus_commands_test.sh $<TARGET_FILE:survplan>
   ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus ${CMAKE_CURRENT_BINARY_DIR}/corpus-commands)
+
+# The Python module (tests/python, Debian's python3-pytest) and what docs/python.md's first example runs.
+if(SURVPLAN_PYTHON)
+  set(python_env "PYTHONPATH=${PROJECT_BINARY_DIR}/python" "SURVPLAN_CLI=$<TARGET_FILE:survplan>"
+    "SURVPLAN_SOURCE=${PROJECT_SOURCE_DIR}")
+  add_test(NAME python COMMAND ${SURVPLAN_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider
+    ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  add_test(NAME python_import COMMAND ${SURVPLAN_PYTHON_EXECUTABLE} -c
+    "import survplan; print(survplan.solve('${PROJECT_SOURCE_DIR}/instances/paper22-2d.txt', delta=2.5).tte_s)")
+  set_tests_properties(python python_import PROPERTIES ENVIRONMENT "${python_env}")
+  set_tests_properties(python_import PROPERTIES PASS_REGULAR_EXPRESSION "^6[0-9]\\.[0-9]+")
+endif()

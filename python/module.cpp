@@ -1,0 +1,382 @@
+// The Python module `survplan` (pybind11): instances, limits, paths, the solver registry with typed parameters,
+// solve, evaluate, verify and solution files, the same library the command line runs. Input errors raise
+// survplan.InputError, a ValueError, with the command line's message; C++ runs without the GIL. docs/python.md.
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "survplan/baselines/etsp.hpp"
+#include "survplan/core/error.hpp"
+#include "survplan/core/input_limits.hpp"
+#include "survplan/core/instance.hpp"
+#include "survplan/core/numbers.hpp"
+#include "survplan/core/smooth_chain.hpp"
+#include "survplan/core/solution.hpp"
+#include "survplan/core/velocity_profile.hpp"
+#include "survplan/core/verification.hpp"
+#include "survplan/registry/registry.hpp"
+
+namespace py = pybind11;
+using namespace survplan;
+
+namespace {
+
+using Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
+
+Vec3 to_vec3(const std::vector<double>& v, const std::string& what) {
+  if (v.size() != 2 && v.size() != 3) throw InputError(fmt::format("{}: expected 2 or 3 coordinates, got {}", what, v.size()));
+  const Vec3 p(v[0], v[1], v.size() == 3 ? v[2] : 0.0);
+  if (!p.allFinite()) throw InputError(fmt::format("{}: coordinates must be finite", what));
+  return p;
+}
+
+// An n x 2 or n x 3 array as points (z = 0 for two columns).
+std::vector<Vec3> to_points(const Array& a, const std::string& what) {
+  if (a.ndim() != 2 || (a.shape(1) != 2 && a.shape(1) != 3))
+    throw InputError(fmt::format("{}: expected an array of shape (n, 2) or (n, 3)", what));
+  std::vector<Vec3> out;
+  const auto r = a.unchecked<2>();
+  for (py::ssize_t i = 0; i < a.shape(0); ++i) {
+    const Vec3 p(r(i, 0), r(i, 1), a.shape(1) == 3 ? r(i, 2) : 0.0);
+    if (!p.allFinite()) throw InputError(fmt::format("{}: row {} is not finite", what, i));
+    out.push_back(p);
+  }
+  return out;
+}
+
+py::array_t<double> to_array(const std::vector<Vec3>& points) {
+  py::array_t<double> a({static_cast<py::ssize_t>(points.size()), py::ssize_t{3}});
+  auto w = a.mutable_unchecked<2>();
+  for (std::size_t i = 0; i < points.size(); ++i)
+    for (int k = 0; k < 3; ++k) w(static_cast<py::ssize_t>(i), k) = points[i][k];
+  return a;
+}
+
+// A parameter value from Python as the text the typed parameters read.
+std::string parameter_text(const py::handle& v, const std::string& key) {
+  if (py::isinstance<py::bool_>(v)) return v.cast<bool>() ? "true" : "false";
+  if (py::isinstance<py::int_>(v)) return py::str(v).cast<std::string>();
+  if (py::isinstance<py::float_>(v)) return format_number(v.cast<double>());
+  if (py::isinstance<py::str>(v)) return v.cast<std::string>();
+  throw InputError(fmt::format("params['{}']: expected a number, a boolean or a string", key));
+}
+
+// A solution with, when it came from solve(), the solver's statistics.
+struct PySolution {
+  Solution solution;
+  std::optional<SolverStats> stats;
+};
+
+struct Evaluation {
+  double tte_s = 0.0, length_m = 0.0;
+  py::array_t<double> t, position, velocity, acceleration;
+};
+
+Instance instance_from(const py::object& o) {
+  if (py::isinstance<Instance>(o)) return o.cast<Instance>();
+  if (py::isinstance<py::str>(o)) {
+    const std::string path = o.cast<std::string>();
+    py::gil_scoped_release release;
+    return read_instance(path);
+  }
+  throw InputError("instance: expected a survplan.Instance or the path of an instance file");
+}
+
+std::string limits_repr(const VehicleLimits& l) {
+  return fmt::format("Limits(v_horiz={}, a_horiz={}, v_vert={}, a_vert={})", format_number(l.v_horiz),
+                     format_number(l.a_horiz), format_number(l.v_vert), format_number(l.a_vert));
+}
+
+const char* type_name(ParameterSpec::Type t) {
+  switch (t) {
+    case ParameterSpec::Type::Integer: return "integer";
+    case ParameterSpec::Type::Real: return "real";
+    case ParameterSpec::Type::Boolean: return "boolean";
+    case ParameterSpec::Type::Choice: return "choice";
+  }
+  return "?";
+}
+
+// The common profile of the solution's path, as `survplan evaluate` computes it; throws InputError for a bad sample
+// count, an empty path, or a TTE or length that is not finite.
+Trajectory profile(const Solution& s, int samples) {
+  if (samples < 2 || samples > 1'000'000) throw InputError("samples: expected an integer in [2, 1000000]");
+  if (s.path.empty()) throw InputError("the solution's path is empty");
+  Trajectory trajectory = VelocityProfiler(s.limits, {samples}).trajectory(s.path);
+  const double tte = trajectory.duration(), length = s.path.length();
+  if (!std::isfinite(tte) || !std::isfinite(length))
+    throw InputError(fmt::format("the path's TTE ({} s) or length ({} m) is not finite", tte, length));
+  return trajectory;
+}
+
+}  // namespace
+
+PYBIND11_MODULE(survplan, m) {
+  m.doc() = "Surveillance planning for multi-rotor UAVs: instances, solvers, the common travel time estimate and the "
+            "verifier of the survplan C++ library.";
+  py::register_exception<InputError>(m, "InputError", PyExc_ValueError);
+
+  py::class_<VehicleLimits>(m, "Limits", "Horizontal and vertical speed [m/s] and acceleration [m/s^2] limits.")
+      .def(py::init([](double vh, double ah, double vv, double av) {
+             VehicleLimits l{vh, ah, vv, av};
+             l.validate();
+             return l;
+           }),
+           py::arg("v_horiz") = 5.0, py::arg("a_horiz") = 2.0, py::arg("v_vert") = 1.0, py::arg("a_vert") = 1.0)
+      .def_static("parse", &VehicleLimits::parse, py::arg("text"), "From 'vh,ah,vv,av'.")
+      .def_readonly("v_horiz", &VehicleLimits::v_horiz)
+      .def_readonly("a_horiz", &VehicleLimits::a_horiz)
+      .def_readonly("v_vert", &VehicleLimits::v_vert)
+      .def_readonly("a_vert", &VehicleLimits::a_vert)
+      .def("__repr__", &limits_repr);
+
+  py::class_<Instance>(m, "Instance", "The depot (row 0) and the locations to see.")
+      .def(py::init([](const Array& positions, std::optional<std::vector<std::optional<double>>> radii,
+                       std::string name) {
+             Instance inst;
+             inst.name = std::move(name);
+             for (const Vec3& p : to_points(positions, "positions")) inst.locations.push_back({p, std::nullopt});
+             if (radii) {
+               if (radii->size() != inst.size())
+                 throw InputError(fmt::format("radii: {} values for {} locations", radii->size(), inst.size()));
+               for (std::size_t i = 0; i < inst.size(); ++i) inst.locations[i].radius = (*radii)[i];
+             }
+             check_instance(inst, inst.name.empty() ? "instance" : inst.name);
+             return inst;
+           }),
+           py::arg("positions"), py::arg("radii") = py::none(), py::arg("name") = "",
+           "positions: (n, 2) or (n, 3), the depot first; radii: a radius or None (the global delta) per row.")
+      .def_readonly("name", &Instance::name)
+      .def_property_readonly("positions", [](const Instance& i) {
+        std::vector<Vec3> p;
+        for (const auto& l : i.locations) p.push_back(l.position);
+        return to_array(p);
+      })
+      .def_property_readonly("radii", [](const Instance& i) {
+        std::vector<std::optional<double>> r;
+        for (const auto& l : i.locations) r.push_back(l.radius);
+        return r;
+      })
+      .def_property_readonly("depot", [](const Instance& i) { return to_array({i.depot()}).attr("reshape")(3); })
+      .def_property_readonly("planar", &Instance::planar)
+      .def("__len__", &Instance::size)
+      .def("write", &write_instance, py::arg("path"), py::arg("comment") = "", "Writes the text format.")
+      .def("__repr__", [](const Instance& i) {
+        return fmt::format("Instance('{}', {} locations, {})", i.name, i.size(), i.planar() ? "2D" : "3D");
+      });
+  m.def("read_instance", &read_instance, py::arg("path"), py::call_guard<py::gil_scoped_release>(),
+        "Reads the text format, TSPLIB (EUC_2D, EUC_3D) or a CETSP benchmark file.");
+
+  py::class_<Path>(m, "Path", "The segments the vehicle flies: cubic Bezier curves, lines and helical arcs.")
+      .def(py::init<>())
+      .def("add_bezier", [](Path& p, const std::vector<double>& a, const std::vector<double>& b,
+                            const std::vector<double>& c, const std::vector<double>& d) {
+             p.segments.emplace_back(CubicBezier({to_vec3(a, "p0"), to_vec3(b, "p1"), to_vec3(c, "p2"), to_vec3(d, "p3")}));
+             if (p.size() > kMaxSegments) throw InputError(fmt::format("more than {} segments", kMaxSegments));
+           }, py::arg("p0"), py::arg("p1"), py::arg("p2"), py::arg("p3"), "Appends a cubic Bezier curve.")
+      .def("add_line", [](Path& p, const std::vector<double>& a, const std::vector<double>& b) {
+             p.segments.emplace_back(LineSegment{to_vec3(a, "from"), to_vec3(b, "to")});
+             if (p.size() > kMaxSegments) throw InputError(fmt::format("more than {} segments", kMaxSegments));
+           }, py::arg("start"), py::arg("end"), "Appends a straight line.")
+      .def("__len__", &Path::size)
+      .def_property_readonly("length", &Path::length)
+      .def("points", [](const Path& p, int per_segment) {
+             if (per_segment < 1) throw InputError("per_segment: expected at least 1");
+             std::vector<Vec3> out;
+             for (const auto& s : p.segments)
+               for (int k = 0; k <= per_segment; ++k) out.push_back(position(s, static_cast<double>(k) / per_segment));
+             return to_array(out);
+           }, py::arg("per_segment") = 12, "Points along each segment at evenly spaced parameters, (k, 3).")
+      .def("__repr__", [](const Path& p) {
+        return fmt::format("Path({} segments, {:.3f} m)", p.size(), p.empty() ? 0.0 : p.length());
+      });
+  m.def("catmull_rom_tour", [](const Array& points, double scale) { return catmull_rom_tour(to_points(points, "points"), scale); },
+        py::arg("points"), py::arg("scale") = 1.0,
+        "A closed G1 chain of cubic Bezier curves through the points in their order (Catmull-Rom tangents).");
+  m.def("etsp_order", [](const Array& points, std::optional<double> time_limit) {
+          const auto p = to_points(points, "points");
+          if (p.size() < 2) throw InputError("points: at least 2 are needed");
+          if (time_limit && !(*time_limit > 0.0)) throw InputError("time_limit: expected a positive number of seconds");
+          py::gil_scoped_release release;
+          return solve_tsp(euclidean_distances(p), time_limit ? Deadline::after(*time_limit) : Deadline{}).order;
+        }, py::arg("points"), py::arg("time_limit") = py::none(),
+        "The shortest closed tour through the points (exact up to 300, then a local search), starting at 0.");
+
+  py::class_<SolverStats>(m, "Stats", "What a solve measured.")
+      .def_readonly("epochs", &SolverStats::epochs)
+      .def_readonly("tte_evaluations", &SolverStats::tte_evaluations)
+      .def_readonly("wall_s", &SolverStats::wall_s)
+      .def_readonly("cpu_s", &SolverStats::cpu_s)
+      .def_readonly("feasible", &SolverStats::feasible)
+      .def_readonly("timed_out", &SolverStats::timed_out)
+      .def_readonly("message", &SolverStats::message)
+      .def("__repr__", [](const SolverStats& s) {
+        return fmt::format("Stats(feasible={}, epochs={}, cpu_s={:.3f}, wall_s={:.3f}{})", s.feasible ? "True" : "False",
+                           s.epochs, s.cpu_s, s.wall_s, s.message.empty() ? "" : ", message='" + s.message + "'");
+      });
+
+  py::class_<PySolution>(m, "Solution", "A tour: the path, the visiting order, and its evaluation.")
+      .def(py::init([](const Path& path, std::vector<std::size_t> sequence, std::optional<Array> waypoints,
+                       const VehicleLimits& limits, double delta, std::string solver, std::uint64_t seed) {
+             PySolution s;
+             s.solution.path = path;
+             s.solution.sequence = std::move(sequence);
+             if (waypoints) s.solution.waypoints = to_points(*waypoints, "waypoints");
+             s.solution.limits = limits;
+             s.solution.delta = delta;
+             s.solution.solver = std::move(solver);
+             s.solution.seed = seed;
+             return s;
+           }),
+           py::arg("path"), py::arg("sequence") = std::vector<std::size_t>{}, py::arg("waypoints") = py::none(),
+           py::arg("limits") = VehicleLimits{}, py::arg("delta") = 0.0, py::arg("solver") = "python",
+           py::arg("seed") = 0,
+           "A solution of your own; its tte_s and length_m are 0 until evaluate() (write() does not evaluate).")
+      .def_property_readonly("solver", [](const PySolution& s) { return s.solution.solver; })
+      .def_property_readonly("instance", [](const PySolution& s) { return s.solution.instance; })
+      .def_property_readonly("parameters", [](const PySolution& s) {
+        return py::module_::import("json").attr("loads")(s.solution.parameters_json);
+      })
+      .def_property_readonly("limits", [](const PySolution& s) { return s.solution.limits; })
+      .def_property_readonly("delta", [](const PySolution& s) { return s.solution.delta; })
+      .def_property_readonly("seed", [](const PySolution& s) { return s.solution.seed; })
+      .def_property_readonly("sequence", [](const PySolution& s) { return s.solution.sequence; })
+      .def_property_readonly("waypoints", [](const PySolution& s) { return to_array(s.solution.waypoints); })
+      .def_property_readonly("path", [](const PySolution& s) { return s.solution.path; })
+      .def_property_readonly("tte_s", [](const PySolution& s) { return s.solution.tte_s; })
+      .def_property_readonly("length_m", [](const PySolution& s) { return s.solution.length_m; })
+      .def_property_readonly("cpu_time_s", [](const PySolution& s) { return s.solution.cpu_time_s; })
+      .def_property_readonly("stats", [](const PySolution& s) { return s.stats; },
+                             "The solver's statistics when solve() made it, else None.")
+      .def_property_readonly("feasible", [](const PySolution& s) -> std::optional<bool> {
+        if (!s.stats) return std::nullopt;
+        return s.stats->feasible;
+      }, "Whether it passed the verifier in solve(); None for a solution that did not come from solve().")
+      .def("evaluated", [](const PySolution& s, int samples) {
+             PySolution out = s;
+             out.solution.tte_s = profile(s.solution, samples).duration();
+             out.solution.length_m = s.solution.path.length();
+             return out;
+           }, py::arg("samples") = 200, py::call_guard<py::gil_scoped_release>(),
+           "A copy with tte_s and length_m of the common profile, as `survplan evaluate` writes them.")
+      .def("write", [](const PySolution& s, const std::string& path) { write_solution(s.solution, path); },
+           py::arg("path"), py::call_guard<py::gil_scoped_release>(), "Writes the solution file (atomically).")
+      .def("__repr__", [](const PySolution& s) {
+        return fmt::format("Solution({}, {} locations, TTE {:.3f} s, length {:.3f} m{})", s.solution.solver,
+                           s.solution.sequence.size(), s.solution.tte_s, s.solution.length_m,
+                           !s.stats ? "" : s.stats->feasible ? ", feasible" : ", INFEASIBLE");
+      });
+  m.def("read_solution", [](const std::string& path) { return PySolution{read_solution(path), std::nullopt}; },
+        py::arg("path"), py::call_guard<py::gil_scoped_release>(), "Reads a solution file (survplan-solution/1).");
+  m.def("write_solution", [](const PySolution& s, const std::string& path) { write_solution(s.solution, path); },
+        py::arg("solution"), py::arg("path"), py::call_guard<py::gil_scoped_release>());
+
+  py::class_<ParameterSpec>(m, "Parameter", "A solver's typed parameter: its default and allowed range.")
+      .def_readonly("name", &ParameterSpec::name)
+      .def_property_readonly("type", [](const ParameterSpec& p) { return type_name(p.type); })
+      .def_readonly("default", &ParameterSpec::default_value)
+      .def_readonly("description", &ParameterSpec::description)
+      .def_readonly("choices", &ParameterSpec::choices)
+      .def_property_readonly("range", &ParameterSpec::range)
+      .def("__repr__", [](const ParameterSpec& p) {
+        return fmt::format("Parameter('{}', {}, default {}, {})", p.name, type_name(p.type), p.default_value, p.range());
+      });
+  m.def("solvers", &solver_names, "The built-in solvers' names (and 'external', which needs a command).");
+  m.def("parameters", [](const std::string& solver) { return require_solver(solver, "solver")->parameters(); },
+        py::arg("solver"));
+
+  m.def("solve",
+        [](const py::object& instance, const std::string& solver, double delta, std::uint64_t seed,
+           std::optional<py::dict> params, std::optional<double> time_limit, std::optional<VehicleLimits> limits,
+           std::optional<std::vector<std::string>> command) {
+          ExternalCommand external;
+          if (command) external.argv = *command;
+          const auto method = require_solver(solver, "solver", external);
+          SolverOptions options;
+          options.seed = seed;
+          options.time_limit_s = time_limit;
+          if (params)
+            for (const auto& [k, v] : *params) {
+              const std::string key = py::str(k).cast<std::string>();
+              options.params[key] = parameter_text(v, key);
+            }
+          Problem problem{instance_from(instance), delta, limits.value_or(VehicleLimits{})};
+          PySolution out;
+          {
+            py::gil_scoped_release release;
+            SolverResult r = method->solve(problem, options);
+            out.solution = std::move(r.solution);
+            out.stats = r.stats;
+          }
+          out.solution.instance =
+              py::isinstance<py::str>(instance) ? instance.cast<std::string>() : problem.instance.name;
+          return out;
+        },
+        py::arg("instance"), py::arg("solver") = "som-bezier", py::arg("delta") = 0.0, py::arg("seed") = 1,
+        py::arg("params") = py::none(), py::arg("time_limit") = py::none(), py::arg("limits") = py::none(),
+        py::arg("command") = py::none(),
+        "Plans a tour with the one solve flow of the command line (same result for the same arguments); "
+        "instance: a survplan.Instance or a file path; command: the external solver's program and arguments.");
+
+  py::class_<Evaluation>(m, "Evaluation", "The common profile's timing of a path, and its sampled trajectory.")
+      .def_readonly("tte_s", &Evaluation::tte_s)
+      .def_readonly("length_m", &Evaluation::length_m)
+      .def_readonly("t", &Evaluation::t)
+      .def_readonly("position", &Evaluation::position)
+      .def_readonly("velocity", &Evaluation::velocity)
+      .def_readonly("acceleration", &Evaluation::acceleration)
+      .def("__repr__", [](const Evaluation& e) {
+        return fmt::format("Evaluation(TTE {:.3f} s, length {:.3f} m, {} samples)", e.tte_s, e.length_m, e.t.size());
+      });
+  m.def("evaluate",
+        [](const PySolution& s, double dt, int samples) {
+          if (!(dt > 0.0)) throw InputError("dt: expected a positive number of seconds");
+          std::vector<TrajectoryState> states;
+          Evaluation e;
+          {
+            py::gil_scoped_release release;
+            const Trajectory trajectory = profile(s.solution, samples);
+            e.tte_s = trajectory.duration();
+            e.length_m = s.solution.path.length();
+            if (e.tte_s / dt > static_cast<double>(kMaxTrajectorySamples))
+              throw InputError(fmt::format("dt {} s: a {} s trajectory would take more than {} samples", dt, e.tte_s,
+                                           kMaxTrajectorySamples));
+            states = trajectory.sample(dt);
+          }
+          std::vector<double> t;
+          std::vector<Vec3> p, v, a;
+          for (const auto& st : states) {
+            t.push_back(st.t);
+            p.push_back(st.position);
+            v.push_back(st.velocity);
+            a.push_back(st.acceleration);
+          }
+          e.t = py::array_t<double>(static_cast<py::ssize_t>(t.size()), t.data());
+          e.position = to_array(p);
+          e.velocity = to_array(v);
+          e.acceleration = to_array(a);
+          return e;
+        },
+        py::arg("solution"), py::arg("dt") = 0.01, py::arg("samples") = 200,
+        "Times the solution's path with the common velocity profile (as `survplan evaluate`) and samples it every "
+        "dt seconds.");
+  m.def("verify",
+        [](const py::object& instance, const PySolution& s, std::optional<double> delta,
+           std::optional<VehicleLimits> limits, double dt) {
+          Problem problem{instance_from(instance), delta.value_or(s.solution.delta), limits.value_or(s.solution.limits)};
+          py::gil_scoped_release release;
+          problem.validate();
+          return verify(problem, s.solution, nullptr, dt).violations;
+        },
+        py::arg("instance"), py::arg("solution"), py::arg("delta") = py::none(), py::arg("limits") = py::none(),
+        py::arg("dt") = 0.01,
+        "The violations `survplan verify` reports (an empty list: feasible). Times the path itself: a file's own "
+        "tte_s must match it.");
+}
