@@ -16,3 +16,7 @@ $py plots/fig7_best.py "$results/fig6-delta.csv" "$out"
 $py plots/fig8_altitude.py "$results/fig8-altitude.csv" "$out"
 $py plots/fig9_best3d.py "$results/fig8-altitude.csv" "$out"
 $py plots/fig10_profiles.py "$results/fig8-altitude.csv" "$out"
+# Beyond the paper: the example Python planner, an external solver, next to SOM-Bezier (docs/python.md).
+if [ -f "$results/python-example.csv" ]; then
+  $py plots/fig6_delta.py "$results/python-example.csv" "$out" --name python-example
+fi

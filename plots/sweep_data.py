@@ -26,6 +26,7 @@ STYLE = {
     "som-dubins": ("tab:green", "^", "SOM (Dubins)"),
     "memetic-10s": ("tab:purple", "D", "Memetic (10 s)"),
     "memetic-100s": ("tab:brown", "P", "Memetic (100 s)"),
+    "catmull-rom-py": ("tab:orange", "*", "Catmull-Rom (Python, external)"),
 }
 
 
