@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "commands.hpp"
+#include "survplan/core/team.hpp"
 #include "survplan/core/error.hpp"
 #include "survplan/core/solution.hpp"
 #include "survplan/core/velocity_profile.hpp"
@@ -27,6 +28,17 @@ Action add_evaluate(CLI::App& app) {
     const std::string out = o->out.empty() ? o->solution : o->out;
     refuse_same_paths({{"SOLUTION", o->solution}}, {{"--trajectory", o->trajectory}});
     refuse_same_paths({}, {{"--out", out}, {"--trajectory", o->trajectory}});
+    if (solution_format(o->solution) == kTeamSolutionFormat) {
+      if (o->samples != 200) throw InputError("--samples: a team is evaluated with the common profile's 200");
+      TeamSolution t = read_team_solution(o->solution);
+      evaluate_team(t);
+      write_team_solution(t, out);
+      if (!o->trajectory.empty()) write_team_trajectory_csv(t, o->dt, o->trajectory);
+      fmt::print("{}: mission time {:.3f} s, total {:.3f} s, length {:.3f} m, {} vehicles{}\n", o->solution, t.tte_s,
+                 t.total_tte_s, t.length_m(), t.vehicles.size(),
+                 out != o->solution ? fmt::format(" (written to {})", out) : "");
+      return kOk;
+    }
     Solution s = read_solution(o->solution);
     VelocityProfiler profiler(s.limits, {o->samples});
     const Trajectory trajectory = profiler.trajectory(s.path);
@@ -50,7 +62,10 @@ Action add_export(CLI::App& app) {
     for (const auto& file : *files) {
       const sweep::KeptFiles kept = sweep::kept_files(file);
       refuse_same_paths({{"SOLUTION", file}}, {{"trajectory", kept.trajectory}, {"path", kept.path}});
-      sweep::write_kept_files(read_solution(file), kept);
+      if (solution_format(file) == kTeamSolutionFormat)
+        sweep::write_kept_files(read_team_solution(file), kept);
+      else
+        sweep::write_kept_files(read_solution(file), kept);
       fmt::print("{}: {} and {}\n", file, kept.trajectory, kept.path);
     }
     return kOk;

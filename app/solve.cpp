@@ -1,23 +1,84 @@
 #include <fmt/format.h>
 
+#include <algorithm>
+
 #include "commands.hpp"
 #include "survplan/core/error.hpp"
 #include "survplan/core/instance.hpp"
 #include "survplan/core/solution.hpp"
 #include "survplan/core/velocity_profile.hpp"
 #include "survplan/core/numbers.hpp"
+#include "survplan/core/team.hpp"
 #include "survplan/registry/registry.hpp"
+#include "survplan/team/team_solver.hpp"
 
 namespace survplan::app {
 
+namespace {
+
+struct SolveOptions {
+  std::string instance, solver = "som-bezier", out, trajectory, limits, seed = "1", rho, command;
+  std::string vehicles, depots, objective = "min-max", nesting = "auto";
+  double delta = 0.0, dt = 0.01;
+  std::optional<double> time_limit;
+  std::vector<std::string> params;
+  bool list_params = false;
+};
+
+std::vector<std::size_t> parse_rows(const std::string& text, const std::string& what) {
+  std::vector<std::size_t> rows;
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    const auto comma = text.find(',', start);
+    const std::string item = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    rows.push_back(static_cast<std::size_t>(parse_unsigned(item, what)));
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return rows;
+}
+
+int solve_team(const Solver& solver, const SolverOptions& options, const SolveOptions& o) {
+  if (!o.vehicles.empty() && !o.depots.empty())
+    throw InputError("--vehicles and --depots: give the team once (M vehicles at row 0, or one per depot row)");
+  Instance instance = read_instance(o.instance);
+  const VehicleLimits limits = o.limits.empty() ? VehicleLimits{} : VehicleLimits::parse(o.limits);
+  TeamProblem problem;
+  if (!o.vehicles.empty()) {
+    const auto m = parse_unsigned(o.vehicles, "--vehicles");
+    if (m < 1 || m > kMaxVehicles) throw InputError(fmt::format("--vehicles: expected 1 to {}", kMaxVehicles));
+    problem = TeamProblem::from_first_row(std::move(instance), o.delta, limits, static_cast<std::size_t>(m));
+  } else {
+    problem.instance = std::move(instance);
+    problem.delta = o.delta;
+    problem.limits = limits;
+    problem.depots = parse_rows(o.depots, "--depots");
+  }
+  problem.objective = parse_objective(o.objective, "--objective");
+  TeamResult r = survplan::solve_team(solver, problem, options, TeamOptions{parse_nesting(o.nesting, "--nesting")});
+  r.solution.instance = o.instance;
+  const bool any = std::any_of(r.solution.vehicles.begin(), r.solution.vehicles.end(),
+                               [](const Solution& v) { return !v.path.empty(); });
+  if (!o.out.empty() && any) write_team_solution(r.solution, o.out);
+  if (!o.trajectory.empty() && any) write_team_trajectory_csv(r.solution, o.dt, o.trajectory);
+  std::string each;
+  for (const auto& v : r.solution.vehicles) each += fmt::format("{}{:.3f}", each.empty() ? "" : ", ", v.tte_s);
+  fmt::print("{} team of {} on {} (delta {} m, seed {}, {}): mission time {:.3f} s (vehicles {} s), total {:.3f} s, "
+             "length {:.3f} m, {:.3f} s CPU, {:.3f} s wall, {}\n",
+             o.solver, problem.depots.size(), o.instance, o.delta, options.seed, objective_name(problem.objective),
+             r.solution.tte_s, each, r.solution.total_tte_s, r.solution.length_m(), r.stats.cpu_s, r.stats.wall_s,
+             r.stats.feasible ? "feasible" : "INFEASIBLE");
+  if (!r.stats.feasible) {
+    fmt::print("reason: {}\n", r.stats.message);
+    return kInfeasible;
+  }
+  return kOk;
+}
+
+}  // namespace
+
 Action add_solve(CLI::App& app) {
-  struct Options {
-    std::string instance, solver = "som-bezier", out, trajectory, limits, seed = "1", rho, command;
-    double delta = 0.0, dt = 0.01;
-    std::optional<double> time_limit;
-    std::vector<std::string> params;
-    bool list_params = false;
-  };
+  using Options = SolveOptions;
   auto o = std::make_shared<Options>();
   app.add_option("INSTANCE", o->instance, "Instance file")->required();
   app.add_option("--solver", o->solver, "Solver: " + solver_list() + ", or external (with --command)");
@@ -36,6 +97,13 @@ Action add_solve(CLI::App& app) {
   app.add_option("--rho", o->rho, "Short for --param rho=R: the turning radius of the Dubins solvers [m]");
   app.add_option("--param", o->params, "Solver parameter key=value (repeatable); --list-params shows them");
   app.add_flag("--list-params", o->list_params, "List the solver's parameters and exit");
+  app.add_option("--vehicles", o->vehicles, "A team of M vehicles, all starting at row 0 (docs/team.md)");
+  app.add_option("--depots", o->depots,
+                 "A team, one vehicle per listed row i,j,...: those rows are depots, not locations (docs/team.md)");
+  app.add_option("--objective", o->objective, "A team's objective: min-max (mission time, default) or min-sum");
+  app.add_option("--nesting", o->nesting,
+                 "A team: also plan with the first 1..M-1 vehicles and keep the best (always), never, or when two "
+                 "vehicles share a depot (auto, default)");
   return [o] {
     const auto solver = require_solver(o->solver, "--solver", ExternalCommand{split_command(o->command), ""});
     if (o->list_params) {
@@ -53,6 +121,7 @@ Action add_solve(CLI::App& app) {
     }
     solver->read_parameters(options.params);  // bad values are refused before the instance is read
     refuse_same_paths({{"INSTANCE", o->instance}}, {{"--out", o->out}, {"--trajectory", o->trajectory}});
+    if (!o->vehicles.empty() || !o->depots.empty()) return solve_team(*solver, options, *o);
     Problem problem{read_instance(o->instance), o->delta,
                     o->limits.empty() ? VehicleLimits{} : VehicleLimits::parse(o->limits)};
     SolverResult r = solver->solve(problem, options);

@@ -2,10 +2,25 @@
 
 #include "commands.hpp"
 #include "survplan/core/instance.hpp"
+#include "survplan/core/error.hpp"
 #include "survplan/core/solution.hpp"
+#include "survplan/core/team.hpp"
 #include "survplan/core/verification.hpp"
 
 namespace survplan::app {
+
+namespace {
+
+int print_report(const std::string& file, const VerificationReport& report) {
+  for (const auto& v : report.violations) fmt::print("violation: {}\n", v);
+  fmt::print("{}: {} ({} violations); max speed {:.3f} m/s horizontal, {:.3f} m/s vertical; max acceleration "
+             "{:.3f} m/s^2 horizontal, {:.3f} m/s^2 vertical\n",
+             file, report.ok() ? "feasible" : "INFEASIBLE", report.violations.size(), report.max_speed_horiz,
+             report.max_speed_vert, report.max_accel_horiz, report.max_accel_vert);
+  return report.ok() ? kOk : kInfeasible;
+}
+
+}  // namespace
 
 Action add_verify(CLI::App& app) {
   struct Options {
@@ -21,19 +36,24 @@ Action add_verify(CLI::App& app) {
   app.add_option("--limits", o->limits, "Vehicle limits vh,ah,vv,av (default: the solution's)");
   app.add_option("--dt", o->dt, "Time step of the exported trajectory [s]")->check(CLI::PositiveNumber);
   return [o] {
+    if (solution_format(o->solution) == kTeamSolutionFormat) {
+      if (!o->trajectory.empty())
+        throw InputError("TRAJECTORY: a team's trajectories are checked from its solution file, give none");
+      const TeamSolution t = read_team_solution(o->solution);
+      TeamProblem problem = team_problem_of(t, read_instance(o->instance));
+      if (o->delta) problem.delta = *o->delta;
+      if (!o->limits.empty()) problem.limits = VehicleLimits::parse(o->limits);
+      problem.validate();
+      const VerificationReport report = verify_team(problem, t, o->dt);
+      return print_report(o->solution, report);
+    }
     const Solution s = read_solution(o->solution);
     Problem problem{read_instance(o->instance), o->delta.value_or(s.delta),
                     o->limits.empty() ? s.limits : VehicleLimits::parse(o->limits)};
     problem.validate();
     std::vector<TrajectoryState> states;
     if (!o->trajectory.empty()) states = read_trajectory_csv(o->trajectory);
-    const VerificationReport report = verify(problem, s, o->trajectory.empty() ? nullptr : &states, o->dt);
-    for (const auto& v : report.violations) fmt::print("violation: {}\n", v);
-    fmt::print("{}: {} ({} violations); max speed {:.3f} m/s horizontal, {:.3f} m/s vertical; max acceleration "
-               "{:.3f} m/s^2 horizontal, {:.3f} m/s^2 vertical\n",
-               o->solution, report.ok() ? "feasible" : "INFEASIBLE", report.violations.size(),
-               report.max_speed_horiz, report.max_speed_vert, report.max_accel_horiz, report.max_accel_vert);
-    return report.ok() ? kOk : kInfeasible;
+    return print_report(o->solution, verify(problem, s, o->trajectory.empty() ? nullptr : &states, o->dt));
   };
 }
 

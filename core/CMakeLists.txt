@@ -10,6 +10,7 @@ add_library(survplan_core
   src/segment.cpp
   src/smooth_chain.cpp
   src/solution.cpp
+  src/team.cpp
   src/trajectory.cpp
   src/velocity_profile.cpp
   src/verification.cpp)

@@ -92,9 +92,7 @@ Segment segment_from_json(const JsonFields& r, const json& j, const std::string&
 
 }  // namespace
 
-ordered_json to_json(const Solution& s) {
-  ordered_json j;
-  j["format"] = kSolutionFormat;
+void write_header(const Solution& s, ordered_json& j) {
   j["solver"] = s.solver;
   j["parameters"] = ordered_json::parse(s.parameters_json);
   j["instance"] = s.instance;
@@ -104,6 +102,9 @@ ordered_json to_json(const Solution& s) {
                  {"a_vert", s.limits.a_vert}};
   j["delta"] = s.delta;
   j["seed"] = s.seed;
+}
+
+void write_route(const Solution& s, ordered_json& j) {
   j["sequence"] = s.sequence;
   j["waypoints"] = ordered_json::array();
   for (const auto& w : s.waypoints) j["waypoints"].push_back(point(w));
@@ -111,17 +112,18 @@ ordered_json to_json(const Solution& s) {
   for (const auto& seg : s.path.segments) j["path"].push_back(segment_json(seg));
   j["tte_s"] = s.tte_s;
   j["length_m"] = s.length_m;
+}
+
+ordered_json to_json(const Solution& s) {
+  ordered_json j;
+  j["format"] = kSolutionFormat;
+  write_header(s, j);
+  write_route(s, j);
   j["cpu_time_s"] = s.cpu_time_s;
   return j;
 }
 
-Solution solution_from_json(const json& j, const std::string& source) {
-  const JsonFields r(source);
-  Solution s;
-  const json& format = r.field(j, "format", "");
-  if (!format.is_string() || format.get<std::string>() != kSolutionFormat) {
-    r.fail("format", fmt::format("expected \"{}\"", kSolutionFormat));
-  }
+void read_header(const JsonFields& r, const json& j, Solution& s) {
   const json& solver = r.field(j, "solver", "");
   if (!solver.is_string()) r.fail("solver", "expected a string");
   s.solver = solver.get<std::string>();
@@ -155,36 +157,54 @@ Solution solution_from_json(const json& j, const std::string& source) {
     if (!it->is_number_unsigned()) r.fail("seed", "expected a non-negative whole number");
     s.seed = it->get<std::uint64_t>();
   }
+}
+
+double optional_number(const JsonFields& r, const json& j, const std::string& where, const char* key) {
+  const auto it = j.find(key);
+  return it == j.end() || it->is_null() ? 0.0 : r.number(*it, JsonFields::join(where, key));
+}
+
+void read_route(const JsonFields& r, const json& j, const std::string& where, Solution& s, bool allow_empty_path) {
+  const auto at = [&](const std::string& key) { return JsonFields::join(where, key); };
   if (const auto it = j.find("sequence"); it != j.end()) {
-    if (!it->is_array()) r.fail("sequence", "expected an array of indices");
+    if (!it->is_array()) r.fail(at("sequence"), "expected an array of indices");
     for (std::size_t i = 0; i < it->size(); ++i) {
-      if (!(*it)[i].is_number_unsigned()) r.fail(fmt::format("sequence[{}]", i), "expected an index");
+      if (!(*it)[i].is_number_unsigned()) r.fail(fmt::format("{}[{}]", at("sequence"), i), "expected an index");
       s.sequence.push_back((*it)[i].get<std::size_t>());
     }
   }
   if (const auto it = j.find("waypoints"); it != j.end()) {
-    if (!it->is_array()) r.fail("waypoints", "expected an array of points");
+    if (!it->is_array()) r.fail(at("waypoints"), "expected an array of points");
     for (std::size_t i = 0; i < it->size(); ++i) {
-      s.waypoints.push_back(r.vec3((*it)[i], fmt::format("waypoints[{}]", i)));
-      check_point(r, s.waypoints.back(), fmt::format("waypoints[{}]", i));
+      const std::string w = fmt::format("{}[{}]", at("waypoints"), i);
+      s.waypoints.push_back(r.vec3((*it)[i], w));
+      check_point(r, s.waypoints.back(), w);
     }
   }
-  const json& path = r.field(j, "path", "");
-  if (!path.is_array() || path.empty()) r.fail("path", "expected a non-empty array of segments");
+  const json& path = r.field(j, "path", where);
+  if (!path.is_array() || (path.empty() && !allow_empty_path))
+    r.fail(at("path"), allow_empty_path ? "expected an array of segments" : "expected a non-empty array of segments");
   if (path.size() > kMaxSegments)
-    r.fail("path", fmt::format("{} segments, more than the {} the model supports", path.size(), kMaxSegments));
+    r.fail(at("path"), fmt::format("{} segments, more than the {} the model supports", path.size(), kMaxSegments));
   for (std::size_t i = 0; i < path.size(); ++i) {
-    const std::string where = fmt::format("path[{}]", i);
-    s.path.segments.push_back(segment_from_json(r, path[i], where));
-    check_segment(r, s.path.segments.back(), where);
+    const std::string w = fmt::format("{}[{}]", at("path"), i);
+    s.path.segments.push_back(segment_from_json(r, path[i], w));
+    check_segment(r, s.path.segments.back(), w);
   }
-  auto optional_number = [&](const char* key) {
-    const auto it = j.find(key);
-    return it == j.end() || it->is_null() ? 0.0 : r.number(*it, key);
-  };
-  s.tte_s = optional_number("tte_s");
-  s.length_m = optional_number("length_m");
-  s.cpu_time_s = optional_number("cpu_time_s");
+  s.tte_s = optional_number(r, j, where, "tte_s");
+  s.length_m = optional_number(r, j, where, "length_m");
+}
+
+Solution solution_from_json(const json& j, const std::string& source) {
+  const JsonFields r(source);
+  Solution s;
+  const json& format = r.field(j, "format", "");
+  if (!format.is_string() || format.get<std::string>() != kSolutionFormat) {
+    r.fail("format", fmt::format("expected \"{}\"", kSolutionFormat));
+  }
+  read_header(r, j, s);
+  read_route(r, j, "", s, false);
+  s.cpu_time_s = optional_number(r, j, "", "cpu_time_s");
   return s;
 }
 

@@ -1,5 +1,7 @@
 #include "survplan/sweep/experiment.hpp"
 
+#include "survplan/core/team.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -59,7 +61,7 @@ void read_instances(const Reader& r, const json& list, const std::string& folder
     if (item.is_string()) {
       file = r.string(item, field);
     } else if (item.is_object()) {
-      r.only_keys(item, field, {"file", "altitude", "trials"});
+      r.only_keys(item, field, {"file", "altitude", "trials", "depots"});
       if (!item.contains("file")) r.fail(field + ".file", "missing");
       file = r.string(item["file"], field + ".file");
       if (item.contains("trials")) ei.trials = r.positive_integer(item["trials"], field + ".trials");
@@ -76,6 +78,18 @@ void read_instances(const Reader& r, const json& list, const std::string& folder
     const std::filesystem::path p(file);
     ei.path = (p.is_absolute() ? p : std::filesystem::path(folder) / p).lexically_normal().string();
     ei.instance = read_instance(ei.path);
+    if (item.is_object() && item.contains("depots")) {
+      const json& d = item["depots"];
+      if (!d.is_array() || d.empty()) r.fail(field + ".depots", "expected a non-empty list of row indices");
+      for (std::size_t k = 0; k < d.size(); ++k) {
+        const std::string where = fmt::format("{}.depots[{}]", field, k);
+        const auto row = r.unsigned_integer(d[k], where);
+        if (row >= ei.instance.size())
+          r.fail(where, fmt::format("row {} is beyond the instance's {} rows", row, ei.instance.size()));
+        ei.depots.push_back(static_cast<std::size_t>(row));
+      }
+      if (ei.depots.size() > kMaxVehicles) r.fail(field + ".depots", fmt::format("more than {} vehicles", kMaxVehicles));
+    }
     ei.name = std::filesystem::path(ei.path).stem().string();
     for (const auto& other : e.instances)
       if (other.name == ei.name)
@@ -180,7 +194,9 @@ void read_solvers(const Reader& r, const json& list, Experiment& e, const std::s
     const auto specs = solver->parameters();
     for (std::size_t a = 0; a < e.axes.size(); ++a) {
       const std::string& name = e.axes[a].parameter;
-      if (std::none_of(specs.begin(), specs.end(), [&](const ParameterSpec& p) { return p.name == name; })) continue;
+      if (name != kVehiclesAxis &&
+          std::none_of(specs.begin(), specs.end(), [&](const ParameterSpec& p) { return p.name == name; }))
+        continue;
       if (s.params.count(name))
         r.fail(field + ".params." + name, fmt::format("{} is swept by grid.{}; set it in one place", name, name));
       s.axes.push_back(name);
@@ -195,6 +211,7 @@ void read_solvers(const Reader& r, const json& list, Experiment& e, const std::s
     for (const auto& point : grid_points(e, s)) {
       auto all = s.params;
       all.insert(point.begin(), point.end());
+      all.erase(kVehiclesAxis);
       try {
         solver->read_parameters(all);
       } catch (const InputError& err) {
@@ -256,6 +273,13 @@ Experiment parse_experiment(const std::string& json_text, const std::string& sou
     if (name.find_first_of(",\"\n\t /=") != std::string::npos) r.fail(field, "not a parameter name");
     if (name == "rho") {
       for (double v : r.numbers(values, field, true)) axis.values.push_back(format_number(v));
+    } else if (name == kVehiclesAxis) {
+      if (!values.is_array() || values.empty()) r.fail(field, "expected a list of team sizes");
+      for (std::size_t i = 0; i < values.size(); ++i) {
+        const int m = r.positive_integer(values[i], fmt::format("{}[{}]", field, i));
+        if (static_cast<std::size_t>(m) > kMaxVehicles) r.fail(field, fmt::format("more than {} vehicles", kMaxVehicles));
+        axis.values.push_back(std::to_string(m));
+      }
     } else if (values.is_array()) {
       if (values.empty()) r.fail(field, "expected at least one value");
       for (std::size_t i = 0; i < values.size(); ++i)
@@ -268,6 +292,10 @@ Experiment parse_experiment(const std::string& json_text, const std::string& sou
     e.axes.push_back(std::move(axis));
   }
   read_instances(r, r.field(j, "instances", ""), folder, trials, e);
+  if (grid.contains(kVehiclesAxis))
+    for (std::size_t i = 0; i < e.instances.size(); ++i)
+      if (!e.instances[i].depots.empty())
+        r.fail(fmt::format("instances[{}].depots", i), "and grid.vehicles: give the team once");
   read_solvers(r, r.field(j, "solvers", ""), e, folder);
   return e;
 }
@@ -291,6 +319,10 @@ std::vector<Trial> expand_trials(const Experiment& e) {
           base.delta = delta;
           base.params = s.params;
           base.params.insert(point.begin(), point.end());
+          if (const auto it = base.params.find(kVehiclesAxis); it != base.params.end()) {
+            base.vehicles = static_cast<std::size_t>(std::stoul(it->second));
+            base.params.erase(it);
+          }
           base.config = s.config;
           for (const auto& [name, value] : point)
             if (name != "rho") base.config += "-" + name + value;

@@ -11,6 +11,9 @@
 #include "survplan/core/solution.hpp"
 #include "survplan/core/velocity_profile.hpp"
 #include "survplan/registry/registry.hpp"
+#include "survplan/team/team_solver.hpp"
+
+#include <algorithm>
 
 #ifndef SURVPLAN_VERSION
 #define SURVPLAN_VERSION "unknown"
@@ -65,6 +68,11 @@ void write_kept_files(const Solution& solution, const KeptFiles& files) {
   write_path_csv(solution.path, kPathSamples, files.path);
 }
 
+void write_kept_files(const TeamSolution& solution, const KeptFiles& files) {
+  write_team_trajectory_csv(solution, kTrajectoryDt, files.trajectory, kTrajectoryDigits);
+  write_team_path_csv(solution, kPathSamples, files.path);
+}
+
 TrialRecord run_trial(const Experiment& e, const Trial& t, const std::string& results_dir, const std::string& keep_as) {
   using Clock = std::chrono::steady_clock;
   TrialRecord row = trial_record(e, t);
@@ -75,7 +83,35 @@ TrialRecord run_trial(const Experiment& e, const Trial& t, const std::string& re
     options.seed = t.seed;
     options.time_limit_s = t.solver->time_limit_s;
     options.params = t.params;
-    const SolverResult r = require_solver(t.solver->solver, t.config, t.solver->command)->solve(problem, options);
+    const auto solver = require_solver(t.solver->solver, t.config, t.solver->command);
+    if (t.vehicles > 0 || !t.instance->depots.empty()) {
+      TeamProblem team = t.vehicles > 0 ? TeamProblem::from_first_row(problem.instance, t.delta, e.limits, t.vehicles)
+                                        : TeamProblem{problem.instance, t.delta, e.limits, t.instance->depots};
+      TeamResult r = solve_team(*solver, team, options);
+      const bool any = std::any_of(r.solution.vehicles.begin(), r.solution.vehicles.end(),
+                                   [](const Solution& v) { return !v.path.empty(); });
+      row.status = r.stats.feasible ? "ok" : "infeasible";
+      row.feasible = r.stats.feasible;
+      if (any) {
+        row.tte_s = r.solution.tte_s;
+        row.length_m = r.solution.length_m();
+      }
+      row.cpu_s = r.stats.cpu_s;
+      row.wall_s = std::chrono::duration<double>(Clock::now() - start).count();
+      row.epochs = r.stats.epochs;
+      row.tte_evaluations = r.stats.tte_evaluations;
+      row.message = r.stats.message;
+      if (!keep_as.empty() && any) {
+        const KeptFiles files = kept_files((fs::path(results_dir) / keep_as).string());
+        r.solution.instance = fs::relative(t.instance->path, fs::path(files.solution).parent_path()).generic_string();
+        fs::create_directories(fs::path(files.solution).parent_path());
+        write_team_solution(r.solution, files.solution);
+        write_kept_files(r.solution, files);
+        row.solution_file = keep_as;
+      }
+      return row;
+    }
+    const SolverResult r = solver->solve(problem, options);
     // The solve flow verified the returned solution once; its verdict is the row's.
     row.status = r.stats.feasible ? "ok" : "infeasible";
     row.feasible = r.stats.feasible;

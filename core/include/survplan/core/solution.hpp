@@ -29,6 +29,16 @@ struct Solution {
   double cpu_time_s = 0.0;
 };
 
+class JsonFields;
+/// The parts of a solution object that a team file's header and its vehicles share: solver, parameters, instance,
+/// limits, delta and seed; and the route (sequence, waypoints, path, tte_s, length_m) of the object at `where`.
+void write_header(const Solution& solution, nlohmann::ordered_json& j);
+void write_route(const Solution& solution, nlohmann::ordered_json& j);
+void read_header(const JsonFields& r, const nlohmann::json& j, Solution& solution);
+void read_route(const JsonFields& r, const nlohmann::json& j, const std::string& where, Solution& solution,
+                bool allow_empty_path);
+double optional_number(const JsonFields& r, const nlohmann::json& j, const std::string& where, const char* key);
+
 /// The file's JSON, fields in the documented order.
 nlohmann::ordered_json to_json(const Solution& solution);
 /// Throws InputError naming the field (as a JSON path) that is missing or malformed; `source` prefixes the message.

@@ -18,7 +18,11 @@ struct ExperimentInstance {
   Instance instance;
   double altitude_lo = 0.0, altitude_hi = 0.0;  ///< as declared, else the locations' z range
   int trials = 0;
+  std::vector<std::size_t> depots;  ///< a team, one vehicle per listed row (docs/team.md); empty: one vehicle
 };
+
+/// The grid axis that makes every trial a team of that many vehicles at row 0 (docs/team.md).
+inline constexpr const char* kVehiclesAxis = "vehicles";
 
 struct ExperimentSolver {
   std::string solver;  ///< registry name
@@ -60,6 +64,7 @@ struct Trial {
   double delta = 0.0;
   int trial = 1;  ///< 1-based
   std::uint64_t seed = 1;
+  std::size_t vehicles = 0;  ///< grid.vehicles: a team of this many at row 0; 0 without the axis
 };
 
 /// Reads and checks an experiment file: every field, solver name, parameter value (type, range and the method's

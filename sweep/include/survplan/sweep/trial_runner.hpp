@@ -4,6 +4,7 @@
 #include <string>
 
 #include "survplan/core/solution.hpp"
+#include "survplan/core/team.hpp"
 #include "survplan/sweep/experiment.hpp"
 #include "survplan/sweep/trial_record.hpp"
 
@@ -24,6 +25,8 @@ struct KeptFiles {
 KeptFiles kept_files(const std::string& solution_file);
 /// Writes the trajectory and the sampled path of `solution` where `files` says (not the solution itself).
 void write_kept_files(const Solution& solution, const KeptFiles& files);
+/// The same for a team, each file with a leading `vehicle` column.
+void write_kept_files(const TeamSolution& solution, const KeptFiles& files);
 inline constexpr double kTrajectoryDt = 0.2;
 inline constexpr int kTrajectoryDigits = 6;
 inline constexpr int kPathSamples = 12;

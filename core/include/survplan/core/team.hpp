@@ -1,0 +1,91 @@
+#pragma once
+// Several vehicles (the paper's future work; Faigl et al., J. Field Robotics 2018): each starts and ends at rest at
+// its own depot, every location is seen by at least one of them, and the mission time is the longest vehicle's TTE
+// (min-max) or the sum of all (min-sum). The team solution file is "survplan-solution/2".
+#include <string>
+#include <vector>
+
+#include <nlohmann/json_fwd.hpp>
+
+#include "survplan/core/instance.hpp"
+#include "survplan/core/solution.hpp"
+#include "survplan/core/verification.hpp"
+
+namespace survplan {
+
+inline constexpr const char* kTeamSolutionFormat = "survplan-solution/2";
+/// The most vehicles a team problem may have.
+inline constexpr std::size_t kMaxVehicles = 1000;
+
+enum class TeamObjective { MinMax, MinSum };
+/// "min-max" or "min-sum"; throws InputError naming `what` otherwise.
+TeamObjective parse_objective(const std::string& text, const std::string& what);
+std::string objective_name(TeamObjective objective);
+
+struct TeamProblem {
+  Instance instance;
+  double delta = 0.0;
+  VehicleLimits limits;
+  std::vector<std::size_t> depots;  ///< instance rows, one per vehicle (several may share one); not locations
+  TeamObjective objective = TeamObjective::MinMax;
+
+  /// `m` vehicles at row 0: rows 1.. are the locations.
+  static TeamProblem from_first_row(Instance instance, double delta, VehicleLimits limits, std::size_t m);
+  /// The rows to see: every row that is no vehicle's depot.
+  std::vector<std::size_t> locations() const;
+  /// Vehicle k's own problem: its depot row first (radius its own, else 0), then `rows` in the given order, each
+  /// with its radius in the team problem.
+  Problem vehicle_problem(std::size_t k, const std::vector<std::size_t>& rows) const;
+  /// The radius of row i: its own where given, else 0 for a depot row and delta for the others.
+  double radius(std::size_t row) const;
+  /// Throws InputError for no vehicle, a depot row out of range, a bad delta or limits.
+  void validate() const;
+};
+
+/// A team's plan: one single-vehicle solution per vehicle, its sequence in instance rows (its depot first), an
+/// empty path for a vehicle that stays at its depot.
+struct TeamSolution {
+  std::string solver;
+  std::string parameters_json = "{}";
+  std::string instance;
+  VehicleLimits limits;
+  double delta = 0.0;
+  std::uint64_t seed = 0;
+  TeamObjective objective = TeamObjective::MinMax;
+  std::vector<std::size_t> depots;
+  std::vector<Solution> vehicles;
+  double tte_s = 0.0;        ///< the mission time: the longest vehicle's TTE
+  double total_tte_s = 0.0;  ///< the sum over the vehicles
+  double cpu_time_s = 0.0;
+  /// The objective's value: tte_s (min-max) or total_tte_s (min-sum).
+  double cost() const { return objective == TeamObjective::MinMax ? tte_s : total_tte_s; }
+  double length_m() const;
+};
+
+/// Times every vehicle's path with the common profile and sets each tte_s and length_m, the mission's tte_s and
+/// total_tte_s. Throws InputError when a TTE or length is not finite.
+void evaluate_team(TeamSolution& solution);
+
+/// Every vehicle's path and trajectory as verify() checks a single vehicle (against its depot and the locations of
+/// its sequence), and that every location is within its radius of some vehicle's path; violations of vehicle k
+/// start with "vehicle k: ".
+VerificationReport verify_team(const TeamProblem& problem, const TeamSolution& solution, double dt = 0.01);
+
+nlohmann::ordered_json to_json(const TeamSolution& solution);
+TeamSolution team_solution_from_json(const nlohmann::json& j, const std::string& source);
+/// Reads "survplan-solution/2", or a "/1" file as a team of one vehicle.
+TeamSolution read_team_solution(const std::string& file);
+void write_team_solution(const TeamSolution& solution, const std::string& file);
+/// The format field of a solution file ("survplan-solution/1" or "/2"), as read_* would see it.
+std::string solution_format(const std::string& file);
+/// Every vehicle's trajectory (the common profile sampled every dt seconds) in one CSV with a leading `vehicle`
+/// column: vehicle,t,x,y,z,vx,vy,vz,ax,ay,az; a vehicle that stays at its depot has no rows. Written atomically.
+std::string team_trajectory_csv(const TeamSolution& solution, double dt, int digits = 12);
+void write_team_trajectory_csv(const TeamSolution& solution, double dt, const std::string& file, int digits = 12);
+/// Every vehicle's path sampled as path_csv does, with a leading `vehicle` column: vehicle,segment,u,x,y,z.
+void write_team_path_csv(const TeamSolution& solution, int per_segment, const std::string& file);
+
+/// The team problem a team solution was planned for: its depots, delta, limits and objective on `instance`.
+TeamProblem team_problem_of(const TeamSolution& solution, Instance instance);
+
+}  // namespace survplan

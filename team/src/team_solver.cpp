@@ -1,0 +1,325 @@
+#include "survplan/team/team_solver.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <numbers>
+
+#include "survplan/baselines/sequencing.hpp"
+#include "survplan/core/error.hpp"
+#include "survplan/core/smooth_chain.hpp"
+#include "survplan/core/velocity_profile.hpp"
+
+namespace survplan {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// The estimate's profile resolution: a quarter of the common profile's, enough to rank partitions.
+constexpr int kEstimateSamples = 50;
+// Moves and swaps consider the vehicles of each location's nearest neighbours only (what keeps a pass near-linear).
+constexpr std::size_t kNeighbours = 8;
+
+struct Costs {
+  double max = 0.0, sum = 0.0;
+};
+
+Costs summarise(const std::vector<double>& cost) {
+  Costs c;
+  for (const double x : cost) c.max = std::max(c.max, x), c.sum += x;
+  return c;
+}
+
+// Whether `a` is better than `b` under the objective: min-max by the largest, then by the sum.
+bool better(const Costs& a, const Costs& b, TeamObjective objective) {
+  const double eps = 1e-9 * std::max(1.0, b.sum);
+  if (objective == TeamObjective::MinSum) return a.sum < b.sum - eps;
+  if (a.max < b.max - eps) return true;
+  if (a.max > b.max + eps) return false;
+  return a.sum < b.sum - eps;
+}
+
+struct Partition {
+  std::vector<std::vector<std::size_t>> rows;  // per vehicle, ascending
+  std::vector<double> cost;                   // estimated_tte of each
+};
+
+void insert_sorted(std::vector<std::size_t>& v, std::size_t x) { v.insert(std::lower_bound(v.begin(), v.end(), x), x); }
+void erase_sorted(std::vector<std::size_t>& v, std::size_t x) { v.erase(std::lower_bound(v.begin(), v.end(), x)); }
+
+// Each location to its nearest depot among the first `m` vehicles; the vehicles sharing a depot split its
+// locations into angular sectors around it of nearly equal counts, starting at the widest empty angle.
+Partition initial_partition(const TeamProblem& p, std::size_t m) {
+  Partition part;
+  part.rows.assign(m, {});
+  std::map<std::size_t, std::vector<std::size_t>> vehicles_at;  // depot row -> vehicles
+  for (std::size_t k = 0; k < m; ++k) vehicles_at[p.depots[k]].push_back(k);
+  std::map<std::size_t, std::vector<std::size_t>> near;  // depot row -> locations
+  for (const auto row : p.locations()) {
+    const Vec3& x = p.instance.locations[row].position;
+    std::size_t best = vehicles_at.begin()->first;
+    for (const auto& [depot, unused] : vehicles_at)
+      if ((x - p.instance.locations[depot].position).norm() < (x - p.instance.locations[best].position).norm())
+        best = depot;
+    near[best].push_back(row);
+  }
+  for (auto& [depot, rows] : near) {
+    const auto& group = vehicles_at[depot];
+    const Vec3& d = p.instance.locations[depot].position;
+    auto angle = [&](std::size_t r) {
+      const Vec3& x = p.instance.locations[r].position;
+      return std::atan2(x.y() - d.y(), x.x() - d.x());
+    };
+    std::sort(rows.begin(), rows.end(), [&](std::size_t a, std::size_t b) { return angle(a) < angle(b); });
+    std::size_t start = 0;
+    double widest = -1.0;
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+      const double next = i + 1 < rows.size() ? angle(rows[i + 1]) : angle(rows[0]) + 2.0 * std::numbers::pi;
+      if (next - angle(rows[i]) > widest) widest = next - angle(rows[i]), start = (i + 1) % rows.size();
+    }
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+      const std::size_t k = group[i * group.size() / rows.size()];
+      insert_sorted(part.rows[k], rows[(start + i) % rows.size()]);
+    }
+  }
+  return part;
+}
+
+// First-improvement moves (a location to another vehicle) and swaps (two locations of two vehicles) among
+// nearest neighbours, while the objective of the estimates falls and the deadline allows.
+void improve(const TeamProblem& p, Partition& part, const Deadline& deadline, std::int64_t& evaluations) {
+  const std::size_t m = part.rows.size();
+  const auto locations = p.locations();
+  std::map<std::size_t, std::vector<std::size_t>> neighbours;
+  for (const auto a : locations) {
+    std::vector<std::size_t> others;
+    for (const auto b : locations)
+      if (b != a) others.push_back(b);
+    const Vec3& x = p.instance.locations[a].position;
+    const std::size_t keep = std::min(kNeighbours, others.size());
+    std::partial_sort(others.begin(), others.begin() + static_cast<std::ptrdiff_t>(keep), others.end(),
+                      [&](std::size_t u, std::size_t v) {
+                        return (p.instance.locations[u].position - x).norm() < (p.instance.locations[v].position - x).norm();
+                      });
+    others.resize(keep);
+    neighbours[a] = std::move(others);
+  }
+  std::map<std::size_t, std::size_t> owner;
+  for (std::size_t k = 0; k < m; ++k)
+    for (const auto r : part.rows[k]) owner[r] = k;
+  auto estimate = [&](std::size_t k, const std::vector<std::size_t>& rows) {
+    ++evaluations;
+    return estimated_tte(p, k, rows);
+  };
+  bool improved = true;
+  while (improved && !deadline.expired()) {
+    improved = false;
+    std::vector<std::size_t> order(m);
+    for (std::size_t k = 0; k < m; ++k) order[k] = k;
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return part.cost[a] > part.cost[b]; });
+    const Costs now = summarise(part.cost);
+    for (const auto k : order) {
+      for (const auto x : std::vector<std::size_t>(part.rows[k])) {
+        if (deadline.expired()) return;
+        std::vector<std::size_t> targets;
+        for (const auto y : neighbours[x])
+          if (owner[y] != k && std::find(targets.begin(), targets.end(), owner[y]) == targets.end())
+            targets.push_back(owner[y]);
+        for (std::size_t j = 0; j < m; ++j)  // an idle vehicle can always take a location
+          if (j != k && part.rows[j].empty() && std::find(targets.begin(), targets.end(), j) == targets.end())
+            targets.push_back(j);
+        auto from = part.rows[k];
+        erase_sorted(from, x);
+        const double cost_from = estimate(k, from);
+        for (const auto j : targets) {
+          auto to = part.rows[j];
+          insert_sorted(to, x);
+          auto cost = part.cost;
+          cost[k] = cost_from;
+          cost[j] = estimate(j, to);
+          if (better(summarise(cost), now, p.objective)) {
+            part.rows[k] = from, part.rows[j] = to, part.cost = cost, owner[x] = j;
+            improved = true;
+            break;
+          }
+        }
+        if (improved) break;
+        for (const auto y : neighbours[x]) {
+          const std::size_t j = owner[y];
+          if (j == k) continue;
+          auto a = part.rows[k], b = part.rows[j];
+          erase_sorted(a, x), insert_sorted(a, y), erase_sorted(b, y), insert_sorted(b, x);
+          auto cost = part.cost;
+          cost[k] = estimate(k, a);
+          cost[j] = estimate(j, b);
+          if (better(summarise(cost), now, p.objective)) {
+            part.rows[k] = a, part.rows[j] = b, part.cost = cost, owner[x] = j, owner[y] = k;
+            improved = true;
+            break;
+          }
+        }
+        if (improved) break;
+      }
+      if (improved) break;
+    }
+  }
+}
+
+struct Candidate {
+  TeamSolution solution;
+  SolverStats stats;
+  bool complete = false;  // every vehicle with locations got a tour
+};
+
+Deadline deadline_in(double seconds) { return std::isfinite(seconds) ? Deadline::after(seconds) : Deadline{}; }
+
+// Plans with the first `m` vehicles (the rest stay at their depots).
+Candidate plan_with(const Solver& method, const TeamProblem& p, std::size_t m, const SolverOptions& options,
+                    const Deadline& deadline, std::int64_t& evaluations) {
+  Partition part = initial_partition(p, m);
+  for (std::size_t k = 0; k < m; ++k) part.cost.push_back(estimated_tte(p, k, part.rows[k]));
+  improve(p, part, deadline.share(0.2), evaluations);
+
+  Candidate c;
+  c.complete = true;
+  TeamSolution& s = c.solution;
+  s.depots = p.depots;
+  s.objective = p.objective;
+  s.limits = p.limits;
+  s.delta = p.delta;
+  s.seed = options.seed;
+  std::size_t left = 0;
+  for (const auto& rows : part.rows) left += rows.size();
+  for (std::size_t k = 0; k < p.depots.size(); ++k) {
+    Solution v;
+    v.sequence = {p.depots[k]};
+    v.limits = p.limits;
+    v.delta = p.delta;
+    v.seed = options.seed;
+    if (k < m && !part.rows[k].empty()) {
+      const auto& rows = part.rows[k];
+      SolverOptions o = options;
+      if (deadline.limited()) {
+        const double share = deadline.remaining_s() * static_cast<double>(rows.size()) / static_cast<double>(left);
+        o.time_limit_s = std::max(share, 1e-3);
+      }
+      left -= rows.size();
+      SolverResult r = method.solve(p.vehicle_problem(k, rows), o);
+      c.stats.epochs += r.stats.epochs;
+      c.stats.tte_evaluations += r.stats.tte_evaluations;
+      c.stats.timed_out = c.stats.timed_out || r.stats.timed_out;
+      if (!r.stats.feasible && c.stats.message.empty())
+        c.stats.message = fmt::format("vehicle {}: {}", k, r.stats.message);
+      if (r.solution.path.empty()) {
+        c.complete = false;
+      } else {
+        v = std::move(r.solution);
+        for (auto& i : v.sequence) i = i == 0 ? p.depots[k] : rows[i - 1];
+      }
+      s.solver = v.solver.empty() ? method.name() : v.solver;
+      s.parameters_json = v.parameters_json;
+    }
+    s.vehicles.push_back(std::move(v));
+  }
+  if (s.solver.empty()) s.solver = method.name();
+  s.tte_s = s.total_tte_s = 0.0;
+  for (const auto& v : s.vehicles) s.tte_s = std::max(s.tte_s, v.tte_s), s.total_tte_s += v.tte_s;
+  return c;
+}
+
+}  // namespace
+
+TeamOptions::Nesting parse_nesting(const std::string& text, const std::string& what) {
+  if (text == "auto") return TeamOptions::Nesting::Auto;
+  if (text == "always") return TeamOptions::Nesting::Always;
+  if (text == "never") return TeamOptions::Nesting::Never;
+  throw InputError(fmt::format("{}: '{}' is not a nesting (auto, always or never)", what, text));
+}
+
+double estimated_tte(const TeamProblem& p, std::size_t k, const std::vector<std::size_t>& rows) {
+  if (rows.empty()) return 0.0;
+  std::vector<Vec3> centres{p.instance.locations[p.depots[k]].position};
+  std::vector<double> radius{p.radius(p.depots[k])};
+  for (const auto r : rows) centres.push_back(p.instance.locations[r].position), radius.push_back(p.radius(r));
+  const auto order = local_search_tour(centres);
+  std::vector<Vec3> c, points;
+  std::vector<double> reach;
+  for (const auto i : order) c.push_back(centres[i]), reach.push_back(radius[i] * (1.0 - 1e-6));
+  points = c;
+  const std::size_t n = c.size();
+  for (int pull = 0; pull < 4; ++pull)  // towards the neighbours' midpoint, within the radius
+    for (std::size_t i = 0; i < n; ++i) {
+      const Vec3 target = 0.5 * (points[(i + n - 1) % n] + points[(i + 1) % n]) - c[i];
+      const double norm = target.norm();
+      points[i] = c[i] + (norm > reach[i] ? target * (reach[i] / norm) : target);
+    }
+  try {
+    return VelocityProfiler(p.limits, {kEstimateSamples}).trajectory(catmull_rom_tour(points)).duration();
+  } catch (const InputError&) {
+    return 0.0;  // every point at the depot: nothing to fly
+  }
+}
+
+TeamResult solve_team(const Solver& method, const TeamProblem& p, const SolverOptions& options,
+                      const TeamOptions& team) {
+  const auto wall_start = Clock::now();
+  const double cpu_start = thread_cpu_seconds();
+  p.validate();
+  method.read_parameters(options.params);
+  if (options.time_limit_s && !(std::isfinite(*options.time_limit_s) && *options.time_limit_s > 0.0))
+    throw InputError(fmt::format("the time limit must be a positive number of seconds, got {}", *options.time_limit_s));
+  const std::size_t m = p.depots.size();
+  Deadline deadline;
+  if (options.time_limit_s)
+    deadline = Deadline::after(*options.time_limit_s - epilogue_reserve_s(*options.time_limit_s, p.instance.size()));
+
+  std::int64_t estimates = 0;
+  TeamResult best;
+  bool have = false;
+  SolverStats totals;
+  bool shared = false;
+  for (std::size_t a = 0; a < m; ++a)
+    for (std::size_t b = a + 1; b < m; ++b) shared = shared || p.depots[a] == p.depots[b];
+  const bool nested = team.nesting == TeamOptions::Nesting::Always ||
+                      (team.nesting == TeamOptions::Nesting::Auto && shared);
+  const std::size_t first = nested ? 1 : m;
+  for (std::size_t active = first; active <= m; ++active) {
+    // Each candidate gets an equal share of what is left.
+    const Deadline share = deadline.limited() ? deadline_in(deadline.remaining_s() / static_cast<double>(m - active + 1))
+                                              : Deadline{};
+    Candidate c = plan_with(method, p, active, options, share, estimates);
+    totals.epochs += c.stats.epochs;
+    totals.tte_evaluations += c.stats.tte_evaluations;
+    totals.timed_out = totals.timed_out || c.stats.timed_out;
+    const bool wins = c.complete && (!have || better(Costs{c.solution.tte_s, c.solution.total_tte_s},
+                                                    Costs{best.solution.tte_s, best.solution.total_tte_s}, p.objective));
+    if (wins || !have) {
+      best.solution = std::move(c.solution);
+      best.stats.message = c.stats.message;
+      have = c.complete || have;
+    }
+    if (deadline.expired()) break;
+  }
+  TeamSolution& s = best.solution;
+  SolverStats& stats = best.stats;
+  stats.epochs = totals.epochs;
+  stats.tte_evaluations = totals.tte_evaluations + estimates;
+  stats.timed_out = totals.timed_out;
+  if (!have) {
+    if (stats.message.empty()) stats.message = "no vehicle found a tour";
+  } else {
+    const VerificationReport report = verify_team(p, s);
+    stats.feasible = report.ok();
+    stats.message = report.ok() ? "" : fmt::format("{} violations; first: {}", report.violations.size(),
+                                                   report.violations.front());
+  }
+  stats.cpu_s = thread_cpu_seconds() - cpu_start;
+  s.cpu_time_s = stats.cpu_s;
+  stats.wall_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
+  return best;
+}
+
+}  // namespace survplan
