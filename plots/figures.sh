@@ -20,3 +20,7 @@ $py plots/fig10_profiles.py "$results/fig8-altitude.csv" "$out"
 if [ -f "$results/python-example.csv" ]; then
   $py plots/fig6_delta.py "$results/python-example.csv" "$out" --name python-example
 fi
+# Teams of vehicles (docs/team.md).
+[ -f "$results/team.csv" ] && $py plots/team.py "$results/team.csv" "$out"
+[ -f "$results/team-3depots.csv" ] && $py plots/team_plan.py "$results/team-3depots.csv" "$out"
+exit 0

@@ -138,6 +138,19 @@ def read_path(path):
         return np.array([[float(v) for v in row[2:]] for row in reader])
 
 
+def read_team_path(path):
+    """{vehicle: points (k x 3)} of a team's X.path.csv (vehicle,segment,u,x,y,z)."""
+    with open(path, newline="") as f:
+        reader = csv.reader(f)
+        header = next(reader)
+        if header != ["vehicle", "segment", "u", "x", "y", "z"]:
+            sys.exit(f"{path}: not a team's sampled paths (header {header})")
+        paths = {}
+        for row in reader:
+            paths.setdefault(int(row[0]), []).append([float(v) for v in row[3:]])
+    return {k: np.array(v) for k, v in paths.items()}
+
+
 def read_trajectory(path):
     """Columns t, x, y, z, vx, vy, vz, ax, ay, az of a trajectory CSV as a dict of arrays."""
     with open(path, newline="") as f:

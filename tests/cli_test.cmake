@@ -88,3 +88,18 @@ expect("summary: regression" 1 "REGRESSION paper22-2d aa rho=5 delta=0: mean TTE
 file(WRITE ${WORK}/t-bad.csv "instance,config,rho,delta,mean_tte_s\npaper22-2d,aa,5,0,fast\n")
 expect("summary: bad thresholds" 2 "t-bad.csv:2: expected 5 fields ending in a positive mean_tte_s" summary
        ${WORK}/m.csv --thresholds ${WORK}/t-bad.csv)
+
+# Teams (docs/team.md): a 3-depot plan, its file verified and evaluated; bad teams refused.
+expect("team solve" 0 "team of 3 on .*mission time [0-9.]+ s .*feasible" solve
+       ${INSTANCES}/paper22-2d-3depots.txt --depots 22,23,24 --delta 2.5 --out ${WORK}/team.json
+       --trajectory ${WORK}/team.csv)
+expect("team verify" 0 "feasible \\(0 violations\\)" verify ${INSTANCES}/paper22-2d-3depots.txt ${WORK}/team.json)
+expect("team evaluate" 0 "mission time [0-9.]+ s, total [0-9.]+ s, .* 3 vehicles" evaluate ${WORK}/team.json
+       --out ${WORK}/team-evaluated.json)
+expect("team verify against another delta" 1 "beyond its radius" verify ${INSTANCES}/paper22-2d-3depots.txt
+       ${WORK}/team.json --delta 0)
+expect("team with no vehicle" 2 "--vehicles: expected 1 to" solve ${INSTANCES}/paper22-2d.txt --vehicles 0)
+expect("team depot out of range" 2 "depot row 99 is beyond" solve ${INSTANCES}/paper22-2d.txt --depots 0,99)
+expect("team given twice" 2 "give the team once" solve ${INSTANCES}/paper22-2d.txt --depots 0 --vehicles 2)
+expect("team objective" 2 "not an objective" solve ${INSTANCES}/paper22-2d.txt --vehicles 2 --objective fastest)
+expect("team nesting" 2 "not a nesting" solve ${INSTANCES}/paper22-2d.txt --vehicles 2 --nesting sometimes)
