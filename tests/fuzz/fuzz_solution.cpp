@@ -1,17 +1,40 @@
-// libFuzzer target: the solution reader, then what evaluate and verify do with what it read.
+// libFuzzer target: the solution reader (single-vehicle and team files), then what evaluate and verify do with what
+// it read.
 #include <cstddef>
+#include <algorithm>
 #include <cstdint>
+#include <optional>
 #include <string>
 
 #include "survplan/core/error.hpp"
 #include "survplan/core/json_fields.hpp"
 #include "survplan/core/solution.hpp"
+#include "survplan/core/team.hpp"
 #include "survplan/core/verification.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
   try {
-    const survplan::Solution s = survplan::solution_from_json(survplan::JsonFields("fuzz.json").parse(text), "fuzz.json");
+    const nlohmann::json j = survplan::JsonFields("fuzz.json").parse(text);
+    if (j.is_object() && j.value("format", "") == survplan::kTeamSolutionFormat) {
+      // A team: the depots and the vehicles' waypoints as the instance (a problem the file could belong to).
+      survplan::TeamSolution t = survplan::team_solution_from_json(j, "fuzz.json");
+      survplan::TeamProblem problem;
+      std::size_t rows = 0;
+      for (const auto d : t.depots) rows = std::max(rows, d + 1);
+      problem.instance.locations.assign(rows, {survplan::Vec3::Zero(), std::nullopt});
+      for (std::size_t k = 0; k < t.vehicles.size(); ++k) {
+        if (!t.vehicles[k].path.empty()) problem.instance.locations[t.depots[k]].position = t.vehicles[k].path.start();
+        for (const auto& w : t.vehicles[k].waypoints) problem.instance.locations.push_back({w, std::nullopt});
+      }
+      problem.delta = t.delta;
+      problem.limits = t.limits;
+      problem.depots = t.depots;
+      survplan::evaluate_team(t);
+      (void)survplan::verify_team(problem, t);
+      return 0;
+    }
+    const survplan::Solution s = survplan::solution_from_json(j, "fuzz.json");
     // verify() times the path with the common profile, as evaluate does, and checks the trajectory.
     // The problem the file claims: its waypoints as the locations, the start of its path as the depot.
     survplan::Problem problem;
