@@ -18,7 +18,8 @@ namespace {
 
 struct SolveOptions {
   std::string instance, solver = "som-bezier", out, trajectory, limits, seed = "1", rho, command;
-  std::string vehicles, depots, objective = "min-max", nesting = "auto";
+  std::string vehicles, depots, objective = "min-max", nesting = "auto", team_method = "partition";
+  double balance = 0.05;
   double delta = 0.0, dt = 0.01;
   std::optional<double> time_limit;
   std::vector<std::string> params;
@@ -55,7 +56,9 @@ int solve_team(const Solver& solver, const SolverOptions& options, const SolveOp
     problem.depots = parse_rows(o.depots, "--depots");
   }
   problem.objective = parse_objective(o.objective, "--objective");
-  TeamResult r = survplan::solve_team(solver, problem, options, TeamOptions{parse_nesting(o.nesting, "--nesting")});
+  const TeamOptions team{parse_nesting(o.nesting, "--nesting"), parse_team_method(o.team_method, "--team-method"),
+                         o.balance};
+  TeamResult r = survplan::solve_team(solver, problem, options, team);
   r.solution.instance = o.instance;
   const bool any = std::any_of(r.solution.vehicles.begin(), r.solution.vehicles.end(),
                                [](const Solution& v) { return !v.path.empty(); });
@@ -104,6 +107,10 @@ Action add_solve(CLI::App& app) {
   app.add_option("--nesting", o->nesting,
                  "A team: also plan with the first 1..M-1 vehicles and keep the best (always), never, or when two "
                  "vehicles share a depot (auto, default)");
+  app.add_option("--team-method", o->team_method,
+                 "A team: partition (any solver, default) or rings (SOM-Bezier with one ring per vehicle)");
+  app.add_option("--balance", o->balance, "A team with rings: the winner selection's balance (default 0.05)")
+      ->check(CLI::Range(0.0, 1000.0));
   return [o] {
     const auto solver = require_solver(o->solver, "--solver", ExternalCommand{split_command(o->command), ""});
     if (o->list_params) {

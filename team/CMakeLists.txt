@@ -5,7 +5,7 @@ set_target_properties(survplan_team PROPERTIES EXPORT_NAME team OUTPUT_NAME surv
 target_include_directories(survplan_team PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(survplan_team PUBLIC survplan::core survplan::solver_api PRIVATE survplan::baselines fmt::fmt
+target_link_libraries(survplan_team PUBLIC survplan::core survplan::solver_api PRIVATE survplan::baselines survplan::solvers fmt::fmt
   $<BUILD_INTERFACE:survplan_warnings>)
 install(TARGETS survplan_team EXPORT survplanTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})

@@ -176,3 +176,21 @@ TEST(TeamExperiment, VehiclesIsAGridAxisOfEverySolver) {
                    "exp.json", SURVPLAN_TEST_DATA),
                InputError);
 }
+
+TEST(TeamRings, OneRingPerVehicleIsFeasibleAndOneRingIsSomBezierItself) {
+  const auto method = require_solver("som-bezier", "test");
+  TeamOptions rings;
+  rings.method = TeamOptions::Method::Rings;
+  const TeamProblem p = three_depots(2.5);
+  const TeamResult r = solve_team(*method, p, seed(1), rings);
+  ASSERT_TRUE(r.stats.feasible) << r.stats.message;
+  for (std::size_t k = 0; k < 3; ++k) EXPECT_EQ(r.solution.vehicles[k].sequence.front(), p.depots[k]);
+  EXPECT_LT(r.solution.tte_s, 31.0);  // measured 28.54 s (docs/team.md)
+  const Instance inst = read_instance(kInstances + "/paper22-2d.txt");
+  const SolverResult single = method->solve(Problem{inst, 2.5, {}}, seed(6));
+  const TeamResult one = solve_team(*method, TeamProblem::from_first_row(inst, 2.5, {}, 1), seed(6), rings);
+  ASSERT_TRUE(one.stats.feasible) << one.stats.message;
+  EXPECT_EQ(one.solution.tte_s, single.solution.tte_s);
+  EXPECT_EQ(one.solution.vehicles[0].sequence, single.solution.sequence);
+  EXPECT_THROW(solve_team(*require_solver("aa", "test"), p, seed(1), rings), InputError);
+}

@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 
 #include "survplan/core/error.hpp"
+#include "survplan/core/team.hpp"
 #include "survplan/core/velocity_profile.hpp"
 
 namespace survplan {
@@ -173,35 +174,55 @@ Path chain_from(const std::vector<Node>& ring, std::size_t depot) {
   return path;
 }
 
+// One vehicle's ring: its neurons and the instance row of its depot, which only this ring wins.
+struct Ring {
+  std::vector<Node> nodes;
+  std::size_t depot_row = 0;
+  double tte = 0.0;  ///< of the ring's feasible version in the last epoch: what the winner selection balances
+};
+
+// The learning of one ring (the paper) or of one ring per vehicle (docs/team.md): every location is presented to
+// the ring whose chain is closest, less a balance that favours the rings with the shorter tours; a depot row only
+// to the rings that start there.
 class Learner {
 public:
-  Learner(const Problem& problem, const Settings& settings, std::uint64_t seed, std::int64_t& evaluations)
+  Learner(const Problem& problem, const std::vector<std::size_t>& depot_rows, TeamObjective objective,
+          double balance, const Settings& settings, std::uint64_t seed, std::int64_t& evaluations)
       : p_(problem),
         s_(settings),
         rng_(seed),
         planar_(problem.instance.planar()),
+        objective_(objective),
+        balance_(balance),
         evaluations_(evaluations),
         optimiser_(settings, problem.limits, planar_, evaluations),
-        tour_profiler_(problem.limits, {settings.samples}) {}
+        tour_profiler_(problem.limits, {settings.samples}) {
+    for (const auto row : depot_rows) rings_.push_back(Ring{{}, row, 0.0});
+  }
 
-  // Epochs until termination (paper Sec. III, steps 1-6); returns the best feasible ring seen, depot first, or
-  // none when the deadline came before the first epoch ended. An epoch cut short by the deadline while it
-  // presents the locations is dropped (its ring lacks winners); one cut short in the local optimisation counts.
-  std::vector<Node> learn(const Deadline& deadline) {
-    init_ring();
+  // Epochs until termination (paper Sec. III, steps 1-6); returns the best feasible rings seen, each depot first,
+  // or none when the deadline came before the first epoch ended. An epoch cut short by the deadline while it
+  // presents the locations is dropped (its rings lack winners); one cut short in the local optimisation counts.
+  std::vector<std::vector<Node>> learn(const Deadline& deadline) {
+    init_rings();
     const std::size_t n = p_.instance.size();
-    double sigma = s_.gain_per_location * static_cast<double>(n) + s_.gain_offset;
+    double sigma = s_.gain_per_location * static_cast<double>(n) / static_cast<double>(rings_.size()) + s_.gain_offset;
     std::vector<std::size_t> order(n);
     for (std::size_t i = 0; i < n; ++i) order[i] = i;
     for (int epoch = 1; epoch <= s_.epochs; ++epoch) {
       shuffle(order);
-      for (auto& node : ring_) node.location = -1;
+      for (auto& ring : rings_)
+        for (auto& node : ring.nodes) node.location = -1;
       for (const std::size_t loc : order) {
         if (deadline.expired()) return stop();
         present(loc, sigma);
       }
-      regenerate();
-      const bool finished = optimiser_.run(ring_, depot_index(), s_.local_passes, deadline);
+      bool finished = true;
+      for (auto& ring : rings_) {
+        regenerate(ring.nodes);
+        if (ring.nodes.size() >= 2 && finished)
+          finished = optimiser_.run(ring.nodes, depot_index(ring), s_.local_passes, deadline);
+      }
       sigma *= 1.0 - s_.alpha;
       epochs_ = epoch;
       // An epoch the deadline cut short is kept only when there is nothing else: timing it costs as much as a
@@ -218,7 +239,7 @@ public:
   bool timed_out() const { return timed_out_; }
 
 private:
-  std::vector<Node> stop() {
+  std::vector<std::vector<Node>> stop() {
     timed_out_ = true;
     return best_;
   }
@@ -230,71 +251,113 @@ private:
     }
   }
 
-  // Step 1: a circle of ring_factor * n neurons around the depot, tangents along it (the cubic approximation of
-  // a circular arc: tangent length 4/3 tan(phi/4) r for an arc of angle phi).
-  void init_ring() {
+  // Step 1: a circle of ring_factor * n neurons around the depot (n / m each for m rings; the rings sharing a depot
+  // are shifted apart along the circle's radius), tangents along it (the cubic approximation of a circular arc:
+  // tangent length 4/3 tan(phi/4) r for an arc of angle phi).
+  void init_rings() {
     const auto& locs = p_.instance.locations;
-    const Vec3 depot = p_.instance.depot();
-    double mean = 0.0;
-    for (const auto& l : locs) mean += (l.position - depot).norm();
-    mean /= static_cast<double>(locs.size());
-    const double r = std::max(1e-3, s_.ring_radius * mean);
-    const std::size_t m = static_cast<std::size_t>(s_.ring_factor) * locs.size();
-    const double phi = 2.0 * kPi / static_cast<double>(m);
-    const double l = 4.0 / 3.0 * std::tan(phi / 4.0) * r;
-    ring_.clear();
-    for (std::size_t k = 0; k < m; ++k) {
-      const double a = phi * static_cast<double>(k);
-      Node node;
-      node.neuron = {depot + Vec3(r * std::cos(a), r * std::sin(a), 0.0), a + kPi / 2.0, 0.0, l, l};
-      ring_.push_back(node);
+    const std::size_t m_rings = rings_.size();
+    for (std::size_t v = 0; v < m_rings; ++v) {
+      Ring& ring = rings_[v];
+      const Vec3 depot = locs[ring.depot_row].position;
+      double mean = 0.0;
+      for (const auto& l : locs) mean += (l.position - depot).norm();
+      mean /= static_cast<double>(locs.size());
+      const double r = std::max(1e-3, s_.ring_radius * mean);
+      std::size_t sharing = 0, rank = 0;
+      for (std::size_t u = 0; u < m_rings; ++u)
+        if (rings_[u].depot_row == ring.depot_row) rank += u < v ? 1 : 0, ++sharing;
+      const double shift_angle = 2.0 * kPi * static_cast<double>(rank) / static_cast<double>(sharing);
+      const Vec3 centre = sharing == 1 ? depot : depot + Vec3(r * std::cos(shift_angle), r * std::sin(shift_angle), 0.0);
+      const std::size_t per = (locs.size() + m_rings - 1) / m_rings;
+      const std::size_t m = static_cast<std::size_t>(s_.ring_factor) * per;
+      const double phi = 2.0 * kPi / static_cast<double>(m);
+      const double l = 4.0 / 3.0 * std::tan(phi / 4.0) * r;
+      ring.nodes.clear();
+      for (std::size_t k = 0; k < m; ++k) {
+        const double a = phi * static_cast<double>(k);
+        Node node;
+        node.neuron = {centre + Vec3(r * std::cos(a), r * std::sin(a), 0.0), a + kPi / 2.0, 0.0, l, l};
+        ring.nodes.push_back(node);
+      }
     }
   }
 
-  // Step 3a-b for one location: the winner is a new neuron at the closest point of the chain (Fig. 3), the ring
-  // adapts towards s_p by eq. 10 with the neighbourhood of eq. 11.
-  void present(std::size_t loc, double sigma) {
-    const Vec3& s = p_.instance.locations[loc].position;
-    const double radius = p_.radius(loc);
-    const std::size_t m = ring_.size();
+  // The closest point of a ring's chain to s: the curve and its parameter.
+  static std::pair<std::size_t, ClosestPoint> closest_on(const std::vector<Node>& ring, const Vec3& s) {
+    const std::size_t m = ring.size();
     std::size_t best_k = 0;
     ClosestPoint best;
     best.distance = std::numeric_limits<double>::infinity();
     for (std::size_t k = 0; k < m; ++k) {
-      const CubicBezier c = curve_between(ring_[k].neuron, ring_[(k + 1) % m].neuron);
+      const CubicBezier c = curve_between(ring[k].neuron, ring[(k + 1) % m].neuron);
       if (distance_lower_bound(c, s) >= best.distance) continue;
       const ClosestPoint cp = closest_point(c, s);
       if (cp.distance < best.distance) best = cp, best_k = k;
     }
-    const std::size_t w = insert_winner(best_k, best.tau);
-    const Vec3 p = ring_[w].neuron.position;
+    return {best_k, best};
+  }
+
+  // Step 3a-b for one location: the winner ring (the only one, or the closest less its balance), its winner neuron
+  // a new one at the closest point of its chain (Fig. 3), the ring adapted towards s_p by eq. 10 with the
+  // neighbourhood of eq. 11.
+  void present(std::size_t loc, double sigma) {
+    const Vec3& s = p_.instance.locations[loc].position;
+    bool is_depot = false;
+    for (const auto& ring : rings_) is_depot = is_depot || ring.depot_row == loc;
+    if (is_depot) {
+      for (auto& ring : rings_)
+        if (ring.depot_row == loc) {
+          const auto [k, cp] = closest_on(ring.nodes, s);
+          adapt(ring.nodes, loc, k, cp.tau, sigma);
+        }
+      return;
+    }
+    double mean_tte = 0.0;
+    for (const auto& ring : rings_) mean_tte += ring.tte / static_cast<double>(rings_.size());
+    std::size_t winner = 0, winner_k = 0;
+    ClosestPoint winner_cp;
+    double best_score = std::numeric_limits<double>::infinity();
+    for (std::size_t v = 0; v < rings_.size(); ++v) {
+      const auto [k, cp] = closest_on(rings_[v].nodes, s);
+      const double score = cp.distance + balance_ * p_.limits.v_horiz * (rings_[v].tte - mean_tte);
+      if (score < best_score) best_score = score, winner = v, winner_k = k, winner_cp = cp;
+    }
+    adapt(rings_[winner].nodes, loc, winner_k, winner_cp.tau, sigma);
+  }
+
+  void adapt(std::vector<Node>& ring, std::size_t loc, std::size_t best_k, double tau, double sigma) {
+    const Vec3& s = p_.instance.locations[loc].position;
+    const double radius = p_.radius(loc);
+    const std::size_t w = insert_winner(ring, best_k, tau);
+    const Vec3 p = ring[w].neuron.position;
     const double d = (p - s).norm();
     Vec3 target = p;
     if (d > radius) target = radius > 0.0 ? s + s_.target_ratio * radius * (p - s) / d : s;
-    ring_[w].location = static_cast<int>(loc);
-    ring_[w].target = target;
+    ring[w].location = static_cast<int>(loc);
+    ring[w].target = target;
     if (d <= radius) return;  // already inside the neighbourhood: no adaptation
-    const std::size_t size = ring_.size();
+    const std::size_t size = ring.size();
     const double reach = 0.2 * static_cast<double>(size);
     for (std::size_t j = 0; j < size; ++j) {
       const std::size_t diff = j > w ? j - w : w - j;
       const double dist = static_cast<double>(std::min(diff, size - diff));
       if (dist >= reach) continue;
       const double f = std::exp(-dist * dist / (sigma * sigma));  // eq. 11
-      Vec3& nu = ring_[j].neuron.position;
+      Vec3& nu = ring[j].neuron.position;
       nu += s_.mu * f * (target - nu);  // eq. 10
     }
   }
 
   // The winner neuron at parameter tau of curve k: an exact de Casteljau split, so the chain is unchanged; its
   // heading and climb follow the curve's tangent there. An endpoint neuron nobody has won yet is reused.
-  std::size_t insert_winner(std::size_t k, double tau) {
-    const std::size_t m = ring_.size(), next = (k + 1) % m;
-    if (tau <= 1e-9 && ring_[k].location < 0) return k;
-    if (tau >= 1.0 - 1e-9 && ring_[next].location < 0) return next;
+  std::size_t insert_winner(std::vector<Node>& ring, std::size_t k, double tau) {
+    const std::size_t m = ring.size(), next = (k + 1) % m;
+    if (tau <= 1e-9 && ring[k].location < 0) return k;
+    if (tau >= 1.0 - 1e-9 && ring[next].location < 0) return next;
     tau = std::clamp(tau, 1e-6, 1.0 - 1e-6);
-    const CubicBezier c = curve_between(ring_[k].neuron, ring_[next].neuron);
-    if (!s_.split_insertion) return insert_by_bisector(k, c.position(tau));
+    const CubicBezier c = curve_between(ring[k].neuron, ring[next].neuron);
+    if (!s_.split_insertion) return insert_by_bisector(ring, k, c.position(tau));
     const auto [left, right] = c.split(tau);
     Node node;
     Vec3 tangent = right.b[1] - left.b[2];
@@ -305,76 +368,89 @@ private:
     node.neuron.psi = planar_ ? 0.0 : climb_of(tangent);
     node.neuron.l_b = std::max((left.b[3] - left.b[2]).norm(), s_.tangent_min);
     node.neuron.l_a = std::max((right.b[1] - right.b[0]).norm(), s_.tangent_min);
-    ring_[k].neuron.l_a = std::max((left.b[1] - left.b[0]).norm(), s_.tangent_min);
-    ring_[next].neuron.l_b = std::max((right.b[3] - right.b[2]).norm(), s_.tangent_min);
-    ring_.insert(ring_.begin() + static_cast<std::ptrdiff_t>(k) + 1, node);
+    ring[k].neuron.l_a = std::max((left.b[1] - left.b[0]).norm(), s_.tangent_min);
+    ring[next].neuron.l_b = std::max((right.b[3] - right.b[2]).norm(), s_.tangent_min);
+    ring.insert(ring.begin() + static_cast<std::ptrdiff_t>(k) + 1, node);
     return k + 1;
   }
 
   // The authors' insertion (`insertion` = bisector): the new neuron at p heads along the chord-weighted bisector
   // of the directions to its neighbours (next - prev), tangent lengths min(v_h^2 / a_h, d / 2.5) from the
   // distances d to them; the neighbours keep theirs, so the chain changes.
-  std::size_t insert_by_bisector(std::size_t k, const Vec3& p) {
-    const std::size_t m = ring_.size(), next = (k + 1) % m;
-    const Vec3& before = ring_[k].neuron.position;
-    const Vec3& after = ring_[next].neuron.position;
+  std::size_t insert_by_bisector(std::vector<Node>& ring, std::size_t k, const Vec3& p) {
+    const std::size_t m = ring.size(), next = (k + 1) % m;
+    const Vec3& before = ring[k].neuron.position;
+    const Vec3& after = ring[next].neuron.position;
     Vec3 direction = after - before;
-    if (direction.norm() <= 1e-12) direction = Vec3(std::cos(ring_[k].neuron.theta), std::sin(ring_[k].neuron.theta), 0.0);
+    if (direction.norm() <= 1e-12) direction = Vec3(std::cos(ring[k].neuron.theta), std::sin(ring[k].neuron.theta), 0.0);
     Node node;
     node.neuron.position = p;
     node.neuron.theta = heading_of(direction);
     node.neuron.psi = planar_ ? 0.0 : climb_of(direction);
     node.neuron.l_b = std::clamp((p - before).norm() / 2.5, s_.tangent_min, s_.tangent_max);
     node.neuron.l_a = std::clamp((after - p).norm() / 2.5, s_.tangent_min, s_.tangent_max);
-    ring_.insert(ring_.begin() + static_cast<std::ptrdiff_t>(k) + 1, node);
+    ring.insert(ring.begin() + static_cast<std::ptrdiff_t>(k) + 1, node);
     return k + 1;
   }
 
   // Step 4 (first half): only the winners stay; their tangents are reset to a third of the chord to each
   // neighbour (headings kept), the start of the local optimisation.
-  void regenerate() {
-    std::erase_if(ring_, [](const Node& n) { return n.location < 0; });
+  void regenerate(std::vector<Node>& ring) {
+    std::erase_if(ring, [](const Node& n) { return n.location < 0; });
     if (!s_.chord_tangents) return;  // `regeneration` = keep: the winners keep the tangents they had
-    const std::size_t m = ring_.size();
+    const std::size_t m = ring.size();
     for (std::size_t i = 0; i < m; ++i) {
-      Neuron& n = ring_[i].neuron;
-      const double next = (ring_[(i + 1) % m].neuron.position - n.position).norm();
-      const double prev = (ring_[(i + m - 1) % m].neuron.position - n.position).norm();
+      Neuron& n = ring[i].neuron;
+      const double next = (ring[(i + 1) % m].neuron.position - n.position).norm();
+      const double prev = (ring[(i + m - 1) % m].neuron.position - n.position).norm();
       n.l_a = std::clamp(next / 3.0, s_.tangent_min, s_.tangent_max);
       n.l_b = std::clamp(prev / 3.0, s_.tangent_min, s_.tangent_max);
     }
   }
 
-  std::size_t depot_index() const {
-    for (std::size_t i = 0; i < ring_.size(); ++i)
-      if (ring_[i].location == 0) return i;
+  static std::size_t depot_index(const Ring& ring) {
+    for (std::size_t i = 0; i < ring.nodes.size(); ++i)
+      if (ring.nodes[i].location == static_cast<int>(ring.depot_row)) return i;
     return 0;
   }
 
-  // Step 7, the feasible version of the current ring: every winner moved into its neighbourhood (`waypoints` =
-  // closest: the closest point of the ball; targets: its s_p, as the paper says; the depot exactly), the ring
-  // rotated to start at the depot. Kept if its tour is the fastest yet (or always, without `keep_best`).
+  // Step 7, the feasible version of the current rings: every winner moved into its neighbourhood (`waypoints` =
+  // closest: the closest point of the ball; targets: its s_p, as the paper says; the depot exactly), each ring
+  // rotated to start at its depot. Kept if its tours are the best yet by the objective (or always, without
+  // `keep_best`); a ring of its depot alone stays there (TTE 0).
   void keep_if_best() {
-    std::vector<Node> candidate;
-    const std::size_t m = ring_.size(), depot = depot_index();
-    for (std::size_t k = 0; k < m; ++k) candidate.push_back(ring_[(depot + k) % m]);
-    for (auto& node : candidate) {
-      const auto loc = static_cast<std::size_t>(node.location);
-      node.neuron.position = p_.into_neighbourhood(loc, s_.closest_waypoints ? node.neuron.position : node.target);
+    std::vector<std::vector<Node>> candidate;
+    double longest = 0.0, total = 0.0;
+    for (auto& ring : rings_) {
+      std::vector<Node> c;
+      const std::size_t m = ring.nodes.size(), depot = depot_index(ring);
+      for (std::size_t k = 0; k < m; ++k) c.push_back(ring.nodes[(depot + k) % m]);
+      for (auto& node : c) {
+        const auto loc = static_cast<std::size_t>(node.location);
+        node.neuron.position = p_.into_neighbourhood(loc, s_.closest_waypoints ? node.neuron.position : node.target);
+      }
+      ring.tte = 0.0;
+      if (c.size() >= 2) {
+        ring.tte = tour_profiler_.travel_time(chain_from(c, 0));
+        ++evaluations_;
+      }
+      longest = std::max(longest, ring.tte);
+      total += ring.tte;
+      candidate.push_back(std::move(c));
     }
-    const double tte = tour_profiler_.travel_time(chain_from(candidate, 0));
-    ++evaluations_;
-    if (best_.empty() || tte < best_tte_ || !s_.keep_best) best_ = std::move(candidate), best_tte_ = tte;
+    const double cost = objective_ == TeamObjective::MinMax ? longest : total;
+    if (best_.empty() || cost < best_cost_ || !s_.keep_best) best_ = std::move(candidate), best_cost_ = cost;
   }
 
   // Step 6: every winner negligibly close to its s_p, or inside its neighbourhood.
   bool converged() const {
     bool close = true, inside = true;
-    for (const auto& node : ring_) {
-      const auto loc = static_cast<std::size_t>(node.location);
-      close = close && (node.neuron.position - node.target).norm() < s_.convergence;
-      inside = inside && (node.neuron.position - p_.instance.locations[loc].position).norm() <= p_.radius(loc);
-    }
+    for (const auto& ring : rings_)
+      for (const auto& node : ring.nodes) {
+        const auto loc = static_cast<std::size_t>(node.location);
+        close = close && (node.neuron.position - node.target).norm() < s_.convergence;
+        inside = inside && (node.neuron.position - p_.instance.locations[loc].position).norm() <= p_.radius(loc);
+      }
     return close || inside;
   }
 
@@ -382,14 +458,43 @@ private:
   const Settings& s_;
   std::mt19937_64 rng_;
   bool planar_;
+  TeamObjective objective_;
+  double balance_;
   std::int64_t& evaluations_;
   ChainOptimiser optimiser_;
   VelocityProfiler tour_profiler_;
-  std::vector<Node> ring_, best_;
-  double best_tte_ = 0.0;
+  std::vector<Ring> rings_;
+  std::vector<std::vector<Node>> best_;
+  double best_cost_ = 0.0;
   int epochs_ = 0;
   bool timed_out_ = false;
 };
+
+// What the learner returns as plans: per ring its sequence (instance rows), waypoints and chain; a ring of its
+// depot alone gets an empty path. The final polish runs on every ring of two or more neurons.
+std::vector<Plan> plans_of(std::vector<std::vector<Node>> rings, const Learner& learner, const Settings& settings,
+                           const VehicleLimits& limits, const Deadline& deadline, std::int64_t& evaluations) {
+  std::vector<Plan> plans(rings.size());
+  bool timed_out = learner.timed_out();
+  for (std::size_t v = 0; v < rings.size(); ++v) {
+    auto& ring = rings[v];
+    Plan& plan = plans[v];
+    plan.iterations = learner.epochs();
+    if (ring.empty()) continue;
+    if (settings.final_polish && !timed_out && ring.size() >= 2) {
+      // The positions are final; only tangents and headings move. The waypoint stays inside its neighbourhood.
+      ChainOptimiser optimiser(settings, limits, learner.planar(), evaluations);
+      timed_out = !optimiser.run(ring, 0, settings.local_passes, deadline);
+    }
+    for (const auto& node : ring) {
+      plan.sequence.push_back(static_cast<std::size_t>(node.location));
+      plan.waypoints.push_back(node.neuron.position);
+    }
+    if (ring.size() >= 2) plan.path = chain_from(ring, 0);
+  }
+  for (auto& plan : plans) plan.timed_out = timed_out;
+  return plans;
+}
 
 }  // namespace
 
@@ -442,23 +547,25 @@ void SomBezier::check(const Parameters& p) const {
 
 Plan SomBezier::plan(const PlanContext& c) const {
   const Settings settings = read_settings(c.params, c.problem.limits);
-  Learner learner(c.problem, settings, c.seed, c.tte_evaluations);
-  std::vector<Node> ring = learner.learn(c.deadline);
+  Learner learner(c.problem, {0}, TeamObjective::MinMax, 0.0, settings, c.seed, c.tte_evaluations);
+  auto rings = learner.learn(c.deadline);
   Plan plan;
   plan.iterations = learner.epochs();
   plan.timed_out = learner.timed_out();
-  if (ring.empty()) return plan;  // the deadline came before the first epoch ended
-  if (settings.final_polish && !plan.timed_out) {
-    // The positions are final; only tangents and headings move. The waypoint stays inside its neighbourhood.
-    ChainOptimiser optimiser(settings, c.problem.limits, learner.planar(), c.tte_evaluations);
-    plan.timed_out = !optimiser.run(ring, 0, settings.local_passes, c.deadline);
-  }
-  for (const auto& node : ring) {
-    plan.sequence.push_back(static_cast<std::size_t>(node.location));
-    plan.waypoints.push_back(node.neuron.position);
-  }
-  plan.path = chain_from(ring, 0);
-  return plan;
+  if (rings.empty()) return plan;  // the deadline came before the first epoch ended
+  return plans_of(std::move(rings), learner, settings, c.problem.limits, c.deadline, c.tte_evaluations).front();
+}
+
+std::vector<Plan> SomBezier::plan_rings(const TeamProblem& team, const Parameters& params, std::uint64_t seed,
+                                        double balance, const Deadline& deadline, std::int64_t& evaluations) const {
+  // Every row's radius written out, so that Problem::radius gives the team's (0 at every depot row, not only row 0).
+  Problem problem{team.instance, team.delta, team.limits};
+  for (std::size_t i = 0; i < problem.instance.size(); ++i) problem.instance.locations[i].radius = team.radius(i);
+  const Settings settings = read_settings(params, team.limits);
+  Learner learner(problem, team.depots, team.objective, balance, settings, seed, evaluations);
+  auto rings = learner.learn(deadline);
+  if (rings.empty()) return std::vector<Plan>(team.depots.size());
+  return plans_of(std::move(rings), learner, settings, team.limits, deadline, evaluations);
 }
 
 }  // namespace survplan

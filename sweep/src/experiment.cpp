@@ -154,7 +154,8 @@ void read_solvers(const Reader& r, const json& list, Experiment& e, const std::s
     if (item.is_string()) {
       s.solver = r.string(item, field);
     } else if (item.is_object()) {
-      r.only_keys(item, field, {"solver", "config", "params", "time_limit_s", "keep_solutions", "trials", "command"});
+      r.only_keys(item, field, {"solver", "config", "params", "time_limit_s", "keep_solutions", "trials", "command",
+                                "team"});
       s.solver = r.string(r.field(item, "solver", field), field + ".solver");
       if (item.contains("config")) config = r.string(item["config"], field + ".config");
       if (config.find_first_of(",\"\n\t /") != std::string::npos)
@@ -170,6 +171,24 @@ void read_solvers(const Reader& r, const json& list, Experiment& e, const std::s
       }
       if (item.contains("trials")) s.trials = r.positive_integer(item["trials"], field + ".trials");
       if (item.contains("keep_solutions")) s.keep_solutions = r.boolean(item["keep_solutions"], field + ".keep_solutions");
+      if (item.contains("team")) {
+        const json& t = item["team"];
+        const std::string where = field + ".team";
+        if (!t.is_object()) r.fail(where, "expected an object with method, balance or nesting");
+        r.only_keys(t, where, {"method", "balance", "nesting"});
+        try {
+          if (t.contains("method")) s.team.method = parse_team_method(r.string(t["method"], where + ".method"), where + ".method");
+          if (t.contains("nesting")) s.team.nesting = parse_nesting(r.string(t["nesting"], where + ".nesting"), where + ".nesting");
+        } catch (const InputError& err) {
+          r.fail(where, err.what());
+        }
+        if (t.contains("balance")) {
+          s.team.ring_balance = r.number(t["balance"], where + ".balance");
+          if (s.team.ring_balance < 0.0 || s.team.ring_balance > 1e3) r.fail(where + ".balance", "expected [0, 1000]");
+        }
+        if (s.team.method == TeamOptions::Method::Rings && s.solver != "som-bezier")
+          r.fail(where + ".method", "rings is SOM-Bezier's team method");
+      }
       if (item.contains("command")) {
         const json& c = item["command"];
         if (!c.is_array() || c.empty()) r.fail(field + ".command", "expected a non-empty list of strings");

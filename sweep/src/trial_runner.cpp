@@ -87,7 +87,7 @@ TrialRecord run_trial(const Experiment& e, const Trial& t, const std::string& re
     if (t.vehicles > 0 || !t.instance->depots.empty()) {
       TeamProblem team = t.vehicles > 0 ? TeamProblem::from_first_row(problem.instance, t.delta, e.limits, t.vehicles)
                                         : TeamProblem{problem.instance, t.delta, e.limits, t.instance->depots};
-      TeamResult r = solve_team(*solver, team, options);
+      TeamResult r = solve_team(*solver, team, options, t.solver->team);
       const bool any = std::any_of(r.solution.vehicles.begin(), r.solution.vehicles.end(),
                                    [](const Solution& v) { return !v.path.empty(); });
       row.status = r.stats.feasible ? "ok" : "infeasible";

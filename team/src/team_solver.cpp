@@ -12,6 +12,7 @@
 #include "survplan/core/error.hpp"
 #include "survplan/core/smooth_chain.hpp"
 #include "survplan/core/velocity_profile.hpp"
+#include "survplan/solvers/som_bezier.hpp"
 
 namespace survplan {
 namespace {
@@ -232,6 +233,70 @@ Candidate plan_with(const Solver& method, const TeamProblem& p, std::size_t m, c
 
 }  // namespace
 
+TeamOptions::Method parse_team_method(const std::string& text, const std::string& what) {
+  if (text == "partition") return TeamOptions::Method::Partition;
+  if (text == "rings") return TeamOptions::Method::Rings;
+  throw InputError(fmt::format("{}: '{}' is not a team method (partition or rings)", what, text));
+}
+
+namespace {
+
+// SOM-Bezier's rings: one learning for the whole team.
+TeamResult solve_with_rings(const SomBezier& som, const TeamProblem& p, const SolverOptions& options,
+                            const TeamOptions& team, Clock::time_point wall_start, double cpu_start) {
+  if (!(team.ring_balance >= 0.0 && team.ring_balance <= 1e3))
+    throw InputError(fmt::format("the ring balance must be in [0, 1000], got {}", team.ring_balance));
+  const Parameters params = som.read_parameters(options.params);
+  Deadline deadline;
+  if (options.time_limit_s)
+    deadline = Deadline::after(*options.time_limit_s - epilogue_reserve_s(*options.time_limit_s, p.instance.size()));
+  TeamResult r;
+  SolverStats& stats = r.stats;
+  const std::vector<Plan> plans = som.plan_rings(p, params, options.seed, team.ring_balance, deadline,
+                                                 stats.tte_evaluations);
+  TeamSolution& s = r.solution;
+  s.solver = som.name();
+  s.parameters_json = params.json();
+  s.limits = p.limits;
+  s.delta = p.delta;
+  s.seed = options.seed;
+  s.objective = p.objective;
+  s.depots = p.depots;
+  bool any = false;
+  for (std::size_t k = 0; k < plans.size(); ++k) {
+    Solution v;
+    v.solver = s.solver;
+    v.parameters_json = s.parameters_json;
+    v.limits = p.limits;
+    v.delta = p.delta;
+    v.seed = options.seed;
+    v.sequence = plans[k].sequence.empty() ? std::vector<std::size_t>{p.depots[k]} : plans[k].sequence;
+    v.waypoints = plans[k].path.empty() ? std::vector<Vec3>{} : plans[k].waypoints;
+    v.path = plans[k].path;
+    any = any || !v.path.empty();
+    stats.epochs = std::max(stats.epochs, plans[k].iterations);
+    stats.timed_out = stats.timed_out || plans[k].timed_out;
+    s.vehicles.push_back(std::move(v));
+  }
+  if (!any) {
+    stats.message = options.time_limit_s ? fmt::format("no feasible plan within {} s", *options.time_limit_s)
+                                         : "no plan found";
+  } else {
+    evaluate_team(s);
+    stats.tte_evaluations += static_cast<std::int64_t>(plans.size());
+    const VerificationReport report = verify_team(p, s);
+    stats.feasible = report.ok();
+    if (!report.ok())
+      stats.message = fmt::format("{} violations; first: {}", report.violations.size(), report.violations.front());
+  }
+  stats.cpu_s = thread_cpu_seconds() - cpu_start;
+  s.cpu_time_s = stats.cpu_s;
+  stats.wall_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
+  return r;
+}
+
+}  // namespace
+
 TeamOptions::Nesting parse_nesting(const std::string& text, const std::string& what) {
   if (text == "auto") return TeamOptions::Nesting::Auto;
   if (text == "always") return TeamOptions::Nesting::Always;
@@ -271,6 +336,11 @@ TeamResult solve_team(const Solver& method, const TeamProblem& p, const SolverOp
   method.read_parameters(options.params);
   if (options.time_limit_s && !(std::isfinite(*options.time_limit_s) && *options.time_limit_s > 0.0))
     throw InputError(fmt::format("the time limit must be a positive number of seconds, got {}", *options.time_limit_s));
+  if (team.method == TeamOptions::Method::Rings) {
+    const auto* som = dynamic_cast<const SomBezier*>(&method);
+    if (!som) throw InputError(fmt::format("the rings team method is SOM-Bezier's; {} plans teams by partition", method.name()));
+    return solve_with_rings(*som, p, options, team, wall_start, cpu_start);
+  }
   const std::size_t m = p.depots.size();
   Deadline deadline;
   if (options.time_limit_s)

@@ -1,6 +1,7 @@
 #pragma once
 // SOM-Bézier: the paper's unsupervised-learning planner (Sec. III). docs/som-bezier.md lists every choice the paper
 // leaves open next to its equation numbers.
+#include "survplan/core/team.hpp"
 #include "survplan/solvers/solver.hpp"
 
 namespace survplan {
@@ -9,6 +10,13 @@ class SomBezier : public Solver {
 public:
   std::string name() const override { return "som-bezier"; }
   std::vector<ParameterSpec> parameters() const override;
+
+  /// One ring per vehicle (docs/team.md): each ring starts around its depot and alone wins it; every other
+  /// location goes to the ring whose chain is closest less balance * v_horiz * (the ring's TTE - the mean TTE), so
+  /// the rings with the longer tours attract fewer; the best rings by the team's objective are kept. A plan per
+  /// vehicle, its sequence in instance rows (an empty path: the vehicle stays). `params` as read_parameters gives.
+  std::vector<Plan> plan_rings(const TeamProblem& problem, const Parameters& params, std::uint64_t seed, double balance,
+                               const Deadline& deadline, std::int64_t& evaluations) const;
 
 protected:
   Plan plan(const PlanContext& context) const override;

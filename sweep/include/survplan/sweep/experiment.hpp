@@ -9,6 +9,7 @@
 #include "survplan/core/instance.hpp"
 #include "survplan/core/limits.hpp"
 #include "survplan/solvers/external.hpp"
+#include "survplan/team/team_solver.hpp"
 
 namespace survplan::sweep {
 
@@ -33,6 +34,7 @@ struct ExperimentSolver {
   bool keep_solutions = false;
   std::optional<int> trials;  ///< overrides the instances' trials (e.g. fewer runs of a long time limit)
   ExternalCommand command;    ///< the external solver's program, run in the experiment file's folder
+  TeamOptions team;           ///< how a team trial plans (`team`: method, balance, nesting; docs/team.md)
 };
 
 /// A grid axis other than delta: a solver parameter and its values (as text), applied to every solver that has

@@ -14,7 +14,14 @@ struct TeamOptions {
   /// idle vehicle is the natural alternative), else only the m-vehicle plan (about a third of the CPU time).
   enum class Nesting { Auto, Always, Never };
   Nesting nesting = Nesting::Auto;
+  /// Partition: the meta-solver above, for every method. Rings: SOM-Bezier's own team version, one ring per
+  /// vehicle learning its share (SomBezier::plan_rings); som-bezier only, no nesting.
+  enum class Method { Partition, Rings };
+  Method method = Method::Partition;
+  double ring_balance = 0.05;  ///< Rings: the winner selection's balance (SomBezier::plan_rings), >= 0
 };
+/// "partition" or "rings"; throws InputError naming `what` otherwise.
+TeamOptions::Method parse_team_method(const std::string& text, const std::string& what);
 /// "auto", "always" or "never"; throws InputError naming `what` otherwise.
 TeamOptions::Nesting parse_nesting(const std::string& text, const std::string& what);
 
