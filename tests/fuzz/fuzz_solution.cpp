@@ -16,7 +16,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string text(reinterpret_cast<const char*>(data), size);
   try {
     const nlohmann::json j = survplan::JsonFields("fuzz.json").parse(text);
-    if (j.is_object() && j.value("format", "") == survplan::kTeamSolutionFormat) {
+    const auto format = j.is_object() ? j.find("format") : j.end();
+    if (format != j.end() && format->is_string() && format->get<std::string>() == survplan::kTeamSolutionFormat) {
       // A team: the depots and the vehicles' waypoints as the instance (a problem the file could belong to).
       survplan::TeamSolution t = survplan::team_solution_from_json(j, "fuzz.json");
       survplan::TeamProblem problem;
