@@ -20,6 +20,7 @@ struct SolveOptions {
   std::string instance, solver = "som-bezier", out, trajectory, limits, seed = "1", rho, command;
   std::string vehicles, depots, objective = "min-max", nesting = "auto", team_method = "partition";
   double balance = 0.05;
+  int restarts = 1, threads = 1;
   double delta = 0.0, dt = 0.01;
   std::optional<double> time_limit;
   std::vector<std::string> params;
@@ -107,6 +108,10 @@ Action add_solve(CLI::App& app) {
   app.add_option("--nesting", o->nesting,
                  "A team: also plan with the first 1..M-1 vehicles and keep the best (always), never, or when two "
                  "vehicles share a depot (auto, default)");
+  app.add_option("--restarts", o->restarts,
+                 "Run K seeds (seed, seed + 1, ...) and keep the best feasible tour (the same for any --threads)")
+      ->check(CLI::Range(1, 10000));
+  app.add_option("--threads", o->threads, "Threads for --restarts (default 1)")->check(CLI::Range(1, 10000));
   app.add_option("--team-method", o->team_method,
                  "A team: partition (any solver, default) or rings (SOM-Bezier with one ring per vehicle)");
   app.add_option("--balance", o->balance, "A team with rings: the winner selection's balance (default 0.05)")
@@ -128,10 +133,14 @@ Action add_solve(CLI::App& app) {
     }
     solver->read_parameters(options.params);  // bad values are refused before the instance is read
     refuse_same_paths({{"INSTANCE", o->instance}}, {{"--out", o->out}, {"--trajectory", o->trajectory}});
-    if (!o->vehicles.empty() || !o->depots.empty()) return solve_team(*solver, options, *o);
+    if (!o->vehicles.empty() || !o->depots.empty()) {
+      if (o->restarts > 1 || o->threads > 1) throw InputError("--restarts and --threads: for one vehicle only, so far");
+      return solve_team(*solver, options, *o);
+    }
     Problem problem{read_instance(o->instance), o->delta,
                     o->limits.empty() ? VehicleLimits{} : VehicleLimits::parse(o->limits)};
-    SolverResult r = solver->solve(problem, options);
+    SolverResult r = o->restarts > 1 || o->threads > 1 ? solve_restarts(*solver, problem, options, o->restarts, o->threads)
+                                                      : solver->solve(problem, options);
     r.solution.instance = o->instance;
     if (!o->out.empty() && !r.solution.path.empty()) write_solution(r.solution, o->out);
     if (!o->trajectory.empty() && !r.solution.path.empty()) {
@@ -140,12 +149,13 @@ Action add_solve(CLI::App& app) {
     }
     fmt::print("{} on {} (delta {} m, seed {}): TTE {:.3f} s, length {:.3f} m, {} epochs, {} TTE evaluations, "
                "{:.3f} s CPU, {:.3f} s wall, {}\n",
-               o->solver, o->instance, o->delta, options.seed, r.solution.tte_s, r.solution.length_m, r.stats.epochs,
-               r.stats.tte_evaluations, r.stats.cpu_s, r.stats.wall_s, r.stats.feasible ? "feasible" : "INFEASIBLE");
+               o->solver, o->instance, o->delta, r.solution.path.empty() ? options.seed : r.solution.seed,
+               r.solution.tte_s, r.solution.length_m, r.stats.epochs, r.stats.tte_evaluations, r.stats.cpu_s, r.stats.wall_s, r.stats.feasible ? "feasible" : "INFEASIBLE");
     if (!r.stats.feasible) {
       fmt::print("reason: {}\n", r.stats.message);
       return kInfeasible;
     }
+    if (o->restarts > 1) fmt::print("{}\n", r.stats.message);
     return kOk;
   };
 }

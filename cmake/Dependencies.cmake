@@ -3,6 +3,7 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(fmt REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(Threads REQUIRED)
 
 # OMPL 1.5.2's config defines only OMPL_INCLUDE_DIRS / OMPL_LIBRARIES: wrap them in one interface target,
 # so that the Dubins baselines link survplan_ompl and nothing else touches OMPL's variables.

@@ -295,7 +295,7 @@ PYBIND11_MODULE(survplan, m) {
   m.def("solve",
         [](const py::object& instance, const std::string& solver, double delta, std::uint64_t seed,
            std::optional<py::dict> params, std::optional<double> time_limit, std::optional<VehicleLimits> limits,
-           std::optional<std::vector<std::string>> command) {
+           std::optional<std::vector<std::string>> command, int restarts, int threads) {
           ExternalCommand external;
           if (command) external.argv = *command;
           const auto method = require_solver(solver, "solver", external);
@@ -311,7 +311,8 @@ PYBIND11_MODULE(survplan, m) {
           PySolution out;
           {
             py::gil_scoped_release release;
-            SolverResult r = method->solve(problem, options);
+            SolverResult r = restarts > 1 || threads > 1 ? solve_restarts(*method, problem, options, restarts, threads)
+                                                         : method->solve(problem, options);
             out.solution = std::move(r.solution);
             out.stats = r.stats;
           }
@@ -321,9 +322,10 @@ PYBIND11_MODULE(survplan, m) {
         },
         py::arg("instance"), py::arg("solver") = "som-bezier", py::arg("delta") = 0.0, py::arg("seed") = 1,
         py::arg("params") = py::none(), py::arg("time_limit") = py::none(), py::arg("limits") = py::none(),
-        py::arg("command") = py::none(),
+        py::arg("command") = py::none(), py::arg("restarts") = 1, py::arg("threads") = 1,
         "Plans a tour with the one solve flow of the command line (same result for the same arguments); "
-        "instance: a survplan.Instance or a file path; command: the external solver's program and arguments.");
+        "instance: a survplan.Instance or a file path; command: the external solver's program and arguments; "
+        "restarts: the best of that many seeds from seed on, run on `threads` threads.");
 
   py::class_<Evaluation>(m, "Evaluation", "The common profile's timing of a path, and its sampled trajectory.")
       .def_readonly("tte_s", &Evaluation::tte_s)

@@ -5,7 +5,7 @@ set_target_properties(survplan_solver_api PROPERTIES EXPORT_NAME solver_api OUTP
 target_include_directories(survplan_solver_api PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(survplan_solver_api PUBLIC survplan::core PRIVATE fmt::fmt nlohmann_json::nlohmann_json
+target_link_libraries(survplan_solver_api PUBLIC survplan::core Threads::Threads PRIVATE fmt::fmt nlohmann_json::nlohmann_json
   $<BUILD_INTERFACE:survplan_warnings>)
 
 # SOM-Bezier, and the external solver (a program in any language): the interface and the core only (no OMPL, no

@@ -11,7 +11,8 @@ add_executable(survplan_tests
   test_dubins_solvers.cpp
   test_time_limit.cpp
   test_sweep.cpp
-  test_team.cpp)
+  test_team.cpp
+  test_restarts.cpp)
 target_link_libraries(survplan_tests PRIVATE survplan::sweep survplan::team survplan::registry survplan::core survplan::solvers survplan::baselines GTest::gtest_main
   nlohmann_json::nlohmann_json survplan_warnings)
 target_compile_definitions(survplan_tests PRIVATE SURVPLAN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"

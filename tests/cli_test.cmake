@@ -103,3 +103,9 @@ expect("team depot out of range" 2 "depot row 99 is beyond" solve ${INSTANCES}/p
 expect("team given twice" 2 "give the team once" solve ${INSTANCES}/paper22-2d.txt --depots 0 --vehicles 2)
 expect("team objective" 2 "not an objective" solve ${INSTANCES}/paper22-2d.txt --vehicles 2 --objective fastest)
 expect("team nesting" 2 "not a nesting" solve ${INSTANCES}/paper22-2d.txt --vehicles 2 --nesting sometimes)
+
+# Restarts: the best of K seeds, on any number of threads.
+expect("restarts" 0 "seed [0-9]+\\): TTE .*feasible.*best of 3 seeds: seed" solve ${INSTANCES}/paper22-2d.txt
+       --delta 2.5 --param epochs=10 --restarts 3 --threads 2)
+expect("restarts out of range" 2 "restarts" solve ${INSTANCES}/paper22-2d.txt --restarts 0)
+expect("restarts for a team" 2 "for one vehicle only" solve ${INSTANCES}/paper22-2d.txt --vehicles 2 --restarts 2)

@@ -1,5 +1,10 @@
 #include "survplan/solvers/solver.hpp"
 
+#include <atomic>
+#include <exception>
+#include <optional>
+#include <thread>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -224,6 +229,66 @@ SolverResult Solver::solve(const Problem& problem, const SolverOptions& options)
   }
   stats.wall_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
   return result;
+}
+
+}  // namespace survplan
+
+namespace survplan {
+
+SolverResult solve_restarts(const Solver& solver, const Problem& problem, const SolverOptions& options, int restarts,
+                            int threads) {
+  if (restarts < 1 || restarts > 10000) throw InputError(fmt::format("restarts: expected 1 to 10000, got {}", restarts));
+  if (threads < 1 || threads > 10000) throw InputError(fmt::format("threads: expected 1 to 10000, got {}", threads));
+  using Clock = std::chrono::steady_clock;
+  const auto wall_start = Clock::now();
+  (void)solver.read_parameters(options.params);  // a bad parameter fails once, before any thread starts
+  problem.validate();
+  const auto count = static_cast<std::size_t>(restarts);
+  const int workers = std::min(threads, restarts);
+  SolverOptions each = options;
+  if (options.time_limit_s) {
+    const int rounds = (restarts + workers - 1) / workers;
+    each.time_limit_s = *options.time_limit_s / static_cast<double>(rounds);
+  }
+  std::vector<std::optional<SolverResult>> results(count);
+  std::vector<std::exception_ptr> errors(count);
+  std::atomic<std::size_t> next{0};
+  auto work = [&] {
+    for (std::size_t i = next++; i < count; i = next++) {
+      SolverOptions o = each;
+      o.seed = options.seed + i;
+      try {
+        results[i] = solver.solve(problem, o);
+      } catch (...) {
+        errors[i] = std::current_exception();
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < workers; ++t) pool.emplace_back(work);
+  work();
+  for (auto& t : pool) t.join();
+  for (const auto& e : errors)
+    if (e) std::rethrow_exception(e);
+  std::size_t best = 0;
+  for (std::size_t i = 1; i < count; ++i) {
+    const SolverResult& a = *results[i];
+    const SolverResult& b = *results[best];
+    const bool a_ok = a.stats.feasible, b_ok = b.stats.feasible;
+    if ((a_ok && !b_ok) || (a_ok == b_ok && !a.solution.path.empty() &&
+                            (b.solution.path.empty() || a.solution.tte_s < b.solution.tte_s)))
+      best = i;
+  }
+  SolverResult out = std::move(*results[best]);
+  double cpu = 0.0;
+  std::int64_t evaluations = 0;
+  for (const auto& r : results) cpu += r->stats.cpu_s, evaluations += r->stats.tte_evaluations;
+  out.stats.cpu_s = cpu;
+  out.stats.tte_evaluations = evaluations;
+  out.stats.wall_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
+  if (restarts > 1 && out.stats.feasible)
+    out.stats.message = fmt::format("best of {} seeds: seed {}", restarts, options.seed + best);
+  return out;
 }
 
 }  // namespace survplan

@@ -149,6 +149,14 @@ def test_verify_lists_the_violations():
     assert "TTE" in repr(good) and "feasible" in repr(good)
 
 
+def test_restarts_keep_the_best_seed_on_any_number_of_threads():
+    best = min((survplan.solve(PAPER22, delta=2.5, seed=s, params={"epochs": 20}) for s in (4, 5, 6)),
+               key=lambda x: x.tte_s)
+    for threads in (1, 2):
+        r = survplan.solve(PAPER22, delta=2.5, seed=4, params={"epochs": 20}, restarts=3, threads=threads)
+        assert r.tte_s == best.tte_s and r.seed == best.seed and r.feasible
+
+
 def test_solve_releases_the_gil():
     # While a solve runs in another thread, this thread keeps running Python: no long gap between its steps.
     worker = threading.Thread(target=lambda: survplan.solve(PAPER22, delta=2.5, seed=1))

@@ -1,0 +1,44 @@
+// solve_restarts: the best of K seeds on T threads, the same for any T.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "survplan/core/error.hpp"
+#include "survplan/core/instance.hpp"
+#include "survplan/registry/registry.hpp"
+
+using namespace survplan;
+
+namespace {
+
+SolverOptions seed(std::uint64_t s) {
+  SolverOptions o;
+  o.seed = s;
+  return o;
+}
+
+const std::string kInstances = SURVPLAN_INSTANCES;
+
+}  // namespace
+
+TEST(Restarts, TheBestOfKSeedsIsTheSameOnAnyNumberOfThreads) {
+  const Instance inst = read_instance(kInstances + "/paper22-2d.txt");
+  const Problem problem{inst, 2.5, {}};
+  const auto method = require_solver("som-bezier", "test");
+  SolverOptions o = seed(3);
+  o.params["epochs"] = "30";
+  const SolverResult one = solve_restarts(*method, problem, o, 4, 1);
+  const SolverResult two = solve_restarts(*method, problem, o, 4, 3);
+  ASSERT_TRUE(one.stats.feasible);
+  EXPECT_EQ(one.solution.tte_s, two.solution.tte_s);
+  EXPECT_EQ(one.solution.seed, two.solution.seed);
+  EXPECT_EQ(one.stats.tte_evaluations, two.stats.tte_evaluations);
+  double best = 1e9;
+  for (std::uint64_t s = 3; s < 7; ++s) {
+    SolverOptions single = o;
+    single.seed = s;
+    best = std::min(best, method->solve(problem, single).solution.tte_s);
+  }
+  EXPECT_EQ(one.solution.tte_s, best);
+  EXPECT_THROW(solve_restarts(*method, problem, o, 0, 1), InputError);
+}
