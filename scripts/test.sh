@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# The whole test suite: install what is missing, build with warnings as errors, run every test and the quality
-# regression check (scripts/regression.sh); then the tests again under AddressSanitizer and UndefinedBehaviorSanitizer;
-# then each libFuzzer target for 15 s on its committed corpus (scripts/fuzz.sh).
+# The whole test suite: install what is missing, build with warnings as errors, run every test, the quality
+# regression check (scripts/regression.sh) and the slowdown check (scripts/slowdown.sh); then the tests again under
+# AddressSanitizer and UndefinedBehaviorSanitizer; then each libFuzzer target for 15 s on its committed corpus
+# (scripts/fuzz.sh).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup-debian.sh
@@ -9,6 +10,7 @@ jobs=$(nproc 2>/dev/null || echo 2)
 scripts/build.sh release
 ctest --test-dir build/release --output-on-failure -j "$jobs"
 scripts/regression.sh build/release/app/survplan
+scripts/slowdown.sh build/release
 scripts/build.sh sanitize
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build/sanitize --output-on-failure -j "$jobs"
