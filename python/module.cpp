@@ -21,7 +21,9 @@
 #include "survplan/core/solution.hpp"
 #include "survplan/core/velocity_profile.hpp"
 #include "survplan/core/verification.hpp"
+#include "survplan/core/team.hpp"
 #include "survplan/registry/registry.hpp"
+#include "survplan/team/team_solver.hpp"
 
 namespace py = pybind11;
 using namespace survplan;
@@ -74,6 +76,12 @@ struct PySolution {
   std::optional<SolverStats> stats;
 };
 
+// A team's plan with, when it came from solve_team(), the statistics.
+struct PyTeamSolution {
+  TeamSolution solution;
+  std::optional<SolverStats> stats;
+};
+
 struct Evaluation {
   double tte_s = 0.0, length_m = 0.0;
   py::array_t<double> t, position, velocity, acceleration;
@@ -102,6 +110,19 @@ const char* type_name(ParameterSpec::Type t) {
     case ParameterSpec::Type::Choice: return "choice";
   }
   return "?";
+}
+
+// The seed, time limit and parameters of a solve, the parameters' values as their text.
+SolverOptions solver_options(std::uint64_t seed, std::optional<double> time_limit, const std::optional<py::dict>& params) {
+  SolverOptions options;
+  options.seed = seed;
+  options.time_limit_s = time_limit;
+  if (params)
+    for (const auto& [k, v] : *params) {
+      const std::string key = py::str(k).cast<std::string>();
+      options.params[key] = parameter_text(v, key);
+    }
+  return options;
 }
 
 // The common profile of the solution's path, as `survplan evaluate` computes it; throws InputError for a bad sample
@@ -299,14 +320,7 @@ PYBIND11_MODULE(survplan, m) {
           ExternalCommand external;
           if (command) external.argv = *command;
           const auto method = require_solver(solver, "solver", external);
-          SolverOptions options;
-          options.seed = seed;
-          options.time_limit_s = time_limit;
-          if (params)
-            for (const auto& [k, v] : *params) {
-              const std::string key = py::str(k).cast<std::string>();
-              options.params[key] = parameter_text(v, key);
-            }
+          const SolverOptions options = solver_options(seed, time_limit, params);
           Problem problem{instance_from(instance), delta, limits.value_or(VehicleLimits{})};
           PySolution out;
           {
@@ -381,4 +395,79 @@ PYBIND11_MODULE(survplan, m) {
         py::arg("dt") = 0.01,
         "The violations `survplan verify` reports (an empty list: feasible). Times the path itself: a file's own "
         "tte_s must match it.");
+
+  py::class_<PyTeamSolution>(m, "TeamSolution", "A team's plan (survplan-solution/2): one Solution per vehicle.")
+      .def_property_readonly("tte_s", [](const PyTeamSolution& t) { return t.solution.tte_s; },
+                             "The mission time: the longest vehicle's TTE.")
+      .def_property_readonly("total_tte_s", [](const PyTeamSolution& t) { return t.solution.total_tte_s; })
+      .def_property_readonly("length_m", [](const PyTeamSolution& t) { return t.solution.length_m(); })
+      .def_property_readonly("depots", [](const PyTeamSolution& t) { return t.solution.depots; })
+      .def_property_readonly("objective", [](const PyTeamSolution& t) { return objective_name(t.solution.objective); })
+      .def_property_readonly("vehicles", [](const PyTeamSolution& t) {
+        std::vector<PySolution> out;
+        for (const auto& v : t.solution.vehicles) out.push_back(PySolution{v, std::nullopt});
+        return out;
+      }, "Each vehicle's Solution, its sequence in instance rows (an empty path: it stays at its depot).")
+      .def_property_readonly("stats", [](const PyTeamSolution& t) { return t.stats; })
+      .def_property_readonly("feasible", [](const PyTeamSolution& t) -> std::optional<bool> {
+        if (!t.stats) return std::nullopt;
+        return t.stats->feasible;
+      })
+      .def("write", [](const PyTeamSolution& t, const std::string& path) { write_team_solution(t.solution, path); },
+           py::arg("path"), py::call_guard<py::gil_scoped_release>())
+      .def("__repr__", [](const PyTeamSolution& t) {
+        return fmt::format("TeamSolution({}, {} vehicles, mission time {:.3f} s, total {:.3f} s{})", t.solution.solver,
+                           t.solution.vehicles.size(), t.solution.tte_s, t.solution.total_tte_s,
+                           !t.stats ? "" : t.stats->feasible ? ", feasible" : ", INFEASIBLE");
+      });
+  m.def("read_team_solution", [](const std::string& path) { return PyTeamSolution{read_team_solution(path), std::nullopt}; },
+        py::arg("path"), py::call_guard<py::gil_scoped_release>(),
+        "Reads a team file (survplan-solution/2), or a single-vehicle file as a team of one.");
+  m.def("solve_team",
+        [](const py::object& instance, const std::string& solver, std::optional<std::size_t> vehicles,
+           std::optional<std::vector<std::size_t>> depots, double delta, std::uint64_t seed,
+           std::optional<py::dict> params, std::optional<double> time_limit, std::optional<VehicleLimits> limits,
+           const std::string& objective, const std::string& method, double balance, const std::string& nesting) {
+          if (vehicles.has_value() == depots.has_value())
+            throw InputError("solve_team: give vehicles (m at row 0) or depots (one vehicle per row), one of them");
+          const auto planner = require_solver(solver, "solver");
+          const SolverOptions options = solver_options(seed, time_limit, params);
+          TeamProblem problem;
+          if (vehicles) {
+            if (*vehicles < 1 || *vehicles > kMaxVehicles)
+              throw InputError(fmt::format("vehicles: expected 1 to {}", kMaxVehicles));
+            problem = TeamProblem::from_first_row(instance_from(instance), delta, limits.value_or(VehicleLimits{}),
+                                                  *vehicles);
+          } else {
+            problem.instance = instance_from(instance);
+            problem.delta = delta;
+            problem.limits = limits.value_or(VehicleLimits{});
+            problem.depots = *depots;
+          }
+          problem.objective = parse_objective(objective, "objective");
+          const TeamOptions team{parse_nesting(nesting, "nesting"), parse_team_method(method, "method"), balance};
+          PyTeamSolution out;
+          {
+            py::gil_scoped_release release;
+            TeamResult r = survplan::solve_team(*planner, problem, options, team);
+            out.solution = std::move(r.solution);
+            out.stats = r.stats;
+          }
+          out.solution.instance =
+              py::isinstance<py::str>(instance) ? instance.cast<std::string>() : problem.instance.name;
+          return out;
+        },
+        py::arg("instance"), py::arg("solver") = "som-bezier", py::arg("vehicles") = py::none(),
+        py::arg("depots") = py::none(), py::arg("delta") = 0.0, py::arg("seed") = 1, py::arg("params") = py::none(),
+        py::arg("time_limit") = py::none(), py::arg("limits") = py::none(), py::arg("objective") = "min-max",
+        py::arg("method") = "partition", py::arg("balance") = 0.05, py::arg("nesting") = "auto",
+        "Plans for a team as `survplan solve --vehicles/--depots` does (docs/team.md).");
+  m.def("verify_team",
+        [](const py::object& instance, const PyTeamSolution& t) {
+          const TeamProblem problem = team_problem_of(t.solution, instance_from(instance));
+          py::gil_scoped_release release;
+          problem.validate();
+          return verify_team(problem, t.solution).violations;
+        },
+        py::arg("instance"), py::arg("solution"), "The violations `survplan verify` reports for a team file.");
 }

@@ -157,6 +157,24 @@ def test_restarts_keep_the_best_seed_on_any_number_of_threads():
         assert r.tte_s == best.tte_s and r.seed == best.seed and r.feasible
 
 
+def test_teams_agree_with_the_command_line(tmp_path):
+    three = os.path.join(SOURCE, "instances", "paper22-2d-3depots.txt")
+    run("solve", three, "--depots", "22,23,24", "--delta", 2.5, "--seed", 2, "--out", tmp_path / "team.json")
+    cli = json.loads((tmp_path / "team.json").read_text())
+    py = survplan.solve_team(three, depots=[22, 23, 24], delta=2.5, seed=2)
+    assert py.feasible and cli["format"] == "survplan-solution/2"
+    assert py.tte_s == cli["tte_s"] and py.total_tte_s == cli["total_tte_s"]
+    assert [v.sequence for v in py.vehicles] == [v["sequence"] for v in cli["vehicles"]]
+    assert py.tte_s == max(v.tte_s for v in py.vehicles)
+    back = survplan.read_team_solution(str(tmp_path / "team.json"))
+    assert back.tte_s == py.tte_s and survplan.verify_team(three, back) == []
+    assert len(back.vehicles) == 3 and back.depots == [22, 23, 24] and "mission time" in repr(py)
+    with pytest.raises(ValueError, match="one of them"):
+        survplan.solve_team(three, vehicles=2, depots=[22])
+    with pytest.raises(ValueError, match="not an objective"):
+        survplan.solve_team(three, vehicles=2, objective="fastest")
+
+
 def test_solve_releases_the_gil():
     # While a solve runs in another thread, this thread keeps running Python: no long gap between its steps.
     worker = threading.Thread(target=lambda: survplan.solve(PAPER22, delta=2.5, seed=1))
