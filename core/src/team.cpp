@@ -168,9 +168,7 @@ VerificationReport verify_team(const TeamProblem& problem, const TeamSolution& s
   return report;
 }
 
-namespace {
-
-Solution header_of(const TeamSolution& s) {
+Solution vehicle_header(const TeamSolution& s) {
   Solution h;
   h.solver = s.solver;
   h.parameters_json = s.parameters_json;
@@ -180,6 +178,8 @@ Solution header_of(const TeamSolution& s) {
   h.seed = s.seed;
   return h;
 }
+
+namespace {
 
 void take_header(TeamSolution& t, const Solution& h) {
   t.solver = h.solver;
@@ -195,7 +195,7 @@ void take_header(TeamSolution& t, const Solution& h) {
 ordered_json to_json(const TeamSolution& s) {
   ordered_json j;
   j["format"] = kTeamSolutionFormat;
-  write_header(header_of(s), j);
+  write_header(vehicle_header(s), j);
   j["objective"] = objective_name(s.objective);
   j["depots"] = s.depots;
   j["tte_s"] = s.tte_s;

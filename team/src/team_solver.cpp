@@ -195,11 +195,8 @@ Candidate plan_with(const Solver& method, const TeamProblem& p, std::size_t m, c
   std::size_t left = 0;
   for (const auto& rows : part.rows) left += rows.size();
   for (std::size_t k = 0; k < p.depots.size(); ++k) {
-    Solution v;
+    Solution v = vehicle_header(s);
     v.sequence = {p.depots[k]};
-    v.limits = p.limits;
-    v.delta = p.delta;
-    v.seed = options.seed;
     if (k < m && !part.rows[k].empty()) {
       const auto& rows = part.rows[k];
       SolverOptions o = options;
@@ -264,12 +261,7 @@ TeamResult solve_with_rings(const SomBezier& som, const TeamProblem& p, const So
   s.depots = p.depots;
   bool any = false;
   for (std::size_t k = 0; k < plans.size(); ++k) {
-    Solution v;
-    v.solver = s.solver;
-    v.parameters_json = s.parameters_json;
-    v.limits = p.limits;
-    v.delta = p.delta;
-    v.seed = options.seed;
+    Solution v = vehicle_header(s);
     v.sequence = plans[k].sequence.empty() ? std::vector<std::size_t>{p.depots[k]} : plans[k].sequence;
     v.waypoints = plans[k].path.empty() ? std::vector<Vec3>{} : plans[k].waypoints;
     v.path = plans[k].path;

@@ -62,6 +62,10 @@ struct TeamSolution {
   double length_m() const;
 };
 
+/// A single-vehicle solution with the team's solver, parameters, instance, limits, delta and seed, and no route:
+/// what every vehicle of the team starts from, and the header of a team file.
+Solution vehicle_header(const TeamSolution& team);
+
 /// Times every vehicle's path with the common profile and sets each tte_s and length_m, the mission's tte_s and
 /// total_tte_s. Throws InputError when a TTE or length is not finite.
 void evaluate_team(TeamSolution& solution);
