@@ -31,5 +31,6 @@ Action add_generate(CLI::App& app);
 Action add_sweep(CLI::App& app);
 Action add_merge(CLI::App& app);
 Action add_summary(CLI::App& app);
+Action add_bound(CLI::App& app);
 
 }  // namespace survplan::app

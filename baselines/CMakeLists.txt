@@ -1,4 +1,4 @@
-add_library(survplan_baselines src/sequencing.cpp src/dubins.cpp src/etsp.cpp src/dubins_tour.cpp src/dubins_solvers.cpp src/dubins_tte.cpp src/memetic.cpp src/som_dubins.cpp)
+add_library(survplan_baselines src/sequencing.cpp src/dubins.cpp src/etsp.cpp src/dubins_tour.cpp src/dubins_solvers.cpp src/dubins_tte.cpp src/memetic.cpp src/som_dubins.cpp src/ordered_tour.cpp src/stop_and_go.cpp)
 add_library(survplan::baselines ALIAS survplan_baselines)
 set_target_properties(survplan_baselines PROPERTIES EXPORT_NAME baselines OUTPUT_NAME survplan_baselines)
 target_include_directories(survplan_baselines SYSTEM PRIVATE ${GLPK_INCLUDE_DIR})

@@ -12,8 +12,9 @@ add_executable(survplan_tests
   test_time_limit.cpp
   test_sweep.cpp
   test_team.cpp
-  test_restarts.cpp)
-target_link_libraries(survplan_tests PRIVATE survplan::sweep survplan::team survplan::registry survplan::core survplan::solvers survplan::baselines GTest::gtest_main
+  test_restarts.cpp
+  test_bounds.cpp)
+target_link_libraries(survplan_tests PRIVATE survplan::sweep survplan::team survplan::bounds survplan::registry survplan::core survplan::solvers survplan::baselines GTest::gtest_main
   nlohmann_json::nlohmann_json survplan_warnings)
 target_compile_definitions(survplan_tests PRIVATE SURVPLAN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   SURVPLAN_INSTANCES="${PROJECT_SOURCE_DIR}/instances")

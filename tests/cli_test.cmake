@@ -109,3 +109,17 @@ expect("restarts" 0 "seed [0-9]+\\): TTE .*feasible.*best of 3 seeds: seed" solv
        --delta 2.5 --param epochs=10 --restarts 3 --threads 2)
 expect("restarts out of range" 2 "restarts" solve ${INSTANCES}/paper22-2d.txt --restarts 0)
 expect("restarts for a team" 2 "for one vehicle only" solve ${INSTANCES}/paper22-2d.txt --vehicles 2 --restarts 2)
+
+# Bounds: the close-enough TSP proven, the TTE bound, the best tour as a stop-and-go solution that verifies.
+expect("bound proves a published optimum" 0 "lower bound 32.389.*proven.*TTE lower bound" bound
+       ${INSTANCES}/cetsp/rotatingDiamonds1.txt --out ${WORK}/bound.json)
+expect("bound's tour verifies" 0 "feasible \\(0 violations\\)" verify ${INSTANCES}/cetsp/rotatingDiamonds1.txt
+       ${WORK}/bound.json)
+expect("bound of points is the ETSP" 0 "lower bound 261.705.*exact Euclidean TSP" bound
+       ${INSTANCES}/paper22-2d.txt --delta 0)
+expect("bound in 3D also bounds the horizontal projection" 0 "horizontal projection.*vertical 17" bound
+       ${INSTANCES}/paper22-3d.txt --delta 2.5 --gap 1e-3)
+expect("bound's gap out of range" 2 "gap" bound ${INSTANCES}/paper22-2d.txt --gap 2)
+expect("bound onto its instance" 2 "INSTANCE" bound ${WORK}/bad.txt --out ${WORK}/bad.txt)
+expect("stop-and-go" 0 "stop-and-go on .*length 218.61.*feasible" solve ${INSTANCES}/paper22-2d.txt --solver
+       stop-and-go --delta 2.5)

@@ -5,6 +5,7 @@
 #include "survplan/baselines/dubins_solvers.hpp"
 #include "survplan/baselines/memetic.hpp"
 #include "survplan/baselines/som_dubins.hpp"
+#include "survplan/baselines/stop_and_go.hpp"
 #include "survplan/core/error.hpp"
 #include "survplan/solvers/external.hpp"
 #include "survplan/solvers/som_bezier.hpp"
@@ -17,10 +18,11 @@ std::unique_ptr<Solver> make_solver(const std::string& name) {
   if (name == "lio") return std::make_unique<LocalIterativeOptimization>();
   if (name == "som-dubins") return std::make_unique<SomDubins>();
   if (name == "memetic") return std::make_unique<Memetic>();
+  if (name == "stop-and-go") return std::make_unique<StopAndGo>();
   return nullptr;
 }
 
-std::vector<std::string> solver_names() { return {"som-bezier", "aa", "lio", "som-dubins", "memetic"}; }
+std::vector<std::string> solver_names() { return {"som-bezier", "aa", "lio", "som-dubins", "memetic", "stop-and-go"}; }
 
 std::string solver_list() {
   std::string names;

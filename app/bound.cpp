@@ -1,0 +1,92 @@
+#include <fmt/format.h>
+
+#include <chrono>
+
+#include "commands.hpp"
+#include "survplan/baselines/stop_and_go.hpp"
+#include "survplan/bounds/cetsp_bound.hpp"
+#include "survplan/bounds/tte_bound.hpp"
+#include "survplan/core/error.hpp"
+#include "survplan/core/instance.hpp"
+#include "survplan/core/solution.hpp"
+#include "survplan/core/velocity_profile.hpp"
+#include "survplan/core/verification.hpp"
+
+namespace survplan::app {
+
+namespace {
+
+void print_cetsp(const char* what, const CetspResult& r, double seconds) {
+  fmt::print("{}: lower bound {:.6f} m, best tour {:.6f} m, gap {:.4f} %, {} ({}), {} nodes, {} locations implied "
+             "by others, {:.3f} s\n",
+             what, r.lower_bound, r.upper_bound, 100.0 * r.relative_gap(), r.proven ? "proven" : "not proven",
+             r.exact_tsp ? "exact Euclidean TSP" : r.stopped_by, r.nodes, r.implied, seconds);
+}
+
+}  // namespace
+
+Action add_bound(CLI::App& app) {
+  struct Options {
+    std::string instance, out, limits;
+    double delta = 0.0, gap = 1e-4;
+    std::optional<double> time_limit;
+  };
+  auto o = std::make_shared<Options>();
+  app.add_option("INSTANCE", o->instance, "Instance file")->required();
+  app.add_option("--delta", o->delta, "Sensing distance [m]")->check(CLI::NonNegativeNumber);
+  app.add_option("--limits", o->limits, "Vehicle limits vh,ah,vv,av (default 5,2,1,1) for the TTE bound");
+  app.add_option("--gap", o->gap, "Stop once the relative gap is at most this (default 1e-4, 0.01 %)")
+      ->check(CLI::Range(0.0, 0.999));
+  app.add_option("--time-limit", o->time_limit,
+                 "Wall-clock budget [s]; then the bound proven so far (both searches of a 3D instance share it)")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--out", o->out, "Write the best tour as a solution here, flown stop-and-go (replaced if it exists)");
+  return [o] {
+    refuse_same_paths({{"INSTANCE", o->instance}}, {{"--out", o->out}});
+    Problem problem{read_instance(o->instance), o->delta,
+                    o->limits.empty() ? VehicleLimits{} : VehicleLimits::parse(o->limits)};
+    problem.validate();
+    const auto start = std::chrono::steady_clock::now();
+    const auto seconds = [&] {
+      return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    };
+    CetspOptions options;
+    options.gap = o->gap;
+    if (o->time_limit) options.deadline = Deadline::after(*o->time_limit);
+    const bool planar = std::all_of(problem.instance.locations.begin(), problem.instance.locations.end(),
+                                    [&](const Location& l) { return l.position.z() == problem.instance.locations.front().position.z(); });
+    const CetspResult tour = solve_cetsp(problem, options);
+    print_cetsp("close-enough TSP", tour, seconds());
+    double horizontal = tour.lower_bound;
+    if (!planar) {
+      options.horizontal = true;
+      const CetspResult flat = solve_cetsp(problem, options);
+      print_cetsp("horizontal projection", flat, seconds());
+      horizontal = flat.lower_bound;
+    }
+    const TteBound tte = tte_lower_bound(problem, horizontal);
+    fmt::print("TTE lower bound {:.6f} s (horizontal {:.6f} s, vertical {:.6f} s; limits {},{},{},{})\n", tte.tte_s,
+               tte.horizontal_s, tte.vertical_s, problem.limits.v_horiz, problem.limits.a_horiz,
+               problem.limits.v_vert, problem.limits.a_vert);
+    if (!o->out.empty()) {
+      const Plan plan = polygon_plan(problem, NeighbourhoodPolygon{tour.order, tour.points, tour.upper_bound});
+      if (plan.path.empty()) throw InputError("--out: the best tour stays at the depot, there is no path to write");
+      Solution s;
+      s.solver = "bound";
+      s.instance = o->instance;
+      s.limits = problem.limits;
+      s.delta = problem.delta;
+      s.sequence = plan.sequence, s.waypoints = plan.waypoints, s.path = plan.path;
+      s.tte_s = VelocityProfiler(problem.limits).travel_time(s.path);
+      s.length_m = s.path.length();
+      const VerificationReport report = verify(problem, s);
+      write_solution(s, o->out);
+      fmt::print("best tour flown stop-and-go: TTE {:.3f} s, length {:.3f} m, {} -> {}\n", s.tte_s, s.length_m,
+                 report.ok() ? "feasible" : "INFEASIBLE: " + report.violations.front(), o->out);
+      if (!report.ok()) return kInfeasible;
+    }
+    return kOk;
+  };
+}
+
+}  // namespace survplan::app
