@@ -1,11 +1,9 @@
 #include <fmt/format.h>
 
-#include <chrono>
 
 #include "commands.hpp"
 #include "survplan/baselines/stop_and_go.hpp"
-#include "survplan/bounds/cetsp_bound.hpp"
-#include "survplan/bounds/tte_bound.hpp"
+#include "survplan/bounds/problem_bounds.hpp"
 #include "survplan/core/error.hpp"
 #include "survplan/core/instance.hpp"
 #include "survplan/core/solution.hpp"
@@ -16,11 +14,11 @@ namespace survplan::app {
 
 namespace {
 
-void print_cetsp(const char* what, const CetspResult& r, double seconds) {
+void print_cetsp(const char* what, const CetspResult& r) {
   fmt::print("{}: lower bound {:.6f} m, best tour {:.6f} m, gap {:.4f} %, {} ({}), {} nodes, {} locations implied "
-             "by others, {:.3f} s\n",
+             "by others\n",
              what, r.lower_bound, r.upper_bound, 100.0 * r.relative_gap(), r.proven ? "proven" : "not proven",
-             r.exact_tsp ? "exact Euclidean TSP" : r.stopped_by, r.nodes, r.implied, seconds);
+             r.exact_tsp ? "exact Euclidean TSP" : r.stopped_by, r.nodes, r.implied);
 }
 
 }  // namespace
@@ -28,14 +26,14 @@ void print_cetsp(const char* what, const CetspResult& r, double seconds) {
 Action add_bound(CLI::App& app) {
   struct Options {
     std::string instance, out, limits;
-    double delta = 0.0, gap = 1e-4;
+    double delta = 0.0, gap = 1e-6;
     std::optional<double> time_limit;
   };
   auto o = std::make_shared<Options>();
   app.add_option("INSTANCE", o->instance, "Instance file")->required();
   app.add_option("--delta", o->delta, "Sensing distance [m]")->check(CLI::NonNegativeNumber);
   app.add_option("--limits", o->limits, "Vehicle limits vh,ah,vv,av (default 5,2,1,1) for the TTE bound");
-  app.add_option("--gap", o->gap, "Stop once the relative gap is at most this (default 1e-4, 0.01 %)")
+  app.add_option("--gap", o->gap, "Stop once the relative gap is at most this (default 1e-6)")
       ->check(CLI::Range(0.0, 0.999));
   app.add_option("--time-limit", o->time_limit,
                  "Wall-clock budget [s]; then the bound proven so far (both searches of a 3D instance share it)")
@@ -46,28 +44,13 @@ Action add_bound(CLI::App& app) {
     Problem problem{read_instance(o->instance), o->delta,
                     o->limits.empty() ? VehicleLimits{} : VehicleLimits::parse(o->limits)};
     problem.validate();
-    const auto start = std::chrono::steady_clock::now();
-    const auto seconds = [&] {
-      return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    };
-    CetspOptions options;
-    options.gap = o->gap;
-    if (o->time_limit) options.deadline = Deadline::after(*o->time_limit);
-    const bool planar = std::all_of(problem.instance.locations.begin(), problem.instance.locations.end(),
-                                    [&](const Location& l) { return l.position.z() == problem.instance.locations.front().position.z(); });
-    const CetspResult tour = solve_cetsp(problem, options);
-    print_cetsp("close-enough TSP", tour, seconds());
-    double horizontal = tour.lower_bound;
-    if (!planar) {
-      options.horizontal = true;
-      const CetspResult flat = solve_cetsp(problem, options);
-      print_cetsp("horizontal projection", flat, seconds());
-      horizontal = flat.lower_bound;
-    }
-    const TteBound tte = tte_lower_bound(problem, horizontal);
-    fmt::print("TTE lower bound {:.6f} s (horizontal {:.6f} s, vertical {:.6f} s; limits {},{},{},{})\n", tte.tte_s,
-               tte.horizontal_s, tte.vertical_s, problem.limits.v_horiz, problem.limits.a_horiz,
-               problem.limits.v_vert, problem.limits.a_vert);
+    const ProblemBounds b = problem_bounds(problem, o->time_limit, o->gap);
+    print_cetsp(b.planar ? "close-enough TSP" : "close-enough TSP in 3D", b.tour);
+    if (b.horizontal) print_cetsp("horizontal projection", *b.horizontal);
+    fmt::print("TTE lower bound {:.6f} s (horizontal {:.6f} s, vertical {:.6f} s; limits {},{},{},{}), {:.3f} s\n",
+               b.tte.tte_s, b.tte.horizontal_s, b.tte.vertical_s, problem.limits.v_horiz, problem.limits.a_horiz,
+               problem.limits.v_vert, problem.limits.a_vert, b.seconds);
+    const CetspResult& tour = b.tour;
     if (!o->out.empty()) {
       const Plan plan = polygon_plan(problem, NeighbourhoodPolygon{tour.order, tour.points, tour.upper_bound});
       if (plan.path.empty()) throw InputError("--out: the best tour stays at the depot, there is no path to write");

@@ -137,7 +137,12 @@ Action add_summary(CLI::App& app) {
     refuse_same_paths(inputs, {{"--write-thresholds", o->write_thresholds}});
     if (!(std::isfinite(o->tolerance) && o->tolerance >= 0.0))
       throw InputError(fmt::format("--tolerance: expected a finite non-negative number, got {}", o->tolerance));
-    const auto settings = summarise(read_all_results(o->inputs, "summary"));
+    auto settings = summarise(read_all_results(o->inputs, "summary"));
+    std::vector<BoundRecord> bounds;  // the bounds file beside each results file, where the sweep wrote one
+    for (const auto& in : o->inputs)
+      if (const std::string b = bounds_file_of(in); std::filesystem::exists(b))
+        for (auto& r : read_bounds(b)) bounds.push_back(std::move(r));
+    attach_bounds(settings, bounds);
     fmt::print("{}", format_summary(settings));
     for (const auto& s : settings)
       if (s.duplicates > 0)

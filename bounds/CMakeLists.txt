@@ -1,5 +1,5 @@
 # Certified lower bounds: the close-enough TSP by branch-and-bound and the travel time bound (docs/bounds.md).
-add_library(survplan_bounds src/cetsp_bound.cpp src/tte_bound.cpp)
+add_library(survplan_bounds src/cetsp_bound.cpp src/tte_bound.cpp src/problem_bounds.cpp)
 add_library(survplan::bounds ALIAS survplan_bounds)
 set_target_properties(survplan_bounds PROPERTIES EXPORT_NAME bounds OUTPUT_NAME survplan_bounds)
 target_include_directories(survplan_bounds PUBLIC

@@ -1,6 +1,7 @@
 # The sweep engine: experiment files, trial records and the results CSV, the process pool, resume, progress,
 # summaries and OMPL logs. A library of its own, below the command line, so tests reach it directly.
 add_library(survplan_sweep
+  src/bounds_file.cpp
   src/experiment.cpp
   src/ompl_log.cpp
   src/process_pool.cpp
@@ -16,7 +17,7 @@ target_include_directories(survplan_sweep PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(survplan_sweep PUBLIC survplan::core survplan::registry survplan::team
-  PRIVATE fmt::fmt nlohmann_json::nlohmann_json $<BUILD_INTERFACE:survplan_warnings>)
+  PRIVATE survplan::bounds fmt::fmt nlohmann_json::nlohmann_json $<BUILD_INTERFACE:survplan_warnings>)
 target_compile_definitions(survplan_sweep PRIVATE SURVPLAN_VERSION="${PROJECT_VERSION}")
 install(TARGETS survplan_sweep EXPORT survplanTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})

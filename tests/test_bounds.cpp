@@ -85,8 +85,8 @@ TEST(CetspBound, AgreesWithEveryOrderTriedOnSmallInstances) {
     const CetspResult r = solve_cetsp(problem);
     EXPECT_TRUE(r.proven);
     EXPECT_LE(r.lower_bound, best * (1 + 1e-9)) << "trial " << trial;
-    EXPECT_LE(r.upper_bound, best * (1 + 1.01e-4)) << "trial " << trial;
-    EXPECT_GE(r.lower_bound, r.upper_bound * (1 - 1e-4));
+    EXPECT_LE(r.upper_bound, best * (1 + 1.1e-6)) << "trial " << trial;
+    EXPECT_GE(r.lower_bound, r.upper_bound * (1 - 1.1e-6));
     // The best tour meets every ball.
     Solution s;
     s.path = polygon_plan(problem, {r.order, r.points, r.upper_bound}).path;

@@ -9,6 +9,7 @@
 #include "survplan/core/error.hpp"
 #include "survplan/core/solution.hpp"
 #include "survplan/core/trajectory.hpp"
+#include "survplan/sweep/bounds_file.hpp"
 #include "survplan/sweep/experiment.hpp"
 #include "survplan/sweep/ompl_log.hpp"
 #include "survplan/sweep/results_file.hpp"
@@ -429,4 +430,39 @@ TEST(Summary, ATrialTwiceIsCountedOnceAndReported) {
   EXPECT_EQ(settings[0].trials, 2u);
   EXPECT_EQ(settings[0].duplicates, 2u);
   EXPECT_DOUBLE_EQ(settings[0].mean_tte_s, 15.0);
+}
+
+// Bounds: one row per (instance, delta) beside the results, computed once; the summary shows each setting's gap.
+TEST(Sweep, BoundsAreComputedOnceAndTheSummaryShowsTheGap) {
+  const Experiment e = parse_experiment(
+      R"({"name": "b", "trials": 2, "instances": ["../../instances/paper22-2d.txt"], "grid": {"delta": [0, 2.5]},
+          "solvers": [{"solver": "aa", "params": {"rho": 1}}, "stop-and-go"], "bounds": {"time_limit_s": 20}})",
+      "exp.json", kData);
+  const fs::path dir = fresh_dir("bounds");
+  SweepOptions o;
+  o.progress = false;
+  o.out = (dir / "b.csv").string();
+  run_sweep(e, o);
+  const auto bounds = read_bounds(bounds_file_of(o.out));
+  ASSERT_EQ(bounds.size(), 2u);
+  EXPECT_NEAR(bounds[0].length_lb_m, 261.7056, 1e-3);  // delta 0: the exact ETSP
+  EXPECT_TRUE(bounds[0].proven && bounds[1].proven);
+  auto settings = summarise(read_results(o.out).records);
+  attach_bounds(settings, bounds);
+  for (const auto& s : settings) {
+    ASSERT_TRUE(s.tte_lb_s) << s.config << " " << s.delta;
+    EXPECT_GT(s.gap(), 0.0) << "no tour is faster than the bound";
+    EXPECT_NEAR(*s.tte_lb_s, s.delta == "0" ? bounds[0].tte_lb_s : bounds[1].tte_lb_s, 1e-12);
+  }
+  EXPECT_NE(format_summary(settings).find("TTE bound"), std::string::npos);
+  // A resumed sweep keeps the rows it has: the file is not rewritten.
+  const auto written = fs::last_write_time(bounds_file_of(o.out));
+  o.resume = true;
+  run_sweep(e, o);
+  EXPECT_EQ(fs::last_write_time(bounds_file_of(o.out)), written);
+  EXPECT_NE(error_of(R"({"name": "t", "trials": 1, "instances": ["../../instances/paper22-2d.txt"],
+                        "grid": {"vehicles": [2]}, "solvers": ["aa"], "bounds": {"time_limit_s": 5}})")
+                .find("the bounds are for one vehicle"),
+            std::string::npos);
+  EXPECT_NE(error_of(minimal(R"(, "bounds": {"time_limit_s": -1})")).find("bounds.time_limit_s"), std::string::npos);
 }

@@ -261,7 +261,7 @@ Experiment parse_experiment(const std::string& json_text, const std::string& sou
   const json j = r.parse(json_text);
   if (!j.is_object()) throw InputError(source + ": expected a JSON object");
   r.only_keys(j, "", {"name", "description", "trials", "first_seed", "limits", "instances", "solvers", "grid",
-                      "trial_timeout_s"});
+                      "trial_timeout_s", "bounds"});
   Experiment e;
   e.file = source;
   e.name = r.string(r.field(j, "name", ""), "name");
@@ -316,6 +316,17 @@ Experiment parse_experiment(const std::string& json_text, const std::string& sou
       if (!e.instances[i].depots.empty())
         r.fail(fmt::format("instances[{}].depots", i), "and grid.vehicles: give the team once");
   read_solvers(r, r.field(j, "solvers", ""), e, folder);
+  if (j.contains("bounds")) {
+    const json& b = j["bounds"];
+    if (!b.is_object()) r.fail("bounds", "expected an object such as {\"time_limit_s\": 60}");
+    r.only_keys(b, "bounds", {"time_limit_s"});
+    e.bounds_time_limit_s = r.positive(r.field(b, "time_limit_s", "bounds"), "bounds.time_limit_s");
+    // The bounds are of one vehicle's tour; a team's mission time has none of them (docs/bounds.md).
+    if (grid.contains(kVehiclesAxis)) r.fail("bounds", "and grid.vehicles: the bounds are for one vehicle");
+    for (std::size_t i = 0; i < e.instances.size(); ++i)
+      if (!e.instances[i].depots.empty())
+        r.fail(fmt::format("instances[{}].depots", i), "and bounds: the bounds are for one vehicle");
+  }
   return e;
 }
 

@@ -34,7 +34,10 @@ std::vector<SettingSummary> summarise(const std::vector<TrialRecord>& records) {
     const auto key = setting_key(r.instance, r.config, rho, delta);
     auto [it, added] = index.emplace(key, out.size());
     if (added) {
-      out.push_back({r.instance, r.solver, r.config, rho, delta});
+      SettingSummary setting;
+      setting.instance = r.instance, setting.solver = r.solver, setting.config = r.config;
+      setting.rho = rho, setting.delta = delta;
+      out.push_back(std::move(setting));
       tte.emplace_back();
       length.emplace_back();
       cpu.emplace_back();
@@ -80,10 +83,19 @@ std::vector<SettingSummary> summarise(const std::vector<TrialRecord>& records) {
   return out;
 }
 
+void attach_bounds(std::vector<SettingSummary>& settings, const std::vector<BoundRecord>& bounds) {
+  for (auto& s : settings)
+    for (const auto& b : bounds)
+      if (b.instance == s.instance && format_number(b.delta) == s.delta)
+        s.tte_lb_s = std::max(s.tte_lb_s.value_or(0.0), b.tte_lb_s);
+}
+
 std::string format_summary(const std::vector<SettingSummary>& settings) {
-  std::string out = fmt::format("{:<16} {:<16} {:>5} {:>6} {:>9} {:>10} {:>10} {:>11} {:>10}\n", "instance",
+  const bool bounds = std::any_of(settings.begin(), settings.end(), [](const auto& s) { return s.tte_lb_s.has_value(); });
+  std::string out = fmt::format("{:<16} {:<16} {:>5} {:>6} {:>9} {:>10} {:>10} {:>11} {:>10}", "instance",
                                 "solver", "rho", "delta", "feasible", "mean TTE", "best TTE", "mean length",
                                 "median CPU");
+  out += bounds ? fmt::format(" {:>10} {:>8}\n", "TTE bound", "gap") : "\n";
   for (const auto& s : settings) {
     const std::string feasible = fmt::format("{}/{}", s.feasible, s.trials);
     if (s.feasible == 0) {
@@ -91,9 +103,11 @@ std::string format_summary(const std::vector<SettingSummary>& settings) {
                          s.rho.empty() ? "-" : s.rho, s.delta, feasible, "none feasible");
       continue;
     }
-    out += fmt::format("{:<16} {:<16} {:>5} {:>6} {:>9} {:>8.2f} s {:>8.2f} s {:>9.1f} m {:>8.3f} s\n", s.instance,
+    out += fmt::format("{:<16} {:<16} {:>5} {:>6} {:>9} {:>8.2f} s {:>8.2f} s {:>9.1f} m {:>8.3f} s", s.instance,
                        s.config, s.rho.empty() ? "-" : s.rho, s.delta, feasible, s.mean_tte_s, s.best_tte_s,
                        s.mean_length_m, s.median_cpu_s);
+    if (bounds && s.tte_lb_s) out += fmt::format(" {:>8.2f} s {:>7.1f} %", *s.tte_lb_s, 100.0 * s.gap());
+    out += "\n";
   }
   return out;
 }

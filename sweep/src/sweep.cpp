@@ -8,6 +8,8 @@
 #include <nlohmann/json.hpp>
 
 #include "survplan/core/error.hpp"
+#include "survplan/core/numbers.hpp"
+#include "survplan/sweep/bounds_file.hpp"
 #include "survplan/sweep/process_pool.hpp"
 #include "survplan/sweep/progress.hpp"
 #include "survplan/sweep/results_file.hpp"
@@ -41,6 +43,33 @@ bool read_done(const Experiment& e, const SweepOptions& o, std::set<std::string>
   return header;
 }
 
+// The bounds of every (instance, delta) of these trials that the bounds file lacks, each written as it is done.
+void update_bounds(const Experiment& e, const std::vector<const Trial*>& trials, const std::string& out,
+                   bool progress) {
+  const std::string path = bounds_file_of(out);
+  std::vector<BoundRecord> rows;
+  if (fs::exists(path)) rows = read_bounds(path);
+  const auto key = [](const std::string& instance, double delta, double limit) {
+    return instance + '\x1f' + format_number(delta) + '\x1f' + format_number(limit);
+  };
+  std::set<std::string> have;
+  for (const auto& r : rows) {
+    if (r.experiment != e.name)
+      throw InputError(fmt::format("{}: holds bounds of experiment '{}', not '{}'", path, r.experiment, e.name));
+    have.insert(key(r.instance, r.delta, r.time_limit_s));
+  }
+  for (const Trial* t : trials) {
+    if (!have.insert(key(t->instance->name, t->delta, *e.bounds_time_limit_s)).second) continue;
+    rows.push_back(compute_bound(e, *t->instance, t->delta));
+    write_bounds(rows, path);
+    const BoundRecord& b = rows.back();
+    if (progress)
+      fmt::print(stderr, "survplan sweep: bounds of {} at delta {}: length >= {:.3f} m (best {:.3f} m), TTE >= {:.3f} s, "
+                 "{} in {:.1f} s\n", b.instance, format_number(b.delta), b.length_lb_m, b.length_ub_m, b.tte_lb_s,
+                 b.proven ? "proven" : "not proven", b.seconds);
+  }
+}
+
 }  // namespace
 
 SweepCounts run_sweep(const Experiment& e, const SweepOptions& o) {
@@ -54,11 +83,12 @@ SweepCounts run_sweep(const Experiment& e, const SweepOptions& o) {
   if (header) out.append(csv_header());
 
   SweepCounts counts;
-  std::vector<const Trial*> pending;
+  std::vector<const Trial*> pending, mine;
   for (const auto& t : all) {
     if (o.shard && static_cast<int>(t.index % static_cast<std::size_t>(o.shard->second)) != o.shard->first - 1)
       continue;
     ++counts.total;
+    mine.push_back(&t);
     if (done.count(trial_key(trial_record(e, t)))) {
       ++counts.skipped;
       continue;
@@ -66,6 +96,7 @@ SweepCounts run_sweep(const Experiment& e, const SweepOptions& o) {
     pending.push_back(&t);
   }
 
+  if (e.bounds_time_limit_s) update_bounds(e, mine, o.out, o.progress);
   const std::string results_dir = fs::path(o.out).parent_path().string();
   Progress progress(e.name, counts.total, counts.skipped, pending.size(), o.jobs, o.progress);
   progress.report();

@@ -11,7 +11,7 @@
 namespace survplan {
 
 struct CetspOptions {
-  double gap = 1e-4;  ///< stop once (upper - lower) / upper is at most this (0.01 %)
+  double gap = 1e-6;  ///< stop once (upper - lower) / upper is at most this (0.0001 %)
   Deadline deadline;
   bool horizontal = false;               ///< project every ball to the plane z = 0 (the bound of the horizontal length)
   std::size_t max_open_nodes = 4'000'000;  ///< about 100 bytes each; the search stops, with its bound, beyond

@@ -53,6 +53,9 @@ struct Experiment {
   std::vector<double> delta;
   std::vector<GridAxis> axes;  ///< rho first when swept, then the others in file order
   std::optional<double> trial_timeout_s;  ///< a trial still running after this long is killed and recorded
+  /// `bounds`: compute the certified bounds of every (instance, delta) with this time limit each, into the results'
+  /// bounds file (bounds_file.hpp)
+  std::optional<double> bounds_time_limit_s;
 };
 
 /// One run: everything that determines its result.
