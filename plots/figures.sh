@@ -16,7 +16,9 @@ $py plots/fig7_best.py "$results/fig6-delta.csv" "$out"
 $py plots/fig8_altitude.py "$results/fig8-altitude.csv" "$out"
 $py plots/fig9_best3d.py "$results/fig8-altitude.csv" "$out"
 $py plots/fig10_profiles.py "$results/fig8-altitude.csv" "$out"
-# Beyond the paper: the example Python planner, an external solver, next to SOM-Bezier (docs/python.md).
+# Beyond the paper: every solver's distance to the certified bounds (docs/bounds.md).
+[ -f "$results/fig6-delta-bounds.csv" ] && $py plots/gap.py "$results/fig6-delta.csv" "$out"
+# The example Python planner, an external solver, next to SOM-Bezier (docs/python.md).
 if [ -f "$results/python-example.csv" ]; then
   $py plots/fig6_delta.py "$results/python-example.csv" "$out" --name python-example
 fi

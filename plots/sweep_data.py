@@ -27,6 +27,7 @@ STYLE = {
     "memetic-10s": ("tab:purple", "D", "Memetic (10 s)"),
     "memetic-100s": ("tab:brown", "P", "Memetic (100 s)"),
     "catmull-rom-py": ("tab:orange", "*", "Catmull-Rom (Python, external)"),
+    "stop-and-go": ("tab:olive", "<", "Stop-and-go polygon"),
 }
 
 
@@ -61,6 +62,24 @@ def read_results(path):
     if not rows:
         sys.exit(f"{path}: no rows")
     return rows
+
+
+def read_bounds(results_path):
+    """The bounds file beside a results CSV (<stem>-bounds.csv, results/README.md) as {(instance, delta): row},
+    the largest bound where several rows hold one; {} when the sweep wrote none."""
+    path = os.path.splitext(results_path)[0] + "-bounds.csv"
+    if not os.path.exists(path):
+        return {}
+    out = {}
+    with open(path, newline="") as f:
+        for row in csv.DictReader(f):
+            for key, value in row.items():
+                if key not in ("experiment", "instance", "proven", "version"):
+                    row[key] = float(value)
+            key = (row["instance"], row["delta"])
+            if key not in out or row["tte_lb_s"] > out[key]["tte_lb_s"]:
+                out[key] = row
+    return out
 
 
 def feasible(rows):
