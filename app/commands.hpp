@@ -32,5 +32,6 @@ Action add_sweep(CLI::App& app);
 Action add_merge(CLI::App& app);
 Action add_summary(CLI::App& app);
 Action add_bound(CLI::App& app);
+Action add_refine(CLI::App& app);
 
 }  // namespace survplan::app

@@ -23,6 +23,8 @@ int main(int argc, char** argv) {
   add("verify", "Check a solution (and optionally its trajectory CSV) against an instance", add_verify);
   add("bound", "Certified lower bounds of the tour length and the TTE: the close-enough TSP by branch-and-bound",
       add_bound);
+  add("refine", "Keep a solution's visiting order and find the fastest point-mass trajectory through it (LP)",
+      add_refine);
   add("generate", "Write a random instance, or new altitudes for an instance's locations", add_generate);
   add("chain", "Build a smooth Catmull-Rom Bezier tour through the locations and evaluate it", add_chain);
   add("sweep", "Run an experiment's trials in parallel into a tidy CSV (resumable, shardable)", add_sweep);

@@ -123,3 +123,7 @@ expect("bound's gap out of range" 2 "gap" bound ${INSTANCES}/paper22-2d.txt --ga
 expect("bound onto its instance" 2 "INSTANCE" bound ${WORK}/bad.txt --out ${WORK}/bad.txt)
 expect("stop-and-go" 0 "stop-and-go on .*length 218.61.*feasible" solve ${INSTANCES}/paper22-2d.txt --solver
        stop-and-go --delta 2.5)
+expect("refine keeps the order and is faster" 0 "refine .*: TTE [0-9.]+ s -> [0-9.]+ s \\(-[0-9.]+ %\\)" refine
+       ${WORK}/som.json --out ${WORK}/refined.json --instance ${INSTANCES}/paper22-2d.txt --rounds 1)
+expect("refined verifies" 0 "feasible \\(0 violations\\)" verify ${INSTANCES}/paper22-2d.txt ${WORK}/refined.json)
+expect("refine onto its input" 2 "SOLUTION" refine ${WORK}/som.json --out ${WORK}/som.json)

@@ -7,6 +7,8 @@
 #include "survplan/baselines/ordered_tour.hpp"
 #include "survplan/baselines/stop_and_go.hpp"
 #include "survplan/bounds/cetsp_bound.hpp"
+#include "survplan/bounds/refine.hpp"
+#include "survplan/core/error.hpp"
 #include "survplan/bounds/tte_bound.hpp"
 #include "survplan/core/instance.hpp"
 #include "survplan/core/verification.hpp"
@@ -158,6 +160,49 @@ TEST(StopAndGo, FliesTheNeighbourhoodPolygonAndPassesTheVerifier) {
     EXPECT_NEAR(r.solution.length_m, p.length, 1e-6) << name;
     EXPECT_EQ(r.solution.sequence.size(), problem.instance.size());
   }
+}
+
+}  // namespace
+}  // namespace survplan
+
+namespace survplan {
+namespace {
+
+// The time-optimal reference keeps the order, is verified, and is never slower than its input.
+TEST(Refine, KeepsTheOrderAndIsFasterAndVerifiedIn2DAnd3D) {
+  for (const char* name : {"paper22-2d.txt", "paper22-3d.txt"}) {
+    Problem problem{read_instance(instances(name)), 2.5, {}};
+    SolverOptions options;
+    options.seed = 2;
+    const SolverResult som = make_solver("som-bezier")->solve(problem, options);
+    ASSERT_TRUE(som.stats.feasible);
+    RefineOptions fast;
+    fast.rounds = 1;
+    const RefineResult r = refine(problem, som.solution, fast);
+    EXPECT_EQ(r.solution.sequence, som.solution.sequence) << name;
+    EXPECT_LE(r.solution.tte_s, som.solution.tte_s) << name;
+    EXPECT_TRUE(verify(problem, r.solution).ok()) << name;
+    if (std::string(name) == "paper22-2d.txt") {
+      EXPECT_TRUE(r.improved) << r.message;
+      EXPECT_LT(r.solution.tte_s, 0.99 * som.solution.tte_s) << "a 2D SOM-Bezier tour has at least 1 % to gain";
+    }
+    // Refining the result again never makes it slower.
+    EXPECT_LE(refine(problem, r.solution, fast).solution.tte_s, r.solution.tte_s) << name;
+  }
+}
+
+TEST(Refine, AtItsDeadlineItReturnsTheInputUnchanged) {
+  Problem problem{read_instance(instances("paper22-2d.txt")), 5.0, {}};
+  const SolverResult som = make_solver("som-bezier")->solve(problem, {});
+  RefineOptions none;
+  none.deadline = Deadline::after(0.0);
+  const RefineResult r = refine(problem, som.solution, none);
+  EXPECT_FALSE(r.improved);
+  EXPECT_FALSE(r.message.empty());
+  EXPECT_EQ(r.solution.tte_s, som.solution.tte_s);
+  Solution no_sequence = som.solution;
+  no_sequence.sequence.clear();
+  EXPECT_THROW(refine(problem, no_sequence), InputError);
 }
 
 }  // namespace

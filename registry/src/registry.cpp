@@ -7,6 +7,7 @@
 #include "survplan/baselines/som_dubins.hpp"
 #include "survplan/baselines/stop_and_go.hpp"
 #include "survplan/core/error.hpp"
+#include "survplan/registry/refined_solver.hpp"
 #include "survplan/solvers/external.hpp"
 #include "survplan/solvers/som_bezier.hpp"
 
@@ -19,10 +20,11 @@ std::unique_ptr<Solver> make_solver(const std::string& name) {
   if (name == "som-dubins") return std::make_unique<SomDubins>();
   if (name == "memetic") return std::make_unique<Memetic>();
   if (name == "stop-and-go") return std::make_unique<StopAndGo>();
+  if (name == "refine") return std::make_unique<RefinedSolver>();
   return nullptr;
 }
 
-std::vector<std::string> solver_names() { return {"som-bezier", "aa", "lio", "som-dubins", "memetic", "stop-and-go"}; }
+std::vector<std::string> solver_names() { return {"som-bezier", "aa", "lio", "som-dubins", "memetic", "stop-and-go", "refine"}; }
 
 std::string solver_list() {
   std::string names;

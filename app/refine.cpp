@@ -1,0 +1,56 @@
+#include <fmt/format.h>
+
+#include <filesystem>
+
+#include "commands.hpp"
+#include "survplan/bounds/refine.hpp"
+#include "survplan/core/error.hpp"
+#include "survplan/core/instance.hpp"
+#include "survplan/core/solution.hpp"
+#include "survplan/solvers/solver.hpp"
+
+namespace survplan::app {
+
+Action add_refine(CLI::App& app) {
+  struct Options {
+    std::string solution, out, instance;
+    std::optional<double> delta, time_limit;
+    double step = 0.3;
+    int sides = 24, rounds = 3;
+  };
+  auto o = std::make_shared<Options>();
+  app.add_option("SOLUTION", o->solution, "Solution file whose visiting order is kept")->required();
+  app.add_option("--out", o->out, "Write the refined solution here (replaced if it exists)")->required();
+  app.add_option("--instance", o->instance,
+                 "Instance file (default: the solution's, as written in it or relative to the solution's folder)");
+  app.add_option("--delta", o->delta, "Sensing distance [m] (default: the solution's)")->check(CLI::NonNegativeNumber);
+  app.add_option("--step", o->step, "Duration of each constant-acceleration piece [s] (default 0.3)")
+      ->check(CLI::Range(0.01, 10.0));
+  app.add_option("--sides", o->sides, "Sides of the inscribed polygons of the limits (default 24)")->check(CLI::Range(4, 256));
+  app.add_option("--rounds", o->rounds, "Re-timings of the visits (default 3)")->check(CLI::Range(1, 100));
+  app.add_option("--time-limit", o->time_limit, "Wall-clock budget [s]")->check(CLI::PositiveNumber);
+  return [o] {
+    refuse_same_paths({{"SOLUTION", o->solution}, {"--instance", o->instance}}, {{"--out", o->out}});
+    const Solution s = read_solution(o->solution);
+    std::string instance = o->instance;
+    if (instance.empty()) {
+      namespace fs = std::filesystem;
+      const fs::path beside = fs::path(o->solution).parent_path() / s.instance;
+      instance = fs::exists(s.instance) || s.instance.empty() ? s.instance : beside.string();
+      if (instance.empty()) throw InputError(fmt::format("{}: names no instance; give --instance", o->solution));
+    }
+    const Problem problem{read_instance(instance), o->delta.value_or(s.delta), s.limits};
+    RefineOptions options{o->step, o->sides, o->rounds, {}};
+    if (o->time_limit) options.deadline = Deadline::after(*o->time_limit);
+    const double cpu = thread_cpu_seconds();
+    const RefineResult r = refine(problem, s, options);
+    write_solution(r.solution, o->out);
+    fmt::print("refine {}: TTE {:.3f} s -> {:.3f} s ({:+.2f} %), length {:.3f} m, {} linear programs, {:.3f} s CPU{}\n",
+               o->solution, r.input_tte_s, r.solution.tte_s, 100.0 * (r.solution.tte_s / r.input_tte_s - 1.0),
+               r.solution.length_m, r.linear_programs, thread_cpu_seconds() - cpu,
+               r.improved ? "" : "; kept the input: " + r.message);
+    return kOk;
+  };
+}
+
+}  // namespace survplan::app

@@ -1,0 +1,34 @@
+#pragma once
+// The time-optimal reference for a given visiting order (docs/bounds.md): the fastest point-mass trajectory that
+// keeps a solution's order, found by direct transcription as linear programs (GLPK) in which every norm limit and
+// every horizontal neighbourhood is an inscribed polygon, so that the result is feasible for the true ones.
+#include <string>
+
+#include "survplan/core/deadline.hpp"
+#include "survplan/core/instance.hpp"
+#include "survplan/core/solution.hpp"
+
+namespace survplan {
+
+struct RefineOptions {
+  double step_s = 0.3;  ///< about this long each constant-acceleration piece (its count is fixed from the input)
+  int sides = 24;       ///< of the inscribed polygons
+  int rounds = 3;       ///< re-timings of the visits (the first round keeps the input's timing)
+  Deadline deadline;
+};
+
+struct RefineResult {
+  Solution solution;     ///< the refined solution, or the input itself when refining found nothing faster
+  bool improved = false;
+  double input_tte_s = 0.0;
+  int linear_programs = 0;
+  std::string message;   ///< why the input was kept
+};
+
+/// Keeps `input`'s sequence; its path becomes a chain of cubic Bézier curves, each an exact parabola of constant
+/// acceleration, timed by the common profile like any path. Never slower than the input: when nothing faster is
+/// found, or the refined solution fails the verifier, the input is returned unchanged. Throws InputError for a
+/// solution without a sequence or a path.
+RefineResult refine(const Problem& problem, const Solution& input, const RefineOptions& options = {});
+
+}  // namespace survplan

@@ -1,0 +1,43 @@
+#include "survplan/registry/refined_solver.hpp"
+
+#include <fmt/format.h>
+
+#include "survplan/bounds/refine.hpp"
+#include "survplan/registry/registry.hpp"
+
+namespace survplan {
+
+std::vector<ParameterSpec> RefinedSolver::parameters() const {
+  using P = ParameterSpec;
+  return {P::choice("base", "som-bezier", {"som-bezier", "aa", "lio", "som-dubins", "stop-and-go"},
+                    "the method whose tour is refined (with its default parameters and the trial's seed)"),
+          P::real("step", 0.3, 0.01, 10.0, "duration of each constant-acceleration piece [s]"),
+          P::integer("sides", 24, 4, 256, "sides of the inscribed polygons of the limits and neighbourhoods"),
+          P::integer("rounds", 3, 1, 100, "re-timings of the visits")};
+}
+
+// The base method gets half of the time left; the refinement the rest.
+Plan RefinedSolver::plan(const PlanContext& c) const {
+  const auto base = make_solver(c.params.choice("base"));
+  SolverOptions options;
+  options.seed = c.seed;
+  if (c.deadline.limited()) options.time_limit_s = std::max(c.deadline.remaining_s() * 0.5, 1e-3);
+  const SolverResult first = base->solve(c.problem, options);
+  c.tte_evaluations += first.stats.tte_evaluations;
+  Plan plan;
+  if (first.solution.path.empty()) {
+    plan.message = fmt::format("{} found no tour: {}", base->name(), first.stats.message);
+    return plan;
+  }
+  RefineOptions refine_options{c.params.real("step"), static_cast<int>(c.params.integer("sides")),
+                               static_cast<int>(c.params.integer("rounds")), c.deadline};
+  const RefineResult r = refine(c.problem, first.solution, refine_options);
+  plan.sequence = r.solution.sequence;
+  plan.waypoints = r.solution.waypoints;
+  plan.path = r.solution.path;
+  plan.iterations = r.linear_programs;
+  plan.timed_out = c.deadline.expired();
+  return plan;
+}
+
+}  // namespace survplan
