@@ -16,7 +16,7 @@ Action add_refine(CLI::App& app) {
     std::string solution, out, instance;
     std::optional<double> delta, time_limit;
     double step = 0.3;
-    int sides = 24, rounds = 3;
+    int sides = 24, rounds = 5;
   };
   auto o = std::make_shared<Options>();
   app.add_option("SOLUTION", o->solution, "Solution file whose visiting order is kept")->required();
@@ -27,7 +27,7 @@ Action add_refine(CLI::App& app) {
   app.add_option("--step", o->step, "Duration of each constant-acceleration piece [s] (default 0.3)")
       ->check(CLI::Range(0.01, 10.0));
   app.add_option("--sides", o->sides, "Sides of the inscribed polygons of the limits (default 24)")->check(CLI::Range(4, 256));
-  app.add_option("--rounds", o->rounds, "Re-timings of the visits (default 3)")->check(CLI::Range(1, 100));
+  app.add_option("--rounds", o->rounds, "Re-timings of the visits (default 5)")->check(CLI::Range(1, 100));
   app.add_option("--time-limit", o->time_limit, "Wall-clock budget [s]")->check(CLI::PositiveNumber);
   return [o] {
     refuse_same_paths({{"SOLUTION", o->solution}, {"--instance", o->instance}}, {{"--out", o->out}});

@@ -18,6 +18,7 @@ $py plots/fig9_best3d.py "$results/fig8-altitude.csv" "$out"
 $py plots/fig10_profiles.py "$results/fig8-altitude.csv" "$out"
 # Beyond the paper: every solver's distance to the certified bounds (docs/bounds.md).
 [ -f "$results/fig6-delta-bounds.csv" ] && $py plots/gap.py "$results/fig6-delta.csv" "$out"
+[ -f "$results/refine.csv" ] && $py plots/refine.py "$results/refine.csv" "$out"
 # The example Python planner, an external solver, next to SOM-Bezier (docs/python.md).
 if [ -f "$results/python-example.csv" ]; then
   $py plots/fig6_delta.py "$results/python-example.csv" "$out" --name python-example

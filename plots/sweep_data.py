@@ -28,6 +28,8 @@ STYLE = {
     "memetic-100s": ("tab:brown", "P", "Memetic (100 s)"),
     "catmull-rom-py": ("tab:orange", "*", "Catmull-Rom (Python, external)"),
     "stop-and-go": ("tab:olive", "<", "Stop-and-go polygon"),
+    "refine-som-bezier": ("tab:pink", "o", "SOM (Bézier), refined"),
+    "refine-stop-and-go": ("tab:cyan", "<", "Stop-and-go order, refined"),
 }
 
 

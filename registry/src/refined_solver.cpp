@@ -13,7 +13,7 @@ std::vector<ParameterSpec> RefinedSolver::parameters() const {
                     "the method whose tour is refined (with its default parameters and the trial's seed)"),
           P::real("step", 0.3, 0.01, 10.0, "duration of each constant-acceleration piece [s]"),
           P::integer("sides", 24, 4, 256, "sides of the inscribed polygons of the limits and neighbourhoods"),
-          P::integer("rounds", 3, 1, 100, "re-timings of the visits")};
+          P::integer("rounds", 5, 1, 100, "re-timings of the visits")};
 }
 
 // The base method gets half of the time left; the refinement the rest.

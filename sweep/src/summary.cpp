@@ -92,19 +92,21 @@ void attach_bounds(std::vector<SettingSummary>& settings, const std::vector<Boun
 
 std::string format_summary(const std::vector<SettingSummary>& settings) {
   const bool bounds = std::any_of(settings.begin(), settings.end(), [](const auto& s) { return s.tte_lb_s.has_value(); });
-  std::string out = fmt::format("{:<16} {:<16} {:>5} {:>6} {:>9} {:>10} {:>10} {:>11} {:>10}", "instance",
-                                "solver", "rho", "delta", "feasible", "mean TTE", "best TTE", "mean length",
+  std::size_t width = 16;  // the configuration column fits the longest label
+  for (const auto& s : settings) width = std::max(width, s.config.size());
+  std::string out = fmt::format("{:<16} {:<{}} {:>5} {:>6} {:>9} {:>10} {:>10} {:>11} {:>10}", "instance", "solver",
+                                width, "rho", "delta", "feasible", "mean TTE", "best TTE", "mean length",
                                 "median CPU");
   out += bounds ? fmt::format(" {:>10} {:>8}\n", "TTE bound", "gap") : "\n";
   for (const auto& s : settings) {
     const std::string feasible = fmt::format("{}/{}", s.feasible, s.trials);
     if (s.feasible == 0) {
-      out += fmt::format("{:<16} {:<16} {:>5} {:>6} {:>9} {:>10}\n", s.instance, s.config,
+      out += fmt::format("{:<16} {:<{}} {:>5} {:>6} {:>9} {:>10}\n", s.instance, s.config, width,
                          s.rho.empty() ? "-" : s.rho, s.delta, feasible, "none feasible");
       continue;
     }
-    out += fmt::format("{:<16} {:<16} {:>5} {:>6} {:>9} {:>8.2f} s {:>8.2f} s {:>9.1f} m {:>8.3f} s", s.instance,
-                       s.config, s.rho.empty() ? "-" : s.rho, s.delta, feasible, s.mean_tte_s, s.best_tte_s,
+    out += fmt::format("{:<16} {:<{}} {:>5} {:>6} {:>9} {:>8.2f} s {:>8.2f} s {:>9.1f} m {:>8.3f} s", s.instance,
+                       s.config, width, s.rho.empty() ? "-" : s.rho, s.delta, feasible, s.mean_tte_s, s.best_tte_s,
                        s.mean_length_m, s.median_cpu_s);
     if (bounds && s.tte_lb_s) out += fmt::format(" {:>8.2f} s {:>7.1f} %", *s.tte_lb_s, 100.0 * s.gap());
     out += "\n";

@@ -13,7 +13,7 @@ namespace survplan {
 struct RefineOptions {
   double step_s = 0.3;  ///< about this long each constant-acceleration piece (its count is fixed from the input)
   int sides = 24;       ///< of the inscribed polygons
-  int rounds = 3;       ///< re-timings of the visits (the first round keeps the input's timing)
+  int rounds = 5;       ///< re-timings of the visits (the first round keeps the input's timing)
   Deadline deadline;
 };
 
