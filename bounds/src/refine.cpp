@@ -93,7 +93,7 @@ public:
     glp_smcp parm;
     glp_init_smcp(&parm);
     parm.msg_lev = GLP_MSG_OFF;
-    parm.presolve = GLP_ON;
+    parm.presolve = GLP_OFF;  // the time limit holds only for the simplex itself
     parm.meth = GLP_DUALP;
     parm.tm_lim = static_cast<int>(std::clamp(seconds * 1000.0, 1.0, 1e9));
     std::optional<Flight> out;
@@ -230,26 +230,28 @@ RefineResult refine(const Problem& problem, const Solution& input, const RefineO
   VelocityProfiler profiler(problem.limits);
   const Trajectory trajectory = profiler.trajectory(input.path);
   result.input_tte_s = trajectory.duration();
-  const int pieces = static_cast<int>(std::clamp(std::ceil(result.input_tte_s / options.step_s), 8.0, 5000.0));
+  const int pieces = static_cast<int>(std::clamp(std::ceil(result.input_tte_s / options.step_s), 8.0, 1500.0));
   const auto& locations = problem.instance.locations;
   const bool planar = std::all_of(locations.begin(), locations.end(),
                                   [&](const Location& l) { return l.position.z() == locations.front().position.z(); });
   std::vector<int> visit = input_timing(input, trajectory, pieces);
   std::optional<Flight> best;
   std::vector<int> best_visit;
-  const auto left = [&] { return std::min(options.deadline.remaining_s(), 1e6); };
+  // The programs get three quarters of the time: the flight's profile and verification come after them.
+  const Deadline programs = options.deadline.share(0.75);
+  const auto left = [&] { return std::min(programs.remaining_s(), 1e6); };
   std::vector<double> seen_z;
   for (const auto& w : input.waypoints) seen_z.push_back(w.z());
-  for (int round = 0; round < options.rounds && !options.deadline.expired(); ++round) {
+  for (int round = 0; round < options.rounds && !programs.expired(); ++round) {
     Transcription t(problem, input.sequence, visit, seen_z, pieces, options.sides, planar);
     // A bracket of the step that holds a solution, then two programs on ever tighter chords.
     double h = (best ? best->h : result.input_tte_s / pieces), lo = 0.3 * h, hi = 1.1 * h;
     std::optional<Flight> f;
-    for (int widen = 0; widen < 6 && !f && !options.deadline.expired(); ++widen, lo = hi, hi *= 3.0) {
+    for (int widen = 0; widen < 6 && !f && !programs.expired(); ++widen, lo = hi, hi *= 3.0) {
       f = t.solve(lo * lo, hi * hi, left());
       ++result.linear_programs;
     }
-    for (int tighten = 0; tighten < 2 && f && !options.deadline.expired(); ++tighten) {
+    for (int tighten = 0; tighten < 2 && f && !programs.expired(); ++tighten) {
       if (auto g = t.solve(0.97 * 0.97 * f->h * f->h, f->h * f->h, left()); g && g->h <= f->h) f = std::move(g);
       ++result.linear_programs;
     }
