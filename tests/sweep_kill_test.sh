@@ -12,7 +12,7 @@ stable() {
 import csv, os, sys
 rows = list(csv.DictReader(open(sys.argv[1], newline="")))
 for r in rows:
-    for c in ("cpu_s", "wall_s", "host"):
+    for c in ("cpu_s", "wall_s", "host", "peak_rss_mb"):
         r.pop(c)
     r["solution_file"] = os.path.basename(r["solution_file"])
 print("\n".join(sorted(repr(sorted(r.items())) for r in rows)))

@@ -163,7 +163,9 @@ TEST(ResultsTable, LinesRoundTripThroughQuoting) {
   EXPECT_EQ(std::count(line.begin(), line.end(), '\n'), 1) << "a row must stay on one line";
   const auto fields = split_csv_line(line.substr(0, line.size() - 1));
   ASSERT_EQ(fields.size(), result_columns().size());
-  EXPECT_EQ(fields.back(), "bad \"value\", at line 3 and more");
+  const auto& columns = result_columns();
+  const auto message = std::find(columns.begin(), columns.end(), "message") - columns.begin();
+  EXPECT_EQ(fields[static_cast<std::size_t>(message)], "bad \"value\", at line 3 and more");
   EXPECT_EQ(fields[14], "");
 }
 
@@ -261,6 +263,38 @@ TEST(Sweep, ResumeRunsOnlyWhatIsMissingAndMendsATornLine) {
   EXPECT_EQ(difference(stable_rows((dir / "full.csv").string()), stable_rows((dir / "cut.csv").string())), "");
   const SweepCounts again = run_sweep(e, o);
   EXPECT_EQ(again.ran, 0u);
+}
+
+// A file of the first schema (no peak_rss_mb) is read, and a resumed sweep rewrites it before appending.
+TEST(Sweep, AFileOfTheFirstSchemaIsReadAndRewrittenOnResume) {
+  const Experiment e = read_experiment(kData + "/sweep-small.json");
+  const fs::path dir = fresh_dir("legacy");
+  SweepOptions o;
+  o.progress = false;
+  o.jobs = 2;
+  o.out = (dir / "new.csv").string();
+  run_sweep(e, o);
+  std::ifstream in(o.out);
+  std::string line, text;
+  for (int i = 0; i < 11 && std::getline(in, line); ++i) text += line.substr(0, line.rfind(',')) + '\n';
+  const fs::path old = dir / "old.csv";
+  {
+    std::ofstream f(old);
+    f << text;
+  }
+  const ResultFile legacy = read_results(old.string());
+  EXPECT_TRUE(legacy.legacy);
+  ASSERT_EQ(legacy.records.size(), 10u);
+  EXPECT_FALSE(legacy.records[0].peak_rss_mb.has_value());
+  o.out = old.string();
+  o.resume = true;
+  const SweepCounts c = run_sweep(e, o);
+  EXPECT_EQ(c.skipped, 10u);
+  const ResultFile now = read_results(old.string());
+  EXPECT_FALSE(now.legacy);
+  EXPECT_EQ(now.records.size(), c.total);
+  EXPECT_EQ(difference(stable_rows((dir / "new.csv").string()), stable_rows(old.string())), "");
+  EXPECT_TRUE(now.records.back().peak_rss_mb.has_value());
 }
 
 TEST(Sweep, ShardsRunDisjointTrialsThatMakeTheWhole) {

@@ -21,7 +21,9 @@ ResultFile parse_results(const std::string& text, const std::string& path) {
     throw InputError(fmt::format("{}: not a text file (it holds NUL bytes); expected a survplan results CSV", path));
   ResultFile file;
   std::size_t pos = 0, line_number = 0;
-  const auto& columns = result_columns();
+  const std::vector<std::string>* columns = &result_columns();
+  std::string legacy_header;
+  for (const auto& c : legacy_result_columns()) legacy_header += (legacy_header.empty() ? "" : ",") + c;
   while (pos < text.size()) {
     const auto end = text.find('\n', pos);
     if (end == std::string::npos) {
@@ -32,16 +34,17 @@ ResultFile parse_results(const std::string& text, const std::string& path) {
     const std::string line = text.substr(pos, end - pos);
     pos = end + 1;
     if (line_number == 1) {
-      if (line + '\n' != csv_header())
+      if (line == legacy_header) columns = &legacy_result_columns(), file.legacy = true;
+      else if (line + '\n' != csv_header())
         throw InputError(fmt::format("{}:1: the header is not that of a survplan sweep (expected '{}')", path,
                                      csv_header().substr(0, csv_header().size() - 1)));
     } else if (!line.empty()) {
       const auto fields = split_csv_line(line);
-      if (fields.size() != columns.size())
+      if (fields.size() != columns->size())
         throw InputError(fmt::format("{}:{}: {} fields, expected {}", path, line_number, fields.size(),
-                                     columns.size()));
+                                     columns->size()));
       Fields row;
-      for (std::size_t i = 0; i < columns.size(); ++i) row.emplace(columns[i], fields[i]);
+      for (std::size_t i = 0; i < columns->size(); ++i) row.emplace((*columns)[i], fields[i]);
       file.records.push_back(record_from_fields(row, fmt::format("{}:{}", path, line_number)));
       file.lines.push_back(line_number);
     }

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "survplan/core/error.hpp"
+#include "survplan/core/files.hpp"
 #include "survplan/core/numbers.hpp"
 #include "survplan/sweep/bounds_file.hpp"
 #include "survplan/sweep/process_pool.hpp"
@@ -33,6 +34,16 @@ bool read_done(const Experiment& e, const SweepOptions& o, std::set<std::string>
     fs::resize_file(o.out, file.complete_bytes);
     fmt::print(stderr, "survplan sweep: {}: dropped an incomplete last line (a trial cut off mid-write)\n", o.out);
     header = file.complete_bytes == 0;
+  }
+  if (file.legacy) {
+    // A file of the first schema gets the current header and its rows the new (empty) column before anything is
+    // appended, replaced atomically: the same trials, nothing lost.
+    std::string text = csv_header();
+    for (const auto& r : file.records) text += csv_line(r);
+    write_file_atomically(o.out, text);
+    fmt::print(stderr, "survplan sweep: {}: rewrote its {} rows with the column peak_rss_mb\n", o.out,
+               file.records.size());
+    header = false;
   }
   for (std::size_t i = 0; i < file.records.size(); ++i) {
     if (file.records[i].experiment != e.name)

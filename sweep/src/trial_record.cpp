@@ -14,7 +14,12 @@ const std::vector<std::string>& result_columns() {
       "experiment", "instance", "n",        "solver",   "config",  "rho",         "delta",
       "altitude_lo", "altitude_hi", "time_limit_s", "trial", "seed", "status",  "feasible",
       "tte_s",      "length_m", "cpu_s",    "wall_s",   "epochs",  "tte_evaluations", "solution_file",
-      "host",       "version",  "message"};
+      "host",       "version",  "message",  "peak_rss_mb"};
+  return columns;
+}
+
+const std::vector<std::string>& legacy_result_columns() {
+  static const std::vector<std::string> columns(result_columns().begin(), result_columns().end() - 1);
   return columns;
 }
 
@@ -25,7 +30,7 @@ const std::vector<std::string>& key_columns() {
 }
 
 const std::vector<std::string>& machine_columns() {
-  static const std::vector<std::string> columns{"cpu_s", "wall_s", "host"};
+  static const std::vector<std::string> columns{"cpu_s", "wall_s", "host", "peak_rss_mb"};
   return columns;
 }
 
@@ -74,7 +79,8 @@ Fields to_fields(const TrialRecord& r) {
           {"solution_file", r.solution_file},
           {"host", r.host},
           {"version", r.version},
-          {"message", r.message}};
+          {"message", r.message},
+          {"peak_rss_mb", r.peak_rss_mb ? fmt::format("{:.1f}", *r.peak_rss_mb) : ""}};
 }
 
 TrialRecord record_from_fields(const Fields& f, const std::string& where) {
@@ -125,6 +131,7 @@ TrialRecord record_from_fields(const Fields& f, const std::string& where) {
   r.host = text("host");
   r.version = text("version");
   r.message = text("message");
+  if (f.count("peak_rss_mb")) r.peak_rss_mb = optional("peak_rss_mb");  // none in a file of the first schema
   return r;
 }
 

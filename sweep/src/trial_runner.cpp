@@ -1,5 +1,6 @@
 #include "survplan/sweep/trial_runner.hpp"
 
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <fmt/format.h>
@@ -73,6 +74,17 @@ void write_kept_files(const TeamSolution& solution, const KeptFiles& files) {
   write_team_path_csv(solution, kPathSamples, files.path);
 }
 
+namespace {
+
+// The calling process's peak resident memory [MB] (a sweep runs each trial in its own process).
+double peak_rss_mb() {
+  rusage usage{};
+  ::getrusage(RUSAGE_SELF, &usage);
+  return static_cast<double>(usage.ru_maxrss) / 1024.0;  // Linux reports kilobytes
+}
+
+}  // namespace
+
 TrialRecord run_trial(const Experiment& e, const Trial& t, const std::string& results_dir, const std::string& keep_as) {
   using Clock = std::chrono::steady_clock;
   TrialRecord row = trial_record(e, t);
@@ -101,6 +113,7 @@ TrialRecord run_trial(const Experiment& e, const Trial& t, const std::string& re
       row.epochs = r.stats.epochs;
       row.tte_evaluations = r.stats.tte_evaluations;
       row.message = r.stats.message;
+      row.peak_rss_mb = peak_rss_mb();
       if (!keep_as.empty() && any) {
         const KeptFiles files = kept_files((fs::path(results_dir) / keep_as).string());
         r.solution.instance = fs::relative(t.instance->path, fs::path(files.solution).parent_path()).generic_string();
@@ -124,6 +137,7 @@ TrialRecord run_trial(const Experiment& e, const Trial& t, const std::string& re
     row.epochs = r.stats.epochs;
     row.tte_evaluations = r.stats.tte_evaluations;
     row.message = r.stats.message;
+    row.peak_rss_mb = peak_rss_mb();
     if (!keep_as.empty() && !r.solution.path.empty()) {
       const KeptFiles files = kept_files((fs::path(results_dir) / keep_as).string());
       Solution s = r.solution;

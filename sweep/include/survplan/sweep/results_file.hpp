@@ -13,10 +13,11 @@ struct ResultFile {
   std::vector<std::size_t> lines;  ///< 1-based line of each record
   std::size_t complete_bytes = 0;  ///< bytes up to the end of the last complete line
   bool partial_tail = false;       ///< the file ends in a line without its newline (cut off mid-write)
+  bool legacy = false;             ///< the first schema's header (no peak_rss_mb): read, but not appended to
 };
 
 /// Reads a results file written by `survplan sweep`. Throws InputError naming the file and line when the header
-/// is not this schema, a complete line has the wrong number of fields or a bad value, or the file is not text.
+/// is not this schema (or the first one, without peak_rss_mb), a complete line has the wrong number of fields or a bad value, or the file is not text.
 ResultFile read_results(const std::string& path);
 /// The same from the file's text; `path` names it in messages.
 ResultFile parse_results(const std::string& text, const std::string& path);
