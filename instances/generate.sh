@@ -18,3 +18,9 @@ for high in 10 15 20; do
   "$survplan" generate --from instances/random100-2d.txt --altitude "5,$high" --seed "$high" \
     --out "instances/3d/random100-z5-$high.txt"
 done
+# The scaling experiment's instances (bench/experiments/scale.json): 22 locations per 100 m x 60 m, the density
+# the issue on large missions measured with, n = 22 ... 2000.
+mkdir -p instances/scale
+for spec in 22:100x60 50:151x90 100:213x128 200:302x181 500:477x286 1000:674x405 2000:953x572; do
+  "$survplan" generate -n "${spec%%:*}" --area "${spec#*:}" --seed 1 --out "instances/scale/random${spec%%:*}-2d.txt"
+done

@@ -19,6 +19,8 @@ $py plots/fig10_profiles.py "$results/fig8-altitude.csv" "$out"
 # Beyond the paper: every solver's distance to the certified bounds (docs/bounds.md).
 [ -f "$results/fig6-delta-bounds.csv" ] && $py plots/gap.py "$results/fig6-delta.csv" "$out"
 [ -f "$results/refine.csv" ] && $py plots/refine.py "$results/refine.csv" "$out"
+# Large missions (docs/performance.md).
+[ -f "$results/scale.csv" ] && $py plots/scale.py "$results/scale.csv" "$out"
 # The example Python planner, an external solver, next to SOM-Bezier (docs/python.md).
 if [ -f "$results/python-example.csv" ]; then
   $py plots/fig6_delta.py "$results/python-example.csv" "$out" --name python-example

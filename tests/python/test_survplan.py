@@ -268,3 +268,17 @@ def test_bad_external_commands_are_refused_before_anything_runs(tmp_path):
                                                  "solvers": [{"solver": "aa", "command": ["p"]}]}))
     assert "only the external solver" in cli_error("sweep", tmp_path / "e.json", "--out", tmp_path / "r.csv")
     assert not (tmp_path / "r.csv").exists()
+
+
+def test_bound_and_refine_agree_with_the_command_line():
+    diamonds = os.path.join(SOURCE, "instances", "cetsp", "rotatingDiamonds1.txt")
+    b = survplan.bound(survplan.read_instance(diamonds))
+    assert b.proven
+    assert abs(b.length_lb_m - 32.389) < 1e-3 and b.length_lb_m <= b.length_ub_m
+    out = run("bound", diamonds).stdout
+    assert f"lower bound {b.length_lb_m:.6f} m" in out and f"TTE lower bound {b.tte_lb_s:.6f} s" in out
+    paper = survplan.read_instance(PAPER22)
+    som = survplan.solve(paper, "som-bezier", delta=5.0, seed=3)
+    refined = survplan.refine(paper, som, rounds=1)
+    assert refined.tte_s < som.tte_s and survplan.verify(paper, refined) == []
+    assert list(refined.sequence) == list(som.sequence)
