@@ -46,7 +46,7 @@ def arguments(doc, extra=None):
 def style(config):
     if config in STYLE:
         return STYLE[config]
-    for base in ("lio", "som-dubins", "stop-and-go"):  # time-limited configurations, e.g. lio-60s
+    for base in ("aa", "lio", "som-dubins", "stop-and-go"):  # time-limited configurations, e.g. lio-60s
         if config.startswith(base + "-") and config[len(base) + 1:].rstrip("s").replace(".", "").isdigit():
             colour, marker, label = STYLE[base]
             return colour, marker, f"{label} ({config[len(base) + 1:]})"
