@@ -33,7 +33,10 @@ std::string bounds_file_of(const std::string& results_csv) {
 }
 
 std::vector<BoundRecord> read_bounds(const std::string& path) {
-  const std::string text = read_text_file(path, "the bounds file");
+  return parse_bounds(read_text_file(path, "the bounds file"), path);
+}
+
+std::vector<BoundRecord> parse_bounds(const std::string& text, const std::string& path) {
   if (text.find('\0') != std::string::npos) throw InputError(fmt::format("{}: not a text file", path));
   std::istringstream in(text);
   std::vector<BoundRecord> out;

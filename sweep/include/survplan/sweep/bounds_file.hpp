@@ -28,6 +28,8 @@ struct BoundRecord {
 std::string bounds_file_of(const std::string& results_csv);
 /// The rows of a bounds file; throws InputError naming file, line and column for anything malformed.
 std::vector<BoundRecord> read_bounds(const std::string& path);
+/// The same from the file's text; `path` names it in messages.
+std::vector<BoundRecord> parse_bounds(const std::string& text, const std::string& path);
 /// Replaces the file atomically (core/files.hpp).
 void write_bounds(const std::vector<BoundRecord>& records, const std::string& path);
 /// The bounds of one instance of the experiment at `delta`, within the experiment's bounds time limit.
