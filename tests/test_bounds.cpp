@@ -132,10 +132,18 @@ TEST(TteBound, ClimbingToAHighLocationAndBackTakesTwoVerticalMoves) {
   EXPECT_DOUBLE_EQ(b.tte_s, b.vertical_s);
 }
 
+// The sanitizer build checks a part of the heavier tests; the release suite runs them whole.
+#ifdef SURVPLAN_SANITIZED
+constexpr bool kWhole = false;
+#else
+constexpr bool kWhole = true;
+#endif
+
 // No solver's verified tour is faster than the bound, in 2D and 3D.
 TEST(TteBound, NoSolverBeatsIt) {
   for (const char* name : {"paper22-2d.txt", "paper22-3d.txt"}) {
     for (double delta : {0.0, 2.5, 5.0}) {
+      if (!kWhole && delta != 2.5) continue;
       Problem problem{read_instance(instances(name)), delta, {}};
       CetspOptions flat;
       flat.horizontal = true;
@@ -162,15 +170,11 @@ TEST(StopAndGo, FliesTheNeighbourhoodPolygonAndPassesTheVerifier) {
   }
 }
 
-}  // namespace
-}  // namespace survplan
-
-namespace survplan {
-namespace {
 
 // The time-optimal reference keeps the order, is verified, and is never slower than its input.
 TEST(Refine, KeepsTheOrderAndIsFasterAndVerifiedIn2DAnd3D) {
   for (const char* name : {"paper22-2d.txt", "paper22-3d.txt"}) {
+    if (!kWhole && std::string(name) == "paper22-3d.txt") continue;
     Problem problem{read_instance(instances(name)), 2.5, {}};
     SolverOptions options;
     options.seed = 2;
