@@ -26,7 +26,8 @@ Plan RefinedSolver::plan(const PlanContext& c) const {
   c.tte_evaluations += first.stats.tte_evaluations;
   Plan plan;
   if (first.solution.path.empty()) {
-    plan.message = fmt::format("{} found no tour: {}", base->name(), first.stats.message);
+    // Under a time limit the solve flow says "no feasible tour within T s", as for every method.
+    if (!c.deadline.limited()) plan.message = fmt::format("{} found no tour: {}", base->name(), first.stats.message);
     return plan;
   }
   RefineOptions refine_options{c.params.real("step"), static_cast<int>(c.params.integer("sides")),
