@@ -8,9 +8,7 @@ namespace survplan {
 ProblemBounds problem_bounds(const Problem& problem, std::optional<double> time_limit_s, double gap) {
   const auto start = std::chrono::steady_clock::now();
   ProblemBounds b;
-  const auto& locations = problem.instance.locations;
-  b.planar = std::all_of(locations.begin(), locations.end(),
-                         [&](const Location& l) { return l.position.z() == locations.front().position.z(); });
+  b.planar = problem.instance.planar();
   CetspOptions options;
   options.gap = gap;
   const Deadline whole = time_limit_s ? Deadline::after(*time_limit_s) : Deadline{};

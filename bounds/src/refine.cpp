@@ -231,9 +231,7 @@ RefineResult refine(const Problem& problem, const Solution& input, const RefineO
   const Trajectory trajectory = profiler.trajectory(input.path);
   result.input_tte_s = trajectory.duration();
   const int pieces = static_cast<int>(std::clamp(std::ceil(result.input_tte_s / options.step_s), 8.0, 1500.0));
-  const auto& locations = problem.instance.locations;
-  const bool planar = std::all_of(locations.begin(), locations.end(),
-                                  [&](const Location& l) { return l.position.z() == locations.front().position.z(); });
+  const bool planar = problem.instance.planar();
   std::vector<int> visit = input_timing(input, trajectory, pieces);
   std::optional<Flight> best;
   std::vector<int> best_visit;
