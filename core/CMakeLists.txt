@@ -17,8 +17,10 @@ add_library(survplan_core
 add_library(survplan::core ALIAS survplan_core)
 set_target_properties(survplan_core PROPERTIES EXPORT_NAME core OUTPUT_NAME survplan_core)
 target_compile_features(survplan_core PUBLIC cxx_std_20)
-# sqrt never needs errno here; without it the compiler can vectorise the sample loops.
-target_compile_options(survplan_core PRIVATE -fno-math-errno)
+# sqrt never needs errno and nothing reads the floating-point exception flags: without them the compiler can
+# vectorise the sample loops and the lanes' selects.
+# No contraction into FMA, which the batched engine's AVX-512 build could use: it must match the one-path bits.
+target_compile_options(survplan_core PRIVATE -fno-math-errno -fno-trapping-math -ffp-contract=off)
 target_include_directories(survplan_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)

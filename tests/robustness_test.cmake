@@ -48,7 +48,9 @@ file(WRITE ${WORK}/overflow.json "${overflow}")
 expect("a JSON number overflow" 2 "overflow.json: not valid JSON: .*number overflow" evaluate ${WORK}/overflow.json)
 # 10. Smaller ones.
 file(WRITE ${WORK}/collinear.txt "0 0 5\n1 0 5\n2 0 5\n1 0 5\n")
-expect("chain of a 180-degree turn" 1 "INFEASIBLE" chain ${WORK}/collinear.txt)
+# The curve reverses at (2, 0): the profile stops there, so the tour takes at least two 2-m rest-to-rest legs
+# (2 s each at 2 m/s^2). It once came out 2.92 s and infeasible: the cusp was located only to 1e-10 in u.
+expect("chain of a 180-degree turn" 0 "TTE 4\\.[0-9]+ s.*feasible" chain ${WORK}/collinear.txt)
 file(WRITE ${WORK}/same.txt "0 0\n0 0\n0 0\n")
 expect("all at the depot" 1 "every waypoint is at the depot" solve ${WORK}/same.txt --solver lio)
 expect("seed -1" 2 "--seed: expected a whole number in \\[0, 18446744073709551615\\], got '-1'" solve ${paper} --seed -1)

@@ -368,5 +368,70 @@ TEST(VelocityProfile, DipsAreTheMinimaOfTheParameterSpeed) {
   EXPECT_NEAR(d.speed[0], 30.0, 1e-6);
 }
 
+// The profiler reuses the samples of a curve it saw last at the same position. A shorter path with a refined
+// curve writes over the samples of positions beyond it; a later path laid out as before must not reuse them
+// (found by the batched engine's comparison: the stale samples made a window 1.6 % too fast).
+TEST(VelocityProfile, ReusedSamplesAreNeverStale) {
+  std::mt19937_64 rng(5);
+  const Path tour = test::random_tour(rng, 8, 0.0);
+  std::vector<CubicBezier> curves;
+  for (const auto& s : tour.segments) curves.push_back(std::get<CubicBezier>(s));
+  // A near-cusp curve: refined up to 4 times by the 25-sample profile.
+  const CubicBezier hook{{Vec3(0, 0, 5), Vec3(10, 0.01, 5), Vec3(10.05, -0.01, 5), Vec3(0, 0.2, 5)}};
+  const BoundarySpeeds free{BoundarySpeeds::kFreeSpeed, 0.0};
+  VelocityProfiler reused(VehicleLimits{}, {25, 4});
+  CubicBezier moved = curves[0];  // a new first curve, laid out as before
+  moved.b[1].x() += 1e-6;
+  const std::vector<CubicBezier> first{curves[0], curves[1], curves[2]}, hooked{hook}, again{moved, curves[1], curves[2]};
+  reused.travel_time(first, free);
+  reused.travel_time(hooked, free);
+  const double t = reused.travel_time(again, free);
+  EXPECT_EQ(t, VelocityProfiler(VehicleLimits{}, {25, 4}).travel_time(again, free));
+}
+
+// The batched engine must give every window exactly what the one-path profile gives it, lanes or not: windows of
+// Catmull-Rom tours and random curves (which include corners and near-cusps), one to three curves, planar and 3D,
+// every kind of boundary speed, in groups that part-fill the lanes. Run once per instruction set (tests/CMakeLists).
+TEST(VelocityProfile, BatchedTimesEqualTheOnePathTimesBitForBit) {
+  std::mt19937_64 rng(77);
+  std::uniform_int_distribution<int> curves_in(1, 3), kind(0, 3);
+  const double speeds[] = {0.0, 1.5, BoundarySpeeds::kFreeSpeed, 40.0};
+  for (const int samples : {25, 200}) {
+    VelocityProfiler batched(VehicleLimits{}, {samples, 4}), single(VehicleLimits{}, {samples, 4});
+    for (int round = 0; round < test::case_count(200); ++round) {
+      std::vector<std::vector<CubicBezier>> pieces;
+      const int count = 1 + round % 19;  // 1..19 windows: part-filled and several lane groups
+      for (int w = 0; w < count; ++w) {
+        std::vector<CubicBezier> piece;
+        const int m = curves_in(rng);
+        if (kind(rng) == 0) {
+          for (int c = 0; c < m; ++c) piece.push_back(test::random_curve(rng, round % 4 != 3));
+        } else {
+          const Path tour = test::random_tour(rng, 6, round % 4 == 3 ? 4.0 : 0.0);
+          for (int c = 0; c < m; ++c) piece.push_back(std::get<CubicBezier>(tour.segments[c]));
+        }
+        pieces.push_back(std::move(piece));
+      }
+      std::vector<ProfileWindow> windows;
+      for (const auto& piece : pieces) windows.push_back({piece, {speeds[kind(rng)], speeds[kind(rng)]}});
+      std::vector<double> times(windows.size());
+      batched.travel_times(windows, times);
+      for (std::size_t w = 0; w < windows.size(); ++w) {
+        const double expected = single.travel_time(windows[w].curves, windows[w].speeds);
+        ASSERT_EQ(times[w], expected) << "window " << w << " of round " << round << ", " << samples
+                                      << " samples, lanes " << VelocityProfiler::lane_instruction_set() << ": "
+                                      << test::describe(windows[w].curves[0]);
+      }
+    }
+  }
+  std::vector<double> none;
+  VelocityProfiler p(VehicleLimits{});
+  p.travel_times({}, none);
+  std::vector<double> wrong(2);
+  const std::vector<CubicBezier> one{test::random_curve(rng, true)};
+  const ProfileWindow window{one, {0.0, 0.0}};
+  EXPECT_THROW(p.travel_times(std::span(&window, 1), wrong), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace survplan

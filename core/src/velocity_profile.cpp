@@ -2,7 +2,12 @@
 #include "survplan/core/velocity_profile.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <stdexcept>
+#include <string>
 
 #include "survplan/core/error.hpp"
 
@@ -83,6 +88,101 @@ void other_end(double k, double hq, double hr, double& kq, double& kinv) {
   }
 }
 
+// What one sample allows (docs/tte.md): a = alpha T + w kappa with alpha = dw/ds / 2, the horizontal limit
+// alpha in -w hp -+ sqrt(hq - w^2 hr), the vertical one alpha in -w zp -+ zq, and w <= cap.
+struct SampleLimits {
+  double speed = 0.0;  ///< |dX/du|
+  double cap = 0.0, hp = 0.0, hq = 0.0, hr = 0.0, zp = 0.0, zq = 0.0;
+};
+
+// The limits at one sample from d1 = dX/du and d2 = d2X/du2, through the unit tangent T = d1 / |d1| and the
+// curvature vector kappa = (d2 - (d2.T) T) / |d1|^2 (docs/tte.md, "Limits at a sample").
+SampleLimits sample_limits(const Vec3& d1, const Vec3& d2, const VehicleLimits& limits) {
+  const double ah = limits.a_horiz, av = limits.a_vert;
+  SampleLimits out;
+  const double speed = d1.norm();
+  out.speed = speed;
+  if (speed <= kTinySpeed) {  // a cusp of the parameterisation: pass it at rest
+    out.cap = 0.0, out.hp = 0.0, out.hq = kInf, out.hr = 0.0, out.zp = 0.0, out.zq = kInf;
+    return out;
+  }
+  const Vec3 t = d1 / speed;
+  const Vec3 kappa = (d2 - d2.dot(t) * t) / (speed * speed);
+  const double b2 = t.x() * t.x() + t.y() * t.y();
+  double cap = kUnbounded;
+  if (b2 > 1e-20) {
+    const double cross = kappa.x() * t.y() - kappa.y() * t.x();
+    out.hp = (kappa.x() * t.x() + kappa.y() * t.y()) / b2;
+    out.hq = ah * ah / b2;
+    out.hr = cross * cross / (b2 * b2);
+    cap = std::min(cap, limits.v_horiz * limits.v_horiz / b2);  // |v_xy| <= v_horiz
+    if (cross != 0.0) cap = std::min(cap, ah * std::sqrt(b2) / std::abs(cross));  // eq. 8: w kappa_h <= a_horiz
+  } else {  // vertical flight: the horizontal acceleration is w |kappa_xy| alone
+    out.hp = 0.0, out.hq = kInf, out.hr = 0.0;
+    const double k2 = std::hypot(kappa.x(), kappa.y());
+    if (k2 > 0.0) cap = std::min(cap, ah / k2);
+  }
+  if (t.z() * t.z() > 1e-20) {
+    out.zp = kappa.z() / t.z(), out.zq = av / std::abs(t.z());
+    cap = std::min(cap, limits.v_vert * limits.v_vert / (t.z() * t.z()));  // |v_z| <= v_vert
+    cap = coupled_cap(cap, out.hp, out.hq, out.hr, out.zp, out.zq);      // |a_xy| and |a_z| at once
+  } else {
+    out.zp = 0.0, out.zq = kInf;
+    if (kappa.z() != 0.0) cap = std::min(cap, av / std::abs(kappa.z()));  // the vertical acceleration of a turn
+  }
+  out.cap = cap;
+  return out;
+}
+
+// The planar kernels (docs/tte.md, "The planar case"), shared by the one-path passes and the SIMD lanes so that
+// both compute the same numbers bit for bit. At constant altitude T is horizontal and kappa perpendicular to it:
+// hp = 0, hq = a_horiz^2, hr = kappa^2 = cross^2 / |X'|^6 and the cap is min(v_horiz^2, a_horiz / kappa).
+struct PlanarSample {
+  double speed, hr, cap;
+};
+[[gnu::always_inline]] inline PlanarSample planar_sample(double t, double a0, double a1, double a2, double d0x,
+                                                         double d0y, double d1x, double d1y, double d2x, double d2y,
+                                                         double e0x, double e0y, double e1x, double e1y, double vh2,
+                                                         double ah) {
+  const double r1x = a0 * d0x + a1 * d1x + a2 * d2x;
+  const double r1y = a0 * d0y + a1 * d1y + a2 * d2y;
+  const double r2x = e0x + t * (e1x - e0x), r2y = e0y + t * (e1y - e0y);
+  const double sp2 = r1x * r1x + r1y * r1y;
+  const double sp = std::sqrt(sp2);
+  const double cross = std::abs(r1x * r2y - r1y * r2x);
+  const double sp3 = sp2 * sp;
+  const bool moving = sp > kTinySpeed;
+  return {sp, moving ? cross * cross / (sp3 * sp3) : 0.0, moving ? std::min(vh2, ah * sp3 / std::max(cross, 1e-300)) : 0.0};
+}
+
+// One planar interval from the speeds and hr at its two samples: ds, c = 1 / (2 ds), and K = hr + c^2 at the far
+// end (accelerating) and at the near end (braking), as K a_horiz^2 and 1 / K.
+struct PlanarInterval {
+  double ds, c, fkq, fkinv, bkq, bkinv;
+};
+[[gnu::always_inline]] inline PlanarInterval planar_interval(double half_du, double speed0, double speed1, double hr0,
+                                                             double hr1, double ah2) {
+  const double d = std::max(half_du * (speed0 + speed1), 1e-300);
+  const double c = 0.5 / d;
+  const double kf = hr1 + c * c, kb = hr0 + c * c;
+  return {d, c, kf * ah2, 1.0 / kf, kb * ah2, 1.0 / kb};
+}
+
+// Largest w_i that brakes to wn over a planar interval; largest w_i+1 reached from wi (docs/tte.md, "Both ends").
+// `root` is eq. 9: the tangential acceleration the radial one leaves, a_tan^2 = a_horiz^2 - w^2 kappa_h^2 (w = v^2).
+[[gnu::always_inline]] inline double planar_brake(double wn, double c, double ds, double hr0, double hr1, double bkq,
+                                                  double bkinv, double ah2) {
+  const double root = std::sqrt(std::max(0.0, ah2 - wn * wn * hr1));
+  const double at_start = (wn * c * c + std::sqrt(std::max(0.0, bkq - hr0 * c * c * wn * wn))) * bkinv;
+  return std::min(wn + 2.0 * ds * root, at_start);
+}
+[[gnu::always_inline]] inline double planar_accelerate(double wi, double c, double ds, double hr0, double hr1,
+                                                       double fkq, double fkinv, double ah2) {
+  const double root = std::sqrt(std::max(0.0, ah2 - wi * wi * hr0));
+  const double at_end = (wi * c * c + std::sqrt(std::max(0.0, fkq - hr1 * c * c * wi * wi))) * fkinv;
+  return std::min(wi + 2.0 * ds * root, at_end);
+}
+
 }  // namespace
 
 VelocityProfiler::VelocityProfiler(const VehicleLimits& limits, const ProfileOptions& options)
@@ -112,41 +212,9 @@ void VelocityProfiler::resize(std::size_t n, std::size_t segments) {
   if (tangent_.size() < 2 * segments) tangent_.resize(2 * segments);
 }
 
-// Coefficients of sample i from d1 = dX/du and d2 = d2X/du2, through the unit tangent T = d1 / |d1| and the
-// curvature vector kappa = (d2 - (d2.T) T) / |d1|^2 (docs/tte.md, "Limits at a sample").
 void VelocityProfiler::set_sample(std::size_t i, const Vec3& d1, const Vec3& d2) {
-  const double ah = limits_.a_horiz, av = limits_.a_vert;
-  const double speed = d1.norm();
-  speed_[i] = speed;
-  if (speed <= kTinySpeed) {  // a cusp of the parameterisation: pass it at rest
-    cap_[i] = 0.0, hp_[i] = 0.0, hq_[i] = kInf, hr_[i] = 0.0, zp_[i] = 0.0, zq_[i] = kInf;
-    return;
-  }
-  const Vec3 t = d1 / speed;
-  const Vec3 kappa = (d2 - d2.dot(t) * t) / (speed * speed);
-  const double b2 = t.x() * t.x() + t.y() * t.y();
-  double cap = kUnbounded;
-  if (b2 > 1e-20) {
-    const double cross = kappa.x() * t.y() - kappa.y() * t.x();
-    hp_[i] = (kappa.x() * t.x() + kappa.y() * t.y()) / b2;
-    hq_[i] = ah * ah / b2;
-    hr_[i] = cross * cross / (b2 * b2);
-    cap = std::min(cap, limits_.v_horiz * limits_.v_horiz / b2);  // |v_xy| <= v_horiz
-    if (cross != 0.0) cap = std::min(cap, ah * std::sqrt(b2) / std::abs(cross));  // eq. 8: w kappa_h <= a_horiz
-  } else {  // vertical flight: the horizontal acceleration is w |kappa_xy| alone
-    hp_[i] = 0.0, hq_[i] = kInf, hr_[i] = 0.0;
-    const double k2 = std::hypot(kappa.x(), kappa.y());
-    if (k2 > 0.0) cap = std::min(cap, ah / k2);
-  }
-  if (t.z() * t.z() > 1e-20) {
-    zp_[i] = kappa.z() / t.z(), zq_[i] = av / std::abs(t.z());
-    cap = std::min(cap, limits_.v_vert * limits_.v_vert / (t.z() * t.z()));  // |v_z| <= v_vert
-    cap = coupled_cap(cap, hp_[i], hq_[i], hr_[i], zp_[i], zq_[i]);        // |a_xy| and |a_z| at once
-  } else {
-    zp_[i] = 0.0, zq_[i] = kInf;
-    if (kappa.z() != 0.0) cap = std::min(cap, av / std::abs(kappa.z()));  // the vertical acceleration of a turn
-  }
-  cap_[i] = cap;
+  const SampleLimits s = sample_limits(d1, d2, limits_);
+  speed_[i] = s.speed, cap_[i] = s.cap, hp_[i] = s.hp, hq_[i] = s.hq, hr_[i] = s.hr, zp_[i] = s.zp, zq_[i] = s.zq;
 }
 
 // Intervals of one segment (samples first..first+count): arc length by the trapezoid rule on |dX/du|, c = 1/(2 ds),
@@ -159,11 +227,8 @@ void VelocityProfiler::set_intervals(std::size_t first, std::size_t count, bool 
   const double *speed = speed_.data(), *hr = hr_.data();
   if (planar) {  // hp = 0: K = hr + c^2 on both sides, hq = a_horiz^2
     for (std::size_t i = first; i < first + count; ++i) {
-      const double d = std::max(half_du * (speed[i] + speed[i + 1]), 1e-300);
-      const double c = 0.5 / d;
-      const double kf = hr[i + 1] + c * c, kb = hr[i] + c * c;
-      ds[i] = d, cc[i] = c;
-      fkq[i] = kf * ah2, fkinv[i] = 1.0 / kf, bkq[i] = kb * ah2, bkinv[i] = 1.0 / kb;
+      const PlanarInterval v = planar_interval(half_du, speed[i], speed[i + 1], hr[i], hr[i + 1], ah2);
+      ds[i] = v.ds, cc[i] = v.c, fkq[i] = v.fkq, fkinv[i] = v.fkinv, bkq[i] = v.bkq, bkinv[i] = v.bkinv;
     }
     return;
   }
@@ -180,7 +245,8 @@ void VelocityProfiler::set_intervals(std::size_t first, std::size_t count, bool 
 
 // The interior local minima of |dX/du| of a cubic (its "dips"): the hodograph D(u) = P + Q u + R u^2 is quadratic,
 // so (D . D')(u) = 2 R.R u^3 + 3 Q.R u^2 + (Q.Q + 2 P.R) u + P.Q is a cubic; its roots where it rises through zero
-// are the minima. They are isolated between the cubic's critical points and found by bisection. At most two.
+// are the minima. They are isolated between the cubic's critical points and polished by safeguarded Newton steps.
+// At most two.
 CuspDips find_dips(const CubicBezier& curve) {
   const Vec3 p = 3.0 * (curve.b[1] - curve.b[0]);
   const Vec3 q = 6.0 * (curve.b[2] - 2.0 * curve.b[1] + curve.b[0]);
@@ -209,11 +275,19 @@ CuspDips find_dips(const CubicBezier& curve) {
   for (int k = 0; k + 1 < nb; ++k) {
     double lo = breaks[k], hi = breaks[k + 1];
     if (!(f(lo) < 0.0 && f(hi) > 0.0)) continue;  // f rises through zero only here: a minimum of |D|
-    for (int it = 0; it < 34 && hi - lo > 1e-10; ++it) {  // 2^-34 in u: far finer than any sample spacing
-      const double mid = 0.5 * (lo + hi);
-      (f(mid) < 0.0 ? lo : hi) = mid;
+    // f rises monotonically here: Newton steps from the middle, kept inside the shrinking bracket (a bisection
+    // where a step would leave it), until a step is below 1e-12 in u, far finer than any sample spacing.
+    double u = 0.5 * (lo + hi);
+    for (int it = 0; it < 60; ++it) {
+      const double fu = f(u);
+      (fu < 0.0 ? lo : hi) = u;
+      const double slope = (qa * u + qb) * u + c;
+      double next = slope > 0.0 ? u - fu / slope : 0.5 * (lo + hi);
+      if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+      const double moved = std::abs(next - u);
+      u = next;
+      if (moved < 1e-12 || hi - lo < 1e-12) break;
     }
-    const double u = 0.5 * (lo + hi);
     if (dips.count < 2) dips.tau[dips.count] = u, dips.speed[dips.count] = curve.derivative(u).norm(), ++dips.count;
   }
   return dips;
@@ -248,24 +322,14 @@ void VelocityProfiler::sample_bezier(const CubicBezier& curve, const CuspDips& d
   const Vec3 e0 = 2.0 * (d1 - d0), e1 = 2.0 * (d2 - d1);
   const bool uniform = k == static_cast<std::size_t>(options_.samples_per_segment);
   if (planar) {
-    // Constant altitude: T is horizontal, kappa is perpendicular to it, so hp = 0 and hq = a_horiz^2 for every
-    // sample, hr = kappa^2 = cross^2 / |X'|^6, and the cap is min(v_horiz^2, a_horiz / kappa). Branch-free.
     const double vh2 = limits_.v_horiz * limits_.v_horiz, ah = limits_.a_horiz;
     double* cap = cap_.data() + first;
     double* hr = hr_.data() + first;
     double* speed = speed_.data() + first;
     auto kernel = [&](std::size_t j, double t, double a0, double a1, double a2) {
-      const double r1x = a0 * d0.x() + a1 * d1.x() + a2 * d2.x();
-      const double r1y = a0 * d0.y() + a1 * d1.y() + a2 * d2.y();
-      const double r2x = e0.x() + t * (e1.x() - e0.x()), r2y = e0.y() + t * (e1.y() - e0.y());
-      const double sp2 = r1x * r1x + r1y * r1y;
-      const double sp = std::sqrt(sp2);
-      const double cross = std::abs(r1x * r2y - r1y * r2x);
-      const double sp3 = sp2 * sp;
-      const bool moving = sp > kTinySpeed;
-      speed[j] = sp;
-      hr[j] = moving ? cross * cross / (sp3 * sp3) : 0.0;
-      cap[j] = moving ? std::min(vh2, ah * sp3 / std::max(cross, 1e-300)) : 0.0;
+      const PlanarSample v = planar_sample(t, a0, a1, a2, d0.x(), d0.y(), d1.x(), d1.y(), d2.x(), d2.y(), e0.x(),
+                                           e0.y(), e1.x(), e1.y(), vh2, ah);
+      speed[j] = v.speed, hr[j] = v.hr, cap[j] = v.cap;
     };
     if (uniform) {  // precomputed Bernstein weights; a separate loop so that it vectorises
       const double *w0 = w0_.data(), *w1 = w1_.data(), *w2 = w2_.data(), *tau = tau_.data();
@@ -292,12 +356,7 @@ void VelocityProfiler::sample_bezier(const CubicBezier& curve, const CuspDips& d
   for (int d = 0; d < dips.count; ++d) {
     const auto j = std::min(static_cast<std::size_t>(dips.tau[d] * static_cast<double>(k)), k - 1);
     if (dips.speed[d] >= kCuspRatio * std::min(speed_[first + j], speed_[first + j + 1])) continue;
-    const std::size_t i = first + j;
-    const double saved[] = {speed_[i], hp_[i], hq_[i], hr_[i], zp_[i], zq_[i], cap_[i]};
-    set_sample(i, curve.derivative(dips.tau[d]), curve.derivative2(dips.tau[d]));
-    const double sharp = cap_[i];
-    speed_[i] = saved[0], hp_[i] = saved[1], hq_[i] = saved[2], hr_[i] = saved[3], zp_[i] = saved[4];
-    zq_[i] = saved[5], cap_[i] = saved[6];
+    const double sharp = sample_limits(curve.derivative(dips.tau[d]), curve.derivative2(dips.tau[d]), limits_).cap;
     for (std::size_t q = first + (j >= kCuspReach ? j - kCuspReach : 0); q <= first + std::min(k, j + 1 + kCuspReach);
          ++q) {
       cap_[q] = std::min(cap_[q], sharp);
@@ -382,6 +441,11 @@ double VelocityProfiler::run(std::size_t m, SegmentAt&& segment_at, BoundarySpee
       record.valid = false;
     }
   }
+  // Records of positions beyond this path whose samples lay where this call wrote are stale: a later path with
+  // the same layout must not reuse them.
+  for (std::size_t t = m; t < sampled_.size(); ++t) {
+    if (sampled_[t].first < first_[m]) sampled_[t].valid = false;
+  }
   // A corner (no common tangent) is passed at rest.
   for (std::size_t s = 0; s + 1 < m; ++s) {
     if (!is_g1(tangent_[2 * s + 1], tangent_[2 * s + 2])) cap_[first_[s + 1] - 1] = cap_[first_[s + 1]] = 0.0;
@@ -410,13 +474,10 @@ double VelocityProfiler::passes(std::size_t m) {
   const double *bkq = bkq_.data(), *bkinv = bkinv_.data(), *bzinv = bzinv_.data();
   const double ah2 = limits_.a_horiz * limits_.a_horiz;
   // Largest w_i that brakes to wn over interval i; largest w_i+1 reached from wi over interval i.
-  // `root` is eq. 9: the tangential acceleration the radial one leaves, a_tan^2 = a_horiz^2 - w^2 kappa_h^2 (w = v^2).
   auto brake = [&](std::size_t i, double wn) {
     const double c = cc[i];
     if constexpr (Planar) {
-      const double root = std::sqrt(std::max(0.0, ah2 - wn * wn * hr[i + 1]));
-      const double at_start = (wn * c * c + std::sqrt(std::max(0.0, bkq[i] - hr[i] * c * c * wn * wn))) * bkinv[i];
-      return std::min(wn + 2.0 * ds[i] * root, at_start);
+      return planar_brake(wn, c, ds[i], hr[i], hr[i + 1], bkq[i], bkinv[i], ah2);
     } else {
       const double root = std::sqrt(std::max(0.0, hq[i + 1] - wn * wn * hr[i + 1]));
       const double lo = std::max(-wn * hp[i + 1] - root, -wn * zp[i + 1] - zq[i + 1]);
@@ -429,9 +490,7 @@ double VelocityProfiler::passes(std::size_t m) {
   auto accelerate = [&](std::size_t i, double wi) {
     const double c = cc[i];
     if constexpr (Planar) {
-      const double root = std::sqrt(std::max(0.0, ah2 - wi * wi * hr[i]));
-      const double at_end = (wi * c * c + std::sqrt(std::max(0.0, fkq[i] - hr[i + 1] * c * c * wi * wi))) * fkinv[i];
-      return std::min(wi + 2.0 * ds[i] * root, at_end);
+      return planar_accelerate(wi, c, ds[i], hr[i], hr[i + 1], fkq[i], fkinv[i], ah2);
     } else {
       const double root = std::sqrt(std::max(0.0, hq[i] - wi * wi * hr[i]));
       const double hi = std::min(-wi * hp[i] + root, -wi * zp[i] + zq[i]);
@@ -474,6 +533,313 @@ double VelocityProfiler::passes(std::size_t m) {
     }
   }
   return time;
+}
+
+namespace {
+
+// The batched engine: kLanes windows of the same shape side by side, arrays indexed [sample * kLanes + lane], every
+// step of the one-path planar passes applied to all lanes at once (the lane loops vectorise; the passes' square-root
+// chains of different windows are independent, so they hide each other's latency). Same kernels, so the same bits.
+constexpr std::size_t kLanes = 8;
+
+struct LaneJob {
+  std::array<const CubicBezier*, kLanes> curves{};  // each lane's first curve; m consecutive ones
+  std::array<const CuspDips*, kLanes> dips{};
+  std::array<double, kLanes> entry{}, exit{};  // boundary w
+  std::size_t m = 0, k = 0;                     // curves; samples per segment without refinement
+  const std::size_t* intervals = nullptr;       // per curve, the same in every lane
+  const std::size_t* first = nullptr;           // per curve, index of its first sample; first[m] samples in all
+  const double *w0 = nullptr, *w1 = nullptr, *w2 = nullptr, *tau = nullptr;
+  const VehicleLimits* limits = nullptr;
+  double *cap = nullptr, *hr = nullptr, *speed = nullptr, *ds = nullptr, *c = nullptr, *fkq = nullptr,
+         *fkinv = nullptr, *bkq = nullptr, *bkinv = nullptr, *w = nullptr, *ahead = nullptr;
+  double* times = nullptr;  // kLanes
+};
+constexpr std::size_t kLaneArrays = 11;
+
+// The lanes' vector loops, each a function of restrict pointers so that the compiler vectorises it.
+template <std::size_t L>
+[[gnu::always_inline]] inline void lane_intervals(std::size_t lo, std::size_t hi, double half_du, double ah2,
+                                                  const double* __restrict speed, const double* __restrict hr,
+                                                  double* __restrict ds, double* __restrict cc, double* __restrict fkq,
+                                                  double* __restrict fkinv, double* __restrict bkq,
+                                                  double* __restrict bkinv) {
+  for (std::size_t a = lo; a < hi; ++a) {
+    const PlanarInterval v = planar_interval(half_du, speed[a], speed[a + L], hr[a], hr[a + L], ah2);
+    ds[a] = v.ds, cc[a] = v.c, fkq[a] = v.fkq, fkinv[a] = v.fkinv, bkq[a] = v.bkq, bkinv[a] = v.bkinv;
+  }
+}
+
+// One backward step of every lane over interval `at / L`: brake to the next sample's w.
+template <std::size_t L>
+[[gnu::always_inline]] inline void lane_brake(double* __restrict w, const double* __restrict cc,
+                                              const double* __restrict ds, const double* __restrict hr,
+                                              const double* __restrict bkq, const double* __restrict bkinv, double ah2) {
+  for (std::size_t l = 0; l < L; ++l) {
+    const double candidate = planar_brake(w[L + l], cc[l], ds[l], hr[l], hr[L + l], bkq[l], bkinv[l], ah2);
+    w[l] = std::max(0.0, std::min(w[l], candidate));
+  }
+}
+
+// One forward step of every lane: accelerate from this sample's w; true if no lane's next w changed.
+template <std::size_t L>
+[[gnu::always_inline]] inline bool lane_accelerate(double* __restrict w, const double* __restrict cc,
+                                                   const double* __restrict ds, const double* __restrict hr,
+                                                   const double* __restrict fkq, const double* __restrict fkinv,
+                                                   double ah2) {
+  std::int64_t changed = 0;  // an integer reduction, which vectorises where a bool one does not
+  for (std::size_t l = 0; l < L; ++l) {
+    const double candidate = planar_accelerate(w[l], cc[l], ds[l], hr[l], hr[L + l], fkq[l], fkinv[l], ah2);
+    const double next = std::max(0.0, std::min(w[L + l], candidate));
+    changed |= next != w[L + l] ? 1 : 0;
+    w[L + l] = next;
+  }
+  return changed == 0;
+}
+
+template <std::size_t L>
+[[gnu::always_inline]] inline void time_lanes(const LaneJob& job) {
+  const std::size_t m = job.m, n = job.first[m];
+  const VehicleLimits& lim = *job.limits;
+  const double vh2 = lim.v_horiz * lim.v_horiz, ah = lim.a_horiz, ah2 = ah * ah;
+  double* __restrict cap = job.cap;
+  double* __restrict hr = job.hr;
+  double* __restrict speed = job.speed;
+  double* __restrict ds = job.ds;
+  double* __restrict cc = job.c;
+  double* __restrict fkq = job.fkq;
+  double* __restrict fkinv = job.fkinv;
+  double* __restrict bkq = job.bkq;
+  double* __restrict bkinv = job.bkinv;
+  double* __restrict w = job.w;
+  double* __restrict ahead = job.ahead;
+  for (std::size_t s = 0; s < m; ++s) {
+    double d0x[L], d0y[L], d1x[L], d1y[L], d2x[L], d2y[L], e0x[L], e0y[L], e1x[L], e1y[L];
+    for (std::size_t l = 0; l < L; ++l) {  // as sample_bezier forms them
+      const CubicBezier& curve = job.curves[l][s];
+      const Vec3 d0 = 3.0 * (curve.b[1] - curve.b[0]), d1 = 3.0 * (curve.b[2] - curve.b[1]),
+                 d2 = 3.0 * (curve.b[3] - curve.b[2]);
+      const Vec3 e0 = 2.0 * (d1 - d0), e1 = 2.0 * (d2 - d1);
+      d0x[l] = d0.x(), d0y[l] = d0.y(), d1x[l] = d1.x(), d1y[l] = d1.y(), d2x[l] = d2.x(), d2y[l] = d2.y();
+      e0x[l] = e0.x(), e0y[l] = e0.y(), e1x[l] = e1.x(), e1y[l] = e1.y();
+    }
+    const std::size_t first = job.first[s], k = job.intervals[s];
+    const double half_du = 0.5 / static_cast<double>(k), inv_k = 1.0 / static_cast<double>(k);
+    const bool uniform = k == job.k;
+    for (std::size_t j = 0; j <= k; ++j) {  // the Bernstein weights exactly as sample_bezier has them
+      const double t = uniform ? job.tau[j] : static_cast<double>(j) * inv_k, u = 1.0 - t;
+      const double a0 = uniform ? job.w0[j] : u * u, a1 = uniform ? job.w1[j] : 2.0 * u * t,
+                   a2 = uniform ? job.w2[j] : t * t;
+      const std::size_t at = (first + j) * L;
+      for (std::size_t l = 0; l < L; ++l) {
+        const PlanarSample v = planar_sample(t, a0, a1, a2, d0x[l], d0y[l], d1x[l], d1y[l], d2x[l], d2y[l], e0x[l],
+                                             e0y[l], e1x[l], e1y[l], vh2, ah);
+        speed[at + l] = v.speed, hr[at + l] = v.hr, cap[at + l] = v.cap;
+      }
+    }
+    for (std::size_t l = 0; l < L; ++l) {  // the cusp guard of sample_bezier, lane by lane
+      const CuspDips& dips = job.dips[l][s];
+      for (int d = 0; d < dips.count; ++d) {
+        const auto j = std::min(static_cast<std::size_t>(dips.tau[d] * static_cast<double>(k)), k - 1);
+        if (dips.speed[d] >= kCuspRatio * std::min(speed[(first + j) * L + l], speed[(first + j + 1) * L + l])) {
+          continue;
+        }
+        const CubicBezier& curve = job.curves[l][s];
+        const double sharp = sample_limits(curve.derivative(dips.tau[d]), curve.derivative2(dips.tau[d]), lim).cap;
+        for (std::size_t q = first + (j >= kCuspReach ? j - kCuspReach : 0);
+             q <= first + std::min(k, j + 1 + kCuspReach); ++q) {
+          cap[q * L + l] = std::min(cap[q * L + l], sharp);
+        }
+      }
+    }
+    lane_intervals<L>(first * L, (first + k) * L, half_du, ah2, speed, hr, ds, cc, fkq, fkinv, bkq, bkinv);
+  }
+  for (std::size_t s = 0; s + 1 < m; ++s) {  // corners are passed at rest
+    for (std::size_t l = 0; l < L; ++l) {
+      const CubicBezier &from = job.curves[l][s], &to = job.curves[l][s + 1];
+      if (!is_g1(3.0 * (from.b[3] - from.b[2]), 3.0 * (to.b[1] - to.b[0]))) {
+        cap[(job.first[s + 1] - 1) * L + l] = cap[job.first[s + 1] * L + l] = 0.0;
+      }
+    }
+  }
+  for (std::size_t i = 0; i < n * L; ++i) w[i] = cap[i];
+  for (std::size_t l = 0; l < L; ++l) {
+    w[l] = std::min(w[l], job.entry[l]);
+    w[(n - 1) * L + l] = std::min(w[(n - 1) * L + l], job.exit[l]);
+  }
+  // The passes as in passes<true>: each step's candidate from the value before the pass is computed ahead, off the
+  // chain, and the chain is paid only where some lane brakes or accelerates (the lanes of similar windows mostly
+  // do so together).
+  for (std::size_t a = 0; a + L < n * L; ++a) {
+    ahead[a] = planar_brake(cap[a + L], cc[a], ds[a], hr[a], hr[a + L], bkq[a], bkinv[a], ah2);
+  }
+  for (std::size_t s = m; s-- > 0;) {
+    const std::size_t base = job.first[s];
+    for (std::size_t i = base + job.intervals[s]; i-- > base;) {
+      const std::size_t at = i * L;
+      bool at_cap = true;
+      for (std::size_t l = 0; l < L; ++l) at_cap &= w[at + L + l] == cap[at + L + l];
+      if (at_cap) {
+        for (std::size_t l = 0; l < L; ++l) w[at + l] = std::max(0.0, std::min(w[at + l], ahead[at + l]));
+      } else {
+        lane_brake<L>(w + at, cc + at, ds + at, hr + at, bkq + at, bkinv + at, ah2);
+      }
+    }
+    if (s > 0) {
+      for (std::size_t l = 0; l < L; ++l) w[(base - 1) * L + l] = std::min(w[(base - 1) * L + l], w[base * L + l]);
+    }
+  }
+  for (std::size_t a = 0; a + L < n * L; ++a) {
+    ahead[a] = planar_accelerate(w[a], cc[a], ds[a], hr[a], hr[a + L], fkq[a], fkinv[a], ah2);
+  }
+  for (std::size_t s = 0; s < m; ++s) {
+    const std::size_t base = job.first[s];
+    bool untouched = true;  // every lane's w[i] still holds the value `ahead` was computed from
+    if (s > 0) {
+      for (std::size_t l = 0; l < L; ++l) {
+        const double joint = std::min(w[base * L + l], w[(base - 1) * L + l]);
+        untouched &= joint == w[base * L + l];
+        w[base * L + l] = joint;
+      }
+    }
+    for (std::size_t i = base; i < base + job.intervals[s]; ++i) {
+      const std::size_t at = i * L;
+      bool same = true;
+      if (untouched) {
+        for (std::size_t l = 0; l < L; ++l) {
+          const double next = std::max(0.0, std::min(w[at + L + l], ahead[at + l]));
+          same &= next == w[at + L + l];
+          w[at + L + l] = next;
+        }
+      } else {
+        same = lane_accelerate<L>(w + at, cc + at, ds + at, hr + at, fkq + at, fkinv + at, ah2);
+      }
+      untouched = same;
+    }
+  }
+  // Time, off the chains: each sample's speed once.
+  for (std::size_t a = 0; a < n * L; ++a) ahead[a] = std::sqrt(w[a]);
+  double time[L] = {};
+  for (std::size_t s = 0; s < m; ++s) {
+    for (std::size_t a = job.first[s] * L; a < (job.first[s] + job.intervals[s]) * L; a += L) {
+      for (std::size_t l = 0; l < L; ++l) {
+        const double v = ahead[a + l] + ahead[a + L + l];
+        time[l] += v > 0.0 ? 2.0 * ds[a + l] / v : 0.0;
+      }
+    }
+  }
+  for (std::size_t l = 0; l < L; ++l) job.times[l] = time[l];
+}
+
+using LaneKernel = void (*)(const LaneJob&);
+void time_lanes_baseline(const LaneJob& job) { time_lanes<kLanes>(job); }
+#if defined(__x86_64__)
+[[gnu::target("avx2")]] void time_lanes_avx2(const LaneJob& job) { time_lanes<kLanes>(job); }
+[[gnu::target("avx512f")]] void time_lanes_avx512(const LaneJob& job) { time_lanes<kLanes>(job); }
+#endif
+
+struct LaneEngine {
+  LaneKernel kernel;
+  const char* isa;
+};
+
+// The widest instruction set this processor has, unless SURVPLAN_SIMD names a narrower one (for benchmarks).
+const LaneEngine& lane_engine() {
+  static const LaneEngine engine = [] {
+    const char* forced = std::getenv("SURVPLAN_SIMD");
+    const std::string want = forced ? forced : "";
+#if defined(__x86_64__)
+    if ((want.empty() || want == "avx512") && __builtin_cpu_supports("avx512f")) {
+      return LaneEngine{time_lanes_avx512, "avx512"};
+    }
+    if ((want.empty() || want == "avx512" || want == "avx2") && __builtin_cpu_supports("avx2")) {
+      return LaneEngine{time_lanes_avx2, "avx2"};
+    }
+#endif
+    return LaneEngine{time_lanes_baseline, "baseline"};
+  }();
+  return engine;
+}
+
+}  // namespace
+
+const char* VelocityProfiler::lane_instruction_set() { return lane_engine().isa; }
+
+bool VelocityProfiler::fits_lanes(std::span<const CubicBezier> curves) {
+  if (curves.empty()) return false;
+  const double z = curves[0].b[0].z();
+  for (const CubicBezier& c : curves) {
+    for (const Vec3& p : c.b) {
+      if (p.z() != z) return false;
+    }
+  }
+  std::size_t samples = 0;
+  for (const CubicBezier& c : curves) {
+    CuspDips d;
+    const std::size_t count = intervals_for(c, d);
+    lane_dips_.push_back(d);
+    lane_intervals_.push_back(count);
+    samples += count + 1;
+  }
+  return samples * kLanes <= kMaxProfileSamples;
+}
+
+void VelocityProfiler::travel_times(std::span<const ProfileWindow> windows, std::span<double> times) {
+  if (times.size() != windows.size()) throw std::invalid_argument("travel_times: one time per window");
+  // The windows that fit the lanes, grouped by shape (the interval count of each curve); the others one by one.
+  batch_.clear();
+  lane_dips_.clear();
+  lane_intervals_.clear();
+  for (std::size_t i = 0; i < windows.size(); ++i) {
+    const std::size_t first = lane_dips_.size();
+    if (fits_lanes(windows[i].curves)) {
+      batch_.push_back({windows[i].curves.size(), i, first});
+    } else {
+      lane_dips_.resize(first), lane_intervals_.resize(first);
+      times[i] = travel_time(windows[i].curves, windows[i].speeds);
+    }
+  }
+  const auto shape = [&](const Pending& p) {
+    return std::span<const std::size_t>(lane_intervals_.data() + p.first, p.m);
+  };
+  std::stable_sort(batch_.begin(), batch_.end(), [&](const Pending& a, const Pending& b) {
+    const auto sa = shape(a), sb = shape(b);
+    return std::lexicographical_compare(sa.begin(), sa.end(), sb.begin(), sb.end());
+  });
+  const LaneEngine& engine = lane_engine();
+  double lane_times[kLanes];
+  for (std::size_t g = 0; g < batch_.size();) {
+    const auto intervals = shape(batch_[g]);
+    std::size_t end = g + 1;
+    while (end < batch_.size() && end - g < kLanes && std::ranges::equal(shape(batch_[end]), intervals)) ++end;
+    const std::size_t m = intervals.size();
+    lane_first_.resize(m + 1);
+    lane_first_[0] = 0;
+    for (std::size_t s = 0; s < m; ++s) lane_first_[s + 1] = lane_first_[s] + intervals[s] + 1;
+    const std::size_t n = lane_first_[m];
+    if (lanes_.size() < kLaneArrays * n * kLanes) lanes_.resize(kLaneArrays * n * kLanes);
+    LaneJob job;
+    for (std::size_t l = 0; l < kLanes; ++l) {  // a part-filled group repeats its last window
+      const Pending& p = batch_[std::min(g + l, end - 1)];
+      job.curves[l] = windows[p.window].curves.data();
+      job.dips[l] = lane_dips_.data() + p.first;
+      job.entry[l] = boundary_w(windows[p.window].speeds.entry);
+      job.exit[l] = boundary_w(windows[p.window].speeds.exit);
+    }
+    job.m = m, job.k = static_cast<std::size_t>(options_.samples_per_segment);
+    job.intervals = intervals.data(), job.first = lane_first_.data();
+    job.w0 = w0_.data(), job.w1 = w1_.data(), job.w2 = w2_.data(), job.tau = tau_.data();
+    job.limits = &limits_;
+    double* at = lanes_.data();
+    for (double** array : {&job.cap, &job.hr, &job.speed, &job.ds, &job.c, &job.fkq, &job.fkinv, &job.bkq,
+                           &job.bkinv, &job.w, &job.ahead}) {
+      *array = at, at += n * kLanes;
+    }
+    job.times = lane_times;
+    engine.kernel(job);
+    for (std::size_t q = g; q < end; ++q) times[batch_[q].window] = lane_times[q - g];
+    g = end;
+  }
 }
 
 // Eq. 6, the objective of Problem 2.1: the TTE of the closed tour, one profile over all its curves (the sum of the

@@ -20,7 +20,8 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 
 struct Settings {
-  int epochs, ring_factor, samples, local_samples, local_refinement, local_passes, local_window, local_max_steps;
+  int epochs, ring_factor, samples, local_samples, local_refinement, local_passes, local_window, local_max_steps,
+      local_lanes;
   double mu, alpha, gain_per_location, gain_offset, ring_radius, target_ratio, angle_step, tangent_min,
       tangent_max, length_step, convergence, local_growth;
   bool final_polish, keep_best, split_insertion, closest_waypoints, fixed_steps, chord_tangents;
@@ -38,6 +39,7 @@ Settings read_settings(const Parameters& p, const VehicleLimits& limits) {
   s.local_passes = whole("local_passes");
   s.local_window = whole("local_window");
   s.local_max_steps = whole("local_max_steps");
+  s.local_lanes = whole("local_lanes");
   s.mu = p.real("mu");
   s.alpha = p.real("alpha");
   s.gain_per_location = p.real("gain_per_location");
@@ -70,13 +72,73 @@ struct Node {
 double heading_of(const Vec3& d) { return std::atan2(d.y(), d.x()); }
 double climb_of(const Vec3& d) { return std::atan2(d.z(), std::hypot(d.x(), d.y())); }
 
+// The hill climbing of one variable (the paper's step 4) as a state machine: the candidate it tries next depends
+// only on whether the earlier ones were better, so several candidates ahead can be timed together and the outcomes
+// replayed, giving exactly the one-at-a-time search. Each direction (+ then -) takes steps while they improve;
+// after a failure a grown stride falls back to `step`, a failure at `step` ends the direction; the second
+// direction runs only if the first never moved.
+struct Climb {
+  double value = 0.0, step = 0.0, stride = 0.0, lo = 0.0, hi = 0.0, growth = 1.0, candidate = 0.0;
+  bool wraps = false, moved = false, done = false;
+  int direction = 0, steps = 0, max_steps = 0;
+
+  // Moves to the next candidate; false when the climb is over.
+  bool propose() {
+    while (!done) {
+      if (direction > 1) {
+        done = true;
+        break;
+      }
+      if (steps >= max_steps) {
+        end_direction();
+        continue;
+      }
+      double next = value + (direction == 0 ? 1.0 : -1.0) * stride;
+      next = wraps ? std::remainder(next, 2.0 * kPi) : std::clamp(next, lo, hi);
+      if (next == value) {
+        end_direction();
+        continue;
+      }
+      candidate = next;
+      return true;
+    }
+    return false;
+  }
+  // What the climb is doing: 0 or 1, the first step of direction + or -; 2, a step after a success; 3, a retry
+  // at `step` after a grown stride failed. The speculation keeps its odds per phase.
+  int phase() const { return !moved ? direction : stride == step ? 2 : 3; }
+  void outcome(bool better) {
+    if (better) {
+      value = candidate, moved = true, ++steps;
+      stride = std::min(stride * growth, step * 64.0);
+    } else if (stride == step) {
+      end_direction();
+    } else {
+      stride = step;
+    }
+  }
+
+private:
+  void end_direction() {
+    if (moved) done = true;
+    else ++direction, stride = step;
+  }
+};
+
+constexpr double kLanesWorth = 2.8;
+
 // The paper's step 4, local optimisation of the chain (the paper calls it LIO; not the Dubins baseline `lio`):
 // theta, psi, l_a, l_b of every neuron by hill climbing of one variable at a time, each candidate scored by the
-// travel time of the window of curves around the neuron.
+// travel time of the window of curves around the neuron. With local_lanes > 1 the candidates the climb may try
+// next are timed together by the batched engine (VelocityProfiler::travel_times); the search is the same.
 class ChainOptimiser {
 public:
   ChainOptimiser(const Settings& s, const VehicleLimits& limits, bool planar, std::int64_t& evaluations)
-      : s_(s), planar_(planar), profiler_(limits, {s.local_samples, s.local_refinement}), evaluations_(evaluations) {}
+      : s_(s),
+        planar_(planar),
+        lanes_(planar ? static_cast<std::size_t>(s.local_lanes) : 1),  // the lanes take planar windows only
+        profiler_(limits, {s.local_samples, s.local_refinement}),
+        evaluations_(evaluations) {}
 
   // Passes over the ring; false when the deadline stopped it.
   bool run(std::vector<Node>& ring, std::size_t depot, int passes, const Deadline& deadline) {
@@ -90,77 +152,160 @@ public:
   }
 
 private:
-  // Travel time of the curves between neurons i - w and i + w; the vehicle is at rest at the depot, and the
-  // window's other ends are left free (BoundarySpeeds::kFreeSpeed), as in the authors' code.
-  double window_time(const std::vector<Node>& ring, std::size_t depot, std::size_t i) {
+  // The curves between neurons i - w and i + w, appended to curves_, cut into pieces at the depot (where the
+  // vehicle is at rest); the window's other ends are left free (BoundarySpeeds::kFreeSpeed), as in the authors'
+  // code. Pieces are (first curve, curve count, speeds).
+  struct Piece {
+    std::size_t first, count;
+    BoundarySpeeds speeds;
+  };
+  void append_window(const std::vector<Node>& ring, std::size_t depot, std::size_t i) {
     const std::size_t m = ring.size();
     const std::size_t w = std::min<std::size_t>(static_cast<std::size_t>(s_.local_window), std::max<std::size_t>(1, m / 2));
     const std::size_t first = (i + m * w - w) % m;
     constexpr double kFree = BoundarySpeeds::kFreeSpeed;
-    double total = 0.0;
-    curves_.clear();
     double entry = first == depot ? 0.0 : kFree;
+    std::size_t start = curves_.size();
     for (std::size_t k = 0; k < 2 * w; ++k) {
       const std::size_t a = (first + k) % m, b = (a + 1) % m;
       if (k > 0 && a == depot) {
-        total += profiler_.travel_time(curves_, {entry, 0.0});
-        ++evaluations_;
-        curves_.clear();
+        pieces_.push_back({start, curves_.size() - start, {entry, 0.0}});
+        start = curves_.size();
         entry = 0.0;
       }
       curves_.push_back(curve_between(ring[a].neuron, ring[b].neuron));
     }
     const std::size_t last = (first + 2 * w) % m;
-    total += profiler_.travel_time(curves_, {entry, last == depot ? 0.0 : kFree});
-    ++evaluations_;
+    pieces_.push_back({start, curves_.size() - start, {entry, last == depot ? 0.0 : kFree}});
+  }
+
+  std::span<const CubicBezier> curves_of(const Piece& p) const { return {curves_.data() + p.first, p.count}; }
+
+  // Travel time of the window around neuron i: the sum of its pieces.
+  double window_time(const std::vector<Node>& ring, std::size_t depot, std::size_t i) {
+    curves_.clear(), pieces_.clear();
+    append_window(ring, depot, i);
+    double total = 0.0;
+    for (const Piece& p : pieces_) total += profiler_.travel_time(curves_of(p), p.speeds), ++evaluations_;
     return total;
+  }
+
+  // A candidate of the speculation tree: the climb's state when it proposes it, and the candidates that follow a
+  // better (next[1]) or a worse (next[0]) outcome, if any; `chance` is how likely the search reaches it.
+  struct Speculation {
+    Climb state;
+    int next[2] = {-1, -1};
+    double chance = 1.0;
+    std::size_t first_piece = 0, pieces = 0;
+  };
+
+  // The climb of one variable from its current value; candidates are timed `lanes_` at a time: the ones the
+  // search most likely tries next, by the share of better outcomes so far.
+  void climb(std::vector<Node>& ring, std::size_t depot, std::size_t i, double Neuron::*variable, double step,
+             double lo, double hi, bool wraps, double& best) {
+    Neuron& neuron = ring[i].neuron;
+    if (!s_.fixed_steps) step = 0.005 * std::abs(neuron.*variable);  // the authors' rule (`local_steps` = relative)
+    if (!(step > 0.0)) return;
+    Climb state;
+    state.value = neuron.*variable, state.step = state.stride = step, state.lo = lo, state.hi = hi;
+    state.growth = s_.local_growth, state.wraps = wraps, state.max_steps = s_.local_max_steps;
+    if (!state.propose()) return;
+    const double saved = neuron.*variable;
+    while (true) {
+      tree_.assign(1, Speculation{state});
+      const auto p_better = [&](const Climb& c) {
+        const int ph = c.phase();
+        return (static_cast<double>(better_[ph]) + 1.0) / (static_cast<double>(better_[ph] + worse_[ph]) + 2.0);
+      };
+      double reached = 1.0;  // the number of the tree's candidates the search is expected to try
+      while (tree_.size() < lanes_) {  // grow the likeliest open branch
+        int pick = -1, side = 0;
+        double chance = 0.0;
+        for (std::size_t k = 0; k < tree_.size(); ++k) {
+          const double p = p_better(tree_[k].state);
+          for (int b = 0; b < 2; ++b) {
+            const double c = tree_[k].chance * (b ? p : 1.0 - p);
+            if (tree_[k].next[b] == -1 && c > chance) pick = static_cast<int>(k), side = b, chance = c;
+          }
+        }
+        if (pick < 0) break;
+        Climb child = tree_[static_cast<std::size_t>(pick)].state;
+        child.outcome(side == 1);
+        if (child.propose()) {
+          tree_[static_cast<std::size_t>(pick)].next[side] = static_cast<int>(tree_.size());
+          tree_.push_back(Speculation{child, {-1, -1}, chance});
+          reached += chance;
+        } else {
+          tree_[static_cast<std::size_t>(pick)].next[side] = -2;  // the climb ends there
+        }
+      }
+      // Eight windows in the lanes cost about as much as kLanesWorth one at a time (bench/bench_tte.cpp,
+      // BM_BatchWindowTTE/25 against BM_WindowTTE/25): below that, the likeliest candidate alone.
+      if (reached < kLanesWorth) tree_.resize(1), tree_[0].next[0] = tree_[0].next[1] = -1;
+      curves_.clear(), pieces_.clear();
+      for (Speculation& node : tree_) {
+        neuron.*variable = node.state.candidate;
+        node.first_piece = pieces_.size();
+        append_window(ring, depot, i);
+        node.pieces = pieces_.size() - node.first_piece;
+      }
+      neuron.*variable = saved;
+      windows_.clear();
+      for (const Piece& p : pieces_) windows_.push_back({curves_of(p), p.speeds});
+      times_.resize(windows_.size());
+      if (tree_.size() > 1) {
+        profiler_.travel_times(windows_, times_);
+      } else {
+        for (std::size_t k = 0; k < windows_.size(); ++k) times_[k] = profiler_.travel_time(windows_[k].curves, windows_[k].speeds);
+      }
+      // Replay the search through the tree with the real outcomes.
+      std::size_t at = 0;
+      while (true) {
+        const Speculation& node = tree_[at];
+        double t = 0.0;
+        for (std::size_t k = 0; k < node.pieces; ++k) t += times_[node.first_piece + k];
+        evaluations_ += static_cast<std::int64_t>(node.pieces);
+        const bool better = t < best - 1e-12;
+        (better ? better_ : worse_)[node.state.phase()] += 1;
+        if (better) best = t;
+        state = node.state;
+        state.outcome(better);
+        const int next = node.next[better ? 1 : 0];
+        if (next >= 0) {
+          at = static_cast<std::size_t>(next);
+          continue;
+        }
+        break;
+      }
+      if (!state.propose()) break;
+    }
+    neuron.*variable = state.value;
+    if (state.moved) any_ = true;
   }
 
   // One hill-climbing round over the neuron's variables; true if any moved.
   bool optimise(std::vector<Node>& ring, std::size_t depot, std::size_t i) {
-    Neuron& n = ring[i].neuron;
     double best = window_time(ring, depot, i);
-    bool any = false;
-    auto climb = [&](double& value, double step, double lo, double hi, bool wraps) {
-      // The authors' rule (`local_steps` = relative): a step of 0.005 of the variable's value.
-      if (!s_.fixed_steps) step = 0.005 * std::abs(value);
-      if (!(step > 0.0)) return;
-      int steps = 0;
-      for (const double direction : {1.0, -1.0}) {
-        bool moved = false;
-        double stride = step;  // grows by local_growth after each success, back to `step` after a failure
-        while (steps < s_.local_max_steps) {
-          const double old = value;
-          double next = value + direction * stride;
-          if (wraps) next = std::remainder(next, 2.0 * kPi);
-          else next = std::clamp(next, lo, hi);
-          if (next == old) break;
-          value = next;
-          const double t = window_time(ring, depot, i);
-          if (t < best - 1e-12) {
-            best = t, moved = any = true, ++steps;
-            stride = std::min(stride * s_.local_growth, step * 64.0);
-          } else {
-            value = old;
-            if (stride == step) break;
-            stride = step;
-          }
-        }
-        if (moved) break;
-      }
-    };
-    climb(n.theta, s_.angle_step, 0.0, 0.0, true);
-    if (!planar_) climb(n.psi, s_.angle_step, -0.49 * kPi, 0.49 * kPi, false);
-    climb(n.l_a, s_.length_step, s_.tangent_min, s_.tangent_max, false);
-    climb(n.l_b, s_.length_step, s_.tangent_min, s_.tangent_max, false);
-    return any;
+    any_ = false;
+    climb(ring, depot, i, &Neuron::theta, s_.angle_step, 0.0, 0.0, true, best);
+    if (!planar_) climb(ring, depot, i, &Neuron::psi, s_.angle_step, -0.49 * kPi, 0.49 * kPi, false, best);
+    climb(ring, depot, i, &Neuron::l_a, s_.length_step, s_.tangent_min, s_.tangent_max, false, best);
+    climb(ring, depot, i, &Neuron::l_b, s_.length_step, s_.tangent_min, s_.tangent_max, false, best);
+    return any_;
   }
 
   const Settings& s_;
   bool planar_;
+  std::size_t lanes_;
   VelocityProfiler profiler_;
   std::int64_t& evaluations_;
   std::vector<CubicBezier> curves_;
+  std::vector<Piece> pieces_;
+  std::vector<Speculation> tree_;
+  std::vector<ProfileWindow> windows_;
+  std::vector<double> times_;
+  std::int64_t better_[4] = {}, worse_[4] = {};  // outcomes so far per Climb::phase, for the speculation's odds
+  bool any_ = false;
 };
 
 // The ring's Bézier chain from the depot's neuron round to it again.
@@ -517,6 +662,9 @@ std::vector<ParameterSpec> SomBezier::parameters() const {
       P::integer("local_window", 1, 1, 10000, "curves on each side of a neuron in the window that scores its candidates"),
       P::real("local_growth", 1.0, 1.0, 8.0, "step growth after each successful step (1: the paper's fixed steps)"),
       P::integer("local_max_steps", 200, 0, 1000000, "the most hill-climbing steps per neuron and pass"),
+      P::integer("local_lanes", 1, 1, 64,
+                 "candidates timed together by the batched travel time (2D; not faster on this project's machine, "
+                 "docs/performance.md); the search and its result do not change"),
       P::real("angle_step", 0.01, 0.0, 1.0, "step of theta and psi, in units of pi", true),
       P::real("length_step", 0.005, 0.0, 1.0, "step of l_a and l_b, a share of [tangent_min, tangent_max]", true),
       P::real("tangent_min", 0.05, 0.0, kMaxLength, "shortest tangent length [m]", true),

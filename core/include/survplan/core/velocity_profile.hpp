@@ -40,6 +40,12 @@ struct BoundarySpeeds {
   double exit = 0.0;   ///< 3D speed at the end [m/s]
 };
 
+/// One independent piece of path for the batched call: consecutive curves and their boundary speeds.
+struct ProfileWindow {
+  std::span<const CubicBezier> curves;
+  BoundarySpeeds speeds;
+};
+
 /// Computes profiles; holds its workspace, so reuse one per thread: repeated evaluations allocate nothing once
 /// the workspace has grown to the largest path seen.
 class VelocityProfiler {
@@ -50,6 +56,13 @@ public:
   double travel_time(const Path& path);
   /// TTE of consecutive curves with the given boundary speeds: the window that local optimisation re-evaluates.
   double travel_time(std::span<const CubicBezier> curves, BoundarySpeeds speeds);
+  /// The TTEs of many independent windows: times[i] equals travel_time(windows[i].curves, windows[i].speeds) bit
+  /// for bit. Planar windows of equal curve count that need no near-cusp refinement are timed eight at a time, one
+  /// per SIMD lane (AVX-512 or AVX2 where the processor has them); the others one by one.
+  void travel_times(std::span<const ProfileWindow> windows, std::span<double> times);
+  /// The instruction set of the batched engine on this processor: "avx512", "avx2" or "baseline". The environment
+  /// variable SURVPLAN_SIMD=avx2 or =baseline picks a narrower one (for benchmarks).
+  static const char* lane_instruction_set();
   /// The full time parameterisation of a tour that starts and ends at rest.
   Trajectory trajectory(const Path& path);
 
@@ -68,6 +81,7 @@ private:
   void set_intervals(std::size_t first, std::size_t count, bool planar);
   template <bool Planar>
   double passes(std::size_t segments);
+  bool fits_lanes(std::span<const CubicBezier> curves);
 
   VehicleLimits limits_;
   ProfileOptions options_;
@@ -93,6 +107,14 @@ private:
     double cap_start = 0.0, cap_end = 0.0;  // end caps before corners were applied
   };
   std::vector<SampledCurve> sampled_;
+  // The batched engine's workspace: the windows it times in lanes, their dips, and the lane arrays.
+  struct Pending {
+    std::size_t m = 0, window = 0, first = 0;  // curves, index of the window, of its first curve's dips
+  };
+  std::vector<Pending> batch_;
+  std::vector<CuspDips> lane_dips_;
+  std::vector<std::size_t> lane_intervals_, lane_first_;
+  std::vector<double> lanes_;
 };
 
 }  // namespace survplan
