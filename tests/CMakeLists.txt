@@ -31,6 +31,8 @@ endforeach()
 add_test(NAME cli COMMAND ${CMAKE_COMMAND} -DSURVPLAN=$<TARGET_FILE:survplan>
   -DINSTANCES=${PROJECT_SOURCE_DIR}/instances -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli
   -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.cmake)
+# The longest test (66 s under the sanitizers): started first, so that the others fill the second core beside it.
+set_tests_properties(cli PROPERTIES COST 1000)
 
 # The sweep killed with SIGKILL and resumed; its OMPL logs through OMPL's own statistics script.
 add_test(NAME sweep_kill_resume COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sweep_kill_test.sh $<TARGET_FILE:survplan>
