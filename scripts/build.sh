@@ -10,7 +10,7 @@ case "$config" in
   *) echo "build: unknown configuration '$config' (release or sanitize)" >&2; exit 2 ;;
 esac
 # The sanitizer build uses clang 14 (as the fuzz targets do): it compiles this project in 251 s here against
-# g++'s 437 s, and its tests run in 178 s against 204 s (docs/performance.md, "CI").
+# g++'s 437 s, and its tests run in 178 s against 204 s (docs/performance.md, the `bash .ci/run` row).
 if [ "$config" = sanitize ]; then export CC=clang-14 CXX=clang++-14; fi
 cmake -S . -B "build/$config" "${flags[@]}" >/dev/null
 cmake --build "build/$config" -j "$jobs"
