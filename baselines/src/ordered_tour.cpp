@@ -13,6 +13,13 @@ double closed_polygon_length(const std::vector<Vec3>& points) {
   return length;
 }
 
+SegmentPoint closest_on_segment(const Vec3& q, const Vec3& a, const Vec3& b) {
+  const Vec3 ab = b - a;
+  const double len2 = ab.squaredNorm();
+  const double u = len2 > 0.0 ? std::clamp((q - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+  return {u, (a + u * ab - q).norm()};
+}
+
 double ordered_tour_dual_bound(const std::vector<Ball>& balls, std::vector<Vec3> u) {
   const std::size_t k = balls.size();
   for (auto& x : u)

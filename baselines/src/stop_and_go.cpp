@@ -21,12 +21,8 @@ struct Closest {
 Closest closest_on_polygon(const std::vector<Vec3>& p, const Vec3& q) {
   Closest best;
   for (std::size_t s = 0; s < p.size(); ++s) {
-    const Vec3& a = p[s];
-    const Vec3 ab = p[(s + 1) % p.size()] - a;
-    const double len2 = ab.squaredNorm();
-    const double u = len2 > 0.0 ? std::clamp((q - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-    const double d = (a + u * ab - q).norm();
-    if (d < best.distance) best = {s, u, d};
+    const SegmentPoint c = closest_on_segment(q, p[s], p[(s + 1) % p.size()]);
+    if (c.distance < best.distance) best = {s, c.u, c.distance};
   }
   return best;
 }

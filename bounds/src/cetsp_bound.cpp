@@ -17,13 +17,6 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-double segment_distance(const Vec3& q, const Vec3& a, const Vec3& b) {
-  const Vec3 ab = b - a;
-  const double len2 = ab.squaredNorm();
-  const double u = len2 > 0.0 ? std::clamp((q - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-  return (a + u * ab - q).norm();
-}
-
 // The balls of the search, index 0 the depot; `row` maps each back to the instance.
 struct Balls {
   std::vector<Ball> ball;
@@ -82,7 +75,7 @@ public:
       if (in_order_[j]) continue;
       double d = kInf;
       for (std::size_t s = 0; s < p.size() && d > balls_.ball[j].radius; ++s)
-        d = std::min(d, segment_distance(balls_.ball[j].centre, p[s], p[(s + 1) % p.size()]));
+        d = std::min(d, closest_on_segment(balls_.ball[j].centre, p[s], p[(s + 1) % p.size()]).distance);
       if (d - balls_.ball[j].radius > e.farthest_gap) e.farthest_gap = d - balls_.ball[j].radius, e.farthest = j;
     }
     return e;

@@ -37,4 +37,11 @@ double ordered_tour_dual_bound(const std::vector<Ball>& balls, std::vector<Vec3>
 /// Length of the closed polygon through the points.
 double closed_polygon_length(const std::vector<Vec3>& points);
 
+/// The point of segment [a, b] closest to q: its share u of the segment (0 at a) and its distance to q.
+struct SegmentPoint {
+  double u = 0.0;
+  double distance = 0.0;
+};
+SegmentPoint closest_on_segment(const Vec3& q, const Vec3& a, const Vec3& b);
+
 }  // namespace survplan
