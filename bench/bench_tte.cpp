@@ -80,14 +80,14 @@ void BM_WindowTTE(benchmark::State& state) {
 }
 BENCHMARK(BM_WindowTTE)->Arg(200)->Arg(25);
 
-// The batched engine (VelocityProfiler::travel_times): 8 windows of two curves per call, each a different tangent
+// The batched engine (VelocityProfiler::travel_times): 8 (or 4) windows of two curves per call, each a different tangent
 // step of the same window (as SOM-Bezier's local optimisation scores its candidates), free boundary speeds; and 8
 // copies of the whole 22-curve tour a nanometre apart, at rest at both ends. "per_sample" counts every window's.
 void BM_BatchWindowTTE(benchmark::State& state) {
   const auto curves = paper_tour("paper22-2d.txt");
   const int samples = static_cast<int>(state.range(0));
+  const int kWindows = static_cast<int>(state.range(1));
   VelocityProfiler profiler(VehicleLimits{}, {samples});
-  constexpr int kWindows = 8;
   std::vector<std::vector<CubicBezier>> candidates(kWindows, std::vector<CubicBezier>(curves.begin() + 6, curves.begin() + 8));
   std::vector<ProfileWindow> windows;
   const BoundarySpeeds free{BoundarySpeeds::kFreeSpeed, BoundarySpeeds::kFreeSpeed};
@@ -103,7 +103,7 @@ void BM_BatchWindowTTE(benchmark::State& state) {
   set_counters(state, 2 * kWindows, samples);
   state.SetLabel(VelocityProfiler::lane_instruction_set());
 }
-BENCHMARK(BM_BatchWindowTTE)->Arg(200)->Arg(25);
+BENCHMARK(BM_BatchWindowTTE)->Args({200, 8})->Args({25, 8})->Args({25, 4});
 
 void BM_BatchTourTTE(benchmark::State& state, const char* file) {
   const auto tour = paper_tour(file);

@@ -731,15 +731,20 @@ template <std::size_t L>
   for (std::size_t l = 0; l < L; ++l) job.times[l] = time[l];
 }
 
+// Each instruction set with 8 lanes, and with 4 for groups of up to four windows (half the work where 512-bit
+// operations run as two 256-bit halves, as on this project's machine).
 using LaneKernel = void (*)(const LaneJob&);
 void time_lanes_baseline(const LaneJob& job) { time_lanes<kLanes>(job); }
+void time_lanes_baseline4(const LaneJob& job) { time_lanes<kLanes / 2>(job); }
 #if defined(__x86_64__)
 [[gnu::target("avx2")]] void time_lanes_avx2(const LaneJob& job) { time_lanes<kLanes>(job); }
+[[gnu::target("avx2")]] void time_lanes_avx2_4(const LaneJob& job) { time_lanes<kLanes / 2>(job); }
 [[gnu::target("avx512f")]] void time_lanes_avx512(const LaneJob& job) { time_lanes<kLanes>(job); }
+[[gnu::target("avx512f")]] void time_lanes_avx512_4(const LaneJob& job) { time_lanes<kLanes / 2>(job); }
 #endif
 
 struct LaneEngine {
-  LaneKernel kernel;
+  LaneKernel kernel, kernel4;
   const char* isa;
 };
 
@@ -750,13 +755,13 @@ const LaneEngine& lane_engine() {
     const std::string want = forced ? forced : "";
 #if defined(__x86_64__)
     if ((want.empty() || want == "avx512") && __builtin_cpu_supports("avx512f")) {
-      return LaneEngine{time_lanes_avx512, "avx512"};
+      return LaneEngine{time_lanes_avx512, time_lanes_avx512_4, "avx512"};
     }
     if ((want.empty() || want == "avx512" || want == "avx2") && __builtin_cpu_supports("avx2")) {
-      return LaneEngine{time_lanes_avx2, "avx2"};
+      return LaneEngine{time_lanes_avx2, time_lanes_avx2_4, "avx2"};
     }
 #endif
-    return LaneEngine{time_lanes_baseline, "baseline"};
+    return LaneEngine{time_lanes_baseline, time_lanes_baseline4, "baseline"};
   }();
   return engine;
 }
@@ -818,8 +823,10 @@ void VelocityProfiler::travel_times(std::span<const ProfileWindow> windows, std:
     for (std::size_t s = 0; s < m; ++s) lane_first_[s + 1] = lane_first_[s] + intervals[s] + 1;
     const std::size_t n = lane_first_[m];
     if (lanes_.size() < kLaneArrays * n * kLanes) lanes_.resize(kLaneArrays * n * kLanes);
+    const bool half = end - g <= kLanes / 2;
+    const std::size_t lanes = half ? kLanes / 2 : kLanes;
     LaneJob job;
-    for (std::size_t l = 0; l < kLanes; ++l) {  // a part-filled group repeats its last window
+    for (std::size_t l = 0; l < lanes; ++l) {  // a part-filled group repeats its last window
       const Pending& p = batch_[std::min(g + l, end - 1)];
       job.curves[l] = windows[p.window].curves.data();
       job.dips[l] = lane_dips_.data() + p.first;
@@ -833,10 +840,10 @@ void VelocityProfiler::travel_times(std::span<const ProfileWindow> windows, std:
     double* at = lanes_.data();
     for (double** array : {&job.cap, &job.hr, &job.speed, &job.ds, &job.c, &job.fkq, &job.fkinv, &job.bkq,
                            &job.bkinv, &job.w, &job.ahead}) {
-      *array = at, at += n * kLanes;
+      *array = at, at += n * lanes;
     }
     job.times = lane_times;
-    engine.kernel(job);
+    (half ? engine.kernel4 : engine.kernel)(job);
     for (std::size_t q = g; q < end; ++q) times[batch_[q].window] = lane_times[q - g];
     g = end;
   }

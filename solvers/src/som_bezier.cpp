@@ -125,7 +125,7 @@ private:
   }
 };
 
-constexpr double kLanesWorth = 2.8;
+constexpr double kLanesWorth4 = 2.1, kLanesWorth8 = 2.8;
 
 // The paper's step 4, local optimisation of the chain (the paper calls it LIO; not the Dubins baseline `lio`):
 // theta, psi, l_a, l_b of every neuron by hill climbing of one variable at a time, each candidate scored by the
@@ -239,9 +239,11 @@ private:
           tree_[static_cast<std::size_t>(pick)].next[side] = -2;  // the climb ends there
         }
       }
-      // Eight windows in the lanes cost about as much as kLanesWorth one at a time (bench/bench_tte.cpp,
-      // BM_BatchWindowTTE/25 against BM_WindowTTE/25): below that, the likeliest candidate alone.
-      if (reached < kLanesWorth) tree_.resize(1), tree_[0].next[0] = tree_[0].next[1] = -1;
+      // Up to four windows in the lanes cost about as much as 2.1 one at a time, up to eight 2.8
+      // (bench/bench_tte.cpp, BM_BatchWindowTTE/25/4 and /25/8 against BM_WindowTTE/25): below, the likeliest alone.
+      if (reached < (tree_.size() <= 4 ? kLanesWorth4 : kLanesWorth8)) {
+        tree_.resize(1), tree_[0].next[0] = tree_[0].next[1] = -1;
+      }
       curves_.clear(), pieces_.clear();
       for (Speculation& node : tree_) {
         neuron.*variable = node.state.candidate;

@@ -57,8 +57,8 @@ public:
   /// TTE of consecutive curves with the given boundary speeds: the window that local optimisation re-evaluates.
   double travel_time(std::span<const CubicBezier> curves, BoundarySpeeds speeds);
   /// The TTEs of many independent windows: times[i] equals travel_time(windows[i].curves, windows[i].speeds) bit
-  /// for bit. Planar windows of equal curve count that need no near-cusp refinement are timed eight at a time, one
-  /// per SIMD lane (AVX-512 or AVX2 where the processor has them); the others one by one.
+  /// for bit. Planar windows of the same shape (curve count and near-cusp refinement of each curve) are timed up to
+  /// eight at a time, one per SIMD lane (AVX-512 or AVX2 where the processor has them); the others one by one.
   void travel_times(std::span<const ProfileWindow> windows, std::span<double> times);
   /// The instruction set of the batched engine on this processor: "avx512", "avx2" or "baseline". The environment
   /// variable SURVPLAN_SIMD=avx2 or =baseline picks a narrower one (for benchmarks).
