@@ -18,15 +18,14 @@ Trajectory::Trajectory(Path path, std::vector<Knot> knots) : path_(std::move(pat
 
 namespace {
 
-// Arc length of a segment over [a, b] by 5-point Gauss-Legendre: exact enough over one profile interval.
+// Arc length of a segment over [a, b] by 3-point Gauss-Legendre: over one profile interval (1/200 of a curve by
+// default) its error, of order h^7 in the interval's width, is far below the verifier's tolerances.
 double arc_length(const Segment& seg, double a, double b) {
-  static constexpr double x[5] = {0.0, -0.5384693101056831, 0.5384693101056831, -0.9061798459386640,
-                                  0.9061798459386640};
-  static constexpr double w[5] = {0.5688888888888889, 0.4786286704993665, 0.4786286704993665,
-                                  0.2369268850561891, 0.2369268850561891};
+  static constexpr double x[3] = {0.0, -0.7745966692414834, 0.7745966692414834};
+  static constexpr double w[3] = {0.8888888888888889, 0.5555555555555556, 0.5555555555555556};
   const double h = 0.5 * (b - a), m = 0.5 * (a + b);
   double sum = 0.0;
-  for (int i = 0; i < 5; ++i) sum += w[i] * derivative(seg, m + h * x[i]).norm();
+  for (int i = 0; i < 3; ++i) sum += w[i] * derivative(seg, m + h * x[i]).norm();
   return h * sum;
 }
 
