@@ -134,6 +134,35 @@ SampleLimits sample_limits(const Vec3& d1, const Vec3& d2, const VehicleLimits& 
   return out;
 }
 
+// The Bernstein coefficients of a cubic's first derivative (d0, d1, d2: dX/du = sum of d_i times the quadratic
+// basis) and of its second (e0, e1: linear), from which every sample's derivatives are formed.
+struct Hodograph {
+  Vec3 d0, d1, d2, e0, e1;
+};
+[[gnu::always_inline]] inline Hodograph hodograph(const CubicBezier& curve) {
+  Hodograph h;
+  h.d0 = 3.0 * (curve.b[1] - curve.b[0]), h.d1 = 3.0 * (curve.b[2] - curve.b[1]);
+  h.d2 = 3.0 * (curve.b[3] - curve.b[2]);
+  h.e0 = 2.0 * (h.d1 - h.d0), h.e1 = 2.0 * (h.d2 - h.d1);
+  return h;
+}
+
+// The cusp guard for what refinement leaves: where |dX/du| dips well below both samples around it, the samples
+// near the dip get the cap of its sharpest point, so that the intervals around it honour it too. speed(j) and
+// cap(j) address sample j of the curve's k intervals, in the one-path layout or a lane's.
+template <class SpeedAt, class CapAt>
+[[gnu::always_inline]] inline void guard_cusps(const CubicBezier& curve, const CuspDips& dips, std::size_t k,
+                                               const VehicleLimits& limits, SpeedAt&& speed, CapAt&& cap) {
+  for (int d = 0; d < dips.count; ++d) {
+    const auto j = std::min(static_cast<std::size_t>(dips.tau[d] * static_cast<double>(k)), k - 1);
+    if (dips.speed[d] >= kCuspRatio * std::min(speed(j), speed(j + 1))) continue;
+    const double sharp = sample_limits(curve.derivative(dips.tau[d]), curve.derivative2(dips.tau[d]), limits).cap;
+    for (std::size_t q = j >= kCuspReach ? j - kCuspReach : 0; q <= std::min(k, j + 1 + kCuspReach); ++q) {
+      cap(q) = std::min(cap(q), sharp);
+    }
+  }
+}
+
 // The planar kernels (docs/tte.md, "The planar case"), shared by the one-path passes and the SIMD lanes so that
 // both compute the same numbers bit for bit. At constant altitude T is horizontal and kappa perpendicular to it:
 // hp = 0, hq = a_horiz^2, hr = kappa^2 = cross^2 / |X'|^6 and the cap is min(v_horiz^2, a_horiz / kappa).
@@ -317,9 +346,8 @@ std::size_t VelocityProfiler::intervals_for(const CubicBezier& curve, CuspDips& 
 
 void VelocityProfiler::sample_bezier(const CubicBezier& curve, const CuspDips& dips, std::size_t first,
                                      std::size_t k, bool planar) {
-  const Vec3 d0 = 3.0 * (curve.b[1] - curve.b[0]), d1 = 3.0 * (curve.b[2] - curve.b[1]),
-             d2 = 3.0 * (curve.b[3] - curve.b[2]);
-  const Vec3 e0 = 2.0 * (d1 - d0), e1 = 2.0 * (d2 - d1);
+  const Hodograph h = hodograph(curve);  // named, not a structured binding: clang 14 cannot capture those
+  const Vec3 &d0 = h.d0, &d1 = h.d1, &d2 = h.d2, &e0 = h.e0, &e1 = h.e1;
   const bool uniform = k == static_cast<std::size_t>(options_.samples_per_segment);
   if (planar) {
     const double vh2 = limits_.v_horiz * limits_.v_horiz, ah = limits_.a_horiz;
@@ -351,17 +379,9 @@ void VelocityProfiler::sample_bezier(const CubicBezier& curve, const CuspDips& d
       set_sample(first + j, u * u * d0 + 2.0 * u * t * d1 + t * t * d2, u * e0 + t * e1);
     }
   }
-  // Cusp guard for what refinement leaves: the samples around a dip of |dX/du| get the bound of its sharpest
-  // point, so that the intervals around it honour it too.
-  for (int d = 0; d < dips.count; ++d) {
-    const auto j = std::min(static_cast<std::size_t>(dips.tau[d] * static_cast<double>(k)), k - 1);
-    if (dips.speed[d] >= kCuspRatio * std::min(speed_[first + j], speed_[first + j + 1])) continue;
-    const double sharp = sample_limits(curve.derivative(dips.tau[d]), curve.derivative2(dips.tau[d]), limits_).cap;
-    for (std::size_t q = first + (j >= kCuspReach ? j - kCuspReach : 0); q <= first + std::min(k, j + 1 + kCuspReach);
-         ++q) {
-      cap_[q] = std::min(cap_[q], sharp);
-    }
-  }
+  guard_cusps(
+      curve, dips, k, limits_, [&](std::size_t j) { return speed_[first + j]; },
+      [&](std::size_t q) -> double& { return cap_[first + q]; });
 }
 
 void VelocityProfiler::sample_generic(const Segment& segment, std::size_t first) {
@@ -615,13 +635,10 @@ template <std::size_t L>
   double* __restrict ahead = job.ahead;
   for (std::size_t s = 0; s < m; ++s) {
     double d0x[L], d0y[L], d1x[L], d1y[L], d2x[L], d2y[L], e0x[L], e0y[L], e1x[L], e1y[L];
-    for (std::size_t l = 0; l < L; ++l) {  // as sample_bezier forms them
-      const CubicBezier& curve = job.curves[l][s];
-      const Vec3 d0 = 3.0 * (curve.b[1] - curve.b[0]), d1 = 3.0 * (curve.b[2] - curve.b[1]),
-                 d2 = 3.0 * (curve.b[3] - curve.b[2]);
-      const Vec3 e0 = 2.0 * (d1 - d0), e1 = 2.0 * (d2 - d1);
-      d0x[l] = d0.x(), d0y[l] = d0.y(), d1x[l] = d1.x(), d1y[l] = d1.y(), d2x[l] = d2.x(), d2y[l] = d2.y();
-      e0x[l] = e0.x(), e0y[l] = e0.y(), e1x[l] = e1.x(), e1y[l] = e1.y();
+    for (std::size_t l = 0; l < L; ++l) {
+      const Hodograph h = hodograph(job.curves[l][s]);
+      d0x[l] = h.d0.x(), d0y[l] = h.d0.y(), d1x[l] = h.d1.x(), d1y[l] = h.d1.y(), d2x[l] = h.d2.x(), d2y[l] = h.d2.y();
+      e0x[l] = h.e0.x(), e0y[l] = h.e0.y(), e1x[l] = h.e1.x(), e1y[l] = h.e1.y();
     }
     const std::size_t first = job.first[s], k = job.intervals[s];
     const double half_du = 0.5 / static_cast<double>(k), inv_k = 1.0 / static_cast<double>(k);
@@ -637,20 +654,10 @@ template <std::size_t L>
         speed[at + l] = v.speed, hr[at + l] = v.hr, cap[at + l] = v.cap;
       }
     }
-    for (std::size_t l = 0; l < L; ++l) {  // the cusp guard of sample_bezier, lane by lane
-      const CuspDips& dips = job.dips[l][s];
-      for (int d = 0; d < dips.count; ++d) {
-        const auto j = std::min(static_cast<std::size_t>(dips.tau[d] * static_cast<double>(k)), k - 1);
-        if (dips.speed[d] >= kCuspRatio * std::min(speed[(first + j) * L + l], speed[(first + j + 1) * L + l])) {
-          continue;
-        }
-        const CubicBezier& curve = job.curves[l][s];
-        const double sharp = sample_limits(curve.derivative(dips.tau[d]), curve.derivative2(dips.tau[d]), lim).cap;
-        for (std::size_t q = first + (j >= kCuspReach ? j - kCuspReach : 0);
-             q <= first + std::min(k, j + 1 + kCuspReach); ++q) {
-          cap[q * L + l] = std::min(cap[q * L + l], sharp);
-        }
-      }
+    for (std::size_t l = 0; l < L; ++l) {
+      guard_cusps(
+          job.curves[l][s], job.dips[l][s], k, lim, [&](std::size_t j) { return speed[(first + j) * L + l]; },
+          [&](std::size_t q) -> double& { return cap[(first + q) * L + l]; });
     }
     lane_intervals<L>(first * L, (first + k) * L, half_du, ah2, speed, hr, ds, cc, fkq, fkinv, bkq, bkinv);
   }
