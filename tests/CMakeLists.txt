@@ -20,11 +20,12 @@ target_compile_definitions(survplan_tests PRIVATE SURVPLAN_TEST_DATA="${CMAKE_CU
   SURVPLAN_INSTANCES="${PROJECT_SOURCE_DIR}/instances")
 include(GoogleTest)
 gtest_discover_tests(survplan_tests DISCOVERY_TIMEOUT 60)
-# The batched travel-time engine on each narrower instruction set too (the default is the widest one).
+# The batched travel-time engine and the one-path vector loops on each narrower instruction set too (the default
+# is the widest one).
 foreach(isa baseline avx2)
-  add_test(NAME batched_tte_${isa} COMMAND survplan_tests
-    --gtest_filter=VelocityProfile.BatchedTimesEqualTheOnePathTimesBitForBit)
-  set_tests_properties(batched_tte_${isa} PROPERTIES ENVIRONMENT SURVPLAN_SIMD=${isa})
+  add_test(NAME simd_tte_${isa} COMMAND survplan_tests
+    --gtest_filter=VelocityProfile.BatchedTimesEqualTheOnePathTimesBitForBit:VelocityProfile.OnePathTimesAreTheSameBitsOnEveryInstructionSet)
+  set_tests_properties(simd_tte_${isa} PROPERTIES ENVIRONMENT SURVPLAN_SIMD=${isa})
 endforeach()
 
 # The command line, end to end: exit codes and messages a user sees.

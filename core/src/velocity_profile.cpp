@@ -214,6 +214,111 @@ struct PlanarInterval {
 
 }  // namespace
 
+namespace detail {
+struct PathJob {
+  std::size_t lo = 0, hi = 0;  // samples or intervals [lo, hi)
+  double d0x = 0, d0y = 0, d1x = 0, d1y = 0, d2x = 0, d2y = 0, e0x = 0, e0y = 0, e1x = 0, e1y = 0;  // hodograph
+  const double *tau = nullptr, *a0 = nullptr, *a1 = nullptr, *a2 = nullptr;  // Bernstein weights per sample
+  double vh2 = 0, ah = 0, ah2 = 0, half_du = 0;
+  double *cap = nullptr, *hr = nullptr, *speed = nullptr, *ds = nullptr, *c = nullptr, *fkq = nullptr,
+         *fkinv = nullptr, *bkq = nullptr, *bkinv = nullptr, *w = nullptr, *ahead = nullptr, *root = nullptr;
+};
+}  // namespace detail
+
+namespace {
+
+using detail::PathJob;
+
+// The one-path planar profile's loops whose iterations are independent, compiled for each instruction set of the
+// lanes and chosen with them (simd_engine()); the same kernels, so the same bits on every instruction set.
+enum class PathLoop { kSamples, kIntervals, kBrakeAhead, kAccelerateAhead, kRoots, kIntervalTimes };
+
+// The interval coefficients of samples lo..hi in a layout of L lanes (1: the one-path profile).
+template <std::size_t L>
+[[gnu::always_inline]] inline void lane_intervals(std::size_t lo, std::size_t hi, double half_du, double ah2,
+                                                  const double* __restrict speed, const double* __restrict hr,
+                                                  double* __restrict ds, double* __restrict cc, double* __restrict fkq,
+                                                  double* __restrict fkinv, double* __restrict bkq,
+                                                  double* __restrict bkinv) {
+  for (std::size_t a = lo; a < hi; ++a) {
+    const PlanarInterval v = planar_interval(half_du, speed[a], speed[a + L], hr[a], hr[a + L], ah2);
+    ds[a] = v.ds, cc[a] = v.c, fkq[a] = v.fkq, fkinv[a] = v.fkinv, bkq[a] = v.bkq, bkinv[a] = v.bkinv;
+  }
+}
+
+// The one-path loops as functions of restrict pointers, so that the compiler vectorises them.
+[[gnu::always_inline]] inline void path_samples(std::size_t count, const PathJob& h, const double* __restrict tau,
+                                                const double* __restrict a0, const double* __restrict a1,
+                                                const double* __restrict a2, double* __restrict speed,
+                                                double* __restrict hr, double* __restrict cap) {
+  const double d0x = h.d0x, d0y = h.d0y, d1x = h.d1x, d1y = h.d1y, d2x = h.d2x, d2y = h.d2y, e0x = h.e0x,
+               e0y = h.e0y, e1x = h.e1x, e1y = h.e1y, vh2 = h.vh2, ah = h.ah;
+  for (std::size_t j = 0; j < count; ++j) {
+    const PlanarSample v =
+        planar_sample(tau[j], a0[j], a1[j], a2[j], d0x, d0y, d1x, d1y, d2x, d2y, e0x, e0y, e1x, e1y, vh2, ah);
+    speed[j] = v.speed, hr[j] = v.hr, cap[j] = v.cap;
+  }
+}
+// Braking to each next sample's cap (from = cap), or accelerating from each sample's w (from = w).
+template <bool Brake>
+[[gnu::always_inline]] inline void path_ahead(std::size_t lo, std::size_t hi, double ah2, const double* __restrict from,
+                                              const double* __restrict cc, const double* __restrict ds,
+                                              const double* __restrict hr, const double* __restrict kq,
+                                              const double* __restrict kinv, double* __restrict ahead) {
+  for (std::size_t i = lo; i < hi; ++i) {
+    ahead[i] = Brake ? planar_brake(from[i + 1], cc[i], ds[i], hr[i], hr[i + 1], kq[i], kinv[i], ah2)
+                     : planar_accelerate(from[i], cc[i], ds[i], hr[i], hr[i + 1], kq[i], kinv[i], ah2);
+  }
+}
+[[gnu::always_inline]] inline void path_roots(std::size_t lo, std::size_t hi, const double* __restrict w,
+                                              double* __restrict root) {
+  for (std::size_t i = lo; i < hi; ++i) root[i] = std::sqrt(w[i]);
+}
+// Each interval's time, 2 ds / (v_i + v_i+1).
+[[gnu::always_inline]] inline void path_interval_times(std::size_t lo, std::size_t hi, const double* __restrict root,
+                                                       const double* __restrict ds, double* __restrict dt) {
+  for (std::size_t i = lo; i < hi; ++i) {
+    const double v = root[i] + root[i + 1];
+    dt[i] = v > 0.0 ? 2.0 * ds[i] / v : 0.0;
+  }
+}
+
+template <PathLoop Loop>
+[[gnu::always_inline]] inline void path_loop(const PathJob& j) {
+  if constexpr (Loop == PathLoop::kSamples) {  // samples lo..hi of one curve; the weights indexed from 0
+    path_samples(j.hi - j.lo, j, j.tau, j.a0, j.a1, j.a2, j.speed + j.lo, j.hr + j.lo, j.cap + j.lo);
+  } else if constexpr (Loop == PathLoop::kIntervals) {  // the lanes' loop, one lane
+    lane_intervals<1>(j.lo, j.hi, j.half_du, j.ah2, j.speed, j.hr, j.ds, j.c, j.fkq, j.fkinv, j.bkq, j.bkinv);
+  } else if constexpr (Loop == PathLoop::kBrakeAhead) {
+    path_ahead<true>(j.lo, j.hi, j.ah2, j.cap, j.c, j.ds, j.hr, j.bkq, j.bkinv, j.ahead);
+  } else if constexpr (Loop == PathLoop::kAccelerateAhead) {
+    path_ahead<false>(j.lo, j.hi, j.ah2, j.w, j.c, j.ds, j.hr, j.fkq, j.fkinv, j.ahead);
+  } else if constexpr (Loop == PathLoop::kRoots) {
+    path_roots(j.lo, j.hi, j.w, j.root);
+  } else {  // into ahead
+    path_interval_times(j.lo, j.hi, j.root, j.ds, j.ahead);
+  }
+}
+
+template <PathLoop Loop>
+[[gnu::always_inline]] inline void path_loops(PathLoop loop, const PathJob& job) {
+  if (loop == Loop) path_loop<Loop>(job);
+  if constexpr (Loop != PathLoop::kIntervalTimes) {
+    if (loop != Loop) path_loops<static_cast<PathLoop>(static_cast<int>(Loop) + 1)>(loop, job);
+  }
+}
+
+struct LaneJob;
+struct SimdEngine {
+  void (*lanes)(const LaneJob&);   // eight lanes
+  void (*lanes4)(const LaneJob&);  // four
+  void (*path)(PathLoop, const PathJob&);
+  const char* isa;
+};
+const SimdEngine& simd_engine();
+
+}  // namespace
+
 VelocityProfiler::VelocityProfiler(const VehicleLimits& limits, const ProfileOptions& options)
     : limits_(limits), options_(options) {
   limits_.validate();
@@ -235,7 +340,7 @@ VelocityProfiler::VelocityProfiler(const VehicleLimits& limits, const ProfileOpt
 void VelocityProfiler::resize(std::size_t n, std::size_t segments) {
   if (cap_.size() < n) {
     for (auto* v : {&cap_, &hp_, &hq_, &hr_, &zp_, &zq_, &speed_, &ds_, &c_, &fkq_, &fkinv_, &fzinv_, &bkq_, &bkinv_,
-                    &bzinv_, &w_, &ahead_})
+                    &bzinv_, &w_, &ahead_, &root_})
       v->resize(n);
   }
   if (tangent_.size() < 2 * segments) tangent_.resize(2 * segments);
@@ -246,21 +351,28 @@ void VelocityProfiler::set_sample(std::size_t i, const Vec3& d1, const Vec3& d2)
   speed_[i] = s.speed, cap_[i] = s.cap, hp_[i] = s.hp, hq_[i] = s.hq, hr_[i] = s.hr, zp_[i] = s.zp, zq_[i] = s.zq;
 }
 
+PathJob VelocityProfiler::path_job() {
+  PathJob job;
+  job.vh2 = limits_.v_horiz * limits_.v_horiz, job.ah = limits_.a_horiz, job.ah2 = limits_.a_horiz * limits_.a_horiz;
+  job.cap = cap_.data(), job.hr = hr_.data(), job.speed = speed_.data(), job.ds = ds_.data(), job.c = c_.data();
+  job.fkq = fkq_.data(), job.fkinv = fkinv_.data(), job.bkq = bkq_.data(), job.bkinv = bkinv_.data();
+  job.w = w_.data(), job.ahead = ahead_.data(), job.root = root_.data();
+  return job;
+}
+
 // Intervals of one segment (samples first..first+count): arc length by the trapezoid rule on |dX/du|, c = 1/(2 ds),
 // and the coefficients of the limits at the far ends of each interval (docs/tte.md, "Both ends").
 void VelocityProfiler::set_intervals(std::size_t first, std::size_t count, bool planar) {
   const double half_du = 0.5 / static_cast<double>(count);
-  const double ah2 = limits_.a_horiz * limits_.a_horiz;
+  if (planar) {  // hp = 0: K = hr + c^2 on both sides, hq = a_horiz^2
+    PathJob job = path_job();
+    job.lo = first, job.hi = first + count, job.half_du = half_du;
+    simd_engine().path(PathLoop::kIntervals, job);
+    return;
+  }
   double *ds = ds_.data(), *cc = c_.data(), *fkq = fkq_.data(), *fkinv = fkinv_.data(), *bkq = bkq_.data(),
          *bkinv = bkinv_.data();
   const double *speed = speed_.data(), *hr = hr_.data();
-  if (planar) {  // hp = 0: K = hr + c^2 on both sides, hq = a_horiz^2
-    for (std::size_t i = first; i < first + count; ++i) {
-      const PlanarInterval v = planar_interval(half_du, speed[i], speed[i + 1], hr[i], hr[i + 1], ah2);
-      ds[i] = v.ds, cc[i] = v.c, fkq[i] = v.fkq, fkinv[i] = v.fkinv, bkq[i] = v.bkq, bkinv[i] = v.bkinv;
-    }
-    return;
-  }
   for (std::size_t i = first; i < first + count; ++i) {
     const double d = std::max(half_du * (speed[i] + speed[i + 1]), 1e-300);
     const double c = 0.5 / d;
@@ -350,25 +462,23 @@ void VelocityProfiler::sample_bezier(const CubicBezier& curve, const CuspDips& d
   const Vec3 &d0 = h.d0, &d1 = h.d1, &d2 = h.d2, &e0 = h.e0, &e1 = h.e1;
   const bool uniform = k == static_cast<std::size_t>(options_.samples_per_segment);
   if (planar) {
-    const double vh2 = limits_.v_horiz * limits_.v_horiz, ah = limits_.a_horiz;
-    double* cap = cap_.data() + first;
-    double* hr = hr_.data() + first;
-    double* speed = speed_.data() + first;
-    auto kernel = [&](std::size_t j, double t, double a0, double a1, double a2) {
-      const PlanarSample v = planar_sample(t, a0, a1, a2, d0.x(), d0.y(), d1.x(), d1.y(), d2.x(), d2.y(), e0.x(),
-                                           e0.y(), e1.x(), e1.y(), vh2, ah);
-      speed[j] = v.speed, hr[j] = v.hr, cap[j] = v.cap;
-    };
-    if (uniform) {  // precomputed Bernstein weights; a separate loop so that it vectorises
-      const double *w0 = w0_.data(), *w1 = w1_.data(), *w2 = w2_.data(), *tau = tau_.data();
-      for (std::size_t j = 0; j <= k; ++j) kernel(j, tau[j], w0[j], w1[j], w2[j]);
-    } else {
+    PathJob job = path_job();
+    job.lo = first, job.hi = first + k + 1;
+    job.d0x = d0.x(), job.d0y = d0.y(), job.d1x = d1.x(), job.d1y = d1.y(), job.d2x = d2.x(), job.d2y = d2.y();
+    job.e0x = e0.x(), job.e0y = e0.y(), job.e1x = e1.x(), job.e1y = e1.y();
+    if (uniform) {  // precomputed Bernstein weights
+      job.tau = tau_.data(), job.a0 = w0_.data(), job.a1 = w1_.data(), job.a2 = w2_.data();
+    } else {  // a refined curve's, as the lanes form them
+      weights_.resize(4 * (k + 1));
+      double *tau = weights_.data(), *a0 = tau + k + 1, *a1 = a0 + k + 1, *a2 = a1 + k + 1;
       const double inv_k = 1.0 / static_cast<double>(k);
       for (std::size_t j = 0; j <= k; ++j) {
         const double t = static_cast<double>(j) * inv_k, u = 1.0 - t;
-        kernel(j, t, u * u, 2.0 * u * t, t * t);
+        tau[j] = t, a0[j] = u * u, a1[j] = 2.0 * u * t, a2[j] = t * t;
       }
+      job.tau = tau, job.a0 = a0, job.a1 = a1, job.a2 = a2;
     }
+    simd_engine().path(PathLoop::kSamples, job);
   } else if (uniform) {
     for (std::size_t j = 0; j <= k; ++j) {
       set_sample(first + j, w0_[j] * d0 + w1_[j] * d1 + w2_[j] * d2, (1.0 - tau_[j]) * e0 + tau_[j] * e1);
@@ -521,7 +631,14 @@ double VelocityProfiler::passes(std::size_t m) {
     }
   };
   const std::size_t n = first_[m];
-  for (std::size_t i = 0; i + 1 < n; ++i) ahead[i] = brake(i, cap[i + 1]);
+  PathJob job = path_job();
+  job.lo = 0, job.hi = n - 1;
+  const SimdEngine& simd = simd_engine();
+  if constexpr (Planar) {
+    simd.path(PathLoop::kBrakeAhead, job);
+  } else {
+    for (std::size_t i = 0; i + 1 < n; ++i) ahead[i] = brake(i, cap[i + 1]);
+  }
   for (std::size_t s = m; s-- > 0;) {
     const std::size_t base = first_[s];
     for (std::size_t i = base + intervals_[s]; i-- > base;) {
@@ -531,7 +648,11 @@ double VelocityProfiler::passes(std::size_t m) {
     }
     if (s > 0) w[base - 1] = std::min(w[base - 1], w[base]);  // one speed on both sides of a joint
   }
-  for (std::size_t i = 0; i + 1 < n; ++i) ahead[i] = accelerate(i, w[i]);
+  if constexpr (Planar) {
+    simd.path(PathLoop::kAccelerateAhead, job);
+  } else {
+    for (std::size_t i = 0; i + 1 < n; ++i) ahead[i] = accelerate(i, w[i]);
+  }
   for (std::size_t s = 0; s < m; ++s) {
     const std::size_t base = first_[s];
     bool untouched = true;  // w[i] still holds the value `ahead` was computed from
@@ -544,13 +665,15 @@ double VelocityProfiler::passes(std::size_t m) {
       wi = w[i + 1] = next;
     }
   }
-  // Time, off the passes' dependency chain. A joint's zero-length step contributes nothing.
+  // Time, off the passes' dependency chain: each interval's in a vector loop, then their sum in path order. A
+  // joint's zero-length step contributes nothing.
+  job.lo = 0, job.hi = n;
+  simd.path(PathLoop::kRoots, job);
   double time = 0.0;
   for (std::size_t s = 0; s < m; ++s) {
-    for (std::size_t i = first_[s]; i < first_[s] + intervals_[s]; ++i) {
-      const double v = std::sqrt(w[i]) + std::sqrt(w[i + 1]);
-      time += v > 0.0 ? 2.0 * ds[i] / v : 0.0;
-    }
+    job.lo = first_[s], job.hi = first_[s] + intervals_[s];
+    simd.path(PathLoop::kIntervalTimes, job);
+    for (std::size_t i = job.lo; i < job.hi; ++i) time += ahead[i];
   }
   return time;
 }
@@ -577,19 +700,8 @@ struct LaneJob {
 };
 constexpr std::size_t kLaneArrays = 11;
 
-// The lanes' vector loops, each a function of restrict pointers so that the compiler vectorises it.
-template <std::size_t L>
-[[gnu::always_inline]] inline void lane_intervals(std::size_t lo, std::size_t hi, double half_du, double ah2,
-                                                  const double* __restrict speed, const double* __restrict hr,
-                                                  double* __restrict ds, double* __restrict cc, double* __restrict fkq,
-                                                  double* __restrict fkinv, double* __restrict bkq,
-                                                  double* __restrict bkinv) {
-  for (std::size_t a = lo; a < hi; ++a) {
-    const PlanarInterval v = planar_interval(half_du, speed[a], speed[a + L], hr[a], hr[a + L], ah2);
-    ds[a] = v.ds, cc[a] = v.c, fkq[a] = v.fkq, fkinv[a] = v.fkinv, bkq[a] = v.bkq, bkinv[a] = v.bkinv;
-  }
-}
-
+// The lanes' vector loops, each a function of restrict pointers so that the compiler vectorises it (and
+// lane_intervals, above).
 // One backward step of every lane over interval `at / L`: brake to the next sample's w.
 template <std::size_t L>
 [[gnu::always_inline]] inline void lane_brake(double* __restrict w, const double* __restrict cc,
@@ -738,44 +850,45 @@ template <std::size_t L>
   for (std::size_t l = 0; l < L; ++l) job.times[l] = time[l];
 }
 
-// Each instruction set with 8 lanes, and with 4 for groups of up to four windows (half the work where 512-bit
-// operations run as two 256-bit halves, as on this project's machine).
-using LaneKernel = void (*)(const LaneJob&);
+// Each instruction set with 8 lanes, with 4 for groups of up to four windows (half the work where 512-bit
+// operations run as two 256-bit halves, as on this project's machine), and the one-path loops.
 void time_lanes_baseline(const LaneJob& job) { time_lanes<kLanes>(job); }
 void time_lanes_baseline4(const LaneJob& job) { time_lanes<kLanes / 2>(job); }
+void path_loops_baseline(PathLoop loop, const PathJob& job) { path_loops<PathLoop::kSamples>(loop, job); }
 #if defined(__x86_64__)
 [[gnu::target("avx2")]] void time_lanes_avx2(const LaneJob& job) { time_lanes<kLanes>(job); }
 [[gnu::target("avx2")]] void time_lanes_avx2_4(const LaneJob& job) { time_lanes<kLanes / 2>(job); }
+[[gnu::target("avx2")]] void path_loops_avx2(PathLoop loop, const PathJob& job) {
+  path_loops<PathLoop::kSamples>(loop, job);
+}
 [[gnu::target("avx512f")]] void time_lanes_avx512(const LaneJob& job) { time_lanes<kLanes>(job); }
 [[gnu::target("avx512f")]] void time_lanes_avx512_4(const LaneJob& job) { time_lanes<kLanes / 2>(job); }
+[[gnu::target("avx512f")]] void path_loops_avx512(PathLoop loop, const PathJob& job) {
+  path_loops<PathLoop::kSamples>(loop, job);
+}
 #endif
 
-struct LaneEngine {
-  LaneKernel kernel, kernel4;
-  const char* isa;
-};
-
 // The widest instruction set this processor has, unless SURVPLAN_SIMD names a narrower one (for benchmarks).
-const LaneEngine& lane_engine() {
-  static const LaneEngine engine = [] {
+const SimdEngine& simd_engine() {
+  static const SimdEngine engine = [] {
     const char* forced = std::getenv("SURVPLAN_SIMD");
     const std::string want = forced ? forced : "";
 #if defined(__x86_64__)
     if ((want.empty() || want == "avx512") && __builtin_cpu_supports("avx512f")) {
-      return LaneEngine{time_lanes_avx512, time_lanes_avx512_4, "avx512"};
+      return SimdEngine{time_lanes_avx512, time_lanes_avx512_4, path_loops_avx512, "avx512"};
     }
     if ((want.empty() || want == "avx512" || want == "avx2") && __builtin_cpu_supports("avx2")) {
-      return LaneEngine{time_lanes_avx2, time_lanes_avx2_4, "avx2"};
+      return SimdEngine{time_lanes_avx2, time_lanes_avx2_4, path_loops_avx2, "avx2"};
     }
 #endif
-    return LaneEngine{time_lanes_baseline, time_lanes_baseline4, "baseline"};
+    return SimdEngine{time_lanes_baseline, time_lanes_baseline4, path_loops_baseline, "baseline"};
   }();
   return engine;
 }
 
 }  // namespace
 
-const char* VelocityProfiler::lane_instruction_set() { return lane_engine().isa; }
+const char* VelocityProfiler::lane_instruction_set() { return simd_engine().isa; }
 
 bool VelocityProfiler::fits_lanes(std::span<const CubicBezier> curves) {
   if (curves.empty()) return false;
@@ -818,7 +931,7 @@ void VelocityProfiler::travel_times(std::span<const ProfileWindow> windows, std:
     const auto sa = shape(a), sb = shape(b);
     return std::lexicographical_compare(sa.begin(), sa.end(), sb.begin(), sb.end());
   });
-  const LaneEngine& engine = lane_engine();
+  const SimdEngine& engine = simd_engine();
   double lane_times[kLanes];
   for (std::size_t g = 0; g < batch_.size();) {
     const auto intervals = shape(batch_[g]);
@@ -850,7 +963,7 @@ void VelocityProfiler::travel_times(std::span<const ProfileWindow> windows, std:
       *array = at, at += n * lanes;
     }
     job.times = lane_times;
-    (half ? engine.kernel4 : engine.kernel)(job);
+    (half ? engine.lanes4 : engine.lanes)(job);
     for (std::size_t q = g; q < end; ++q) times[batch_[q].window] = lane_times[q - g];
     g = end;
   }

@@ -12,6 +12,9 @@
 #include "survplan/core/trajectory.hpp"
 
 namespace survplan {
+namespace detail {
+struct PathJob;  // velocity_profile.cpp: the one-path vector loops' arguments
+}
 
 /// The interior minima of |dX/du| of a cubic Bézier curve (at most two), where near-cusps hide.
 struct CuspDips {
@@ -60,8 +63,9 @@ public:
   /// for bit. Planar windows of the same shape (curve count and near-cusp refinement of each curve) are timed up to
   /// eight at a time, one per SIMD lane (AVX-512 or AVX2 where the processor has them); the others one by one.
   void travel_times(std::span<const ProfileWindow> windows, std::span<double> times);
-  /// The instruction set of the batched engine on this processor: "avx512", "avx2" or "baseline". The environment
-  /// variable SURVPLAN_SIMD=avx2 or =baseline picks a narrower one (for benchmarks).
+  /// The instruction set of the batched engine and of the one-path profile's vector loops on this processor:
+  /// "avx512", "avx2" or "baseline". The environment variable SURVPLAN_SIMD=avx2 or =baseline picks a narrower
+  /// one (for benchmarks); the times are the same bits on each.
   static const char* lane_instruction_set();
   /// The full time parameterisation of a tour that starts and ends at rest.
   Trajectory trajectory(const Path& path);
@@ -82,6 +86,7 @@ private:
   template <bool Planar>
   double passes(std::size_t segments);
   bool fits_lanes(std::span<const CubicBezier> curves);
+  detail::PathJob path_job();  // the workspace's arrays and the limits, for the vector loops
 
   VehicleLimits limits_;
   ProfileOptions options_;
@@ -97,7 +102,9 @@ private:
   std::vector<double> bkq_, bkinv_, bzinv_;  // the limits at sample i, for braking to sample i+1
   std::vector<Vec3> tangent_;               // dX/du at the segment ends, for the G1 test at joints
   std::vector<double> w_;                   // the profile: squared speed per sample
-  std::vector<double> ahead_;               // per interval: a pass's step computed ahead of its chain
+  std::vector<double> ahead_;               // per interval: a pass's step computed ahead of its chain; its time
+  std::vector<double> root_;                // per sample: sqrt(w), the speed
+  std::vector<double> weights_;             // the Bernstein weights of a refined curve's samples
   std::vector<std::size_t> first_, intervals_;  // per segment: index of its first sample, its interval count
   std::vector<CuspDips> dips_;                  // per curve: where |dX/du| has its minima (the cusp guard)
   struct SampledCurve {  // what was sampled last at a position of the path, so that it can be reused
