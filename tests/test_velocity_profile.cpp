@@ -441,7 +441,8 @@ namespace {
 
 // The one-path profile runs its loops without a chain between iterations in SIMD registers of the widest
 // instruction set (or SURVPLAN_SIMD's; ctest runs this test under each): the times must be the same bits on every
-// one, and the same as the scalar code's that preceded the vector loops (the constants, from commit 183608e).
+// one, and the same as the scalar code's that preceded the vector loops (the constants, from commit 183608e; the
+// climbing ones from aef8439, the same bits).
 TEST(VelocityProfile, OnePathTimesAreTheSameBitsOnEveryInstructionSet) {
   const Solution s = read_solution(std::string(SURVPLAN_INSTANCES) + "/examples/paper22-2d-catmull-rom.json");
   const auto& segments = s.path.segments;
@@ -454,10 +455,20 @@ TEST(VelocityProfile, OnePathTimesAreTheSameBitsOnEveryInstructionSet) {
   // A near-cusp (refined samples, non-uniform weights) and a climbing curve (the 3D passes).
   const std::vector<CubicBezier> hook{{{Vec3(0, 0, 5), Vec3(20, 0.4, 5), Vec3(-10, 0.4, 5), Vec3(10, 0, 5)}}};
   const std::vector<CubicBezier> climb{{{Vec3(0, 0, 5), Vec3(10, 5, 8), Vec3(20, -5, 12), Vec3(30, 0, 10)}}};
-  const double times[] = {tour.travel_time(s.path), windows, tour.travel_time(hook, {0.0, 2.0}),
-                          window.travel_time(hook, {1.0, 0.0}), tour.travel_time(climb, {0.0, 0.0})};
+  std::mt19937_64 rng(5);
+  const Path climbing_tour = test::random_tour(rng, 12, 6.0);
+  double climbing_windows = 0.0;
+  for (std::size_t i = 0; i + 1 < climbing_tour.size(); ++i) {
+    const std::vector<CubicBezier> pair{std::get<CubicBezier>(climbing_tour.segments[i]),
+                                        std::get<CubicBezier>(climbing_tour.segments[i + 1])};
+    climbing_windows += window.travel_time(pair, {BoundarySpeeds::kFreeSpeed, 0.5});
+  }
+  const double times[] = {tour.travel_time(s.path),         windows,
+                          tour.travel_time(hook, {0.0, 2.0}), window.travel_time(hook, {1.0, 0.0}),
+                          tour.travel_time(climb, {0.0, 0.0}), tour.travel_time(climbing_tour),
+                          climbing_windows};
   const double expected[] = {0x1.37610ca7aecdep+6, 0x1.1b554afb3b4dp+7, 0x1.3b74537f9fa6ep+3, 0x1.9b2d07bac3fddp+3,
-                             0x1.341f77bb9e303p+3};
+                             0x1.341f77bb9e303p+3, 0x1.0acc4c5e6d408p+7, 0x1.07c83658b18dbp+8};
   for (std::size_t i = 0; i < std::size(times); ++i) {
     EXPECT_EQ(times[i], expected[i]) << "time " << i << " on " << VelocityProfiler::lane_instruction_set() << ": "
                                      << fmt::format("{:a}", times[i]);

@@ -77,17 +77,6 @@ bool is_g1(const Vec3& a, const Vec3& b) {
   return a.dot(b) > 0.0 && a.cross(b).norm() <= kG1Tolerance * na * nb;
 }
 
-// Largest w_next with (w_next - w) / (2 ds) within the horizontal limit at the other sample (docs/tte.md):
-// (w c k + sqrt(K hq - hr c^2 w^2)) / K with K = hr + k^2, c = 1 / (2 ds), k = c +- hp.
-void other_end(double k, double hq, double hr, double& kq, double& kinv) {
-  if (k <= 0.0 || std::isinf(hq)) {
-    kq = kInf, kinv = 1.0;  // never binding
-  } else {
-    const double big_k = hr + k * k;
-    kq = big_k * hq, kinv = 1.0 / big_k;
-  }
-}
-
 // What one sample allows (docs/tte.md): a = alpha T + w kappa with alpha = dw/ds / 2, the horizontal limit
 // alpha in -w hp -+ sqrt(hq - w^2 hr), the vertical one alpha in -w zp -+ zq, and w <= cap.
 struct SampleLimits {
@@ -212,16 +201,40 @@ struct PlanarInterval {
   return std::min(wi + 2.0 * ds * root, at_end);
 }
 
+// The same for any path (docs/tte.md, "Both ends"): the horizontal and the vertical limit at both samples.
+[[gnu::always_inline]] inline double spatial_brake(double wn, double c, double ds, double hp0, double hp1, double hq1,
+                                                   double hr0, double hr1, double zp1, double zq0, double zq1,
+                                                   double bkq, double bkinv, double bzinv) {
+  const double root = std::sqrt(std::max(0.0, hq1 - wn * wn * hr1));
+  const double lo = std::max(-wn * hp1 - root, -wn * zp1 - zq1);
+  const double at_start_h = (wn * c * (c - hp0) + std::sqrt(std::max(0.0, bkq - hr0 * c * c * wn * wn))) * bkinv;
+  const double at_start_z = (wn * c + zq0) * bzinv;
+  return std::min(std::min(wn - 2.0 * ds * lo, at_start_h), at_start_z);
+}
+[[gnu::always_inline]] inline double spatial_accelerate(double wi, double c, double ds, double hp0, double hp1,
+                                                        double hq0, double hr0, double hr1, double zp0, double zq0,
+                                                        double zq1, double fkq, double fkinv, double fzinv) {
+  const double root = std::sqrt(std::max(0.0, hq0 - wi * wi * hr0));
+  const double hi = std::min(-wi * hp0 + root, -wi * zp0 + zq0);
+  const double at_end_h = (wi * c * (c + hp1) + std::sqrt(std::max(0.0, fkq - hr1 * c * c * wi * wi))) * fkinv;
+  const double at_end_z = (wi * c + zq1) * fzinv;
+  return std::min(std::min(wi + 2.0 * ds * hi, at_end_h), at_end_z);
+}
+
 }  // namespace
 
 namespace detail {
 struct PathJob {
   std::size_t lo = 0, hi = 0;  // samples or intervals [lo, hi)
-  double d0x = 0, d0y = 0, d1x = 0, d1y = 0, d2x = 0, d2y = 0, e0x = 0, e0y = 0, e1x = 0, e1y = 0;  // hodograph
+  double d0x = 0, d0y = 0, d0z = 0, d1x = 0, d1y = 0, d1z = 0, d2x = 0, d2y = 0, d2z = 0;  // hodograph
+  double e0x = 0, e0y = 0, e0z = 0, e1x = 0, e1y = 0, e1z = 0;
   const double *tau = nullptr, *a0 = nullptr, *a1 = nullptr, *a2 = nullptr;  // Bernstein weights per sample
-  double vh2 = 0, ah = 0, ah2 = 0, half_du = 0;
-  double *cap = nullptr, *hr = nullptr, *speed = nullptr, *ds = nullptr, *c = nullptr, *fkq = nullptr,
-         *fkinv = nullptr, *bkq = nullptr, *bkinv = nullptr, *w = nullptr, *ahead = nullptr, *root = nullptr;
+  double vh2 = 0, ah = 0, ah2 = 0, vv2 = 0, av = 0, half_du = 0;
+  double *cap = nullptr, *hp = nullptr, *hq = nullptr, *hr = nullptr, *zp = nullptr, *zq = nullptr,
+         *speed = nullptr, *special = nullptr;
+  double *ds = nullptr, *c = nullptr, *fkq = nullptr, *fkinv = nullptr, *fzinv = nullptr, *bkq = nullptr,
+         *bkinv = nullptr, *bzinv = nullptr;
+  double *w = nullptr, *ahead = nullptr, *root = nullptr;
 };
 }  // namespace detail
 
@@ -231,7 +244,11 @@ using detail::PathJob;
 
 // The one-path planar profile's loops whose iterations are independent, compiled for each instruction set of the
 // lanes and chosen with them (simd_engine()); the same kernels, so the same bits on every instruction set.
-enum class PathLoop { kSamples, kIntervals, kBrakeAhead, kAccelerateAhead, kRoots, kIntervalTimes };
+enum class PathLoop {
+  kSamples, kIntervals, kBrakeAhead, kAccelerateAhead,              // planar
+  kSamples3d, kIntervals3d, kBrakeAhead3d, kAccelerateAhead3d,  // any path
+  kRoots, kIntervalTimes
+};
 
 // The interval coefficients of samples lo..hi in a layout of L lanes (1: the one-path profile).
 template <std::size_t L>
@@ -283,6 +300,81 @@ template <bool Brake>
   }
 }
 
+// sample_limits at the samples of one curve, operation for operation, for the common case: moving, not vertical,
+// and a coupled horizontal/vertical bound, if any, not below the cap. A sample outside it gets special = 1, and
+// sample_limits itself then redoes it.
+[[gnu::always_inline]] inline void path_samples_3d(std::size_t count, const PathJob& h, const double* __restrict tau,
+                                                   const double* __restrict a0, const double* __restrict a1,
+                                                   const double* __restrict a2, double* __restrict speed,
+                                                   double* __restrict cap, double* __restrict hp,
+                                                   double* __restrict hq, double* __restrict hr,
+                                                   double* __restrict zp, double* __restrict zq,
+                                                   double* __restrict special) {
+  const double d0x = h.d0x, d0y = h.d0y, d0z = h.d0z, d1x = h.d1x, d1y = h.d1y, d1z = h.d1z, d2x = h.d2x,
+               d2y = h.d2y, d2z = h.d2z, e0x = h.e0x, e0y = h.e0y, e0z = h.e0z, e1x = h.e1x, e1y = h.e1y,
+               e1z = h.e1z, vh2 = h.vh2, ah = h.ah, vv2 = h.vv2, av = h.av;
+  for (std::size_t j = 0; j < count; ++j) {
+    const double t = tau[j], u = 1.0 - t;
+    const double x = a0[j] * d0x + a1[j] * d1x + a2[j] * d2x, y = a0[j] * d0y + a1[j] * d1y + a2[j] * d2y,
+                 z = a0[j] * d0z + a1[j] * d1z + a2[j] * d2z;
+    const double px = u * e0x + t * e1x, py = u * e0y + t * e1y, pz = u * e0z + t * e1z;
+    const double sp = std::sqrt(x * x + y * y + z * z);
+    const double tx = x / sp, ty = y / sp, tz = z / sp;
+    const double along = px * tx + py * ty + pz * tz, sp2 = sp * sp;
+    const double kx = (px - along * tx) / sp2, ky = (py - along * ty) / sp2, kz = (pz - along * tz) / sp2;
+    const double b2 = tx * tx + ty * ty;
+    const double cross = kx * ty - ky * tx;
+    const double p = (kx * tx + ky * ty) / b2, q = ah * ah / b2, r = cross * cross / (b2 * b2);
+    double c = std::min(kUnbounded, vh2 / b2);
+    c = cross != 0.0 ? std::min(c, ah * std::sqrt(b2) / std::abs(cross)) : c;
+    const bool vertical = tz * tz > 1e-20;
+    const double zpj = vertical ? kz / tz : 0.0, zqj = vertical ? av / std::abs(tz) : kInf;
+    c = vertical ? std::min(c, vv2 / (tz * tz)) : kz != 0.0 ? std::min(c, av / std::abs(kz)) : c;
+    const double width = interval_width(c, p, q, r, zpj, zqj);  // (bitwise logic below: no branches to vectorise)
+    speed[j] = sp, cap[j] = c, hp[j] = p, hq[j] = q, hr[j] = r, zp[j] = zpj, zq[j] = zqj;
+    special[j] = (sp <= kTinySpeed) | !(b2 > 1e-20) | (vertical & (width < 0.0)) ? 1.0 : 0.0;
+  }
+}
+// set_intervals' coefficients of any path, for intervals lo..hi: the largest w_next with (w_next - w) / (2 ds)
+// within the horizontal limit at the other sample is (w c k + sqrt(K hq - hr c^2 w^2)) / K with K = hr + k^2,
+// k = c +- hp (docs/tte.md, "Both ends"), never binding for k <= 0 or an unbounded hq; the vertical one likewise.
+[[gnu::always_inline]] inline void path_intervals_3d(std::size_t lo, std::size_t hi, double half_du,
+                                                     const double* __restrict speed, const double* __restrict hp,
+                                                     const double* __restrict hq, const double* __restrict hr,
+                                                     const double* __restrict zp, const double* __restrict zq,
+                                                     double* __restrict ds, double* __restrict cc,
+                                                     double* __restrict fkq, double* __restrict fkinv,
+                                                     double* __restrict fzinv, double* __restrict bkq,
+                                                     double* __restrict bkinv, double* __restrict bzinv) {
+  for (std::size_t i = lo; i < hi; ++i) {
+    const double d = std::max(half_du * (speed[i] + speed[i + 1]), 1e-300);
+    const double c = 0.5 / d;
+    ds[i] = d, cc[i] = c;
+    const double kf = c + hp[i + 1], kb = c - hp[i];
+    const bool free_f = (kf <= 0.0) | (hq[i + 1] == kInf), free_b = (kb <= 0.0) | (hq[i] == kInf);
+    const double big_f = hr[i + 1] + kf * kf, big_b = hr[i] + kb * kb;
+    fkq[i] = free_f ? kInf : big_f * hq[i + 1], fkinv[i] = free_f ? 1.0 : 1.0 / big_f;
+    bkq[i] = free_b ? kInf : big_b * hq[i], bkinv[i] = free_b ? 1.0 : 1.0 / big_b;
+    fzinv[i] = (zq[i + 1] == kInf) | (c + zp[i + 1] <= 0.0) ? kInf : 1.0 / (c + zp[i + 1]);
+    bzinv[i] = (zq[i] == kInf) | (c - zp[i] <= 0.0) ? kInf : 1.0 / (c - zp[i]);
+  }
+}
+template <bool Brake>
+[[gnu::always_inline]] inline void path_ahead_3d(std::size_t lo, std::size_t hi, const double* __restrict from,
+                                                 const double* __restrict cc, const double* __restrict ds,
+                                                 const double* __restrict hp, const double* __restrict hq,
+                                                 const double* __restrict hr, const double* __restrict zp,
+                                                 const double* __restrict zq, const double* __restrict kq,
+                                                 const double* __restrict kinv, const double* __restrict zinv,
+                                                 double* __restrict ahead) {
+  for (std::size_t i = lo; i < hi; ++i) {
+    ahead[i] = Brake ? spatial_brake(from[i + 1], cc[i], ds[i], hp[i], hp[i + 1], hq[i + 1], hr[i], hr[i + 1],
+                                     zp[i + 1], zq[i], zq[i + 1], kq[i], kinv[i], zinv[i])
+                     : spatial_accelerate(from[i], cc[i], ds[i], hp[i], hp[i + 1], hq[i], hr[i], hr[i + 1], zp[i],
+                                          zq[i], zq[i + 1], kq[i], kinv[i], zinv[i]);
+  }
+}
+
 template <PathLoop Loop>
 [[gnu::always_inline]] inline void path_loop(const PathJob& j) {
   if constexpr (Loop == PathLoop::kSamples) {  // samples lo..hi of one curve; the weights indexed from 0
@@ -293,6 +385,16 @@ template <PathLoop Loop>
     path_ahead<true>(j.lo, j.hi, j.ah2, j.cap, j.c, j.ds, j.hr, j.bkq, j.bkinv, j.ahead);
   } else if constexpr (Loop == PathLoop::kAccelerateAhead) {
     path_ahead<false>(j.lo, j.hi, j.ah2, j.w, j.c, j.ds, j.hr, j.fkq, j.fkinv, j.ahead);
+  } else if constexpr (Loop == PathLoop::kSamples3d) {
+    path_samples_3d(j.hi - j.lo, j, j.tau, j.a0, j.a1, j.a2, j.speed + j.lo, j.cap + j.lo, j.hp + j.lo, j.hq + j.lo,
+                    j.hr + j.lo, j.zp + j.lo, j.zq + j.lo, j.special + j.lo);
+  } else if constexpr (Loop == PathLoop::kIntervals3d) {
+    path_intervals_3d(j.lo, j.hi, j.half_du, j.speed, j.hp, j.hq, j.hr, j.zp, j.zq, j.ds, j.c, j.fkq, j.fkinv,
+                      j.fzinv, j.bkq, j.bkinv, j.bzinv);
+  } else if constexpr (Loop == PathLoop::kBrakeAhead3d) {
+    path_ahead_3d<true>(j.lo, j.hi, j.cap, j.c, j.ds, j.hp, j.hq, j.hr, j.zp, j.zq, j.bkq, j.bkinv, j.bzinv, j.ahead);
+  } else if constexpr (Loop == PathLoop::kAccelerateAhead3d) {
+    path_ahead_3d<false>(j.lo, j.hi, j.w, j.c, j.ds, j.hp, j.hq, j.hr, j.zp, j.zq, j.fkq, j.fkinv, j.fzinv, j.ahead);
   } else if constexpr (Loop == PathLoop::kRoots) {
     path_roots(j.lo, j.hi, j.w, j.root);
   } else {  // into ahead
@@ -340,7 +442,7 @@ VelocityProfiler::VelocityProfiler(const VehicleLimits& limits, const ProfileOpt
 void VelocityProfiler::resize(std::size_t n, std::size_t segments) {
   if (cap_.size() < n) {
     for (auto* v : {&cap_, &hp_, &hq_, &hr_, &zp_, &zq_, &speed_, &ds_, &c_, &fkq_, &fkinv_, &fzinv_, &bkq_, &bkinv_,
-                    &bzinv_, &w_, &ahead_, &root_})
+                    &bzinv_, &w_, &ahead_, &root_, &special_})
       v->resize(n);
   }
   if (tangent_.size() < 2 * segments) tangent_.resize(2 * segments);
@@ -354,8 +456,11 @@ void VelocityProfiler::set_sample(std::size_t i, const Vec3& d1, const Vec3& d2)
 PathJob VelocityProfiler::path_job() {
   PathJob job;
   job.vh2 = limits_.v_horiz * limits_.v_horiz, job.ah = limits_.a_horiz, job.ah2 = limits_.a_horiz * limits_.a_horiz;
-  job.cap = cap_.data(), job.hr = hr_.data(), job.speed = speed_.data(), job.ds = ds_.data(), job.c = c_.data();
-  job.fkq = fkq_.data(), job.fkinv = fkinv_.data(), job.bkq = bkq_.data(), job.bkinv = bkinv_.data();
+  job.vv2 = limits_.v_vert * limits_.v_vert, job.av = limits_.a_vert;
+  job.cap = cap_.data(), job.hp = hp_.data(), job.hq = hq_.data(), job.hr = hr_.data(), job.zp = zp_.data();
+  job.zq = zq_.data(), job.speed = speed_.data(), job.special = special_.data();
+  job.ds = ds_.data(), job.c = c_.data(), job.fkq = fkq_.data(), job.fkinv = fkinv_.data(), job.fzinv = fzinv_.data();
+  job.bkq = bkq_.data(), job.bkinv = bkinv_.data(), job.bzinv = bzinv_.data();
   job.w = w_.data(), job.ahead = ahead_.data(), job.root = root_.data();
   return job;
 }
@@ -370,18 +475,9 @@ void VelocityProfiler::set_intervals(std::size_t first, std::size_t count, bool 
     simd_engine().path(PathLoop::kIntervals, job);
     return;
   }
-  double *ds = ds_.data(), *cc = c_.data(), *fkq = fkq_.data(), *fkinv = fkinv_.data(), *bkq = bkq_.data(),
-         *bkinv = bkinv_.data();
-  const double *speed = speed_.data(), *hr = hr_.data();
-  for (std::size_t i = first; i < first + count; ++i) {
-    const double d = std::max(half_du * (speed[i] + speed[i + 1]), 1e-300);
-    const double c = 0.5 / d;
-    ds[i] = d, cc[i] = c;
-    other_end(c + hp_[i + 1], hq_[i + 1], hr[i + 1], fkq[i], fkinv[i]);
-    other_end(c - hp_[i], hq_[i], hr[i], bkq[i], bkinv[i]);
-    fzinv_[i] = std::isinf(zq_[i + 1]) || c + zp_[i + 1] <= 0.0 ? kInf : 1.0 / (c + zp_[i + 1]);
-    bzinv_[i] = std::isinf(zq_[i]) || c - zp_[i] <= 0.0 ? kInf : 1.0 / (c - zp_[i]);
-  }
+  PathJob job = path_job();
+  job.lo = first, job.hi = first + count, job.half_du = half_du;
+  simd_engine().path(PathLoop::kIntervals3d, job);
 }
 
 // The interior local minima of |dX/du| of a cubic (its "dips"): the hodograph D(u) = P + Q u + R u^2 is quadratic,
@@ -461,32 +557,32 @@ void VelocityProfiler::sample_bezier(const CubicBezier& curve, const CuspDips& d
   const Hodograph h = hodograph(curve);  // named, not a structured binding: clang 14 cannot capture those
   const Vec3 &d0 = h.d0, &d1 = h.d1, &d2 = h.d2, &e0 = h.e0, &e1 = h.e1;
   const bool uniform = k == static_cast<std::size_t>(options_.samples_per_segment);
+  PathJob job = path_job();
+  job.lo = first, job.hi = first + k + 1;
+  job.d0x = d0.x(), job.d0y = d0.y(), job.d0z = d0.z(), job.d1x = d1.x(), job.d1y = d1.y(), job.d1z = d1.z();
+  job.d2x = d2.x(), job.d2y = d2.y(), job.d2z = d2.z();
+  job.e0x = e0.x(), job.e0y = e0.y(), job.e0z = e0.z(), job.e1x = e1.x(), job.e1y = e1.y(), job.e1z = e1.z();
+  if (uniform) {  // precomputed Bernstein weights
+    job.tau = tau_.data(), job.a0 = w0_.data(), job.a1 = w1_.data(), job.a2 = w2_.data();
+  } else {  // a refined curve's: u_j = j / k, as the lanes form it in 2D
+    weights_.resize(4 * (k + 1));
+    double *tau = weights_.data(), *a0 = tau + k + 1, *a1 = a0 + k + 1, *a2 = a1 + k + 1;
+    const double inv_k = 1.0 / static_cast<double>(k);
+    for (std::size_t j = 0; j <= k; ++j) {
+      const double t = planar ? static_cast<double>(j) * inv_k : static_cast<double>(j) / static_cast<double>(k);
+      const double u = 1.0 - t;
+      tau[j] = t, a0[j] = u * u, a1[j] = 2.0 * u * t, a2[j] = t * t;
+    }
+    job.tau = tau, job.a0 = a0, job.a1 = a1, job.a2 = a2;
+  }
   if (planar) {
-    PathJob job = path_job();
-    job.lo = first, job.hi = first + k + 1;
-    job.d0x = d0.x(), job.d0y = d0.y(), job.d1x = d1.x(), job.d1y = d1.y(), job.d2x = d2.x(), job.d2y = d2.y();
-    job.e0x = e0.x(), job.e0y = e0.y(), job.e1x = e1.x(), job.e1y = e1.y();
-    if (uniform) {  // precomputed Bernstein weights
-      job.tau = tau_.data(), job.a0 = w0_.data(), job.a1 = w1_.data(), job.a2 = w2_.data();
-    } else {  // a refined curve's, as the lanes form them
-      weights_.resize(4 * (k + 1));
-      double *tau = weights_.data(), *a0 = tau + k + 1, *a1 = a0 + k + 1, *a2 = a1 + k + 1;
-      const double inv_k = 1.0 / static_cast<double>(k);
-      for (std::size_t j = 0; j <= k; ++j) {
-        const double t = static_cast<double>(j) * inv_k, u = 1.0 - t;
-        tau[j] = t, a0[j] = u * u, a1[j] = 2.0 * u * t, a2[j] = t * t;
-      }
-      job.tau = tau, job.a0 = a0, job.a1 = a1, job.a2 = a2;
-    }
     simd_engine().path(PathLoop::kSamples, job);
-  } else if (uniform) {
-    for (std::size_t j = 0; j <= k; ++j) {
-      set_sample(first + j, w0_[j] * d0 + w1_[j] * d1 + w2_[j] * d2, (1.0 - tau_[j]) * e0 + tau_[j] * e1);
-    }
   } else {
-    for (std::size_t j = 0; j <= k; ++j) {
-      const double t = static_cast<double>(j) / static_cast<double>(k), u = 1.0 - t;
-      set_sample(first + j, u * u * d0 + 2.0 * u * t * d1 + t * t * d2, u * e0 + t * e1);
+    simd_engine().path(PathLoop::kSamples3d, job);
+    for (std::size_t j = 0; j <= k; ++j) {  // what the vector loop leaves to sample_limits' branches
+      if (special_[first + j] == 0.0) continue;
+      const double t = job.tau[j], u = 1.0 - t;
+      set_sample(first + j, job.a0[j] * d0 + job.a1[j] * d1 + job.a2[j] * d2, u * e0 + t * e1);
     }
   }
   guard_cusps(
@@ -609,12 +705,8 @@ double VelocityProfiler::passes(std::size_t m) {
     if constexpr (Planar) {
       return planar_brake(wn, c, ds[i], hr[i], hr[i + 1], bkq[i], bkinv[i], ah2);
     } else {
-      const double root = std::sqrt(std::max(0.0, hq[i + 1] - wn * wn * hr[i + 1]));
-      const double lo = std::max(-wn * hp[i + 1] - root, -wn * zp[i + 1] - zq[i + 1]);
-      const double at_start_h =
-          (wn * c * (c - hp[i]) + std::sqrt(std::max(0.0, bkq[i] - hr[i] * c * c * wn * wn))) * bkinv[i];
-      const double at_start_z = (wn * c + zq[i]) * bzinv[i];
-      return std::min({wn - 2.0 * ds[i] * lo, at_start_h, at_start_z});
+      return spatial_brake(wn, c, ds[i], hp[i], hp[i + 1], hq[i + 1], hr[i], hr[i + 1], zp[i + 1], zq[i], zq[i + 1],
+                           bkq[i], bkinv[i], bzinv[i]);
     }
   };
   auto accelerate = [&](std::size_t i, double wi) {
@@ -622,23 +714,15 @@ double VelocityProfiler::passes(std::size_t m) {
     if constexpr (Planar) {
       return planar_accelerate(wi, c, ds[i], hr[i], hr[i + 1], fkq[i], fkinv[i], ah2);
     } else {
-      const double root = std::sqrt(std::max(0.0, hq[i] - wi * wi * hr[i]));
-      const double hi = std::min(-wi * hp[i] + root, -wi * zp[i] + zq[i]);
-      const double at_end_h =
-          (wi * c * (c + hp[i + 1]) + std::sqrt(std::max(0.0, fkq[i] - hr[i + 1] * c * c * wi * wi))) * fkinv[i];
-      const double at_end_z = (wi * c + zq[i + 1]) * fzinv[i];
-      return std::min({wi + 2.0 * ds[i] * hi, at_end_h, at_end_z});
+      return spatial_accelerate(wi, c, ds[i], hp[i], hp[i + 1], hq[i], hr[i], hr[i + 1], zp[i], zq[i], zq[i + 1],
+                                fkq[i], fkinv[i], fzinv[i]);
     }
   };
   const std::size_t n = first_[m];
   PathJob job = path_job();
   job.lo = 0, job.hi = n - 1;
   const SimdEngine& simd = simd_engine();
-  if constexpr (Planar) {
-    simd.path(PathLoop::kBrakeAhead, job);
-  } else {
-    for (std::size_t i = 0; i + 1 < n; ++i) ahead[i] = brake(i, cap[i + 1]);
-  }
+  simd.path(Planar ? PathLoop::kBrakeAhead : PathLoop::kBrakeAhead3d, job);
   for (std::size_t s = m; s-- > 0;) {
     const std::size_t base = first_[s];
     for (std::size_t i = base + intervals_[s]; i-- > base;) {
@@ -648,11 +732,7 @@ double VelocityProfiler::passes(std::size_t m) {
     }
     if (s > 0) w[base - 1] = std::min(w[base - 1], w[base]);  // one speed on both sides of a joint
   }
-  if constexpr (Planar) {
-    simd.path(PathLoop::kAccelerateAhead, job);
-  } else {
-    for (std::size_t i = 0; i + 1 < n; ++i) ahead[i] = accelerate(i, w[i]);
-  }
+  simd.path(Planar ? PathLoop::kAccelerateAhead : PathLoop::kAccelerateAhead3d, job);
   for (std::size_t s = 0; s < m; ++s) {
     const std::size_t base = first_[s];
     bool untouched = true;  // w[i] still holds the value `ahead` was computed from
