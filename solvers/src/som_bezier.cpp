@@ -23,7 +23,7 @@ struct Settings {
   int epochs, ring_factor, samples, local_samples, local_refinement, local_passes, local_window, local_max_steps,
       local_lanes;
   double mu, alpha, gain_per_location, gain_offset, ring_radius, target_ratio, angle_step, tangent_min,
-      tangent_max, length_step, convergence, local_growth;
+      tangent_max, length_step, convergence, local_growth, local_sigma;
   bool final_polish, keep_best, split_insertion, closest_waypoints, fixed_steps, chord_tangents;
 };
 
@@ -53,6 +53,7 @@ Settings read_settings(const Parameters& p, const VehicleLimits& limits) {
   s.length_step = p.real("length_step") * (s.tangent_max - s.tangent_min);
   s.convergence = p.real("convergence");
   s.local_growth = p.real("local_growth");
+  s.local_sigma = p.real("local_sigma");
   s.final_polish = p.boolean("final_polish");
   s.keep_best = p.boolean("keep_best");
   s.split_insertion = p.choice("insertion") == "split";
@@ -62,12 +63,21 @@ Settings read_settings(const Parameters& p, const VehicleLimits& limits) {
   return s;
 }
 
-// A neuron of the ring with the location it won this epoch (-1: none) and its adaptation target s_p.
+// A neuron of the ring with the location it won this epoch (-1: none) and its adaptation target s_p; `heading` is
+// heading_direction(theta, psi) while locations are presented (only positions move then), so that the winner
+// search forms each curve without its sines and cosines.
 struct Node {
   Neuron neuron;
   int location = -1;
   Vec3 target = Vec3::Zero();
+  Vec3 heading = Vec3::Zero();
 };
+
+// curve_between(a.neuron, b.neuron), from the cached headings.
+CubicBezier chain_curve(const Node& a, const Node& b) {
+  return CubicBezier{{a.neuron.position, a.neuron.position + a.neuron.l_a * a.heading,
+                      b.neuron.position - b.neuron.l_b * b.heading, b.neuron.position}};
+}
 
 double heading_of(const Vec3& d) { return std::atan2(d.y(), d.x()); }
 double climb_of(const Vec3& d) { return std::atan2(d.z(), std::hypot(d.x(), d.y())); }
@@ -125,7 +135,7 @@ private:
   }
 };
 
-constexpr double kLanesWorth4 = 2.1, kLanesWorth8 = 2.8;
+constexpr double kLanesWorth4 = 2.8, kLanesWorth8 = 3.7;
 
 // The paper's step 4, local optimisation of the chain (the paper calls it LIO; not the Dubins baseline `lio`):
 // theta, psi, l_a, l_b of every neuron by hill climbing of one variable at a time, each candidate scored by the
@@ -239,7 +249,7 @@ private:
           tree_[static_cast<std::size_t>(pick)].next[side] = -2;  // the climb ends there
         }
       }
-      // Up to four windows in the lanes cost about as much as 2.1 one at a time, up to eight 2.8
+      // Up to four windows in the lanes cost about as much as 2.8 one at a time, up to eight 3.7
       // (bench/bench_tte.cpp, BM_BatchWindowTTE/25/4 and /25/8 against BM_WindowTTE/25): below, the likeliest alone.
       if (reached < (tree_.size() <= 4 ? kLanesWorth4 : kLanesWorth8)) {
         tree_.resize(1), tree_[0].next[0] = tree_[0].next[1] = -1;
@@ -358,8 +368,12 @@ public:
     for (std::size_t i = 0; i < n; ++i) order[i] = i;
     for (int epoch = 1; epoch <= s_.epochs; ++epoch) {
       shuffle(order);
-      for (auto& ring : rings_)
-        for (auto& node : ring.nodes) node.location = -1;
+      for (auto& ring : rings_) {
+        for (auto& node : ring.nodes) {
+          node.location = -1;
+          node.heading = heading_direction(node.neuron.theta, node.neuron.psi);
+        }
+      }
       for (const std::size_t loc : order) {
         if (deadline.expired()) return stop();
         present(loc, sigma);
@@ -367,7 +381,7 @@ public:
       bool finished = true;
       for (auto& ring : rings_) {
         regenerate(ring.nodes);
-        if (ring.nodes.size() >= 2 && finished)
+        if (ring.nodes.size() >= 2 && finished && sigma <= s_.local_sigma)
           finished = optimiser_.run(ring.nodes, depot_index(ring), s_.local_passes, deadline);
       }
       sigma *= 1.0 - s_.alpha;
@@ -437,7 +451,7 @@ private:
     ClosestPoint best;
     best.distance = std::numeric_limits<double>::infinity();
     for (std::size_t k = 0; k < m; ++k) {
-      const CubicBezier c = curve_between(ring[k].neuron, ring[(k + 1) % m].neuron);
+      const CubicBezier c = chain_curve(ring[k], ring[(k + 1) % m]);
       if (distance_lower_bound(c, s) >= best.distance) continue;
       const ClosestPoint cp = closest_point(c, s);
       if (cp.distance < best.distance) best = cp, best_k = k;
@@ -517,6 +531,7 @@ private:
     node.neuron.l_a = std::max((right.b[1] - right.b[0]).norm(), s_.tangent_min);
     ring[k].neuron.l_a = std::max((left.b[1] - left.b[0]).norm(), s_.tangent_min);
     ring[next].neuron.l_b = std::max((right.b[3] - right.b[2]).norm(), s_.tangent_min);
+    node.heading = heading_direction(node.neuron.theta, node.neuron.psi);
     ring.insert(ring.begin() + static_cast<std::ptrdiff_t>(k) + 1, node);
     return k + 1;
   }
@@ -536,6 +551,7 @@ private:
     node.neuron.psi = planar_ ? 0.0 : climb_of(direction);
     node.neuron.l_b = std::clamp((p - before).norm() / 2.5, s_.tangent_min, s_.tangent_max);
     node.neuron.l_a = std::clamp((after - p).norm() / 2.5, s_.tangent_min, s_.tangent_max);
+    node.heading = heading_direction(node.neuron.theta, node.neuron.psi);
     ring.insert(ring.begin() + static_cast<std::ptrdiff_t>(k) + 1, node);
     return k + 1;
   }
@@ -661,6 +677,9 @@ std::vector<ParameterSpec> SomBezier::parameters() const {
       P::integer("local_samples", 25, 2, 100000, "profile samples per curve inside the local optimisation (docs/som-bezier.md)"),
       P::integer("local_refinement", 4, 1, 4096, "most refinement of near-cusp curves inside the local optimisation (pessimistic)"),
       P::integer("local_passes", 3, 0, 10000, "local optimisation passes over the ring after each epoch (step 4)"),
+      P::real("local_sigma", 8.0, 0.0, 1e12,
+              "the local optimisation follows only the epochs whose gain sigma is at most this [neurons] (1e12: every "
+              "epoch, the paper; docs/som-bezier.md)"),
       P::integer("local_window", 1, 1, 10000, "curves on each side of a neuron in the window that scores its candidates"),
       P::real("local_growth", 1.0, 1.0, 8.0, "step growth after each successful step (1: the paper's fixed steps)"),
       P::integer("local_max_steps", 200, 0, 1000000, "the most hill-climbing steps per neuron and pass"),
