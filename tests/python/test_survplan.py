@@ -177,7 +177,8 @@ def test_teams_agree_with_the_command_line(tmp_path):
 
 def test_solve_releases_the_gil():
     # While a solve runs in another thread, this thread keeps running Python: no long gap between its steps.
-    worker = threading.Thread(target=lambda: survplan.solve(PAPER22, delta=2.5, seed=1))
+    # Four solves (0.1-0.2 s each on this project's machine), so that the worker runs for a while.
+    worker = threading.Thread(target=lambda: [survplan.solve(PAPER22, delta=2.5, seed=s) for s in range(1, 5)])
     stamps = [time.perf_counter()]
     worker.start()
     while worker.is_alive():
