@@ -455,8 +455,16 @@ TEST(VelocityProfile, OnePathTimesAreTheSameBitsOnEveryInstructionSet) {
   // A near-cusp (refined samples, non-uniform weights) and a climbing curve (the 3D passes).
   const std::vector<CubicBezier> hook{{{Vec3(0, 0, 5), Vec3(20, 0.4, 5), Vec3(-10, 0.4, 5), Vec3(10, 0, 5)}}};
   const std::vector<CubicBezier> climb{{{Vec3(0, 0, 5), Vec3(10, 5, 8), Vec3(20, -5, 12), Vec3(30, 0, 10)}}};
+  // A climbing tour, its draws in an explicit order (test::random_tour leaves the order of its arguments'
+  // evaluation to the compiler: g++ and clang draw different tours from the same seed).
   std::mt19937_64 rng(5);
-  const Path climbing_tour = test::random_tour(rng, 12, 6.0);
+  std::uniform_real_distribution<double> xy(0.0, 60.0), z(5.0, 11.0), scale(0.3, 1.8);
+  std::vector<Vec3> points;
+  for (int i = 0; i < 12; ++i) {
+    const double zi = z(rng), yi = xy(rng), xi = xy(rng);
+    points.emplace_back(xi, yi, zi);
+  }
+  const Path climbing_tour = catmull_rom_tour(points, scale(rng));
   double climbing_windows = 0.0;
   for (std::size_t i = 0; i + 1 < climbing_tour.size(); ++i) {
     const std::vector<CubicBezier> pair{std::get<CubicBezier>(climbing_tour.segments[i]),
