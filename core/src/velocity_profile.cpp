@@ -235,6 +235,8 @@ struct PathJob {
   double *ds = nullptr, *c = nullptr, *fkq = nullptr, *fkinv = nullptr, *fzinv = nullptr, *bkq = nullptr,
          *bkinv = nullptr, *bzinv = nullptr;
   double *w = nullptr, *ahead = nullptr, *root = nullptr;
+  const double* coupled_in = nullptr;  // path_coupled_caps' packed samples and results
+  double* coupled_out = nullptr;
 };
 }  // namespace detail
 
@@ -246,7 +248,7 @@ using detail::PathJob;
 // lanes and chosen with them (simd_engine()); the same kernels, so the same bits on every instruction set.
 enum class PathLoop {
   kSamples, kIntervals, kBrakeAhead, kAccelerateAhead,              // planar
-  kSamples3d, kIntervals3d, kBrakeAhead3d, kAccelerateAhead3d,  // any path
+  kSamples3d, kCoupledCaps, kIntervals3d, kBrakeAhead3d, kAccelerateAhead3d,  // any path
   kRoots, kIntervalTimes
 };
 
@@ -301,8 +303,9 @@ template <bool Brake>
 }
 
 // sample_limits at the samples of one curve, operation for operation, for the common case: moving, not vertical,
-// and a coupled horizontal/vertical bound, if any, not below the cap. A sample outside it gets special = 1, and
-// sample_limits itself then redoes it.
+// and a coupled horizontal/vertical bound, if any, not below the cap. A sample at rest or flying vertically gets
+// special = 1 (sample_limits itself redoes it), one whose coupled bound lies below the cap special = 2
+// (path_coupled_caps).
 [[gnu::always_inline]] inline void path_samples_3d(std::size_t count, const PathJob& h, const double* __restrict tau,
                                                    const double* __restrict a0, const double* __restrict a1,
                                                    const double* __restrict a2, double* __restrict speed,
@@ -332,9 +335,51 @@ template <bool Brake>
     c = vertical ? std::min(c, vv2 / (tz * tz)) : kz != 0.0 ? std::min(c, av / std::abs(kz)) : c;
     const double width = interval_width(c, p, q, r, zpj, zqj);  // (bitwise logic below: no branches to vectorise)
     speed[j] = sp, cap[j] = c, hp[j] = p, hq[j] = q, hr[j] = r, zp[j] = zpj, zq[j] = zqj;
-    special[j] = (sp <= kTinySpeed) | !(b2 > 1e-20) | (vertical & (width < 0.0)) ? 1.0 : 0.0;
+    special[j] = (sp <= kTinySpeed) | !(b2 > 1e-20) ? 1.0 : vertical & (width < 0.0) ? 2.0 : 0.0;
   }
 }
+// coupled_cap's closed form and its step back by a few ulps, operation for operation, on packed samples (in: count
+// each of cap, hp, hq, hr, zp, zq, all with interval_width(cap) < 0); out: count bounds, then count flags, 1 where
+// the bound still needs the bisection (sample_limits then redoes the sample).
+constexpr int kShrinkSteps = [] {
+  int n = 0;
+  for (double shrink = 1e-14; shrink < 1e-9; shrink *= 10.0) ++n;
+  return n;
+}();
+constexpr std::array<double, kShrinkSteps> kShrink = [] {
+  std::array<double, kShrinkSteps> a{};
+  double shrink = 1e-14;
+  for (double& x : a) x = shrink, shrink *= 10.0;
+  return a;
+}();
+[[gnu::always_inline]] inline void path_coupled_caps(std::size_t count, const double* __restrict in,
+                                                     double* __restrict out) {
+  for (std::size_t q = 0; q < count; ++q) {
+    const double cap = in[q], hp = in[count + q], hq = in[2 * count + q], hr = in[3 * count + q],
+                 zp = in[4 * count + q], zq = in[5 * count + q];
+    const double k = hp - zp;
+    const double a = hr + k * k;
+    double best = cap;
+    for (int side = 0; side < 2; ++side) {
+      const double sign = side == 0 ? 1.0 : -1.0;
+      const double bq = -2.0 * sign * k * zq, c = zq * zq - hq;
+      const double disc = bq * bq - 4.0 * a * c;
+      const double root = std::sqrt(disc);
+      const bool real = (a > 0.0) & !(disc < 0.0);
+      const double r1 = (-bq - root) / (2.0 * a), r2 = (-bq + root) / (2.0 * a);
+      best = real & (r1 > 0.0) & (r1 < best) & (sign * r1 * k - zq >= -1e-12 * (std::abs(r1 * k) + zq)) ? r1 : best;
+      best = real & (r2 > 0.0) & (r2 < best) & (sign * r2 * k - zq >= -1e-12 * (std::abs(r2 * k) + zq)) ? r2 : best;
+    }
+    bool stepping = true;
+    for (int t = 0; t < kShrinkSteps; ++t) {
+      stepping = stepping & (interval_width(best, hp, hq, hr, zp, zq) < 0.0);
+      best = stepping ? best * (1.0 - kShrink[t]) : best;
+    }
+    out[q] = best;
+    out[count + q] = interval_width(best, hp, hq, hr, zp, zq) < 0.0 ? 1.0 : 0.0;
+  }
+}
+
 // set_intervals' coefficients of any path, for intervals lo..hi: the largest w_next with (w_next - w) / (2 ds)
 // within the horizontal limit at the other sample is (w c k + sqrt(K hq - hr c^2 w^2)) / K with K = hr + k^2,
 // k = c +- hp (docs/tte.md, "Both ends"), never binding for k <= 0 or an unbounded hq; the vertical one likewise.
@@ -388,6 +433,8 @@ template <PathLoop Loop>
   } else if constexpr (Loop == PathLoop::kSamples3d) {
     path_samples_3d(j.hi - j.lo, j, j.tau, j.a0, j.a1, j.a2, j.speed + j.lo, j.cap + j.lo, j.hp + j.lo, j.hq + j.lo,
                     j.hr + j.lo, j.zp + j.lo, j.zq + j.lo, j.special + j.lo);
+  } else if constexpr (Loop == PathLoop::kCoupledCaps) {
+    path_coupled_caps(j.hi - j.lo, j.coupled_in, j.coupled_out);
   } else if constexpr (Loop == PathLoop::kIntervals3d) {
     path_intervals_3d(j.lo, j.hi, j.half_du, j.speed, j.hp, j.hq, j.hr, j.zp, j.zq, j.ds, j.c, j.fkq, j.fkinv,
                       j.fzinv, j.bkq, j.bkinv, j.bzinv);
@@ -579,10 +626,31 @@ void VelocityProfiler::sample_bezier(const CubicBezier& curve, const CuspDips& d
     simd_engine().path(PathLoop::kSamples, job);
   } else {
     simd_engine().path(PathLoop::kSamples3d, job);
-    for (std::size_t j = 0; j <= k; ++j) {  // what the vector loop leaves to sample_limits' branches
-      if (special_[first + j] == 0.0) continue;
+    auto by_sample_limits = [&](std::size_t j) {  // what the vector loops leave to sample_limits' branches
       const double t = job.tau[j], u = 1.0 - t;
       set_sample(first + j, job.a0[j] * d0 + job.a1[j] * d1 + job.a2[j] * d2, u * e0 + t * e1);
+    };
+    coupled_index_.clear();
+    for (std::size_t j = 0; j <= k; ++j) {
+      if (special_[first + j] == 1.0) by_sample_limits(j);
+      if (special_[first + j] == 2.0) coupled_index_.push_back(j);
+    }
+    if (!coupled_index_.empty()) {  // the climbing samples whose coupled bound lies below the cap
+      const std::size_t count = coupled_index_.size();
+      coupled_.resize(8 * count);
+      double* packed = coupled_.data();
+      for (std::size_t q = 0; q < count; ++q) {
+        const std::size_t i = first + coupled_index_[q];
+        std::size_t at = q;
+        for (const double v : {cap_[i], hp_[i], hq_[i], hr_[i], zp_[i], zq_[i]}) packed[at] = v, at += count;
+      }
+      job.lo = 0, job.hi = count, job.coupled_in = packed, job.coupled_out = packed + 6 * count;
+      simd_engine().path(PathLoop::kCoupledCaps, job);
+      for (std::size_t q = 0; q < count; ++q) {
+        const std::size_t j = coupled_index_[q];
+        if (job.coupled_out[count + q] != 0.0) by_sample_limits(j);  // the bisection
+        else cap_[first + j] = job.coupled_out[q];
+      }
     }
   }
   guard_cusps(

@@ -104,7 +104,10 @@ private:
   std::vector<double> w_;                   // the profile: squared speed per sample
   std::vector<double> ahead_;               // per interval: a pass's step computed ahead of its chain; its time
   std::vector<double> root_;                // per sample: sqrt(w), the speed
-  std::vector<double> special_;             // per sample: 1 where sample_limits' branches decide its limits
+  std::vector<double> special_;             // per sample: 1 where sample_limits' branches decide its limits, 2
+                                            // where its coupled bound lies below the cap
+  std::vector<double> coupled_;             // those samples' limits, packed, and their coupled bounds
+  std::vector<std::size_t> coupled_index_;  // and where they are in the curve
   std::vector<double> weights_;             // the Bernstein weights of a refined curve's samples
   std::vector<std::size_t> first_, intervals_;  // per segment: index of its first sample, its interval count
   std::vector<CuspDips> dips_;                  // per curve: where |dX/du| has its minima (the cusp guard)
