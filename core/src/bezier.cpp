@@ -185,8 +185,12 @@ Vec3 heading_direction(double theta, double psi) {
 
 // Eqs. 13-14 give both tangents of a neuron one direction, so consecutive curves meet eq. 5 by construction.
 CubicBezier curve_between(const Neuron& from, const Neuron& to) {
-  return CubicBezier{{from.position, from.position + from.l_a * heading_direction(from.theta, from.psi),
-                      to.position - to.l_b * heading_direction(to.theta, to.psi), to.position}};
+  return curve_between(from, heading_direction(from.theta, from.psi), to, heading_direction(to.theta, to.psi));
+}
+
+CubicBezier curve_between(const Neuron& from, const Vec3& from_heading, const Neuron& to, const Vec3& to_heading) {
+  return CubicBezier{{from.position, from.position + from.l_a * from_heading, to.position - to.l_b * to_heading,
+                      to.position}};
 }
 
 }  // namespace survplan

@@ -278,15 +278,16 @@ template <std::size_t L>
     speed[j] = v.speed, hr[j] = v.hr, cap[j] = v.cap;
   }
 }
-// Braking to each next sample's cap (from = cap), or accelerating from each sample's w (from = w).
-template <bool Brake>
-[[gnu::always_inline]] inline void path_ahead(std::size_t lo, std::size_t hi, double ah2, const double* __restrict from,
+// A planar pass's steps computed ahead of its chain, in a layout of L lanes (1: the one-path profile): braking to each
+// next sample's cap (from = cap), or accelerating from each sample's w (from = w).
+template <bool Brake, std::size_t L>
+[[gnu::always_inline]] inline void lane_ahead(std::size_t lo, std::size_t hi, double ah2, const double* __restrict from,
                                               const double* __restrict cc, const double* __restrict ds,
                                               const double* __restrict hr, const double* __restrict kq,
                                               const double* __restrict kinv, double* __restrict ahead) {
   for (std::size_t i = lo; i < hi; ++i) {
-    ahead[i] = Brake ? planar_brake(from[i + 1], cc[i], ds[i], hr[i], hr[i + 1], kq[i], kinv[i], ah2)
-                     : planar_accelerate(from[i], cc[i], ds[i], hr[i], hr[i + 1], kq[i], kinv[i], ah2);
+    ahead[i] = Brake ? planar_brake(from[i + L], cc[i], ds[i], hr[i], hr[i + L], kq[i], kinv[i], ah2)
+                     : planar_accelerate(from[i], cc[i], ds[i], hr[i], hr[i + L], kq[i], kinv[i], ah2);
   }
 }
 [[gnu::always_inline]] inline void path_roots(std::size_t lo, std::size_t hi, const double* __restrict w,
@@ -427,9 +428,9 @@ template <PathLoop Loop>
   } else if constexpr (Loop == PathLoop::kIntervals) {  // the lanes' loop, one lane
     lane_intervals<1>(j.lo, j.hi, j.half_du, j.ah2, j.speed, j.hr, j.ds, j.c, j.fkq, j.fkinv, j.bkq, j.bkinv);
   } else if constexpr (Loop == PathLoop::kBrakeAhead) {
-    path_ahead<true>(j.lo, j.hi, j.ah2, j.cap, j.c, j.ds, j.hr, j.bkq, j.bkinv, j.ahead);
+    lane_ahead<true, 1>(j.lo, j.hi, j.ah2, j.cap, j.c, j.ds, j.hr, j.bkq, j.bkinv, j.ahead);
   } else if constexpr (Loop == PathLoop::kAccelerateAhead) {
-    path_ahead<false>(j.lo, j.hi, j.ah2, j.w, j.c, j.ds, j.hr, j.fkq, j.fkinv, j.ahead);
+    lane_ahead<false, 1>(j.lo, j.hi, j.ah2, j.w, j.c, j.ds, j.hr, j.fkq, j.fkinv, j.ahead);
   } else if constexpr (Loop == PathLoop::kSamples3d) {
     path_samples_3d(j.hi - j.lo, j, j.tau, j.a0, j.a1, j.a2, j.speed + j.lo, j.cap + j.lo, j.hp + j.lo, j.hq + j.lo,
                     j.hr + j.lo, j.zp + j.lo, j.zq + j.lo, j.special + j.lo);
@@ -849,7 +850,7 @@ struct LaneJob {
 constexpr std::size_t kLaneArrays = 11;
 
 // The lanes' vector loops, each a function of restrict pointers so that the compiler vectorises it (and
-// lane_intervals, above).
+// lane_intervals, lane_ahead and path_roots, above).
 // One backward step of every lane over interval `at / L`: brake to the next sample's w.
 template <std::size_t L>
 [[gnu::always_inline]] inline void lane_brake(double* __restrict w, const double* __restrict cc,
@@ -937,9 +938,7 @@ template <std::size_t L>
   // The passes as in passes<true>: each step's candidate from the value before the pass is computed ahead, off the
   // chain, and the chain is paid only where some lane brakes or accelerates (the lanes of similar windows mostly
   // do so together).
-  for (std::size_t a = 0; a + L < n * L; ++a) {
-    ahead[a] = planar_brake(cap[a + L], cc[a], ds[a], hr[a], hr[a + L], bkq[a], bkinv[a], ah2);
-  }
+  lane_ahead<true, L>(0, n * L - L, ah2, cap, cc, ds, hr, bkq, bkinv, ahead);
   for (std::size_t s = m; s-- > 0;) {
     const std::size_t base = job.first[s];
     for (std::size_t i = base + job.intervals[s]; i-- > base;) {
@@ -956,9 +955,7 @@ template <std::size_t L>
       for (std::size_t l = 0; l < L; ++l) w[(base - 1) * L + l] = std::min(w[(base - 1) * L + l], w[base * L + l]);
     }
   }
-  for (std::size_t a = 0; a + L < n * L; ++a) {
-    ahead[a] = planar_accelerate(w[a], cc[a], ds[a], hr[a], hr[a + L], fkq[a], fkinv[a], ah2);
-  }
+  lane_ahead<false, L>(0, n * L - L, ah2, w, cc, ds, hr, fkq, fkinv, ahead);
   for (std::size_t s = 0; s < m; ++s) {
     const std::size_t base = job.first[s];
     bool untouched = true;  // every lane's w[i] still holds the value `ahead` was computed from
@@ -985,7 +982,7 @@ template <std::size_t L>
     }
   }
   // Time, off the chains: each sample's speed once.
-  for (std::size_t a = 0; a < n * L; ++a) ahead[a] = std::sqrt(w[a]);
+  path_roots(0, n * L, w, ahead);
   double time[L] = {};
   for (std::size_t s = 0; s < m; ++s) {
     for (std::size_t a = job.first[s] * L; a < (job.first[s] + job.intervals[s]) * L; a += L) {

@@ -73,12 +73,6 @@ struct Node {
   Vec3 heading = Vec3::Zero();
 };
 
-// curve_between(a.neuron, b.neuron), from the cached headings.
-CubicBezier chain_curve(const Node& a, const Node& b) {
-  return CubicBezier{{a.neuron.position, a.neuron.position + a.neuron.l_a * a.heading,
-                      b.neuron.position - b.neuron.l_b * b.heading, b.neuron.position}};
-}
-
 double heading_of(const Vec3& d) { return std::atan2(d.y(), d.x()); }
 double climb_of(const Vec3& d) { return std::atan2(d.z(), std::hypot(d.x(), d.y())); }
 
@@ -451,7 +445,8 @@ private:
     ClosestPoint best;
     best.distance = std::numeric_limits<double>::infinity();
     for (std::size_t k = 0; k < m; ++k) {
-      const CubicBezier c = chain_curve(ring[k], ring[(k + 1) % m]);
+      const Node &from = ring[k], &to = ring[(k + 1) % m];
+      const CubicBezier c = curve_between(from.neuron, from.heading, to.neuron, to.heading);
       if (distance_lower_bound(c, s) >= best.distance) continue;
       const ClosestPoint cp = closest_point(c, s);
       if (cp.distance < best.distance) best = cp, best_k = k;

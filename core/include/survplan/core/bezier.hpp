@@ -50,5 +50,8 @@ struct Neuron {
 
 /// The curve from neuron `from` to neuron `to`: B1 = from + t_a (eq. 14), B2 = to - t_b (eq. 13); G1 by construction.
 CubicBezier curve_between(const Neuron& from, const Neuron& to);
+/// The same with the neurons' heading directions given (heading_direction of each one's theta and psi), for callers
+/// that form many curves of a chain whose headings do not change meanwhile.
+CubicBezier curve_between(const Neuron& from, const Vec3& from_heading, const Neuron& to, const Vec3& to_heading);
 
 }  // namespace survplan
