@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
@@ -336,7 +337,7 @@ template <bool Brake, std::size_t L>
     c = vertical ? std::min(c, vv2 / (tz * tz)) : kz != 0.0 ? std::min(c, av / std::abs(kz)) : c;
     const double width = interval_width(c, p, q, r, zpj, zqj);  // (bitwise logic below: no branches to vectorise)
     speed[j] = sp, cap[j] = c, hp[j] = p, hq[j] = q, hr[j] = r, zp[j] = zpj, zq[j] = zqj;
-    special[j] = (sp <= kTinySpeed) | !(b2 > 1e-20) ? 1.0 : vertical & (width < 0.0) ? 2.0 : 0.0;
+    special[j] = (sp <= kTinySpeed) | !(b2 > 1e-20) ? 1.0 : ((vertical & (width < 0.0)) ? 2.0 : 0.0);
   }
 }
 // coupled_cap's closed form and its step back by a few ulps, operation for operation, on packed samples (in: count
@@ -753,21 +754,88 @@ double VelocityProfiler::run(std::size_t m, SegmentAt&& segment_at, BoundarySpee
   return planar ? passes<true>(m) : passes<false>(m);
 }
 
+namespace {
+
+// A pass's chain x_j = step(j, x_j-1), x_-1 = first, written to *out(j) for steps j = 0..count-1, in K chunks whose
+// chains run interleaved, so that their square roots hide each other's latency. Each chunk but the first starts
+// from a guess, guess(j0) (the value before the pass); once the chunk before it is final, a chunk whose guess was
+// wrong is redone from the true value until a step gives the bits it gave before, from where on nothing changes.
+// Inside a braking or accelerating stretch that crosses a chunk's start, the redo is the rest of the stretch; the
+// result is the sequential chain's, bit for bit.
+template <std::size_t K, class Out, class Step, class Guess>
+[[gnu::always_inline]] inline void speculative_chain(std::size_t count, double first, Out&& out, Step&& step,
+                                                     Guess&& guess) {
+  const auto same_bits = [](double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); };
+  const std::size_t len = count / K;
+  std::array<double, K> x{}, start{};
+  x[0] = first;
+  for (std::size_t k = 1; k < K; ++k) x[k] = guess(k * len);
+  start = x;
+  for (std::size_t t = 0; t < len; ++t) {
+    for (std::size_t k = 0; k < K; ++k) {
+      const std::size_t j = k * len + t;
+      x[k] = step(j, x[k]);
+      *out(j) = x[k];
+    }
+  }
+  for (std::size_t j = K * len; j < count; ++j) *out(j) = x[K - 1] = step(j, x[K - 1]);
+  for (std::size_t k = 1; k < K; ++k) {
+    const std::size_t j0 = k * len, end = k + 1 == K ? count : j0 + len;
+    double value = *out(j0 - 1);
+    if (same_bits(value, start[k])) continue;
+    for (std::size_t j = j0; j < end; ++j) {
+      value = step(j, value);
+      if (same_bits(value, *out(j))) break;
+      *out(j) = value;
+    }
+  }
+}
+
+// Chains this long or longer run in four chunks, from half of it in two (bench/bench_tte.cpp, BM_TourTTE and
+// BM_WindowTTE).
+constexpr std::size_t kChainChunk = 16;
+
+template <bool Speculate, class Out, class Step, class Guess>
+[[gnu::always_inline]] inline void chain(std::size_t count, double first, Out&& out, Step&& step, Guess&& guess) {
+  if (!Speculate) {
+    for (std::size_t j = 0; j < count; ++j) *out(j) = first = step(j, first);
+  } else if (count >= 32 * kChainChunk) {
+    speculative_chain<8>(count, first, out, step, guess);
+  } else if (count >= 4 * kChainChunk) {
+    speculative_chain<4>(count, first, out, step, guess);
+  } else if (count >= 2 * kChainChunk) {
+    speculative_chain<2>(count, first, out, step, guess);
+  } else {
+    for (std::size_t j = 0; j < count; ++j) *out(j) = first = step(j, first);
+  }
+}
+
+}  // namespace
+
 // Backward pass: the largest w_i from which the vehicle brakes to w_i+1 with the limits met at both samples.
 // Forward pass: the largest w_i+1 reachable by accelerating from w_i with the limits met at both samples.
 // Both are chains of square roots; where the input of a step is the value it was before the pass (the cap, or the
 // backward result), the step's candidate was computed beforehand in a loop without that chain, so the chain is
-// paid only inside braking and accelerating stretches. The result is the same either way.
+// paid only inside braking and accelerating stretches, where the chains of several chunks of the path run
+// interleaved (speculative_chain). A joint (the zero-length step between two curves' copies of a sample) passes
+// the smaller speed on. The result is the same either way. The backward pass reads w_ and writes wb_; the forward
+// pass reads wb_ and writes w_.
 template <bool Planar>
 double VelocityProfiler::passes(std::size_t m) {
+  const std::size_t n = first_[m];
+  if (wb_.size() < n) wb_.resize(n), joint_.resize(n);
   double* w = w_.data();
-  double* ahead = ahead_.data();
+  double* wb = wb_.data();
+  std::uint8_t* joint = joint_.data();
+  const double* ahead = ahead_.data();
   const double *cap = cap_.data(), *hp = hp_.data(), *hr = hr_.data(), *zp = zp_.data(), *zq = zq_.data();
   const double* hq = Planar ? nullptr : hq_.data();
   const double *ds = ds_.data(), *cc = c_.data();
   const double *fkq = fkq_.data(), *fkinv = fkinv_.data(), *fzinv = fzinv_.data();
   const double *bkq = bkq_.data(), *bkinv = bkinv_.data(), *bzinv = bzinv_.data();
   const double ah2 = limits_.a_horiz * limits_.a_horiz;
+  std::fill_n(joint, n, std::uint8_t{0});
+  for (std::size_t s = 1; s < m; ++s) joint[first_[s] - 1] = 1;
   // Largest w_i that brakes to wn over interval i; largest w_i+1 reached from wi over interval i.
   auto brake = [&](std::size_t i, double wn) {
     const double c = cc[i];
@@ -787,42 +855,44 @@ double VelocityProfiler::passes(std::size_t m) {
                                 fkq[i], fkinv[i], fzinv[i]);
     }
   };
-  const std::size_t n = first_[m];
   PathJob job = path_job();
   job.lo = 0, job.hi = n - 1;
   const SimdEngine& simd = simd_engine();
+  // Backward, step j on sample i = n - 2 - j from wn = w at i + 1.
   simd.path(Planar ? PathLoop::kBrakeAhead : PathLoop::kBrakeAhead3d, job);
-  for (std::size_t s = m; s-- > 0;) {
-    const std::size_t base = first_[s];
-    for (std::size_t i = base + intervals_[s]; i-- > base;) {
-      const double wn = w[i + 1];
-      const double candidate = wn == cap[i + 1] ? ahead[i] : brake(i, wn);
-      w[i] = std::max(0.0, std::min(w[i], candidate));
-    }
-    if (s > 0) w[base - 1] = std::min(w[base - 1], w[base]);  // one speed on both sides of a joint
-  }
+  wb[n - 1] = w[n - 1];
+  chain<Planar>(
+      n - 1, w[n - 1], [&](std::size_t j) { return wb + (n - 2 - j); },
+      [&](std::size_t j, double wn) {
+        const std::size_t i = n - 2 - j;
+        if (joint[i]) return std::min(w[i], wn);  // one speed on both sides of a joint
+        const double candidate = wn == cap[i + 1] ? ahead[i] : brake(i, wn);
+        return std::max(0.0, std::min(w[i], candidate));
+      },
+      [&](std::size_t j) { return w[n - 1 - j]; });
+  // Forward, step j on sample i + 1 = j + 1 from wi = w at i; wi == wb[i] is the sample the pass has not lowered,
+  // whose step was computed ahead.
+  job.w = wb;
   simd.path(Planar ? PathLoop::kAccelerateAhead : PathLoop::kAccelerateAhead3d, job);
-  for (std::size_t s = 0; s < m; ++s) {
-    const std::size_t base = first_[s];
-    bool untouched = true;  // w[i] still holds the value `ahead` was computed from
-    if (s > 0 && w[base - 1] < w[base]) w[base] = w[base - 1], untouched = false;
-    double wi = w[base];
-    for (std::size_t i = base; i < base + intervals_[s]; ++i) {
-      const double candidate = untouched ? ahead[i] : accelerate(i, wi);
-      const double next = std::max(0.0, std::min(w[i + 1], candidate));
-      untouched = next == w[i + 1];
-      wi = w[i + 1] = next;
-    }
-  }
+  w[0] = wb[0];
+  chain<Planar>(
+      n - 1, wb[0], [&](std::size_t i) { return w + i + 1; },
+      [&](std::size_t i, double wi) {
+        if (joint[i]) return wi < wb[i + 1] ? wi : wb[i + 1];
+        const double candidate = wi == wb[i] ? ahead[i] : accelerate(i, wi);
+        return std::max(0.0, std::min(wb[i + 1], candidate));
+      },
+      [&](std::size_t i) { return wb[i]; });
   // Time, off the passes' dependency chain: each interval's in a vector loop, then their sum in path order. A
   // joint's zero-length step contributes nothing.
+  job.w = w;
   job.lo = 0, job.hi = n;
   simd.path(PathLoop::kRoots, job);
   double time = 0.0;
   for (std::size_t s = 0; s < m; ++s) {
     job.lo = first_[s], job.hi = first_[s] + intervals_[s];
     simd.path(PathLoop::kIntervalTimes, job);
-    for (std::size_t i = job.lo; i < job.hi; ++i) time += ahead[i];
+    for (std::size_t i = job.lo; i < job.hi; ++i) time += ahead_[i];
   }
   return time;
 }

@@ -2,6 +2,7 @@
 // The travel time estimate (TTE, paper Sec. II-A) as a time-optimal parameterisation of a path under the four
 // limits. docs/tte.md derives the model: the passes run on the squared speed w along arc length, and every limit,
 // the horizontal tangent/radial split of eqs. 8-9 and the vertical ones, becomes a bound on w or on dw/ds.
+#include <cstdint>
 #include <limits>
 #include <span>
 #include <vector>
@@ -102,6 +103,8 @@ private:
   std::vector<double> bkq_, bkinv_, bzinv_;  // the limits at sample i, for braking to sample i+1
   std::vector<Vec3> tangent_;               // dX/du at the segment ends, for the G1 test at joints
   std::vector<double> w_;                   // the profile: squared speed per sample
+  std::vector<double> wb_;                  // the backward pass's result
+  std::vector<std::uint8_t> joint_;         // per sample: 1 where the step to the next is a joint of two curves
   std::vector<double> ahead_;               // per interval: a pass's step computed ahead of its chain; its time
   std::vector<double> root_;                // per sample: sqrt(w), the speed
   std::vector<double> special_;             // per sample: 1 where sample_limits' branches decide its limits, 2
