@@ -148,9 +148,11 @@ TEST(SomBezier, HardCornersGiveVerifiedTours) {
 TEST(SomBezier, TimeLimitStopsEarlyWithAFeasibleTour) {
   const Problem p = paper("paper22-2d.txt", 2.5);
   SolverOptions o;
-  o.time_limit_s = 0.02;
+  o.time_limit_s = 0.02;  // a fifth of a whole run here
   const auto r = make_solver("som-bezier")->solve(p, o);
-  EXPECT_LT(r.stats.epochs, 20);
+  const auto whole = make_solver("som-bezier")->solve(p, SolverOptions{});
+  EXPECT_TRUE(r.stats.timed_out);
+  EXPECT_LT(r.stats.epochs, whole.stats.epochs);
   expect_verified(p, r);
 }
 

@@ -20,8 +20,8 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 
 struct Settings {
-  int epochs, ring_factor, samples, local_samples, local_refinement, local_passes, local_window, local_max_steps,
-      local_lanes;
+  int epochs, ring_factor, samples, refinement, local_samples, local_refinement, local_passes, local_window,
+      local_max_steps, local_lanes;
   double mu, alpha, gain_per_location, gain_offset, ring_radius, target_ratio, angle_step, tangent_min,
       tangent_max, length_step, convergence, local_growth, local_sigma;
   bool final_polish, keep_best, split_insertion, closest_waypoints, fixed_steps, chord_tangents;
@@ -34,6 +34,7 @@ Settings read_settings(const Parameters& p, const VehicleLimits& limits) {
   s.epochs = whole("epochs");
   s.ring_factor = whole("ring_factor");
   s.samples = whole("samples");
+  s.refinement = whole("refinement");
   s.local_samples = whole("local_samples");
   s.local_refinement = whole("local_refinement");
   s.local_passes = whole("local_passes");
@@ -347,7 +348,7 @@ public:
         balance_(balance),
         evaluations_(evaluations),
         optimiser_(settings, problem.limits, planar_, evaluations),
-        tour_profiler_(problem.limits, {settings.samples}) {
+        tour_profiler_(problem.limits, {settings.samples, settings.refinement}) {
     for (const auto row : depot_rows) rings_.push_back(Ring{{}, row, 0.0});
   }
 
@@ -669,6 +670,9 @@ std::vector<ParameterSpec> SomBezier::parameters() const {
       P::real("ring_radius", 0.25, 0.0, 100.0, "initial ring radius as a share of the mean depot-to-location distance", true),
       P::real("target_ratio", 0.9, 0.0, 1.0, "s_p lies at target_ratio * delta from the location, towards the winner", true),
       P::integer("samples", 200, 2, 100000, "profile samples per curve when the learner compares whole tours"),
+      P::integer("refinement", 4, 1, 4096,
+                 "most refinement of near-cusp curves when the learner compares whole tours (pessimistic; the "
+                 "returned tour is timed in full)"),
       P::integer("local_samples", 25, 2, 100000, "profile samples per curve inside the local optimisation (docs/som-bezier.md)"),
       P::integer("local_refinement", 4, 1, 4096, "most refinement of near-cusp curves inside the local optimisation (pessimistic)"),
       P::integer("local_passes", 3, 0, 10000, "local optimisation passes over the ring after each epoch (step 4)"),
