@@ -772,6 +772,7 @@ template <std::size_t K, class Out, class Step, class Guess>
   for (std::size_t k = 1; k < K; ++k) x[k] = guess(k * len);
   start = x;
   for (std::size_t t = 0; t < len; ++t) {
+#pragma GCC unroll 8  // each chain's value stays in a register
     for (std::size_t k = 0; k < K; ++k) {
       const std::size_t j = k * len + t;
       x[k] = step(j, x[k]);

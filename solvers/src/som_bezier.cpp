@@ -336,6 +336,13 @@ struct Ring {
 // The learning of one ring (the paper) or of one ring per vehicle (docs/team.md): every location is presented to
 // the ring whose chain is closest, less a balance that favours the rings with the shorter tours; a depot row only
 // to the rings that start there.
+// How finely the learner times its rings: one ring's TTE only picks the best epoch, and a near-cusp ring refined
+// less is only timed more pessimistically; several rings' TTEs steer the winner selection (the balance), so they
+// are timed at the profile's full refinement.
+int tour_refinement(const Settings& s, std::size_t rings) {
+  return rings > 1 ? ProfileOptions{}.max_refinement : s.refinement;
+}
+
 class Learner {
 public:
   Learner(const Problem& problem, const std::vector<std::size_t>& depot_rows, TeamObjective objective,
@@ -348,7 +355,7 @@ public:
         balance_(balance),
         evaluations_(evaluations),
         optimiser_(settings, problem.limits, planar_, evaluations),
-        tour_profiler_(problem.limits, {settings.samples, settings.refinement}) {
+        tour_profiler_(problem.limits, {settings.samples, tour_refinement(settings, depot_rows.size())}) {
     for (const auto row : depot_rows) rings_.push_back(Ring{{}, row, 0.0});
   }
 
@@ -671,8 +678,8 @@ std::vector<ParameterSpec> SomBezier::parameters() const {
       P::real("target_ratio", 0.9, 0.0, 1.0, "s_p lies at target_ratio * delta from the location, towards the winner", true),
       P::integer("samples", 200, 2, 100000, "profile samples per curve when the learner compares whole tours"),
       P::integer("refinement", 4, 1, 4096,
-                 "most refinement of near-cusp curves when the learner compares whole tours (pessimistic; the "
-                 "returned tour is timed in full)"),
+                 "most refinement of near-cusp curves when the learner compares one ring's tours (pessimistic; "
+                 "the returned tour and a team's rings are timed in full)"),
       P::integer("local_samples", 25, 2, 100000, "profile samples per curve inside the local optimisation (docs/som-bezier.md)"),
       P::integer("local_refinement", 4, 1, 4096, "most refinement of near-cusp curves inside the local optimisation (pessimistic)"),
       P::integer("local_passes", 3, 0, 10000, "local optimisation passes over the ring after each epoch (step 4)"),
