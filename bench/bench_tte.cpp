@@ -62,8 +62,8 @@ BENCHMARK(BM_OneCurveTTE);
 // The window local optimisation re-evaluates: three consecutive curves, free boundary speeds.
 // The window SOM-Bezier's local optimisation re-evaluates: two consecutive curves, free boundary speeds, one of
 // them changed before each evaluation (a tangent-length step) so that nothing is reused from the last call.
-void BM_WindowTTE(benchmark::State& state) {
-  const auto curves = paper_tour("paper22-2d.txt");
+void window_tte(benchmark::State& state, const char* file) {
+  const auto curves = paper_tour(file);
   const int samples = static_cast<int>(state.range(0));
   VelocityProfiler profiler(VehicleLimits{}, {samples});
   std::vector<CubicBezier> window(curves.begin() + 6, curves.begin() + 8);
@@ -78,13 +78,16 @@ void BM_WindowTTE(benchmark::State& state) {
   }
   set_counters(state, 2, samples);
 }
+void BM_WindowTTE(benchmark::State& state) { window_tte(state, "paper22-2d.txt"); }
 BENCHMARK(BM_WindowTTE)->Arg(200)->Arg(25);
+void BM_WindowTTE3d(benchmark::State& state) { window_tte(state, "paper22-3d.txt"); }  // the same window climbing
+BENCHMARK(BM_WindowTTE3d)->Arg(25);
 
 // The batched engine (VelocityProfiler::travel_times): 8 (or 4) windows of two curves per call, each a different tangent
 // step of the same window (as SOM-Bezier's local optimisation scores its candidates), free boundary speeds; and 8
 // copies of the whole 22-curve tour a nanometre apart, at rest at both ends. "per_sample" counts every window's.
-void BM_BatchWindowTTE(benchmark::State& state) {
-  const auto curves = paper_tour("paper22-2d.txt");
+void batch_window_tte(benchmark::State& state, const char* file) {
+  const auto curves = paper_tour(file);
   const int samples = static_cast<int>(state.range(0));
   const int kWindows = static_cast<int>(state.range(1));
   VelocityProfiler profiler(VehicleLimits{}, {samples});
@@ -103,7 +106,10 @@ void BM_BatchWindowTTE(benchmark::State& state) {
   set_counters(state, 2 * kWindows, samples);
   state.SetLabel(VelocityProfiler::lane_instruction_set());
 }
+void BM_BatchWindowTTE(benchmark::State& state) { batch_window_tte(state, "paper22-2d.txt"); }
 BENCHMARK(BM_BatchWindowTTE)->Args({200, 8})->Args({25, 8})->Args({25, 4});
+void BM_BatchWindowTTE3d(benchmark::State& state) { batch_window_tte(state, "paper22-3d.txt"); }
+BENCHMARK(BM_BatchWindowTTE3d)->Args({25, 8})->Args({25, 4});
 
 void BM_BatchTourTTE(benchmark::State& state, const char* file) {
   const auto tour = paper_tour(file);

@@ -69,7 +69,8 @@ TEST(SomBezier, BatchedLocalOptimisationIsTheSameSearch) {
   const std::vector<std::map<std::string, std::string>> variants = {
       {}, {{"local_growth", "2"}}, {{"local_steps", "relative"}, {"local_window", "2"}}};
   for (const auto& variant : variants) {
-    for (const auto& [file, delta] : {std::pair{"paper22-2d.txt", 2.5}, std::pair{"random50-2d.txt", 5.0}}) {
+    for (const auto& [file, delta] : {std::pair{"paper22-2d.txt", 2.5}, std::pair{"random50-2d.txt", 5.0},
+                                      std::pair{"paper22-3d.txt", 2.5}}) {
       const Problem p = paper(file, delta);
       auto one = variant, eight = variant;
       one["local_lanes"] = "1", eight["local_lanes"] = "8";

@@ -308,6 +308,39 @@ template <bool Brake, std::size_t L>
 // and a coupled horizontal/vertical bound, if any, not below the cap. A sample at rest or flying vertically gets
 // special = 1 (sample_limits itself redoes it), one whose coupled bound lies below the cap special = 2
 // (path_coupled_caps).
+// One sample of any path from the hodograph's Bernstein weights (a0..a2) and its derivative's (t): sample_limits'
+// arithmetic, operation for operation, for the common sample; `special` is 1 where sample_limits' branches decide
+// (at rest, vertical flight), 2 where the coupled horizontal/vertical bound lies below the cap (bitwise logic: no
+// branches, so that the loops vectorise).
+struct SpatialSample {
+  double speed, cap, hp, hq, hr, zp, zq, special;
+};
+[[gnu::always_inline]] inline SpatialSample spatial_sample(double t, double a0, double a1, double a2, double d0x,
+                                                           double d0y, double d0z, double d1x, double d1y,
+                                                           double d1z, double d2x, double d2y, double d2z,
+                                                           double e0x, double e0y, double e0z, double e1x,
+                                                           double e1y, double e1z, double vh2, double ah, double vv2,
+                                                           double av) {
+  const double u = 1.0 - t;
+  const double x = a0 * d0x + a1 * d1x + a2 * d2x, y = a0 * d0y + a1 * d1y + a2 * d2y,
+               z = a0 * d0z + a1 * d1z + a2 * d2z;
+  const double px = u * e0x + t * e1x, py = u * e0y + t * e1y, pz = u * e0z + t * e1z;
+  const double sp = std::sqrt(x * x + y * y + z * z);
+  const double tx = x / sp, ty = y / sp, tz = z / sp;
+  const double along = px * tx + py * ty + pz * tz, sp2 = sp * sp;
+  const double kx = (px - along * tx) / sp2, ky = (py - along * ty) / sp2, kz = (pz - along * tz) / sp2;
+  const double b2 = tx * tx + ty * ty;
+  const double cross = kx * ty - ky * tx;
+  const double p = (kx * tx + ky * ty) / b2, q = ah * ah / b2, r = cross * cross / (b2 * b2);
+  double c = std::min(kUnbounded, vh2 / b2);
+  c = cross != 0.0 ? std::min(c, ah * std::sqrt(b2) / std::abs(cross)) : c;
+  const bool vertical = tz * tz > 1e-20;
+  const double zpj = vertical ? kz / tz : 0.0, zqj = vertical ? av / std::abs(tz) : kInf;
+  c = vertical ? std::min(c, vv2 / (tz * tz)) : kz != 0.0 ? std::min(c, av / std::abs(kz)) : c;
+  const double width = interval_width(c, p, q, r, zpj, zqj);
+  const double special = ((sp <= kTinySpeed) | !(b2 > 1e-20)) ? 1.0 : ((vertical & (width < 0.0)) ? 2.0 : 0.0);
+  return {sp, c, p, q, r, zpj, zqj, special};
+}
 [[gnu::always_inline]] inline void path_samples_3d(std::size_t count, const PathJob& h, const double* __restrict tau,
                                                    const double* __restrict a0, const double* __restrict a1,
                                                    const double* __restrict a2, double* __restrict speed,
@@ -319,25 +352,10 @@ template <bool Brake, std::size_t L>
                d2y = h.d2y, d2z = h.d2z, e0x = h.e0x, e0y = h.e0y, e0z = h.e0z, e1x = h.e1x, e1y = h.e1y,
                e1z = h.e1z, vh2 = h.vh2, ah = h.ah, vv2 = h.vv2, av = h.av;
   for (std::size_t j = 0; j < count; ++j) {
-    const double t = tau[j], u = 1.0 - t;
-    const double x = a0[j] * d0x + a1[j] * d1x + a2[j] * d2x, y = a0[j] * d0y + a1[j] * d1y + a2[j] * d2y,
-                 z = a0[j] * d0z + a1[j] * d1z + a2[j] * d2z;
-    const double px = u * e0x + t * e1x, py = u * e0y + t * e1y, pz = u * e0z + t * e1z;
-    const double sp = std::sqrt(x * x + y * y + z * z);
-    const double tx = x / sp, ty = y / sp, tz = z / sp;
-    const double along = px * tx + py * ty + pz * tz, sp2 = sp * sp;
-    const double kx = (px - along * tx) / sp2, ky = (py - along * ty) / sp2, kz = (pz - along * tz) / sp2;
-    const double b2 = tx * tx + ty * ty;
-    const double cross = kx * ty - ky * tx;
-    const double p = (kx * tx + ky * ty) / b2, q = ah * ah / b2, r = cross * cross / (b2 * b2);
-    double c = std::min(kUnbounded, vh2 / b2);
-    c = cross != 0.0 ? std::min(c, ah * std::sqrt(b2) / std::abs(cross)) : c;
-    const bool vertical = tz * tz > 1e-20;
-    const double zpj = vertical ? kz / tz : 0.0, zqj = vertical ? av / std::abs(tz) : kInf;
-    c = vertical ? std::min(c, vv2 / (tz * tz)) : kz != 0.0 ? std::min(c, av / std::abs(kz)) : c;
-    const double width = interval_width(c, p, q, r, zpj, zqj);  // (bitwise logic below: no branches to vectorise)
-    speed[j] = sp, cap[j] = c, hp[j] = p, hq[j] = q, hr[j] = r, zp[j] = zpj, zq[j] = zqj;
-    special[j] = (sp <= kTinySpeed) | !(b2 > 1e-20) ? 1.0 : ((vertical & (width < 0.0)) ? 2.0 : 0.0);
+    const SpatialSample v = spatial_sample(tau[j], a0[j], a1[j], a2[j], d0x, d0y, d0z, d1x, d1y, d1z, d2x, d2y, d2z,
+                                           e0x, e0y, e0z, e1x, e1y, e1z, vh2, ah, vv2, av);
+    speed[j] = v.speed, cap[j] = v.cap, hp[j] = v.hp, hq[j] = v.hq, hr[j] = v.hr, zp[j] = v.zp, zq[j] = v.zq;
+    special[j] = v.special;
   }
 }
 // coupled_cap's closed form and its step back by a few ulps, operation for operation, on packed samples (in: count
@@ -354,38 +372,47 @@ constexpr std::array<double, kShrinkSteps> kShrink = [] {
   for (double& x : a) x = shrink, shrink *= 10.0;
   return a;
 }();
+struct CoupledBound {
+  double bound, bisect;  // bisect: 1 where the bound still needs the bisection
+};
+[[gnu::always_inline]] inline CoupledBound coupled_bound(double cap, double hp, double hq, double hr, double zp,
+                                                         double zq) {
+  const double k = hp - zp;
+  const double a = hr + k * k;
+  double best = cap;
+  for (int side = 0; side < 2; ++side) {
+    const double sign = side == 0 ? 1.0 : -1.0;
+    const double bq = -2.0 * sign * k * zq, c = zq * zq - hq;
+    const double disc = bq * bq - 4.0 * a * c;
+    const double root = std::sqrt(disc);
+    const bool real = (a > 0.0) & !(disc < 0.0);
+    const double r1 = (-bq - root) / (2.0 * a), r2 = (-bq + root) / (2.0 * a);
+    const bool take_r1 = real & (r1 > 0.0) & (r1 < best) & (sign * r1 * k - zq >= -1e-12 * (std::abs(r1 * k) + zq));
+    best = take_r1 ? r1 : best;
+    const bool take_r2 = real & (r2 > 0.0) & (r2 < best) & (sign * r2 * k - zq >= -1e-12 * (std::abs(r2 * k) + zq));
+    best = take_r2 ? r2 : best;
+  }
+  bool stepping = true;
+  for (int t = 0; t < kShrinkSteps; ++t) {
+    stepping = stepping & (interval_width(best, hp, hq, hr, zp, zq) < 0.0);
+    best = stepping ? best * (1.0 - kShrink[t]) : best;
+  }
+  return {best, interval_width(best, hp, hq, hr, zp, zq) < 0.0 ? 1.0 : 0.0};
+}
 [[gnu::always_inline]] inline void path_coupled_caps(std::size_t count, const double* __restrict in,
                                                      double* __restrict out) {
   for (std::size_t q = 0; q < count; ++q) {
-    const double cap = in[q], hp = in[count + q], hq = in[2 * count + q], hr = in[3 * count + q],
-                 zp = in[4 * count + q], zq = in[5 * count + q];
-    const double k = hp - zp;
-    const double a = hr + k * k;
-    double best = cap;
-    for (int side = 0; side < 2; ++side) {
-      const double sign = side == 0 ? 1.0 : -1.0;
-      const double bq = -2.0 * sign * k * zq, c = zq * zq - hq;
-      const double disc = bq * bq - 4.0 * a * c;
-      const double root = std::sqrt(disc);
-      const bool real = (a > 0.0) & !(disc < 0.0);
-      const double r1 = (-bq - root) / (2.0 * a), r2 = (-bq + root) / (2.0 * a);
-      best = real & (r1 > 0.0) & (r1 < best) & (sign * r1 * k - zq >= -1e-12 * (std::abs(r1 * k) + zq)) ? r1 : best;
-      best = real & (r2 > 0.0) & (r2 < best) & (sign * r2 * k - zq >= -1e-12 * (std::abs(r2 * k) + zq)) ? r2 : best;
-    }
-    bool stepping = true;
-    for (int t = 0; t < kShrinkSteps; ++t) {
-      stepping = stepping & (interval_width(best, hp, hq, hr, zp, zq) < 0.0);
-      best = stepping ? best * (1.0 - kShrink[t]) : best;
-    }
-    out[q] = best;
-    out[count + q] = interval_width(best, hp, hq, hr, zp, zq) < 0.0 ? 1.0 : 0.0;
+    const CoupledBound b = coupled_bound(in[q], in[count + q], in[2 * count + q], in[3 * count + q],
+                                         in[4 * count + q], in[5 * count + q]);
+    out[q] = b.bound, out[count + q] = b.bisect;
   }
 }
 
 // set_intervals' coefficients of any path, for intervals lo..hi: the largest w_next with (w_next - w) / (2 ds)
 // within the horizontal limit at the other sample is (w c k + sqrt(K hq - hr c^2 w^2)) / K with K = hr + k^2,
 // k = c +- hp (docs/tte.md, "Both ends"), never binding for k <= 0 or an unbounded hq; the vertical one likewise.
-[[gnu::always_inline]] inline void path_intervals_3d(std::size_t lo, std::size_t hi, double half_du,
+template <std::size_t L>
+[[gnu::always_inline]] inline void lane_intervals_3d(std::size_t lo, std::size_t hi, double half_du,
                                                      const double* __restrict speed, const double* __restrict hp,
                                                      const double* __restrict hq, const double* __restrict hr,
                                                      const double* __restrict zp, const double* __restrict zq,
@@ -394,20 +421,20 @@ constexpr std::array<double, kShrinkSteps> kShrink = [] {
                                                      double* __restrict fzinv, double* __restrict bkq,
                                                      double* __restrict bkinv, double* __restrict bzinv) {
   for (std::size_t i = lo; i < hi; ++i) {
-    const double d = std::max(half_du * (speed[i] + speed[i + 1]), 1e-300);
+    const double d = std::max(half_du * (speed[i] + speed[i + L]), 1e-300);
     const double c = 0.5 / d;
     ds[i] = d, cc[i] = c;
-    const double kf = c + hp[i + 1], kb = c - hp[i];
-    const bool free_f = (kf <= 0.0) | (hq[i + 1] == kInf), free_b = (kb <= 0.0) | (hq[i] == kInf);
-    const double big_f = hr[i + 1] + kf * kf, big_b = hr[i] + kb * kb;
-    fkq[i] = free_f ? kInf : big_f * hq[i + 1], fkinv[i] = free_f ? 1.0 : 1.0 / big_f;
+    const double kf = c + hp[i + L], kb = c - hp[i];
+    const bool free_f = (kf <= 0.0) | (hq[i + L] == kInf), free_b = (kb <= 0.0) | (hq[i] == kInf);
+    const double big_f = hr[i + L] + kf * kf, big_b = hr[i] + kb * kb;
+    fkq[i] = free_f ? kInf : big_f * hq[i + L], fkinv[i] = free_f ? 1.0 : 1.0 / big_f;
     bkq[i] = free_b ? kInf : big_b * hq[i], bkinv[i] = free_b ? 1.0 : 1.0 / big_b;
-    fzinv[i] = (zq[i + 1] == kInf) | (c + zp[i + 1] <= 0.0) ? kInf : 1.0 / (c + zp[i + 1]);
-    bzinv[i] = (zq[i] == kInf) | (c - zp[i] <= 0.0) ? kInf : 1.0 / (c - zp[i]);
+    fzinv[i] = ((zq[i + L] == kInf) | (c + zp[i + L] <= 0.0)) ? kInf : 1.0 / (c + zp[i + L]);
+    bzinv[i] = ((zq[i] == kInf) | (c - zp[i] <= 0.0)) ? kInf : 1.0 / (c - zp[i]);
   }
 }
-template <bool Brake>
-[[gnu::always_inline]] inline void path_ahead_3d(std::size_t lo, std::size_t hi, const double* __restrict from,
+template <bool Brake, std::size_t L>
+[[gnu::always_inline]] inline void lane_ahead_3d(std::size_t lo, std::size_t hi, const double* __restrict from,
                                                  const double* __restrict cc, const double* __restrict ds,
                                                  const double* __restrict hp, const double* __restrict hq,
                                                  const double* __restrict hr, const double* __restrict zp,
@@ -415,10 +442,10 @@ template <bool Brake>
                                                  const double* __restrict kinv, const double* __restrict zinv,
                                                  double* __restrict ahead) {
   for (std::size_t i = lo; i < hi; ++i) {
-    ahead[i] = Brake ? spatial_brake(from[i + 1], cc[i], ds[i], hp[i], hp[i + 1], hq[i + 1], hr[i], hr[i + 1],
-                                     zp[i + 1], zq[i], zq[i + 1], kq[i], kinv[i], zinv[i])
-                     : spatial_accelerate(from[i], cc[i], ds[i], hp[i], hp[i + 1], hq[i], hr[i], hr[i + 1], zp[i],
-                                          zq[i], zq[i + 1], kq[i], kinv[i], zinv[i]);
+    ahead[i] = Brake ? spatial_brake(from[i + L], cc[i], ds[i], hp[i], hp[i + L], hq[i + L], hr[i], hr[i + L],
+                                     zp[i + L], zq[i], zq[i + L], kq[i], kinv[i], zinv[i])
+                     : spatial_accelerate(from[i], cc[i], ds[i], hp[i], hp[i + L], hq[i], hr[i], hr[i + L], zp[i],
+                                          zq[i], zq[i + L], kq[i], kinv[i], zinv[i]);
   }
 }
 
@@ -438,12 +465,12 @@ template <PathLoop Loop>
   } else if constexpr (Loop == PathLoop::kCoupledCaps) {
     path_coupled_caps(j.hi - j.lo, j.coupled_in, j.coupled_out);
   } else if constexpr (Loop == PathLoop::kIntervals3d) {
-    path_intervals_3d(j.lo, j.hi, j.half_du, j.speed, j.hp, j.hq, j.hr, j.zp, j.zq, j.ds, j.c, j.fkq, j.fkinv,
+    lane_intervals_3d<1>(j.lo, j.hi, j.half_du, j.speed, j.hp, j.hq, j.hr, j.zp, j.zq, j.ds, j.c, j.fkq, j.fkinv,
                       j.fzinv, j.bkq, j.bkinv, j.bzinv);
   } else if constexpr (Loop == PathLoop::kBrakeAhead3d) {
-    path_ahead_3d<true>(j.lo, j.hi, j.cap, j.c, j.ds, j.hp, j.hq, j.hr, j.zp, j.zq, j.bkq, j.bkinv, j.bzinv, j.ahead);
+    lane_ahead_3d<true, 1>(j.lo, j.hi, j.cap, j.c, j.ds, j.hp, j.hq, j.hr, j.zp, j.zq, j.bkq, j.bkinv, j.bzinv, j.ahead);
   } else if constexpr (Loop == PathLoop::kAccelerateAhead3d) {
-    path_ahead_3d<false>(j.lo, j.hi, j.w, j.c, j.ds, j.hp, j.hq, j.hr, j.zp, j.zq, j.fkq, j.fkinv, j.fzinv, j.ahead);
+    lane_ahead_3d<false, 1>(j.lo, j.hi, j.w, j.c, j.ds, j.hp, j.hq, j.hr, j.zp, j.zq, j.fkq, j.fkinv, j.fzinv, j.ahead);
   } else if constexpr (Loop == PathLoop::kRoots) {
     path_roots(j.lo, j.hi, j.w, j.root);
   } else {  // into ahead
@@ -461,8 +488,10 @@ template <PathLoop Loop>
 
 struct LaneJob;
 struct SimdEngine {
-  void (*lanes)(const LaneJob&);   // eight lanes
+  void (*lanes)(const LaneJob&);   // eight lanes of planar windows
   void (*lanes4)(const LaneJob&);  // four
+  void (*lanes3d)(const LaneJob&);   // eight of any windows
+  void (*lanes3d_4)(const LaneJob&);
   void (*path)(PathLoop, const PathJob&);
   const char* isa;
 };
@@ -916,9 +945,13 @@ struct LaneJob {
   const VehicleLimits* limits = nullptr;
   double *cap = nullptr, *hr = nullptr, *speed = nullptr, *ds = nullptr, *c = nullptr, *fkq = nullptr,
          *fkinv = nullptr, *bkq = nullptr, *bkinv = nullptr, *w = nullptr, *ahead = nullptr;
+  double *hp = nullptr, *hq = nullptr, *zp = nullptr, *zq = nullptr, *special = nullptr, *fzinv = nullptr,
+         *bzinv = nullptr;                 // any path's
+  double* scratch = nullptr;             // lane_samples_3d's
+  std::size_t* index = nullptr;
   double* times = nullptr;  // kLanes
 };
-constexpr std::size_t kLaneArrays = 11;
+constexpr std::size_t kLaneArrays = 18;
 
 // The lanes' vector loops, each a function of restrict pointers so that the compiler vectorises it (and
 // lane_intervals, lane_ahead and path_roots, above).
@@ -929,6 +962,19 @@ template <std::size_t L>
                                               const double* __restrict bkq, const double* __restrict bkinv, double ah2) {
   for (std::size_t l = 0; l < L; ++l) {
     const double candidate = planar_brake(w[L + l], cc[l], ds[l], hr[l], hr[L + l], bkq[l], bkinv[l], ah2);
+    w[l] = std::max(0.0, std::min(w[l], candidate));
+  }
+}
+template <std::size_t L>
+[[gnu::always_inline]] inline void lane_brake_3d(double* __restrict w, const double* __restrict cc,
+                                                 const double* __restrict ds, const double* __restrict hp,
+                                                 const double* __restrict hq, const double* __restrict hr,
+                                                 const double* __restrict zp, const double* __restrict zq,
+                                                 const double* __restrict bkq, const double* __restrict bkinv,
+                                                 const double* __restrict bzinv) {
+  for (std::size_t l = 0; l < L; ++l) {
+    const double candidate = spatial_brake(w[L + l], cc[l], ds[l], hp[l], hp[L + l], hq[L + l], hr[l], hr[L + l],
+                                           zp[L + l], zq[l], zq[L + l], bkq[l], bkinv[l], bzinv[l]);
     w[l] = std::max(0.0, std::min(w[l], candidate));
   }
 }
@@ -948,8 +994,96 @@ template <std::size_t L>
   }
   return changed == 0;
 }
-
 template <std::size_t L>
+[[gnu::always_inline]] inline bool lane_accelerate_3d(double* __restrict w, const double* __restrict cc,
+                                                      const double* __restrict ds, const double* __restrict hp,
+                                                      const double* __restrict hq, const double* __restrict hr,
+                                                      const double* __restrict zp, const double* __restrict zq,
+                                                      const double* __restrict fkq, const double* __restrict fkinv,
+                                                      const double* __restrict fzinv) {
+  std::int64_t changed = 0;
+  for (std::size_t l = 0; l < L; ++l) {
+    const double candidate = spatial_accelerate(w[l], cc[l], ds[l], hp[l], hp[L + l], hq[l], hr[l], hr[L + l],
+                                                zp[l], zq[l], zq[L + l], fkq[l], fkinv[l], fzinv[l]);
+    const double next = std::max(0.0, std::min(w[L + l], candidate));
+    changed |= next != w[L + l] ? 1 : 0;
+    w[L + l] = next;
+  }
+  return changed == 0;
+}
+
+// The samples of curve s in every lane, any path, as sample_bezier forms them: each lane's in the one-path vector
+// loop (over its samples; the lanes' loop over eight would stay scalar for a kernel this size), copied into the
+// lane layout; then the coupled bound of the climbing samples of all lanes packed together, and what is left to
+// sample_limits one sample at a time. `scratch` holds (4 + 8 L) (k + 1) doubles, `index` L (k + 1).
+template <std::size_t L>
+[[gnu::always_inline]] inline void lane_samples_3d(const LaneJob& job, std::size_t s) {
+  const VehicleLimits& lim = *job.limits;
+  const std::size_t first = job.first[s], k = job.intervals[s], count = k + 1;
+  double* const tau = job.scratch;
+  double *const a0 = tau + count, *const a1 = a0 + count, *const a2 = a1 + count, *const out = a2 + count;
+  if (k == job.k) {
+    std::copy_n(job.tau, count, tau), std::copy_n(job.w0, count, a0), std::copy_n(job.w1, count, a1);
+    std::copy_n(job.w2, count, a2);
+  } else {
+    for (std::size_t j = 0; j <= k; ++j) {
+      const double t = static_cast<double>(j) / static_cast<double>(k), u = 1.0 - t;
+      tau[j] = t, a0[j] = u * u, a1[j] = 2.0 * u * t, a2[j] = t * t;
+    }
+  }
+  PathJob h;
+  h.vh2 = lim.v_horiz * lim.v_horiz, h.ah = lim.a_horiz, h.vv2 = lim.v_vert * lim.v_vert, h.av = lim.a_vert;
+  double* const lane[8] = {job.speed, job.cap, job.hp, job.hq, job.hr, job.zp, job.zq, job.special};
+  std::size_t climbing = 0;
+  for (std::size_t l = 0; l < L; ++l) {
+    const Hodograph g = hodograph(job.curves[l][s]);
+    h.d0x = g.d0.x(), h.d0y = g.d0.y(), h.d0z = g.d0.z(), h.d1x = g.d1.x(), h.d1y = g.d1.y(), h.d1z = g.d1.z();
+    h.d2x = g.d2.x(), h.d2y = g.d2.y(), h.d2z = g.d2.z();
+    h.e0x = g.e0.x(), h.e0y = g.e0.y(), h.e0z = g.e0.z(), h.e1x = g.e1.x(), h.e1y = g.e1.y(), h.e1z = g.e1.z();
+    double* const o = out + 8 * count * l;
+    path_samples_3d(count, h, tau, a0, a1, a2, o, o + count, o + 2 * count, o + 3 * count, o + 4 * count,
+                    o + 5 * count, o + 6 * count, o + 7 * count);
+    for (std::size_t j = 0; j < count; ++j) {
+      if (o[7 * count + j] == 2.0) job.index[climbing++] = (first + j) * L + l;
+    }
+  }
+  for (std::size_t q = 0; q < 8; ++q) {  // into the lane layout: strided loads, whole rows stored
+    double* __restrict to = lane[q] + first * L;
+    const double* __restrict from = out + q * count;
+    for (std::size_t j = 0; j < count; ++j) {
+      for (std::size_t l = 0; l < L; ++l) to[j * L + l] = from[8 * count * l + j];
+    }
+  }
+  if (climbing > 0) {
+    double* const packed = out;  // 8 per climbing sample
+    for (std::size_t q = 0; q < climbing; ++q) {
+      const std::size_t i = job.index[q];
+      std::size_t at = q;
+      for (const double v : {job.cap[i], job.hp[i], job.hq[i], job.hr[i], job.zp[i], job.zq[i]}) {
+        packed[at] = v, at += climbing;
+      }
+    }
+    path_coupled_caps(climbing, packed, packed + 6 * climbing);
+    for (std::size_t q = 0; q < climbing; ++q) {
+      const std::size_t i = job.index[q];
+      if (packed[7 * climbing + q] != 0.0) job.special[i] = 1.0;  // the bisection: sample_limits below
+      else job.cap[i] = packed[6 * climbing + q];
+    }
+  }
+  for (std::size_t j = 0; j <= k; ++j) {
+    for (std::size_t l = 0; l < L; ++l) {
+      const std::size_t i = (first + j) * L + l;
+      if (job.special[i] != 1.0) continue;
+      const double t = tau[j], u = 1.0 - t;
+      const Hodograph g = hodograph(job.curves[l][s]);  // rare: at rest, vertical flight, the bisection
+      const SampleLimits v = sample_limits(a0[j] * g.d0 + a1[j] * g.d1 + a2[j] * g.d2, u * g.e0 + t * g.e1, lim);
+      job.speed[i] = v.speed, job.cap[i] = v.cap, job.hp[i] = v.hp, job.hq[i] = v.hq, job.hr[i] = v.hr;
+      job.zp[i] = v.zp, job.zq[i] = v.zq;
+    }
+  }
+}
+
+template <bool Planar, std::size_t L>
 [[gnu::always_inline]] inline void time_lanes(const LaneJob& job) {
   const std::size_t m = job.m, n = job.first[m];
   const VehicleLimits& lim = *job.limits;
@@ -965,33 +1099,49 @@ template <std::size_t L>
   double* __restrict bkinv = job.bkinv;
   double* __restrict w = job.w;
   double* __restrict ahead = job.ahead;
+  double* __restrict hp = job.hp;
+  double* __restrict hq = job.hq;
+  double* __restrict zp = job.zp;
+  double* __restrict zq = job.zq;
+  double* __restrict fzinv = job.fzinv;
+  double* __restrict bzinv = job.bzinv;
   for (std::size_t s = 0; s < m; ++s) {
-    double d0x[L], d0y[L], d1x[L], d1y[L], d2x[L], d2y[L], e0x[L], e0y[L], e1x[L], e1y[L];
-    for (std::size_t l = 0; l < L; ++l) {
-      const Hodograph h = hodograph(job.curves[l][s]);
-      d0x[l] = h.d0.x(), d0y[l] = h.d0.y(), d1x[l] = h.d1.x(), d1y[l] = h.d1.y(), d2x[l] = h.d2.x(), d2y[l] = h.d2.y();
-      e0x[l] = h.e0.x(), e0y[l] = h.e0.y(), e1x[l] = h.e1.x(), e1y[l] = h.e1.y();
-    }
     const std::size_t first = job.first[s], k = job.intervals[s];
-    const double half_du = 0.5 / static_cast<double>(k), inv_k = 1.0 / static_cast<double>(k);
-    const bool uniform = k == job.k;
-    for (std::size_t j = 0; j <= k; ++j) {  // the Bernstein weights exactly as sample_bezier has them
-      const double t = uniform ? job.tau[j] : static_cast<double>(j) * inv_k, u = 1.0 - t;
-      const double a0 = uniform ? job.w0[j] : u * u, a1 = uniform ? job.w1[j] : 2.0 * u * t,
-                   a2 = uniform ? job.w2[j] : t * t;
-      const std::size_t at = (first + j) * L;
+    const double half_du = 0.5 / static_cast<double>(k);
+    if constexpr (Planar) {
+      double d0x[L], d0y[L], d1x[L], d1y[L], d2x[L], d2y[L], e0x[L], e0y[L], e1x[L], e1y[L];
       for (std::size_t l = 0; l < L; ++l) {
-        const PlanarSample v = planar_sample(t, a0, a1, a2, d0x[l], d0y[l], d1x[l], d1y[l], d2x[l], d2y[l], e0x[l],
-                                             e0y[l], e1x[l], e1y[l], vh2, ah);
-        speed[at + l] = v.speed, hr[at + l] = v.hr, cap[at + l] = v.cap;
+        const Hodograph h = hodograph(job.curves[l][s]);
+        d0x[l] = h.d0.x(), d0y[l] = h.d0.y(), d1x[l] = h.d1.x(), d1y[l] = h.d1.y(), d2x[l] = h.d2.x(), d2y[l] = h.d2.y();
+        e0x[l] = h.e0.x(), e0y[l] = h.e0.y(), e1x[l] = h.e1.x(), e1y[l] = h.e1.y();
       }
+      const double inv_k = 1.0 / static_cast<double>(k);
+      const bool uniform = k == job.k;
+      for (std::size_t j = 0; j <= k; ++j) {  // the Bernstein weights exactly as sample_bezier has them
+        const double t = uniform ? job.tau[j] : static_cast<double>(j) * inv_k, u = 1.0 - t;
+        const double a0 = uniform ? job.w0[j] : u * u, a1 = uniform ? job.w1[j] : 2.0 * u * t,
+                     a2 = uniform ? job.w2[j] : t * t;
+        const std::size_t at = (first + j) * L;
+        for (std::size_t l = 0; l < L; ++l) {
+          const PlanarSample v = planar_sample(t, a0, a1, a2, d0x[l], d0y[l], d1x[l], d1y[l], d2x[l], d2y[l], e0x[l],
+                                               e0y[l], e1x[l], e1y[l], vh2, ah);
+          speed[at + l] = v.speed, hr[at + l] = v.hr, cap[at + l] = v.cap;
+        }
+      }
+    } else {
+      lane_samples_3d<L>(job, s);
     }
     for (std::size_t l = 0; l < L; ++l) {
       guard_cusps(
           job.curves[l][s], job.dips[l][s], k, lim, [&](std::size_t j) { return speed[(first + j) * L + l]; },
           [&](std::size_t q) -> double& { return cap[(first + q) * L + l]; });
     }
-    lane_intervals<L>(first * L, (first + k) * L, half_du, ah2, speed, hr, ds, cc, fkq, fkinv, bkq, bkinv);
+    if constexpr (Planar) {
+      lane_intervals<L>(first * L, (first + k) * L, half_du, ah2, speed, hr, ds, cc, fkq, fkinv, bkq, bkinv);
+    } else {
+      lane_intervals_3d<L>(first * L, (first + k) * L, half_du, speed, hp, hq, hr, zp, zq, ds, cc, fkq, fkinv, fzinv,
+                           bkq, bkinv, bzinv);
+    }
   }
   for (std::size_t s = 0; s + 1 < m; ++s) {  // corners are passed at rest
     for (std::size_t l = 0; l < L; ++l) {
@@ -1006,10 +1156,14 @@ template <std::size_t L>
     w[l] = std::min(w[l], job.entry[l]);
     w[(n - 1) * L + l] = std::min(w[(n - 1) * L + l], job.exit[l]);
   }
-  // The passes as in passes<true>: each step's candidate from the value before the pass is computed ahead, off the
-  // chain, and the chain is paid only where some lane brakes or accelerates (the lanes of similar windows mostly
-  // do so together).
-  lane_ahead<true, L>(0, n * L - L, ah2, cap, cc, ds, hr, bkq, bkinv, ahead);
+  // The passes as in passes<Planar>: each step's candidate from the value before the pass is computed ahead, off
+  // the chain, and the chain is paid only where some lane brakes or accelerates (the lanes of similar windows
+  // mostly do so together).
+  if constexpr (Planar) {
+    lane_ahead<true, L>(0, n * L - L, ah2, cap, cc, ds, hr, bkq, bkinv, ahead);
+  } else {
+    lane_ahead_3d<true, L>(0, n * L - L, cap, cc, ds, hp, hq, hr, zp, zq, bkq, bkinv, bzinv, ahead);
+  }
   for (std::size_t s = m; s-- > 0;) {
     const std::size_t base = job.first[s];
     for (std::size_t i = base + job.intervals[s]; i-- > base;) {
@@ -1018,15 +1172,22 @@ template <std::size_t L>
       for (std::size_t l = 0; l < L; ++l) at_cap &= w[at + L + l] == cap[at + L + l];
       if (at_cap) {
         for (std::size_t l = 0; l < L; ++l) w[at + l] = std::max(0.0, std::min(w[at + l], ahead[at + l]));
-      } else {
+      } else if constexpr (Planar) {
         lane_brake<L>(w + at, cc + at, ds + at, hr + at, bkq + at, bkinv + at, ah2);
+      } else {
+        lane_brake_3d<L>(w + at, cc + at, ds + at, hp + at, hq + at, hr + at, zp + at, zq + at, bkq + at, bkinv + at,
+                         bzinv + at);
       }
     }
     if (s > 0) {
       for (std::size_t l = 0; l < L; ++l) w[(base - 1) * L + l] = std::min(w[(base - 1) * L + l], w[base * L + l]);
     }
   }
-  lane_ahead<false, L>(0, n * L - L, ah2, w, cc, ds, hr, fkq, fkinv, ahead);
+  if constexpr (Planar) {
+    lane_ahead<false, L>(0, n * L - L, ah2, w, cc, ds, hr, fkq, fkinv, ahead);
+  } else {
+    lane_ahead_3d<false, L>(0, n * L - L, w, cc, ds, hp, hq, hr, zp, zq, fkq, fkinv, fzinv, ahead);
+  }
   for (std::size_t s = 0; s < m; ++s) {
     const std::size_t base = job.first[s];
     bool untouched = true;  // every lane's w[i] still holds the value `ahead` was computed from
@@ -1046,8 +1207,11 @@ template <std::size_t L>
           same &= next == w[at + L + l];
           w[at + L + l] = next;
         }
-      } else {
+      } else if constexpr (Planar) {
         same = lane_accelerate<L>(w + at, cc + at, ds + at, hr + at, fkq + at, fkinv + at, ah2);
+      } else {
+        same = lane_accelerate_3d<L>(w + at, cc + at, ds + at, hp + at, hq + at, hr + at, zp + at, zq + at,
+                                     fkq + at, fkinv + at, fzinv + at);
       }
       untouched = same;
     }
@@ -1068,17 +1232,23 @@ template <std::size_t L>
 
 // Each instruction set with 8 lanes, with 4 for groups of up to four windows (half the work where 512-bit
 // operations run as two 256-bit halves, as on this project's machine), and the one-path loops.
-void time_lanes_baseline(const LaneJob& job) { time_lanes<kLanes>(job); }
-void time_lanes_baseline4(const LaneJob& job) { time_lanes<kLanes / 2>(job); }
+void time_lanes_baseline(const LaneJob& job) { time_lanes<true, kLanes>(job); }
+void time_lanes_baseline4(const LaneJob& job) { time_lanes<true, kLanes / 2>(job); }
+void time_lanes_3d_baseline(const LaneJob& job) { time_lanes<false, kLanes>(job); }
+void time_lanes_3d_baseline4(const LaneJob& job) { time_lanes<false, kLanes / 2>(job); }
 void path_loops_baseline(PathLoop loop, const PathJob& job) { path_loops<PathLoop::kSamples>(loop, job); }
 #if defined(__x86_64__)
-[[gnu::target("avx2")]] void time_lanes_avx2(const LaneJob& job) { time_lanes<kLanes>(job); }
-[[gnu::target("avx2")]] void time_lanes_avx2_4(const LaneJob& job) { time_lanes<kLanes / 2>(job); }
+[[gnu::target("avx2")]] void time_lanes_avx2(const LaneJob& job) { time_lanes<true, kLanes>(job); }
+[[gnu::target("avx2")]] void time_lanes_avx2_4(const LaneJob& job) { time_lanes<true, kLanes / 2>(job); }
+[[gnu::target("avx2")]] void time_lanes_3d_avx2(const LaneJob& job) { time_lanes<false, kLanes>(job); }
+[[gnu::target("avx2")]] void time_lanes_3d_avx2_4(const LaneJob& job) { time_lanes<false, kLanes / 2>(job); }
 [[gnu::target("avx2")]] void path_loops_avx2(PathLoop loop, const PathJob& job) {
   path_loops<PathLoop::kSamples>(loop, job);
 }
-[[gnu::target("avx512f")]] void time_lanes_avx512(const LaneJob& job) { time_lanes<kLanes>(job); }
-[[gnu::target("avx512f")]] void time_lanes_avx512_4(const LaneJob& job) { time_lanes<kLanes / 2>(job); }
+[[gnu::target("avx512f")]] void time_lanes_avx512(const LaneJob& job) { time_lanes<true, kLanes>(job); }
+[[gnu::target("avx512f")]] void time_lanes_avx512_4(const LaneJob& job) { time_lanes<true, kLanes / 2>(job); }
+[[gnu::target("avx512f")]] void time_lanes_3d_avx512(const LaneJob& job) { time_lanes<false, kLanes>(job); }
+[[gnu::target("avx512f")]] void time_lanes_3d_avx512_4(const LaneJob& job) { time_lanes<false, kLanes / 2>(job); }
 [[gnu::target("avx512f")]] void path_loops_avx512(PathLoop loop, const PathJob& job) {
   path_loops<PathLoop::kSamples>(loop, job);
 }
@@ -1091,13 +1261,16 @@ const SimdEngine& simd_engine() {
     const std::string want = forced ? forced : "";
 #if defined(__x86_64__)
     if ((want.empty() || want == "avx512") && __builtin_cpu_supports("avx512f")) {
-      return SimdEngine{time_lanes_avx512, time_lanes_avx512_4, path_loops_avx512, "avx512"};
+      return SimdEngine{time_lanes_avx512,    time_lanes_avx512_4, time_lanes_3d_avx512, time_lanes_3d_avx512_4,
+                        path_loops_avx512, "avx512"};
     }
     if ((want.empty() || want == "avx512" || want == "avx2") && __builtin_cpu_supports("avx2")) {
-      return SimdEngine{time_lanes_avx2, time_lanes_avx2_4, path_loops_avx2, "avx2"};
+      return SimdEngine{time_lanes_avx2,    time_lanes_avx2_4, time_lanes_3d_avx2, time_lanes_3d_avx2_4,
+                        path_loops_avx2, "avx2"};
     }
 #endif
-    return SimdEngine{time_lanes_baseline, time_lanes_baseline4, path_loops_baseline, "baseline"};
+    return SimdEngine{time_lanes_baseline,    time_lanes_baseline4, time_lanes_3d_baseline, time_lanes_3d_baseline4,
+                      path_loops_baseline, "baseline"};
   }();
   return engine;
 }
@@ -1108,12 +1281,6 @@ const char* VelocityProfiler::lane_instruction_set() { return simd_engine().isa;
 
 bool VelocityProfiler::fits_lanes(std::span<const CubicBezier> curves) {
   if (curves.empty()) return false;
-  const double z = curves[0].b[0].z();
-  for (const CubicBezier& c : curves) {
-    for (const Vec3& p : c.b) {
-      if (p.z() != z) return false;
-    }
-  }
   std::size_t samples = 0;
   for (const CubicBezier& c : curves) {
     CuspDips d;
@@ -1134,7 +1301,12 @@ void VelocityProfiler::travel_times(std::span<const ProfileWindow> windows, std:
   for (std::size_t i = 0; i < windows.size(); ++i) {
     const std::size_t first = lane_dips_.size();
     if (fits_lanes(windows[i].curves)) {
-      batch_.push_back({windows[i].curves.size(), i, first});
+      const auto curves = windows[i].curves;
+      bool planar = true;
+      for (const CubicBezier& c : curves) {
+        for (const Vec3& p : c.b) planar = planar && p.z() == curves[0].b[0].z();
+      }
+      batch_.push_back({curves.size(), i, first, planar});
     } else {
       lane_dips_.resize(first), lane_intervals_.resize(first);
       times[i] = travel_time(windows[i].curves, windows[i].speeds);
@@ -1144,6 +1316,7 @@ void VelocityProfiler::travel_times(std::span<const ProfileWindow> windows, std:
     return std::span<const std::size_t>(lane_intervals_.data() + p.first, p.m);
   };
   std::stable_sort(batch_.begin(), batch_.end(), [&](const Pending& a, const Pending& b) {
+    if (a.planar != b.planar) return a.planar;
     const auto sa = shape(a), sb = shape(b);
     return std::lexicographical_compare(sa.begin(), sa.end(), sb.begin(), sb.end());
   });
@@ -1152,7 +1325,11 @@ void VelocityProfiler::travel_times(std::span<const ProfileWindow> windows, std:
   for (std::size_t g = 0; g < batch_.size();) {
     const auto intervals = shape(batch_[g]);
     std::size_t end = g + 1;
-    while (end < batch_.size() && end - g < kLanes && std::ranges::equal(shape(batch_[end]), intervals)) ++end;
+    const bool planar = batch_[g].planar;
+    while (end < batch_.size() && end - g < kLanes && batch_[end].planar == planar &&
+           std::ranges::equal(shape(batch_[end]), intervals)) {
+      ++end;
+    }
     const std::size_t m = intervals.size();
     lane_first_.resize(m + 1);
     lane_first_[0] = 0;
@@ -1175,11 +1352,19 @@ void VelocityProfiler::travel_times(std::span<const ProfileWindow> windows, std:
     job.limits = &limits_;
     double* at = lanes_.data();
     for (double** array : {&job.cap, &job.hr, &job.speed, &job.ds, &job.c, &job.fkq, &job.fkinv, &job.bkq,
-                           &job.bkinv, &job.w, &job.ahead}) {
+                           &job.bkinv, &job.w, &job.ahead, &job.hp, &job.hq, &job.zp, &job.zq, &job.special,
+                           &job.fzinv, &job.bzinv}) {
       *array = at, at += n * lanes;
     }
+    if (!planar) {
+      const std::size_t most = *std::max_element(intervals.begin(), intervals.end()) + 1;
+      if (lane_scratch_.size() < (4 + 8 * kLanes) * most) lane_scratch_.resize((4 + 8 * kLanes) * most);
+      if (lane_index_.size() < kLanes * most) lane_index_.resize(kLanes * most);
+      job.scratch = lane_scratch_.data(), job.index = lane_index_.data();
+    }
     job.times = lane_times;
-    (half ? engine.lanes4 : engine.lanes)(job);
+    if (planar) (half ? engine.lanes4 : engine.lanes)(job);
+    else (half ? engine.lanes3d_4 : engine.lanes3d)(job);
     for (std::size_t q = g; q < end; ++q) times[batch_[q].window] = lane_times[q - g];
     g = end;
   }

@@ -141,7 +141,7 @@ public:
   ChainOptimiser(const Settings& s, const VehicleLimits& limits, bool planar, std::int64_t& evaluations)
       : s_(s),
         planar_(planar),
-        lanes_(planar ? static_cast<std::size_t>(s.local_lanes) : 1),  // the lanes take planar windows only
+        lanes_(static_cast<std::size_t>(s.local_lanes)),
         profiler_(limits, {s.local_samples, s.local_refinement}),
         evaluations_(evaluations) {}
 
@@ -690,7 +690,7 @@ std::vector<ParameterSpec> SomBezier::parameters() const {
       P::real("local_growth", 1.0, 1.0, 8.0, "step growth after each successful step (1: the paper's fixed steps)"),
       P::integer("local_max_steps", 200, 0, 1000000, "the most hill-climbing steps per neuron and pass"),
       P::integer("local_lanes", 1, 1, 64,
-                 "candidates timed together by the batched travel time (2D; not faster on this project's machine, "
+                 "candidates timed together by the batched travel time (not faster on this project's machine, "
                  "docs/performance.md); the search and its result do not change"),
       P::real("angle_step", 0.01, 0.0, 1.0, "step of theta and psi, in units of pi", true),
       P::real("length_step", 0.005, 0.0, 1.0, "step of l_a and l_b, a share of [tangent_min, tangent_max]", true),

@@ -124,11 +124,14 @@ private:
   // The batched engine's workspace: the windows it times in lanes, their dips, and the lane arrays.
   struct Pending {
     std::size_t m = 0, window = 0, first = 0;  // curves, index of the window, of its first curve's dips
+    bool planar = false;                        // at one altitude: the planar kernels, as run() chooses them
   };
   std::vector<Pending> batch_;
   std::vector<CuspDips> lane_dips_;
   std::vector<std::size_t> lane_intervals_, lane_first_;
   std::vector<double> lanes_;
+  std::vector<double> lane_scratch_;  // 3D lanes: one curve's weights, one lane's samples, the packed climbing ones
+  std::vector<std::size_t> lane_index_;
 };
 
 }  // namespace survplan
