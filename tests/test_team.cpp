@@ -194,3 +194,18 @@ TEST(TeamRings, OneRingPerVehicleIsFeasibleAndOneRingIsSomBezierItself) {
   EXPECT_EQ(one.solution.vehicles[0].sequence, single.solution.sequence);
   EXPECT_THROW(solve_team(*require_solver("aa", "test"), p, seed(1), rings), InputError);
 }
+
+// With one ring per vehicle the rings' TTEs steer the winner selection (the balance), so the learner times them at
+// full refinement whatever `refinement` (which only coarsens a single ring's comparisons) says.
+TEST(TeamRings, TheRingsAreTimedAtFullRefinement) {
+  const auto method = require_solver("som-bezier", "test");
+  TeamOptions rings;
+  rings.method = TeamOptions::Method::Rings;
+  const TeamProblem p = three_depots(5.0);
+  SolverOptions coarse = seed(2);
+  coarse.params["refinement"] = "1";
+  const TeamResult a = solve_team(*method, p, seed(2), rings), b = solve_team(*method, p, coarse, rings);
+  ASSERT_TRUE(a.stats.feasible && b.stats.feasible) << a.stats.message << b.stats.message;
+  EXPECT_EQ(a.solution.tte_s, b.solution.tte_s);
+  for (std::size_t k = 0; k < 3; ++k) EXPECT_EQ(a.solution.vehicles[k].sequence, b.solution.vehicles[k].sequence);
+}
