@@ -147,6 +147,10 @@ public:
 
   // Passes over the ring; false when the deadline stopped it.
   bool run(std::vector<Node>& ring, std::size_t depot, int passes, const Deadline& deadline) {
+    heading_.resize(ring.size());
+    for (std::size_t i = 0; i < ring.size(); ++i) {
+      heading_[i] = heading_direction(ring[i].neuron.theta, ring[i].neuron.psi);
+    }
     for (int pass = 0; pass < passes; ++pass) {
       for (std::size_t i = 0; i < ring.size(); ++i) {
         if (deadline.expired()) return false;
@@ -178,7 +182,7 @@ private:
         start = curves_.size();
         entry = 0.0;
       }
-      curves_.push_back(curve_between(ring[a].neuron, ring[b].neuron));
+      curves_.push_back(curve_between(ring[a].neuron, heading_[a], ring[b].neuron, heading_[b]));
     }
     const std::size_t last = (first + 2 * w) % m;
     pieces_.push_back({start, curves_.size() - start, {entry, last == depot ? 0.0 : kFree}});
@@ -216,6 +220,8 @@ private:
     state.growth = s_.local_growth, state.wraps = wraps, state.max_steps = s_.local_max_steps;
     if (!state.propose()) return;
     const double saved = neuron.*variable;
+    const bool turns = variable == &Neuron::theta || variable == &Neuron::psi;  // the heading changes with it
+    const Vec3 saved_heading = heading_[i];
     while (true) {
       tree_.assign(1, Speculation{state});
       const auto p_better = [&](const Climb& c) {
@@ -252,11 +258,13 @@ private:
       curves_.clear(), pieces_.clear();
       for (Speculation& node : tree_) {
         neuron.*variable = node.state.candidate;
+        if (turns) heading_[i] = heading_direction(neuron.theta, neuron.psi);
         node.first_piece = pieces_.size();
         append_window(ring, depot, i);
         node.pieces = pieces_.size() - node.first_piece;
       }
       neuron.*variable = saved;
+      heading_[i] = saved_heading;
       windows_.clear();
       for (const Piece& p : pieces_) windows_.push_back({curves_of(p), p.speeds});
       times_.resize(windows_.size());
@@ -287,6 +295,7 @@ private:
       if (!state.propose()) break;
     }
     neuron.*variable = state.value;
+    if (turns) heading_[i] = heading_direction(neuron.theta, neuron.psi);
     if (state.moved) any_ = true;
   }
 
@@ -307,6 +316,7 @@ private:
   VelocityProfiler profiler_;
   std::int64_t& evaluations_;
   std::vector<CubicBezier> curves_;
+  std::vector<Vec3> heading_;  // heading_direction of each neuron's theta and psi, kept with them in run()
   std::vector<Piece> pieces_;
   std::vector<Speculation> tree_;
   std::vector<ProfileWindow> windows_;
