@@ -137,6 +137,18 @@ struct Hodograph {
   return h;
 }
 
+// The Bernstein weights of a refined curve's k + 1 samples, u_j = j / k (in 2D j * (1 / k), as the planar lanes
+// form them), into `to`: u, then the three weights, k + 1 each.
+void refined_weights(std::size_t k, bool planar, double* to) {
+  const std::size_t count = k + 1;
+  const double inv_k = 1.0 / static_cast<double>(k);
+  for (std::size_t j = 0; j <= k; ++j) {
+    const double t = planar ? static_cast<double>(j) * inv_k : static_cast<double>(j) / static_cast<double>(k);
+    const double u = 1.0 - t;
+    to[j] = t, to[count + j] = u * u, to[2 * count + j] = 2.0 * u * t, to[3 * count + j] = t * t;
+  }
+}
+
 // The cusp guard for what refinement leaves: where |dX/du| dips well below both samples around it, the samples
 // near the dip get the cap of its sharpest point, so that the intervals around it honour it too. speed(j) and
 // cap(j) address sample j of the curve's k intervals, in the one-path layout or a lane's.
@@ -304,10 +316,6 @@ template <bool Brake, std::size_t L>
   }
 }
 
-// sample_limits at the samples of one curve, operation for operation, for the common case: moving, not vertical,
-// and a coupled horizontal/vertical bound, if any, not below the cap. A sample at rest or flying vertically gets
-// special = 1 (sample_limits itself redoes it), one whose coupled bound lies below the cap special = 2
-// (path_coupled_caps).
 // One sample of any path from the hodograph's Bernstein weights (a0..a2) and its derivative's (t): sample_limits'
 // arithmetic, operation for operation, for the common sample; `special` is 1 where sample_limits' branches decide
 // (at rest, vertical flight), 2 where the coupled horizontal/vertical bound lies below the cap (bitwise logic: no
@@ -546,16 +554,10 @@ PathJob VelocityProfiler::path_job() {
 // Intervals of one segment (samples first..first+count): arc length by the trapezoid rule on |dX/du|, c = 1/(2 ds),
 // and the coefficients of the limits at the far ends of each interval (docs/tte.md, "Both ends").
 void VelocityProfiler::set_intervals(std::size_t first, std::size_t count, bool planar) {
-  const double half_du = 0.5 / static_cast<double>(count);
-  if (planar) {  // hp = 0: K = hr + c^2 on both sides, hq = a_horiz^2
-    PathJob job = path_job();
-    job.lo = first, job.hi = first + count, job.half_du = half_du;
-    simd_engine().path(PathLoop::kIntervals, job);
-    return;
-  }
   PathJob job = path_job();
-  job.lo = first, job.hi = first + count, job.half_du = half_du;
-  simd_engine().path(PathLoop::kIntervals3d, job);
+  job.lo = first, job.hi = first + count, job.half_du = 0.5 / static_cast<double>(count);
+  // Planar: hp = 0, so K = hr + c^2 on both sides and hq = a_horiz^2.
+  simd_engine().path(planar ? PathLoop::kIntervals : PathLoop::kIntervals3d, job);
 }
 
 // The interior local minima of |dX/du| of a cubic (its "dips"): the hodograph D(u) = P + Q u + R u^2 is quadratic,
@@ -642,16 +644,10 @@ void VelocityProfiler::sample_bezier(const CubicBezier& curve, const CuspDips& d
   job.e0x = e0.x(), job.e0y = e0.y(), job.e0z = e0.z(), job.e1x = e1.x(), job.e1y = e1.y(), job.e1z = e1.z();
   if (uniform) {  // precomputed Bernstein weights
     job.tau = tau_.data(), job.a0 = w0_.data(), job.a1 = w1_.data(), job.a2 = w2_.data();
-  } else {  // a refined curve's: u_j = j / k, as the lanes form it in 2D
+  } else {
     weights_.resize(4 * (k + 1));
-    double *tau = weights_.data(), *a0 = tau + k + 1, *a1 = a0 + k + 1, *a2 = a1 + k + 1;
-    const double inv_k = 1.0 / static_cast<double>(k);
-    for (std::size_t j = 0; j <= k; ++j) {
-      const double t = planar ? static_cast<double>(j) * inv_k : static_cast<double>(j) / static_cast<double>(k);
-      const double u = 1.0 - t;
-      tau[j] = t, a0[j] = u * u, a1[j] = 2.0 * u * t, a2[j] = t * t;
-    }
-    job.tau = tau, job.a0 = a0, job.a1 = a1, job.a2 = a2;
+    refined_weights(k, planar, weights_.data());
+    job.tau = weights_.data(), job.a0 = job.tau + k + 1, job.a1 = job.a0 + k + 1, job.a2 = job.a1 + k + 1;
   }
   if (planar) {
     simd_engine().path(PathLoop::kSamples, job);
@@ -821,8 +817,8 @@ template <std::size_t K, class Out, class Step, class Guess>
   }
 }
 
-// Chains this long or longer run in four chunks, from half of it in two (bench/bench_tte.cpp, BM_TourTTE and
-// BM_WindowTTE).
+// Chains of 2, 4 or 8 chunks from 2, 4 or 32 times this many steps; shorter chains in one (bench/bench_tte.cpp,
+// BM_TourTTE and BM_WindowTTE).
 constexpr std::size_t kChainChunk = 16;
 
 template <bool Speculate, class Out, class Step, class Guess>
@@ -955,56 +951,38 @@ constexpr std::size_t kLaneArrays = 18;
 
 // The lanes' vector loops, each a function of restrict pointers so that the compiler vectorises it (and
 // lane_intervals, lane_ahead and path_roots, above).
-// One backward step of every lane over interval `at / L`: brake to the next sample's w.
-template <std::size_t L>
+// One backward step of every lane over interval `at / L`: brake to the next sample's w (the planar kernel ignores
+// hp, hq, zp, zq and the vertical coefficient).
+template <bool Planar, std::size_t L>
 [[gnu::always_inline]] inline void lane_brake(double* __restrict w, const double* __restrict cc,
-                                              const double* __restrict ds, const double* __restrict hr,
-                                              const double* __restrict bkq, const double* __restrict bkinv, double ah2) {
+                                              const double* __restrict ds, const double* __restrict hp,
+                                              const double* __restrict hq, const double* __restrict hr,
+                                              const double* __restrict zp, const double* __restrict zq,
+                                              const double* __restrict kq, const double* __restrict kinv,
+                                              const double* __restrict zinv, double ah2) {
   for (std::size_t l = 0; l < L; ++l) {
-    const double candidate = planar_brake(w[L + l], cc[l], ds[l], hr[l], hr[L + l], bkq[l], bkinv[l], ah2);
-    w[l] = std::max(0.0, std::min(w[l], candidate));
-  }
-}
-template <std::size_t L>
-[[gnu::always_inline]] inline void lane_brake_3d(double* __restrict w, const double* __restrict cc,
-                                                 const double* __restrict ds, const double* __restrict hp,
-                                                 const double* __restrict hq, const double* __restrict hr,
-                                                 const double* __restrict zp, const double* __restrict zq,
-                                                 const double* __restrict bkq, const double* __restrict bkinv,
-                                                 const double* __restrict bzinv) {
-  for (std::size_t l = 0; l < L; ++l) {
-    const double candidate = spatial_brake(w[L + l], cc[l], ds[l], hp[l], hp[L + l], hq[L + l], hr[l], hr[L + l],
-                                           zp[L + l], zq[l], zq[L + l], bkq[l], bkinv[l], bzinv[l]);
+    const double candidate =
+        Planar ? planar_brake(w[L + l], cc[l], ds[l], hr[l], hr[L + l], kq[l], kinv[l], ah2)
+               : spatial_brake(w[L + l], cc[l], ds[l], hp[l], hp[L + l], hq[L + l], hr[l], hr[L + l], zp[L + l], zq[l],
+                               zq[L + l], kq[l], kinv[l], zinv[l]);
     w[l] = std::max(0.0, std::min(w[l], candidate));
   }
 }
 
 // One forward step of every lane: accelerate from this sample's w; true if no lane's next w changed.
-template <std::size_t L>
+template <bool Planar, std::size_t L>
 [[gnu::always_inline]] inline bool lane_accelerate(double* __restrict w, const double* __restrict cc,
-                                                   const double* __restrict ds, const double* __restrict hr,
-                                                   const double* __restrict fkq, const double* __restrict fkinv,
-                                                   double ah2) {
+                                                   const double* __restrict ds, const double* __restrict hp,
+                                                   const double* __restrict hq, const double* __restrict hr,
+                                                   const double* __restrict zp, const double* __restrict zq,
+                                                   const double* __restrict kq, const double* __restrict kinv,
+                                                   const double* __restrict zinv, double ah2) {
   std::int64_t changed = 0;  // an integer reduction, which vectorises where a bool one does not
   for (std::size_t l = 0; l < L; ++l) {
-    const double candidate = planar_accelerate(w[l], cc[l], ds[l], hr[l], hr[L + l], fkq[l], fkinv[l], ah2);
-    const double next = std::max(0.0, std::min(w[L + l], candidate));
-    changed |= next != w[L + l] ? 1 : 0;
-    w[L + l] = next;
-  }
-  return changed == 0;
-}
-template <std::size_t L>
-[[gnu::always_inline]] inline bool lane_accelerate_3d(double* __restrict w, const double* __restrict cc,
-                                                      const double* __restrict ds, const double* __restrict hp,
-                                                      const double* __restrict hq, const double* __restrict hr,
-                                                      const double* __restrict zp, const double* __restrict zq,
-                                                      const double* __restrict fkq, const double* __restrict fkinv,
-                                                      const double* __restrict fzinv) {
-  std::int64_t changed = 0;
-  for (std::size_t l = 0; l < L; ++l) {
-    const double candidate = spatial_accelerate(w[l], cc[l], ds[l], hp[l], hp[L + l], hq[l], hr[l], hr[L + l],
-                                                zp[l], zq[l], zq[L + l], fkq[l], fkinv[l], fzinv[l]);
+    const double candidate =
+        Planar ? planar_accelerate(w[l], cc[l], ds[l], hr[l], hr[L + l], kq[l], kinv[l], ah2)
+               : spatial_accelerate(w[l], cc[l], ds[l], hp[l], hp[L + l], hq[l], hr[l], hr[L + l], zp[l], zq[l],
+                                    zq[L + l], kq[l], kinv[l], zinv[l]);
     const double next = std::max(0.0, std::min(w[L + l], candidate));
     changed |= next != w[L + l] ? 1 : 0;
     w[L + l] = next;
@@ -1020,17 +998,14 @@ template <std::size_t L>
 [[gnu::always_inline]] inline void lane_samples_3d(const LaneJob& job, std::size_t s) {
   const VehicleLimits& lim = *job.limits;
   const std::size_t first = job.first[s], k = job.intervals[s], count = k + 1;
-  double* const tau = job.scratch;
-  double *const a0 = tau + count, *const a1 = a0 + count, *const a2 = a1 + count, *const out = a2 + count;
-  if (k == job.k) {
-    std::copy_n(job.tau, count, tau), std::copy_n(job.w0, count, a0), std::copy_n(job.w1, count, a1);
-    std::copy_n(job.w2, count, a2);
-  } else {
-    for (std::size_t j = 0; j <= k; ++j) {
-      const double t = static_cast<double>(j) / static_cast<double>(k), u = 1.0 - t;
-      tau[j] = t, a0[j] = u * u, a1[j] = 2.0 * u * t, a2[j] = t * t;
-    }
-  }
+  const bool uniform = k == job.k;
+  double* const weights = job.scratch;
+  double* const out = weights + 4 * count;
+  if (!uniform) refined_weights(k, false, weights);
+  const double* const tau = uniform ? job.tau : weights;
+  const double* const a0 = uniform ? job.w0 : weights + count;
+  const double* const a1 = uniform ? job.w1 : weights + 2 * count;
+  const double* const a2 = uniform ? job.w2 : weights + 3 * count;
   PathJob h;
   h.vh2 = lim.v_horiz * lim.v_horiz, h.ah = lim.a_horiz, h.vv2 = lim.v_vert * lim.v_vert, h.av = lim.a_vert;
   double* const lane[8] = {job.speed, job.cap, job.hp, job.hq, job.hr, job.zp, job.zq, job.special};
@@ -1172,11 +1147,9 @@ template <bool Planar, std::size_t L>
       for (std::size_t l = 0; l < L; ++l) at_cap &= w[at + L + l] == cap[at + L + l];
       if (at_cap) {
         for (std::size_t l = 0; l < L; ++l) w[at + l] = std::max(0.0, std::min(w[at + l], ahead[at + l]));
-      } else if constexpr (Planar) {
-        lane_brake<L>(w + at, cc + at, ds + at, hr + at, bkq + at, bkinv + at, ah2);
       } else {
-        lane_brake_3d<L>(w + at, cc + at, ds + at, hp + at, hq + at, hr + at, zp + at, zq + at, bkq + at, bkinv + at,
-                         bzinv + at);
+        lane_brake<Planar, L>(w + at, cc + at, ds + at, hp + at, hq + at, hr + at, zp + at, zq + at, bkq + at,
+                              bkinv + at, bzinv + at, ah2);
       }
     }
     if (s > 0) {
@@ -1207,11 +1180,9 @@ template <bool Planar, std::size_t L>
           same &= next == w[at + L + l];
           w[at + L + l] = next;
         }
-      } else if constexpr (Planar) {
-        same = lane_accelerate<L>(w + at, cc + at, ds + at, hr + at, fkq + at, fkinv + at, ah2);
       } else {
-        same = lane_accelerate_3d<L>(w + at, cc + at, ds + at, hp + at, hq + at, hr + at, zp + at, zq + at,
-                                     fkq + at, fkinv + at, fzinv + at);
+        same = lane_accelerate<Planar, L>(w + at, cc + at, ds + at, hp + at, hq + at, hr + at, zp + at, zq + at,
+                                          fkq + at, fkinv + at, fzinv + at, ah2);
       }
       untouched = same;
     }
