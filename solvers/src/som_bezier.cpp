@@ -65,8 +65,8 @@ Settings read_settings(const Parameters& p, const VehicleLimits& limits) {
 }
 
 // A neuron of the ring with the location it won this epoch (-1: none) and its adaptation target s_p; `heading` is
-// heading_direction(theta, psi) while locations are presented (only positions move then), so that the winner
-// search forms each curve without its sines and cosines.
+// heading_direction(theta, psi), set wherever those change, so that the winner search and the local optimisation
+// form their curves without its sines and cosines.
 struct Node {
   Neuron neuron;
   int location = -1;
@@ -147,10 +147,6 @@ public:
 
   // Passes over the ring; false when the deadline stopped it.
   bool run(std::vector<Node>& ring, std::size_t depot, int passes, const Deadline& deadline) {
-    heading_.resize(ring.size());
-    for (std::size_t i = 0; i < ring.size(); ++i) {
-      heading_[i] = heading_direction(ring[i].neuron.theta, ring[i].neuron.psi);
-    }
     for (int pass = 0; pass < passes; ++pass) {
       for (std::size_t i = 0; i < ring.size(); ++i) {
         if (deadline.expired()) return false;
@@ -182,7 +178,7 @@ private:
         start = curves_.size();
         entry = 0.0;
       }
-      curves_.push_back(curve_between(ring[a].neuron, heading_[a], ring[b].neuron, heading_[b]));
+      curves_.push_back(curve_between(ring[a].neuron, ring[a].heading, ring[b].neuron, ring[b].heading));
     }
     const std::size_t last = (first + 2 * w) % m;
     pieces_.push_back({start, curves_.size() - start, {entry, last == depot ? 0.0 : kFree}});
@@ -213,6 +209,7 @@ private:
   void climb(std::vector<Node>& ring, std::size_t depot, std::size_t i, double Neuron::*variable, double step,
              double lo, double hi, bool wraps, double& best) {
     Neuron& neuron = ring[i].neuron;
+    Vec3& heading = ring[i].heading;
     if (!s_.fixed_steps) step = 0.005 * std::abs(neuron.*variable);  // the authors' rule (`local_steps` = relative)
     if (!(step > 0.0)) return;
     Climb state;
@@ -221,7 +218,7 @@ private:
     if (!state.propose()) return;
     const double saved = neuron.*variable;
     const bool turns = variable == &Neuron::theta || variable == &Neuron::psi;  // the heading changes with it
-    const Vec3 saved_heading = heading_[i];
+    const Vec3 saved_heading = heading;
     while (true) {
       tree_.assign(1, Speculation{state});
       const auto p_better = [&](const Climb& c) {
@@ -258,13 +255,13 @@ private:
       curves_.clear(), pieces_.clear();
       for (Speculation& node : tree_) {
         neuron.*variable = node.state.candidate;
-        if (turns) heading_[i] = heading_direction(neuron.theta, neuron.psi);
+        if (turns) heading = heading_direction(neuron.theta, neuron.psi);
         node.first_piece = pieces_.size();
         append_window(ring, depot, i);
         node.pieces = pieces_.size() - node.first_piece;
       }
       neuron.*variable = saved;
-      heading_[i] = saved_heading;
+      heading = saved_heading;
       windows_.clear();
       for (const Piece& p : pieces_) windows_.push_back({curves_of(p), p.speeds});
       times_.resize(windows_.size());
@@ -295,7 +292,7 @@ private:
       if (!state.propose()) break;
     }
     neuron.*variable = state.value;
-    if (turns) heading_[i] = heading_direction(neuron.theta, neuron.psi);
+    if (turns) heading = heading_direction(neuron.theta, neuron.psi);
     if (state.moved) any_ = true;
   }
 
@@ -316,7 +313,6 @@ private:
   VelocityProfiler profiler_;
   std::int64_t& evaluations_;
   std::vector<CubicBezier> curves_;
-  std::vector<Vec3> heading_;  // heading_direction of each neuron's theta and psi, kept with them in run()
   std::vector<Piece> pieces_;
   std::vector<Speculation> tree_;
   std::vector<ProfileWindow> windows_;
@@ -343,9 +339,6 @@ struct Ring {
   double tte = 0.0;  ///< of the ring's feasible version in the last epoch: what the winner selection balances
 };
 
-// The learning of one ring (the paper) or of one ring per vehicle (docs/team.md): every location is presented to
-// the ring whose chain is closest, less a balance that favours the rings with the shorter tours; a depot row only
-// to the rings that start there.
 // How finely the learner times its rings: one ring's TTE only picks the best epoch, and a near-cusp ring refined
 // less is only timed more pessimistically; several rings' TTEs steer the winner selection (the balance), so they
 // are timed at the profile's full refinement.
@@ -353,6 +346,9 @@ int tour_refinement(const Settings& s, std::size_t rings) {
   return rings > 1 ? ProfileOptions{}.max_refinement : s.refinement;
 }
 
+// The learning of one ring (the paper) or of one ring per vehicle (docs/team.md): every location is presented to
+// the ring whose chain is closest, less a balance that favours the rings with the shorter tours; a depot row only
+// to the rings that start there.
 class Learner {
 public:
   Learner(const Problem& problem, const std::vector<std::size_t>& depot_rows, TeamObjective objective,
@@ -380,12 +376,8 @@ public:
     for (std::size_t i = 0; i < n; ++i) order[i] = i;
     for (int epoch = 1; epoch <= s_.epochs; ++epoch) {
       shuffle(order);
-      for (auto& ring : rings_) {
-        for (auto& node : ring.nodes) {
-          node.location = -1;
-          node.heading = heading_direction(node.neuron.theta, node.neuron.psi);
-        }
-      }
+      for (auto& ring : rings_)
+        for (auto& node : ring.nodes) node.location = -1;
       for (const std::size_t loc : order) {
         if (deadline.expired()) return stop();
         present(loc, sigma);
@@ -451,6 +443,7 @@ private:
         const double a = phi * static_cast<double>(k);
         Node node;
         node.neuron = {centre + Vec3(r * std::cos(a), r * std::sin(a), 0.0), a + kPi / 2.0, 0.0, l, l};
+        node.heading = heading_direction(node.neuron.theta, node.neuron.psi);
         ring.nodes.push_back(node);
       }
     }
