@@ -4,6 +4,8 @@
 
 #include "commands.hpp"
 #include "survplan/core/team.hpp"
+#include "survplan/core/team_file.hpp"
+#include "survplan/core/team_verification.hpp"
 #include "survplan/core/error.hpp"
 #include "survplan/core/solution.hpp"
 #include "survplan/core/velocity_profile.hpp"

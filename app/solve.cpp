@@ -9,8 +9,9 @@
 #include "survplan/core/velocity_profile.hpp"
 #include "survplan/core/numbers.hpp"
 #include "survplan/core/team.hpp"
+#include "survplan/core/team_file.hpp"
 #include "survplan/registry/registry.hpp"
-#include "survplan/team/team_solver.hpp"
+#include "survplan/request/solve_request.hpp"
 
 namespace survplan::app {
 
@@ -40,27 +41,7 @@ std::vector<std::size_t> parse_rows(const std::string& text, const std::string& 
   return rows;
 }
 
-int solve_team(const Solver& solver, const SolverOptions& options, const SolveOptions& o) {
-  if (!o.vehicles.empty() && !o.depots.empty())
-    throw InputError("--vehicles and --depots: give the team once (M vehicles at row 0, or one per depot row)");
-  Instance instance = read_instance(o.instance);
-  const VehicleLimits limits = o.limits.empty() ? VehicleLimits{} : VehicleLimits::parse(o.limits);
-  TeamProblem problem;
-  if (!o.vehicles.empty()) {
-    const auto m = parse_unsigned(o.vehicles, "--vehicles");
-    if (m < 1 || m > kMaxVehicles) throw InputError(fmt::format("--vehicles: expected 1 to {}", kMaxVehicles));
-    problem = TeamProblem::from_first_row(std::move(instance), o.delta, limits, static_cast<std::size_t>(m));
-  } else {
-    problem.instance = std::move(instance);
-    problem.delta = o.delta;
-    problem.limits = limits;
-    problem.depots = parse_rows(o.depots, "--depots");
-  }
-  problem.objective = parse_objective(o.objective, "--objective");
-  const TeamOptions team{parse_nesting(o.nesting, "--nesting"), parse_team_method(o.team_method, "--team-method"),
-                         o.balance};
-  TeamResult r = survplan::solve_team(solver, problem, options, team);
-  r.solution.instance = o.instance;
+int report_team(const TeamResult& r, const SolveRequest& request, const SolveOptions& o) {
   const bool any = std::any_of(r.solution.vehicles.begin(), r.solution.vehicles.end(),
                                [](const Solution& v) { return !v.path.empty(); });
   if (!o.out.empty() && any) write_team_solution(r.solution, o.out);
@@ -69,13 +50,32 @@ int solve_team(const Solver& solver, const SolverOptions& options, const SolveOp
   for (const auto& v : r.solution.vehicles) each += fmt::format("{}{:.3f}", each.empty() ? "" : ", ", v.tte_s);
   fmt::print("{} team of {} on {} (delta {} m, seed {}, {}): mission time {:.3f} s (vehicles {} s), total {:.3f} s, "
              "length {:.3f} m, {:.3f} s CPU, {:.3f} s wall, {}\n",
-             o.solver, problem.depots.size(), o.instance, o.delta, options.seed, objective_name(problem.objective),
-             r.solution.tte_s, each, r.solution.total_tte_s, r.solution.length_m(), r.stats.cpu_s, r.stats.wall_s,
-             r.stats.feasible ? "feasible" : "INFEASIBLE");
+             o.solver, r.solution.depots.size(), o.instance, o.delta, request.options.seed,
+             objective_name(request.objective), r.solution.tte_s, each, r.solution.total_tte_s, r.solution.length_m(),
+             r.stats.cpu_s, r.stats.wall_s, r.stats.feasible ? "feasible" : "INFEASIBLE");
   if (!r.stats.feasible) {
     fmt::print("reason: {}\n", r.stats.message);
     return kInfeasible;
   }
+  return kOk;
+}
+
+int report_single(const SolverResult& r, const SolveRequest& request, const SolveOptions& o) {
+  if (!o.out.empty() && !r.solution.path.empty()) write_solution(r.solution, o.out);
+  if (!o.trajectory.empty() && !r.solution.path.empty()) {
+    VelocityProfiler profiler(request.limits);
+    write_trajectory_csv(profiler.trajectory(r.solution.path).sample(o.dt), o.trajectory);
+  }
+  fmt::print("{} on {} (delta {} m, seed {}): TTE {:.3f} s, length {:.3f} m, {} epochs, {} TTE evaluations, "
+             "{:.3f} s CPU, {:.3f} s wall, {}\n",
+             o.solver, o.instance, o.delta, r.solution.path.empty() ? request.options.seed : r.solution.seed,
+             r.solution.tte_s, r.solution.length_m, r.stats.epochs, r.stats.tte_evaluations, r.stats.cpu_s,
+             r.stats.wall_s, r.stats.feasible ? "feasible" : "INFEASIBLE");
+  if (!r.stats.feasible) {
+    fmt::print("reason: {}\n", r.stats.message);
+    return kInfeasible;
+  }
+  if (request.restarts > 1) fmt::print("{}\n", r.stats.message);
   return kOk;
 }
 
@@ -109,54 +109,42 @@ Action add_solve(CLI::App& app) {
                  "A team: also plan with the first 1..M-1 vehicles and keep the best (always), never, or when two "
                  "vehicles share a depot (auto, default)");
   app.add_option("--restarts", o->restarts,
-                 "Run K seeds (seed, seed + 1, ...) and keep the best feasible tour (the same for any --threads)")
-      ->check(CLI::Range(1, 10000));
-  app.add_option("--threads", o->threads, "Threads for --restarts (default 1)")->check(CLI::Range(1, 10000));
+                 "Run K seeds (seed, seed + 1, ...), 1 to 10000, and keep the best feasible tour (the same for any "
+                 "--threads; one vehicle only)");
+  app.add_option("--threads", o->threads, "Threads for --restarts, 1 to 10000 (default 1)");
   app.add_option("--team-method", o->team_method,
                  "A team: partition (any solver, default) or rings (SOM-Bezier with one ring per vehicle)");
-  app.add_option("--balance", o->balance, "A team with rings: the winner selection's balance (default 0.05)")
-      ->check(CLI::Range(0.0, 1000.0));
+  app.add_option("--balance", o->balance, "A team with rings: the balance of the vehicles' shares, 0 to 1000 (default 0.05)");
   return [o] {
-    const auto solver = require_solver(o->solver, "--solver", ExternalCommand{split_command(o->command), ""});
+    SolveRequest request;
+    request.solver = o->solver;
+    request.command = ExternalCommand{split_command(o->command), ""};
     if (o->list_params) {
-      for (const auto& p : solver->parameters())
+      for (const auto& p : require_solver(request.solver, "--solver", request.command)->parameters())
         fmt::print("{:<20} {:<8} {} ({})\n", p.name, p.default_value, p.description, p.range());
       return kOk;
     }
-    SolverOptions options;
-    options.seed = parse_unsigned(o->seed, "--seed");
-    options.time_limit_s = o->time_limit;
-    for (const auto& p : o->params) parse_parameter(p, options.params);
+    request.options.seed = parse_unsigned(o->seed, "--seed");
+    request.options.time_limit_s = o->time_limit;
+    for (const auto& p : o->params) parse_parameter(p, request.options.params);
     if (!o->rho.empty()) {
-      if (options.params.count("rho")) throw InputError("--rho and --param rho=: give the turning radius once");
-      options.params["rho"] = o->rho;
+      if (request.options.params.count("rho")) throw InputError("--rho and --param rho=: give the turning radius once");
+      request.options.params["rho"] = o->rho;
     }
-    solver->read_parameters(options.params);  // bad values are refused before the instance is read
+    request.delta = o->delta;
+    request.limits = o->limits.empty() ? VehicleLimits{} : VehicleLimits::parse(o->limits);
+    request.restarts = o->restarts, request.threads = o->threads;
+    if (!o->vehicles.empty()) request.vehicles = static_cast<std::size_t>(parse_unsigned(o->vehicles, "--vehicles"));
+    if (!o->depots.empty()) request.depots = parse_rows(o->depots, "--depots");
+    request.objective = parse_objective(o->objective, "--objective");
+    request.team = {parse_nesting(o->nesting, "--nesting"), parse_team_method(o->team_method, "--team-method"),
+                    o->balance};
+    check_request(request);  // bad values are refused before the instance is read
     refuse_same_paths({{"INSTANCE", o->instance}}, {{"--out", o->out}, {"--trajectory", o->trajectory}});
-    if (!o->vehicles.empty() || !o->depots.empty()) {
-      if (o->restarts > 1 || o->threads > 1) throw InputError("--restarts and --threads: for one vehicle only, so far");
-      return solve_team(*solver, options, *o);
-    }
-    Problem problem{read_instance(o->instance), o->delta,
-                    o->limits.empty() ? VehicleLimits{} : VehicleLimits::parse(o->limits)};
-    SolverResult r = o->restarts > 1 || o->threads > 1 ? solve_restarts(*solver, problem, options, o->restarts, o->threads)
-                                                      : solver->solve(problem, options);
-    r.solution.instance = o->instance;
-    if (!o->out.empty() && !r.solution.path.empty()) write_solution(r.solution, o->out);
-    if (!o->trajectory.empty() && !r.solution.path.empty()) {
-      VelocityProfiler profiler(problem.limits);
-      write_trajectory_csv(profiler.trajectory(r.solution.path).sample(o->dt), o->trajectory);
-    }
-    fmt::print("{} on {} (delta {} m, seed {}): TTE {:.3f} s, length {:.3f} m, {} epochs, {} TTE evaluations, "
-               "{:.3f} s CPU, {:.3f} s wall, {}\n",
-               o->solver, o->instance, o->delta, r.solution.path.empty() ? options.seed : r.solution.seed,
-               r.solution.tte_s, r.solution.length_m, r.stats.epochs, r.stats.tte_evaluations, r.stats.cpu_s, r.stats.wall_s, r.stats.feasible ? "feasible" : "INFEASIBLE");
-    if (!r.stats.feasible) {
-      fmt::print("reason: {}\n", r.stats.message);
-      return kInfeasible;
-    }
-    if (o->restarts > 1) fmt::print("{}\n", r.stats.message);
-    return kOk;
+    request.instance = read_instance(o->instance);
+    request.instance_label = o->instance;
+    const SolveOutcome outcome = run_request(request);
+    return outcome.team ? report_team(*outcome.team, request, *o) : report_single(*outcome.single, request, *o);
   };
 }
 

@@ -5,6 +5,8 @@
 #include "survplan/core/error.hpp"
 #include "survplan/core/solution.hpp"
 #include "survplan/core/team.hpp"
+#include "survplan/core/team_file.hpp"
+#include "survplan/core/team_verification.hpp"
 #include "survplan/core/verification.hpp"
 
 namespace survplan::app {

@@ -83,56 +83,6 @@ BENCHMARK(BM_WindowTTE)->Arg(200)->Arg(25);
 void BM_WindowTTE3d(benchmark::State& state) { window_tte(state, "paper22-3d.txt"); }  // the same window climbing
 BENCHMARK(BM_WindowTTE3d)->Arg(25);
 
-// The batched engine (VelocityProfiler::travel_times): 8 (or 4) windows of two curves per call, each a different tangent
-// step of the same window (as SOM-Bezier's local optimisation scores its candidates), free boundary speeds; and 8
-// copies of the whole 22-curve tour a nanometre apart, at rest at both ends. "per_sample" counts every window's.
-void batch_window_tte(benchmark::State& state, const char* file) {
-  const auto curves = paper_tour(file);
-  const int samples = static_cast<int>(state.range(0));
-  const int kWindows = static_cast<int>(state.range(1));
-  VelocityProfiler profiler(VehicleLimits{}, {samples});
-  std::vector<std::vector<CubicBezier>> candidates(kWindows, std::vector<CubicBezier>(curves.begin() + 6, curves.begin() + 8));
-  std::vector<ProfileWindow> windows;
-  const BoundarySpeeds free{BoundarySpeeds::kFreeSpeed, BoundarySpeeds::kFreeSpeed};
-  for (int w = 0; w < kWindows; ++w) {
-    candidates[w][0].b[1].x() += 0.01 * w;
-    windows.push_back({candidates[w], free});
-  }
-  std::vector<double> times(kWindows);
-  for (auto _ : state) {
-    profiler.travel_times(windows, times);
-    benchmark::DoNotOptimize(times.data());
-  }
-  set_counters(state, 2 * kWindows, samples);
-  state.SetLabel(VelocityProfiler::lane_instruction_set());
-}
-void BM_BatchWindowTTE(benchmark::State& state) { batch_window_tte(state, "paper22-2d.txt"); }
-BENCHMARK(BM_BatchWindowTTE)->Args({200, 8})->Args({25, 8})->Args({25, 4});
-void BM_BatchWindowTTE3d(benchmark::State& state) { batch_window_tte(state, "paper22-3d.txt"); }
-BENCHMARK(BM_BatchWindowTTE3d)->Args({25, 8})->Args({25, 4});
-
-void BM_BatchTourTTE(benchmark::State& state, const char* file) {
-  const auto tour = paper_tour(file);
-  const int samples = static_cast<int>(state.range(0));
-  VelocityProfiler profiler(VehicleLimits{}, {samples});
-  constexpr int kTours = 8;
-  std::vector<std::vector<CubicBezier>> copies(kTours, tour);
-  std::vector<ProfileWindow> windows;
-  for (int t = 0; t < kTours; ++t) {
-    for (auto& c : copies[t]) c.b[1].x() += 1e-9 * t, c.b[2].x() += 1e-9 * t;
-    windows.push_back({copies[t], {0.0, 0.0}});
-  }
-  std::vector<double> times(kTours);
-  for (auto _ : state) {
-    profiler.travel_times(windows, times);
-    benchmark::DoNotOptimize(times.data());
-  }
-  set_counters(state, tour.size() * kTours, samples);
-  state.SetLabel(VelocityProfiler::lane_instruction_set());
-}
-BENCHMARK_CAPTURE(BM_BatchTourTTE, paper22_2d, "paper22-2d.txt")->Arg(200);
-BENCHMARK_CAPTURE(BM_BatchTourTTE, paper22_3d, "paper22-3d.txt")->Arg(200);
-
 void BM_ClosestPoint(benchmark::State& state) {
   const auto curves = paper_tour("paper22-2d.txt");
   std::mt19937_64 rng(1);

@@ -1,5 +1,6 @@
 add_library(survplan_core
   src/bezier.cpp
+  src/child_process.cpp
   src/files.cpp
   src/instance.cpp
   src/instance_generator.cpp
@@ -11,8 +12,13 @@ add_library(survplan_core
   src/smooth_chain.cpp
   src/solution.cpp
   src/team.cpp
+  src/team_file.cpp
+  src/team_verification.cpp
   src/trajectory.cpp
-  src/velocity_profile.cpp
+  profile/instruction_sets.cpp
+  profile/passes.cpp
+  profile/sampling.cpp
+  profile/velocity_profiler.cpp
   src/verification.cpp)
 add_library(survplan::core ALIAS survplan_core)
 set_target_properties(survplan_core PROPERTIES EXPORT_NAME core OUTPUT_NAME survplan_core)

@@ -7,10 +7,11 @@ endif()
 find_package(Python 3 COMPONENTS Interpreter Development.Module REQUIRED)
 set(PYBIND11_FINDPYTHON ON)
 find_package(pybind11 2.10 CONFIG REQUIRED)
-pybind11_add_module(survplan_python MODULE module.cpp)
+pybind11_add_module(survplan_python MODULE module.cpp convert.cpp bind_geometry.cpp bind_solutions.cpp bind_solvers.cpp
+  bind_bounds.cpp bind_team.cpp)
 set_target_properties(survplan_python PROPERTIES OUTPUT_NAME survplan
   LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
-target_link_libraries(survplan_python PRIVATE survplan::registry survplan::team survplan::bounds survplan::baselines survplan::solvers survplan::core
+target_link_libraries(survplan_python PRIVATE survplan::request survplan::registry survplan::team survplan::bounds survplan::baselines survplan::solvers survplan::core
   fmt::fmt)
 execute_process(COMMAND ${Python_EXECUTABLE} -c "import sysconfig; print(sysconfig.get_path('platlib'))"
   OUTPUT_VARIABLE SURVPLAN_PYTHON_SITE OUTPUT_STRIP_TRAILING_WHITESPACE)

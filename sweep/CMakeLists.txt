@@ -16,7 +16,7 @@ set_target_properties(survplan_sweep PROPERTIES EXPORT_NAME sweep OUTPUT_NAME su
 target_include_directories(survplan_sweep PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(survplan_sweep PUBLIC survplan::core survplan::registry survplan::team
+target_link_libraries(survplan_sweep PUBLIC survplan::core survplan::request survplan::registry survplan::team
   PRIVATE survplan::bounds fmt::fmt nlohmann_json::nlohmann_json $<BUILD_INTERFACE:survplan_warnings>)
 target_compile_definitions(survplan_sweep PRIVATE SURVPLAN_VERSION="${PROJECT_VERSION}")
 install(TARGETS survplan_sweep EXPORT survplanTargets

@@ -3,6 +3,7 @@ add_executable(survplan_tests
   test_instance.cpp
   test_solution.cpp
   test_velocity_profile.cpp
+  test_sample_limits.cpp
   test_verification.cpp
   test_sequencing.cpp
   test_som_bezier.cpp
@@ -18,13 +19,15 @@ target_link_libraries(survplan_tests PRIVATE survplan::sweep survplan::team surv
   nlohmann_json::nlohmann_json survplan_warnings)
 target_compile_definitions(survplan_tests PRIVATE SURVPLAN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   SURVPLAN_INSTANCES="${PROJECT_SOURCE_DIR}/instances")
+# The profile's internal headers (core/profile/), for the tests of its per-sample limits.
+target_include_directories(survplan_tests PRIVATE ${PROJECT_SOURCE_DIR}/core)
 include(GoogleTest)
 gtest_discover_tests(survplan_tests DISCOVERY_TIMEOUT 60)
-# The batched travel-time engine and the one-path vector loops on each narrower instruction set too (the default
+# The profile's vector loops on each narrower instruction set too (the default
 # is the widest one).
 foreach(isa baseline avx2)
   add_test(NAME simd_tte_${isa} COMMAND survplan_tests
-    --gtest_filter=VelocityProfile.BatchedTimesEqualTheOnePathTimesBitForBit:VelocityProfile.OnePathTimesAreTheSameBitsOnEveryInstructionSet)
+    --gtest_filter=VelocityProfile.OnePathTimesAreTheSameBitsOnEveryInstructionSet)
   set_tests_properties(simd_tte_${isa} PROPERTIES ENVIRONMENT SURVPLAN_SIMD=${isa})
 endforeach()
 

@@ -98,7 +98,7 @@ expect("team evaluate" 0 "mission time [0-9.]+ s, total [0-9.]+ s, .* 3 vehicles
        --out ${WORK}/team-evaluated.json)
 expect("team verify against another delta" 1 "beyond its radius" verify ${INSTANCES}/paper22-2d-3depots.txt
        ${WORK}/team.json --delta 0)
-expect("team with no vehicle" 2 "--vehicles: expected 1 to" solve ${INSTANCES}/paper22-2d.txt --vehicles 0)
+expect("team with no vehicle" 2 "vehicles: expected 1 to" solve ${INSTANCES}/paper22-2d.txt --vehicles 0)
 expect("team depot out of range" 2 "depot row 99 is beyond" solve ${INSTANCES}/paper22-2d.txt --depots 0,99)
 expect("team given twice" 2 "give the team once" solve ${INSTANCES}/paper22-2d.txt --depots 0 --vehicles 2)
 expect("team objective" 2 "not an objective" solve ${INSTANCES}/paper22-2d.txt --vehicles 2 --objective fastest)

@@ -62,32 +62,6 @@ TEST(SomBezier, SameSeedSameSolution) {
   EXPECT_NE(without_time(a.solution), without_time(c.solution));
 }
 
-// Timing the climb's next candidates together (local_lanes) must not change the search: the same tour, bit for
-// bit, and the same evaluation count, with one lane or eight, with the paper's fixed steps and with grown and
-// relative ones (whose trees branch differently), and on random instances where windows are cut at the depot.
-TEST(SomBezier, BatchedLocalOptimisationIsTheSameSearch) {
-  const std::vector<std::map<std::string, std::string>> variants = {
-      {}, {{"local_growth", "2"}}, {{"local_steps", "relative"}, {"local_window", "2"}}};
-  for (const auto& variant : variants) {
-    for (const auto& [file, delta] : {std::pair{"paper22-2d.txt", 2.5}, std::pair{"random50-2d.txt", 5.0},
-                                      std::pair{"paper22-3d.txt", 2.5}}) {
-      const Problem p = paper(file, delta);
-      auto one = variant, eight = variant;
-      one["local_lanes"] = "1", eight["local_lanes"] = "8";
-      one["epochs"] = eight["epochs"] = kSanitized ? "4" : "12";
-      const SolverResult a = solve(p, 4, one), b = solve(p, 4, eight);
-      ASSERT_EQ(a.solution.tte_s, b.solution.tte_s) << file;
-      EXPECT_EQ(a.solution.sequence, b.solution.sequence);
-      EXPECT_EQ(a.stats.tte_evaluations, b.stats.tte_evaluations);
-      ASSERT_EQ(a.solution.path.size(), b.solution.path.size());
-      for (std::size_t k = 0; k < a.solution.path.size(); ++k) {
-        EXPECT_EQ(std::get<CubicBezier>(a.solution.path.segments[k]).b,
-                  std::get<CubicBezier>(b.solution.path.segments[k]).b);
-      }
-    }
-  }
-}
-
 TEST(SomBezier, PaperInstance2DMeansStayWhereTheyWereMeasured) {
   if (kSanitized) GTEST_SKIP() << "a statistic of the release build; the sanitizer build runs the solver elsewhere";
   // Seeds 1-5 at the defaults: the means of the headline sweep (results/thresholds.csv; 75.87, 65.02, 51.66 s).

@@ -8,6 +8,8 @@
 
 #include "survplan/core/error.hpp"
 #include "survplan/core/team.hpp"
+#include "survplan/core/team_file.hpp"
+#include "survplan/core/team_verification.hpp"
 #include "survplan/registry/registry.hpp"
 #include "survplan/sweep/experiment.hpp"
 #include "survplan/team/team_solver.hpp"

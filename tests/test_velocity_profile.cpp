@@ -389,50 +389,6 @@ TEST(VelocityProfile, ReusedSamplesAreNeverStale) {
   EXPECT_EQ(t, VelocityProfiler(VehicleLimits{}, {25, 4}).travel_time(again, free));
 }
 
-// The batched engine must give every window exactly what the one-path profile gives it, lanes or not: windows of
-// Catmull-Rom tours and random curves (which include corners and near-cusps), one to three curves, planar and 3D,
-// every kind of boundary speed, in groups that part-fill the lanes. Run once per instruction set (tests/CMakeLists).
-TEST(VelocityProfile, BatchedTimesEqualTheOnePathTimesBitForBit) {
-  std::mt19937_64 rng(77);
-  std::uniform_int_distribution<int> curves_in(1, 3), kind(0, 3);
-  const double speeds[] = {0.0, 1.5, BoundarySpeeds::kFreeSpeed, 40.0};
-  for (const int samples : {25, 200}) {
-    VelocityProfiler batched(VehicleLimits{}, {samples, 4}), single(VehicleLimits{}, {samples, 4});
-    for (int round = 0; round < test::case_count(200); ++round) {
-      std::vector<std::vector<CubicBezier>> pieces;
-      const int count = 1 + round % 19;  // 1..19 windows: part-filled and several lane groups
-      for (int w = 0; w < count; ++w) {
-        std::vector<CubicBezier> piece;
-        const int m = curves_in(rng);
-        if (kind(rng) == 0) {
-          for (int c = 0; c < m; ++c) piece.push_back(test::random_curve(rng, round % 4 != 3));
-        } else {
-          const Path tour = test::random_tour(rng, 6, round % 4 == 3 ? 4.0 : 0.0);
-          for (int c = 0; c < m; ++c) piece.push_back(std::get<CubicBezier>(tour.segments[c]));
-        }
-        pieces.push_back(std::move(piece));
-      }
-      std::vector<ProfileWindow> windows;
-      for (const auto& piece : pieces) windows.push_back({piece, {speeds[kind(rng)], speeds[kind(rng)]}});
-      std::vector<double> times(windows.size());
-      batched.travel_times(windows, times);
-      for (std::size_t w = 0; w < windows.size(); ++w) {
-        const double expected = single.travel_time(windows[w].curves, windows[w].speeds);
-        ASSERT_EQ(times[w], expected) << "window " << w << " of round " << round << ", " << samples
-                                      << " samples, lanes " << VelocityProfiler::lane_instruction_set() << ": "
-                                      << test::describe(windows[w].curves[0]);
-      }
-    }
-  }
-  std::vector<double> none;
-  VelocityProfiler p(VehicleLimits{});
-  p.travel_times({}, none);
-  std::vector<double> wrong(2);
-  const std::vector<CubicBezier> one{test::random_curve(rng, true)};
-  const ProfileWindow window{one, {0.0, 0.0}};
-  EXPECT_THROW(p.travel_times(std::span(&window, 1), wrong), std::invalid_argument);
-}
-
 }  // namespace
 }  // namespace survplan
 
@@ -478,7 +434,7 @@ TEST(VelocityProfile, OnePathTimesAreTheSameBitsOnEveryInstructionSet) {
   const double expected[] = {0x1.37610ca7aecdep+6, 0x1.1b554afb3b4dp+7, 0x1.3b74537f9fa6ep+3, 0x1.9b2d07bac3fddp+3,
                              0x1.341f77bb9e303p+3, 0x1.0acc4c5e6d408p+7, 0x1.07c83658b18dbp+8};
   for (std::size_t i = 0; i < std::size(times); ++i) {
-    EXPECT_EQ(times[i], expected[i]) << "time " << i << " on " << VelocityProfiler::lane_instruction_set() << ": "
+    EXPECT_EQ(times[i], expected[i]) << "time " << i << " on " << VelocityProfiler::instruction_set() << ": "
                                      << fmt::format("{:a}", times[i]);
   }
 }

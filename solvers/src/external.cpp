@@ -1,7 +1,6 @@
 #include "survplan/solvers/external.hpp"
 
 #include <fcntl.h>
-#include <sys/prctl.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -18,6 +17,7 @@
 #include <sstream>
 #include <thread>
 
+#include "survplan/core/child_process.hpp"
 #include "survplan/core/error.hpp"
 #include "survplan/core/files.hpp"
 #include "survplan/core/numbers.hpp"
@@ -95,132 +95,133 @@ std::vector<std::string> split_command(const std::string& text) {
   return out;
 }
 
-Plan ExternalSolver::plan(const PlanContext& context) const {
-  const Problem& problem = context.problem;
-  TemporaryFolder folder;
-  const fs::path instance_file = folder.path / "instance.txt", out_file = folder.path / "solution.json",
-                 request_file = folder.path / "request.json", log_file = folder.path / "output.log";
+namespace {
 
-  // The program sees every radius explicitly, so it needs no rule for which radius applies where.
+// The files of one run in its folder: the instance (every radius explicit, so that the program needs no rule for
+// which radius applies where), the request, the program's solution and its output.
+struct RunFiles {
+  fs::path instance, out, request, log;
+  explicit RunFiles(const fs::path& folder)
+      : instance(folder / "instance.txt"), out(folder / "solution.json"), request(folder / "request.json"),
+        log(folder / "output.log") {}
+};
+
+// Writes the instance and the request; returns the placeholders' values.
+std::map<std::string, std::string> write_inputs(const PlanContext& context, const RunFiles& files) {
+  const Problem& problem = context.problem;
   Instance instance = problem.instance;
   for (std::size_t i = 0; i < instance.size(); ++i) instance.locations[i].radius = problem.radius(i);
-  write_instance(instance, instance_file.string(), "written by survplan for an external solver");
-
+  write_instance(instance, files.instance.string(), "written by survplan for an external solver");
   const VehicleLimits& l = problem.limits;
   const std::string limits = fmt::format("{},{},{},{}", format_number(l.v_horiz), format_number(l.a_horiz),
                                          format_number(l.v_vert), format_number(l.a_vert));
   const bool limited = context.deadline.limited();
   const double budget = context.deadline.remaining_s();
-  const std::map<std::string, std::string> values{
-      {"instance", instance_file.string()}, {"delta", format_number(problem.delta)},
-      {"limits", limits},                   {"seed", std::to_string(context.seed)},
-      {"time_limit", limited ? format_number(budget) : "none"},
-      {"out", out_file.string()},           {"request", request_file.string()}};
   nlohmann::ordered_json request;
-  request["instance"] = instance_file.string();
+  request["instance"] = files.instance.string();
   request["delta"] = problem.delta;
   request["limits"] = {{"v_horiz", l.v_horiz}, {"a_horiz", l.a_horiz}, {"v_vert", l.v_vert}, {"a_vert", l.a_vert}};
   request["seed"] = context.seed;
   request["time_limit_s"] = limited ? nlohmann::ordered_json(budget) : nlohmann::ordered_json(nullptr);
-  request["out"] = out_file.string();
-  write_file_atomically(request_file.string(), request.dump(2) + "\n");
+  request["out"] = files.out.string();
+  write_file_atomically(files.request.string(), request.dump(2) + "\n");
+  return {{"instance", files.instance.string()}, {"delta", format_number(problem.delta)},
+          {"limits", limits},                    {"seed", std::to_string(context.seed)},
+          {"time_limit", limited ? format_number(budget) : "none"},
+          {"out", files.out.string()},           {"request", files.request.string()}};
+}
 
-  std::vector<std::string> arguments;
-  for (const auto& a : command_.argv) arguments.push_back(substitute(a, values));
+struct ProgramRun {
+  int status = 0;
+  double cpu_s = 0.0;
+  bool killed = false;  // at the deadline
+};
+
+// Runs the program in its own process group (killed as a whole at the deadline, and whatever it leaves running
+// when it ends), its stdin the request, its stdout and stderr the log.
+ProgramRun run_program(std::vector<std::string> arguments, const std::string& folder, const RunFiles& files,
+                       const Deadline& deadline) {
   std::vector<char*> argv;
   for (auto& a : arguments) argv.push_back(a.data());
   argv.push_back(nullptr);
-
   // Everything the child needs is ready before fork: it only redirects, and execs.
-  const int in_fd = ::open(request_file.c_str(), O_RDONLY | O_CLOEXEC);
-  const int log_fd = ::open(log_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  const int in_fd = ::open(files.request.c_str(), O_RDONLY | O_CLOEXEC);
+  const int log_fd = ::open(files.log.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (in_fd < 0 || log_fd < 0) {
     if (in_fd >= 0) ::close(in_fd);
     if (log_fd >= 0) ::close(log_fd);
-    throw std::runtime_error(fmt::format("external solver: cannot open its files in {}", folder.path.string()));
+    throw std::runtime_error(
+        fmt::format("external solver: cannot open its files in {}", files.log.parent_path().string()));
   }
-  const std::string folder_to_run_in = command_.folder;
-  const pid_t parent = ::getpid();
-  const pid_t pid = ::fork();
-  if (pid < 0) {
+  ChildSetup setup;
+  setup.own_group = true;
+  setup.folder = folder;
+  setup.stdin_fd = in_fd, setup.stdout_fd = log_fd, setup.stderr_fd = log_fd;
+  pid_t pid = -1;
+  try {
+    pid = spawn_child(setup, [&] {
+      ::execvp(argv[0], argv.data());
+      const char* what = "survplan: cannot run the external program: ";
+      (void)!::write(2, what, std::strlen(what));
+      (void)!::write(2, std::strerror(errno), std::strlen(std::strerror(errno)));
+      (void)!::write(2, "\n", 1);
+      return 127;
+    });
+  } catch (const std::runtime_error& e) {
     ::close(in_fd);
     ::close(log_fd);
-    throw std::runtime_error(fmt::format("external solver: fork: {}", std::strerror(errno)));
+    throw std::runtime_error(fmt::format("external solver: {}", e.what()));
   }
-  if (pid == 0) {
-    // Its own process group (killed as a whole at the deadline), and it dies with the harness.
-    ::setpgid(0, 0);
-    ::prctl(PR_SET_PDEATHSIG, SIGKILL);
-    if (::getppid() != parent) ::_exit(127);
-    if (!folder_to_run_in.empty() && ::chdir(folder_to_run_in.c_str()) != 0) {
-      const char* what = "survplan: cannot enter the external program's folder\n";
-      (void)!::write(log_fd, what, std::strlen(what));
-      ::_exit(127);
-    }
-    ::dup2(in_fd, 0);
-    ::dup2(log_fd, 1);
-    ::dup2(log_fd, 2);
-    ::execvp(argv[0], argv.data());
-    const char* what = "survplan: cannot run the external program: ";
-    (void)!::write(2, what, std::strlen(what));
-    (void)!::write(2, std::strerror(errno), std::strlen(std::strerror(errno)));
-    (void)!::write(2, "\n", 1);
-    ::_exit(127);
-  }
-  ::setpgid(pid, pid);  // also here, so that a kill right after fork reaches the group
   ::close(in_fd);
   ::close(log_fd);
-
-  Plan plan;
-  int status = 0;
+  ProgramRun run;
   rusage usage{};
-  bool killed = false;
   auto pause = std::chrono::microseconds(500);
   for (;;) {
-    const pid_t done = ::wait4(pid, &status, WNOHANG, &usage);
+    const pid_t done = ::wait4(pid, &run.status, WNOHANG, &usage);
     if (done == pid) break;
     if (done < 0 && errno != EINTR) throw std::runtime_error(fmt::format("external solver: wait: {}", std::strerror(errno)));
-    if (context.deadline.expired()) {
+    if (deadline.expired()) {
       ::kill(-pid, SIGKILL);
-      while (::wait4(pid, &status, 0, &usage) < 0 && errno == EINTR) {
+      while (::wait4(pid, &run.status, 0, &usage) < 0 && errno == EINTR) {
       }
-      killed = true;
+      run.killed = true;
       break;
     }
     std::this_thread::sleep_for(std::min(pause, std::chrono::microseconds(static_cast<long>(
-                                                    std::min(1e6 * context.deadline.remaining_s() + 100.0, 2e4)))));
+                                                    std::min(1e6 * deadline.remaining_s() + 100.0, 2e4)))));
     pause = std::min(pause * 2, std::chrono::microseconds(20'000));
   }
   ::kill(-pid, SIGKILL);  // whatever the program left running in its group
-  plan.child_cpu_s = seconds(usage.ru_utime) + seconds(usage.ru_stime);
-  const std::string program = fs::path(command_.argv.front()).filename().string();
-  if (killed) {
+  run.cpu_s = seconds(usage.ru_utime) + seconds(usage.ru_stime);
+  return run;
+}
+
+// The plan from how the program ended and what it wrote.
+void read_outcome(const ProgramRun& run, const std::string& program, const RunFiles& files, double budget,
+                  Plan& plan) {
+  if (run.killed) {
     plan.timed_out = true;
     plan.message = fmt::format("the external program {} ran past its time limit of {:.3g} s and was killed", program,
                                budget);
-    return plan;
+    return;
   }
-  if (WIFSIGNALED(status)) {
-    plan.message = fmt::format("the external program {} was killed by signal {} ({})", program, WTERMSIG(status),
-                               strsignal(WTERMSIG(status)));
-    return plan;
-  }
-  if (WEXITSTATUS(status) != 0) {
-    const std::string why = last_line(log_file);
-    plan.message = fmt::format("the external program {} exited with status {}{}{}", program, WEXITSTATUS(status),
+  if (!WIFEXITED(run.status) || WEXITSTATUS(run.status) != 0) {
+    const std::string why = WIFEXITED(run.status) ? last_line(files.log) : "";
+    plan.message = fmt::format("the external program {} {}{}{}", program, describe_exit(run.status),
                                why.empty() ? "" : ": ", why);
-    return plan;
+    return;
   }
-  if (!fs::exists(out_file)) {
+  if (!fs::exists(files.out)) {
     plan.message = fmt::format("the external program {} exited with status 0 but wrote no solution file ({{out}})",
                                program);
-    return plan;
+    return;
   }
   try {
-    Solution s = read_solution(out_file.string());
+    Solution s = read_solution(files.out.string());
     if (s.path.empty()) {
       plan.message = fmt::format("the external program {} wrote a solution with an empty path", program);
-      return plan;
+      return;
     }
     plan.sequence = std::move(s.sequence);
     plan.waypoints = std::move(s.waypoints);
@@ -228,6 +229,21 @@ Plan ExternalSolver::plan(const PlanContext& context) const {
   } catch (const InputError& e) {
     plan.message = fmt::format("the external program {} wrote a solution that cannot be read: {}", program, e.what());
   }
+}
+
+}  // namespace
+
+Plan ExternalSolver::plan(const PlanContext& context) const {
+  TemporaryFolder folder;
+  const RunFiles files(folder.path);
+  const double budget = context.deadline.remaining_s();
+  const auto values = write_inputs(context, files);
+  std::vector<std::string> arguments;
+  for (const auto& a : command_.argv) arguments.push_back(substitute(a, values));
+  const ProgramRun run = run_program(std::move(arguments), command_.folder, files, context.deadline);
+  Plan plan;
+  plan.child_cpu_s = run.cpu_s;
+  read_outcome(run, fs::path(command_.argv.front()).filename().string(), files, budget, plan);
   return plan;
 }
 

@@ -175,21 +175,43 @@ Parameters Solver::read_parameters(const std::map<std::string, std::string>& giv
   return params;
 }
 
+std::vector<Plan> Solver::plan_team(const TeamPlanContext&) const {
+  throw std::logic_error(fmt::format("{} does not plan teams itself", name()));
+}
+
+SolveClock::SolveClock() : wall_start_(std::chrono::steady_clock::now()), cpu_start_(thread_cpu_seconds()) {}
+
+Deadline SolveClock::deadline(std::optional<double> time_limit_s, std::size_t locations) const {
+  if (!time_limit_s) return {};
+  const double budget = *time_limit_s - epilogue_reserve_s(*time_limit_s, locations);
+  return Deadline::at(wall_start_ + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                        std::chrono::duration<double>(budget)));
+}
+
+double SolveClock::cpu_s(double child_cpu_s) const { return thread_cpu_seconds() - cpu_start_ + child_cpu_s; }
+
+double SolveClock::wall_s() const {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start_).count();
+}
+
+void check_time_limit(const std::string& who, std::optional<double> time_limit_s) {
+  if (time_limit_s && !(std::isfinite(*time_limit_s) && *time_limit_s > 0.0))
+    throw InputError(fmt::format("{}: the time limit must be a positive number of seconds, got {}", who,
+                                 format_number(*time_limit_s)));
+}
+
+std::string violation_message(const VerificationReport& report) {
+  if (report.ok()) return {};
+  return fmt::format("{} violations; first: {}", report.violations.size(), report.violations.front());
+}
+
 SolverResult Solver::solve(const Problem& problem, const SolverOptions& options) const {
-  using Clock = std::chrono::steady_clock;
-  const auto wall_start = Clock::now();
-  const double cpu_start = thread_cpu_seconds();
+  const SolveClock clock;
   problem.validate();
-  if (options.time_limit_s && !(std::isfinite(*options.time_limit_s) && *options.time_limit_s > 0.0))
-    throw InputError(fmt::format("{}: the time limit must be a positive number of seconds, got {}", name(),
-                                 *options.time_limit_s));
+  check_time_limit(name(), options.time_limit_s);
   const Parameters params = read_parameters(options.params);
   const std::optional<double> limit = options.time_limit_s ? options.time_limit_s : default_time_limit(params);
-  Deadline deadline;
-  if (limit) {
-    const double budget = *limit - epilogue_reserve_s(*limit, problem.instance.size());
-    deadline = Deadline::at(wall_start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(budget)));
-  }
+  const Deadline deadline = clock.deadline(limit, problem.instance.size());
 
   SolverResult result;
   SolverStats& stats = result.stats;
@@ -213,21 +235,19 @@ SolverResult Solver::solve(const Problem& problem, const SolverOptions& options)
     s.length_m = s.path.length();
     ++stats.tte_evaluations;
   }
-  stats.cpu_s = thread_cpu_seconds() - cpu_start + plan.child_cpu_s;
-  s.cpu_time_s = stats.cpu_s;
+  stats.cpu_s = s.cpu_time_s = clock.cpu_s(plan.child_cpu_s);
   if (!s.path.empty() && !(std::isfinite(s.tte_s) && std::isfinite(s.length_m))) {
     stats.message = fmt::format("the tour's TTE ({} s) or length ({} m) is not finite", s.tte_s, s.length_m);
   } else if (s.path.empty()) {
     stats.message = !plan.message.empty() ? plan.message
-                    : limit             ? fmt::format("no feasible tour within {} s", *limit)
+                    : limit             ? fmt::format("no feasible tour within {} s", format_number(*limit))
                                         : "no tour found";
   } else {
     const VerificationReport report = verify(problem, s, *trajectory);
     stats.feasible = report.ok();
-    if (!report.ok())
-      stats.message = fmt::format("{} violations; first: {}", report.violations.size(), report.violations.front());
+    stats.message = violation_message(report);
   }
-  stats.wall_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
+  stats.wall_s = clock.wall_s();
   return result;
 }
 

@@ -13,54 +13,85 @@
 #include "survplan/core/error.hpp"
 #include "survplan/core/team.hpp"
 #include "survplan/core/velocity_profile.hpp"
+#include "survplan/solvers/parameter_table.hpp"
 
 namespace survplan {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
 
+// What the parameters set (the table below), and the steps and lengths derived from them for a vehicle.
 struct Settings {
   int epochs, ring_factor, samples, refinement, local_samples, local_refinement, local_passes, local_window,
-      local_max_steps, local_lanes;
+      local_max_steps;
   double mu, alpha, gain_per_location, gain_offset, ring_radius, target_ratio, angle_step, tangent_min,
       tangent_max, length_step, convergence, local_growth, local_sigma;
   bool final_polish, keep_best, split_insertion, closest_waypoints, fixed_steps, chord_tangents;
 };
 
-// Each value is in its declared range (Parameters); what is left are the relations between them.
+// Every parameter of SOM-Bézier, once: the field it fills, its default, range and meaning.
+const ParameterTable<Settings>& table() {
+  using S = Settings;
+  constexpr double kMaxLength = 1e4;  // [m]: tangent lengths beyond this model no multi-rotor tour
+  static const ParameterTable<Settings> t = ParameterTable<Settings>()
+      .integer("epochs", &S::epochs, 100, 1, 100000, "i_max, the most learning epochs (Sec. III, step 6)")
+      .real("mu", &S::mu, 0.5, 0.0, 1.0, "learning rate of eq. 10", true)
+      .real("alpha", &S::alpha, 0.1, 0.0, 0.99, "gain decrease per epoch, sigma = (1 - alpha) sigma")
+      .real("gain_per_location", &S::gain_per_location, 12.41, 0.0, 1e6,
+            "initial learning gain sigma = gain_per_location * n + gain_offset")
+      .real("gain_offset", &S::gain_offset, 0.6, -1e6, 1e6, "see gain_per_location; the initial gain must be positive")
+      .integer("ring_factor", &S::ring_factor, 10, 1, 1000, "initial neurons per location (the authors' code: 10)")
+      .real("ring_radius", &S::ring_radius, 0.25, 0.0, 100.0,
+            "initial ring radius as a share of the mean depot-to-location distance", true)
+      .real("target_ratio", &S::target_ratio, 0.9, 0.0, 1.0,
+            "s_p lies at target_ratio * delta from the location, towards the winner", true)
+      .integer("samples", &S::samples, 200, 2, 100000, "profile samples per curve when the learner compares whole tours")
+      .integer("refinement", &S::refinement, 4, 1, 4096,
+               "most refinement of near-cusp curves when the learner compares one ring's tours (pessimistic; "
+               "the returned tour and a team's rings are timed in full)")
+      .integer("local_samples", &S::local_samples, 25, 2, 100000,
+               "profile samples per curve inside the local optimisation (docs/som-bezier.md)")
+      .integer("local_refinement", &S::local_refinement, 4, 1, 4096,
+               "most refinement of near-cusp curves inside the local optimisation (pessimistic)")
+      .integer("local_passes", &S::local_passes, 3, 0, 10000,
+               "local optimisation passes over the ring after each epoch (step 4)")
+      .real("local_sigma", &S::local_sigma, 8.0, 0.0, 1e12,
+            "the local optimisation follows only the epochs whose gain sigma is at most this [neurons] (1e12: every "
+            "epoch, the paper; docs/som-bezier.md)")
+      .integer("local_window", &S::local_window, 1, 1, 10000,
+               "curves on each side of a neuron in the window that scores its candidates")
+      .real("local_growth", &S::local_growth, 1.0, 1.0, 8.0,
+            "step growth after each successful step (1: the paper's fixed steps)")
+      .integer("local_max_steps", &S::local_max_steps, 200, 0, 1000000, "the most hill-climbing steps per neuron and pass")
+      .real("angle_step", &S::angle_step, 0.01, 0.0, 1.0, "step of theta and psi, in units of pi", true)
+      .real("length_step", &S::length_step, 0.005, 0.0, 1.0, "step of l_a and l_b, a share of [tangent_min, tangent_max]",
+            true)
+      .real("tangent_min", &S::tangent_min, 0.05, 0.0, kMaxLength, "shortest tangent length [m]", true)
+      .real("tangent_max", &S::tangent_max, 0.0, 0.0, kMaxLength,
+            "longest tangent length [m]; 0 means v_horiz^2 / a_horiz")
+      .real("convergence", &S::convergence, 0.001, 0.0, 1000.0, "winners this close to s_p [m] end the learning")
+      .boolean("final_polish", &S::final_polish, true, "run the local optimisation again on the returned feasible ring")
+      // Where we differ from the paper and the authors' code; the other choice of each is theirs (docs/som-bezier.md).
+      .boolean("keep_best", &S::keep_best, true, "return the fastest feasible ring of all epochs (false: the last epoch's)")
+      .choice("insertion", &S::split_insertion, {"split", "bisector"},
+              "a new winner neuron: an exact split of its curve, or the authors' bisector heading and d/2.5 lengths")
+      .choice("waypoints", &S::closest_waypoints, {"closest", "targets"},
+              "feasible waypoints: the closest point of each ball, or the winners' s_p (paper step 7)")
+      .choice("local_steps", &S::fixed_steps, {"fixed", "relative"},
+              "hill-climbing steps: angle_step and length_step, or the authors' 0.005 of the value")
+      .choice("regeneration", &S::chord_tangents, {"chord", "keep"},
+              "after each epoch the winners' tangent lengths: a third of the chord to each neighbour, or kept");
+  return t;
+}
+
+// The settings for a vehicle: the angle step in radians, tangent_max = 0 as v_horiz^2 / a_horiz, the length step
+// as a share of the tangent range. Each value is in its declared range (Parameters); SomBezier::check holds the
+// relations between them.
 Settings read_settings(const Parameters& p, const VehicleLimits& limits) {
-  const auto whole = [&](const char* key) { return static_cast<int>(p.integer(key)); };
-  Settings s{};
-  s.epochs = whole("epochs");
-  s.ring_factor = whole("ring_factor");
-  s.samples = whole("samples");
-  s.refinement = whole("refinement");
-  s.local_samples = whole("local_samples");
-  s.local_refinement = whole("local_refinement");
-  s.local_passes = whole("local_passes");
-  s.local_window = whole("local_window");
-  s.local_max_steps = whole("local_max_steps");
-  s.local_lanes = whole("local_lanes");
-  s.mu = p.real("mu");
-  s.alpha = p.real("alpha");
-  s.gain_per_location = p.real("gain_per_location");
-  s.gain_offset = p.real("gain_offset");
-  s.ring_radius = p.real("ring_radius");
-  s.target_ratio = p.real("target_ratio");
-  s.angle_step = p.real("angle_step") * std::numbers::pi;
-  s.tangent_min = p.real("tangent_min");
-  s.tangent_max = p.real("tangent_max");
+  Settings s = table().read(p);
+  s.angle_step *= std::numbers::pi;
   if (s.tangent_max == 0.0) s.tangent_max = limits.v_horiz * limits.v_horiz / limits.a_horiz;
-  s.length_step = p.real("length_step") * (s.tangent_max - s.tangent_min);
-  s.convergence = p.real("convergence");
-  s.local_growth = p.real("local_growth");
-  s.local_sigma = p.real("local_sigma");
-  s.final_polish = p.boolean("final_polish");
-  s.keep_best = p.boolean("keep_best");
-  s.split_insertion = p.choice("insertion") == "split";
-  s.closest_waypoints = p.choice("waypoints") == "closest";
-  s.fixed_steps = p.choice("local_steps") == "fixed";
-  s.chord_tangents = p.choice("regeneration") == "chord";
+  s.length_step *= s.tangent_max - s.tangent_min;
   return s;
 }
 
@@ -77,9 +108,8 @@ struct Node {
 double heading_of(const Vec3& d) { return std::atan2(d.y(), d.x()); }
 double climb_of(const Vec3& d) { return std::atan2(d.z(), std::hypot(d.x(), d.y())); }
 
-// The hill climbing of one variable (the paper's step 4) as a state machine: the candidate it tries next depends
-// only on whether the earlier ones were better, so several candidates ahead can be timed together and the outcomes
-// replayed, giving exactly the one-at-a-time search. Each direction (+ then -) takes steps while they improve;
+// The hill climbing of one variable (the paper's step 4): propose() moves to the next candidate, outcome() takes
+// whether it was better. Each direction (+ then -) takes steps while they improve;
 // after a failure a grown stride falls back to `step`, a failure at `step` ends the direction; the second
 // direction runs only if the first never moved.
 struct Climb {
@@ -109,9 +139,6 @@ struct Climb {
     }
     return false;
   }
-  // What the climb is doing: 0 or 1, the first step of direction + or -; 2, a step after a success; 3, a retry
-  // at `step` after a grown stride failed. The speculation keeps its odds per phase.
-  int phase() const { return !moved ? direction : stride == step ? 2 : 3; }
   void outcome(bool better) {
     if (better) {
       value = candidate, moved = true, ++steps;
@@ -130,18 +157,14 @@ private:
   }
 };
 
-constexpr double kLanesWorth4 = 2.8, kLanesWorth8 = 3.7;
-
 // The paper's step 4, local optimisation of the chain (the paper calls it LIO; not the Dubins baseline `lio`):
 // theta, psi, l_a, l_b of every neuron by hill climbing of one variable at a time, each candidate scored by the
-// travel time of the window of curves around the neuron. With local_lanes > 1 the candidates the climb may try
-// next are timed together by the batched engine (VelocityProfiler::travel_times); the search is the same.
+// travel time of the window of curves around the neuron.
 class ChainOptimiser {
 public:
   ChainOptimiser(const Settings& s, const VehicleLimits& limits, bool planar, std::int64_t& evaluations)
       : s_(s),
         planar_(planar),
-        lanes_(static_cast<std::size_t>(s.local_lanes)),
         profiler_(limits, {s.local_samples, s.local_refinement}),
         evaluations_(evaluations) {}
 
@@ -195,17 +218,7 @@ private:
     return total;
   }
 
-  // A candidate of the speculation tree: the climb's state when it proposes it, and the candidates that follow a
-  // better (next[1]) or a worse (next[0]) outcome, if any; `chance` is how likely the search reaches it.
-  struct Speculation {
-    Climb state;
-    int next[2] = {-1, -1};
-    double chance = 1.0;
-    std::size_t first_piece = 0, pieces = 0;
-  };
-
-  // The climb of one variable from its current value; candidates are timed `lanes_` at a time: the ones the
-  // search most likely tries next, by the share of better outcomes so far.
+  // The climb of one variable from its current value, each candidate scored by its window's travel time.
   void climb(std::vector<Node>& ring, std::size_t depot, std::size_t i, double Neuron::*variable, double step,
              double lo, double hi, bool wraps, double& best) {
     Neuron& neuron = ring[i].neuron;
@@ -215,82 +228,16 @@ private:
     Climb state;
     state.value = neuron.*variable, state.step = state.stride = step, state.lo = lo, state.hi = hi;
     state.growth = s_.local_growth, state.wraps = wraps, state.max_steps = s_.local_max_steps;
-    if (!state.propose()) return;
-    const double saved = neuron.*variable;
     const bool turns = variable == &Neuron::theta || variable == &Neuron::psi;  // the heading changes with it
-    const Vec3 saved_heading = heading;
-    while (true) {
-      tree_.assign(1, Speculation{state});
-      const auto p_better = [&](const Climb& c) {
-        const int ph = c.phase();
-        return (static_cast<double>(better_[ph]) + 1.0) / (static_cast<double>(better_[ph] + worse_[ph]) + 2.0);
-      };
-      double reached = 1.0;  // the number of the tree's candidates the search is expected to try
-      while (tree_.size() < lanes_) {  // grow the likeliest open branch
-        int pick = -1, side = 0;
-        double chance = 0.0;
-        for (std::size_t k = 0; k < tree_.size(); ++k) {
-          const double p = p_better(tree_[k].state);
-          for (int b = 0; b < 2; ++b) {
-            const double c = tree_[k].chance * (b ? p : 1.0 - p);
-            if (tree_[k].next[b] == -1 && c > chance) pick = static_cast<int>(k), side = b, chance = c;
-          }
-        }
-        if (pick < 0) break;
-        Climb child = tree_[static_cast<std::size_t>(pick)].state;
-        child.outcome(side == 1);
-        if (child.propose()) {
-          tree_[static_cast<std::size_t>(pick)].next[side] = static_cast<int>(tree_.size());
-          tree_.push_back(Speculation{child, {-1, -1}, chance});
-          reached += chance;
-        } else {
-          tree_[static_cast<std::size_t>(pick)].next[side] = -2;  // the climb ends there
-        }
-      }
-      // Up to four windows in the lanes cost about as much as 2.8 one at a time, up to eight 3.7
-      // (bench/bench_tte.cpp, BM_BatchWindowTTE/25/4 and /25/8 against BM_WindowTTE/25): below, the likeliest alone.
-      if (reached < (tree_.size() <= 4 ? kLanesWorth4 : kLanesWorth8)) {
-        tree_.resize(1), tree_[0].next[0] = tree_[0].next[1] = -1;
-      }
-      curves_.clear(), pieces_.clear();
-      for (Speculation& node : tree_) {
-        neuron.*variable = node.state.candidate;
-        if (turns) heading = heading_direction(neuron.theta, neuron.psi);
-        node.first_piece = pieces_.size();
-        append_window(ring, depot, i);
-        node.pieces = pieces_.size() - node.first_piece;
-      }
-      neuron.*variable = saved;
-      heading = saved_heading;
-      windows_.clear();
-      for (const Piece& p : pieces_) windows_.push_back({curves_of(p), p.speeds});
-      times_.resize(windows_.size());
-      if (tree_.size() > 1) {
-        profiler_.travel_times(windows_, times_);
-      } else {
-        for (std::size_t k = 0; k < windows_.size(); ++k) times_[k] = profiler_.travel_time(windows_[k].curves, windows_[k].speeds);
-      }
-      // Replay the search through the tree with the real outcomes.
-      std::size_t at = 0;
-      while (true) {
-        const Speculation& node = tree_[at];
-        double t = 0.0;
-        for (std::size_t k = 0; k < node.pieces; ++k) t += times_[node.first_piece + k];
-        evaluations_ += static_cast<std::int64_t>(node.pieces);
-        const bool better = t < best - 1e-12;
-        (better ? better_ : worse_)[node.state.phase()] += 1;
-        if (better) best = t;
-        state = node.state;
-        state.outcome(better);
-        const int next = node.next[better ? 1 : 0];
-        if (next >= 0) {
-          at = static_cast<std::size_t>(next);
-          continue;
-        }
-        break;
-      }
-      if (!state.propose()) break;
-    }
+    if (!state.propose()) return;
+    do {
+      neuron.*variable = state.candidate;
+      if (turns) heading = heading_direction(neuron.theta, neuron.psi);
+      const double t = window_time(ring, depot, i);
+      const bool better = t < best - 1e-12;
+      if (better) best = t;
+      state.outcome(better);
+    } while (state.propose());
     neuron.*variable = state.value;
     if (turns) heading = heading_direction(neuron.theta, neuron.psi);
     if (state.moved) any_ = true;
@@ -309,15 +256,10 @@ private:
 
   const Settings& s_;
   bool planar_;
-  std::size_t lanes_;
   VelocityProfiler profiler_;
   std::int64_t& evaluations_;
   std::vector<CubicBezier> curves_;
   std::vector<Piece> pieces_;
-  std::vector<Speculation> tree_;
-  std::vector<ProfileWindow> windows_;
-  std::vector<double> times_;
-  std::int64_t better_[4] = {}, worse_[4] = {};  // outcomes so far per Climb::phase, for the speculation's odds
   bool any_ = false;
 };
 
@@ -667,52 +609,7 @@ std::vector<Plan> plans_of(std::vector<std::vector<Node>> rings, const Learner& 
 
 }  // namespace
 
-std::vector<ParameterSpec> SomBezier::parameters() const {
-  using P = ParameterSpec;
-  constexpr double kMaxLength = 1e4;  // [m]: tangent lengths beyond this model no multi-rotor tour
-  return {
-      P::integer("epochs", 100, 1, 100000, "i_max, the most learning epochs (Sec. III, step 6)"),
-      P::real("mu", 0.5, 0.0, 1.0, "learning rate of eq. 10", true),
-      P::real("alpha", 0.1, 0.0, 0.99, "gain decrease per epoch, sigma = (1 - alpha) sigma"),
-      P::real("gain_per_location", 12.41, 0.0, 1e6, "initial learning gain sigma = gain_per_location * n + gain_offset"),
-      P::real("gain_offset", 0.6, -1e6, 1e6, "see gain_per_location; the initial gain must be positive"),
-      P::integer("ring_factor", 10, 1, 1000, "initial neurons per location (the authors' code: 10)"),
-      P::real("ring_radius", 0.25, 0.0, 100.0, "initial ring radius as a share of the mean depot-to-location distance", true),
-      P::real("target_ratio", 0.9, 0.0, 1.0, "s_p lies at target_ratio * delta from the location, towards the winner", true),
-      P::integer("samples", 200, 2, 100000, "profile samples per curve when the learner compares whole tours"),
-      P::integer("refinement", 4, 1, 4096,
-                 "most refinement of near-cusp curves when the learner compares one ring's tours (pessimistic; "
-                 "the returned tour and a team's rings are timed in full)"),
-      P::integer("local_samples", 25, 2, 100000, "profile samples per curve inside the local optimisation (docs/som-bezier.md)"),
-      P::integer("local_refinement", 4, 1, 4096, "most refinement of near-cusp curves inside the local optimisation (pessimistic)"),
-      P::integer("local_passes", 3, 0, 10000, "local optimisation passes over the ring after each epoch (step 4)"),
-      P::real("local_sigma", 8.0, 0.0, 1e12,
-              "the local optimisation follows only the epochs whose gain sigma is at most this [neurons] (1e12: every "
-              "epoch, the paper; docs/som-bezier.md)"),
-      P::integer("local_window", 1, 1, 10000, "curves on each side of a neuron in the window that scores its candidates"),
-      P::real("local_growth", 1.0, 1.0, 8.0, "step growth after each successful step (1: the paper's fixed steps)"),
-      P::integer("local_max_steps", 200, 0, 1000000, "the most hill-climbing steps per neuron and pass"),
-      P::integer("local_lanes", 1, 1, 64,
-                 "candidates timed together by the batched travel time (not faster on this project's machine, "
-                 "docs/performance.md); the search and its result do not change"),
-      P::real("angle_step", 0.01, 0.0, 1.0, "step of theta and psi, in units of pi", true),
-      P::real("length_step", 0.005, 0.0, 1.0, "step of l_a and l_b, a share of [tangent_min, tangent_max]", true),
-      P::real("tangent_min", 0.05, 0.0, kMaxLength, "shortest tangent length [m]", true),
-      P::real("tangent_max", 0.0, 0.0, kMaxLength, "longest tangent length [m]; 0 means v_horiz^2 / a_horiz"),
-      P::real("convergence", 0.001, 0.0, 1000.0, "winners this close to s_p [m] end the learning"),
-      P::boolean("final_polish", true, "run the local optimisation again on the returned feasible ring"),
-      // Where we differ from the paper and the authors' code; the other choice of each is theirs (docs/som-bezier.md).
-      P::boolean("keep_best", true, "return the fastest feasible ring of all epochs (false: the last epoch's)"),
-      P::choice("insertion", "split", {"split", "bisector"},
-                "a new winner neuron: an exact split of its curve, or the authors' bisector heading and d/2.5 lengths"),
-      P::choice("waypoints", "closest", {"closest", "targets"},
-                "feasible waypoints: the closest point of each ball, or the winners' s_p (paper step 7)"),
-      P::choice("local_steps", "fixed", {"fixed", "relative"},
-                "hill-climbing steps: angle_step and length_step, or the authors' 0.005 of the value"),
-      P::choice("regeneration", "chord", {"chord", "keep"},
-                "after each epoch the winners' tangent lengths: a third of the chord to each neighbour, or kept"),
-  };
-}
+std::vector<ParameterSpec> SomBezier::parameters() const { return table().specs(); }
 
 void SomBezier::check(const Parameters& p) const {
   if (!(p.real("gain_per_location") * 2.0 + p.real("gain_offset") > 0.0))
@@ -734,16 +631,17 @@ Plan SomBezier::plan(const PlanContext& c) const {
   return plans_of(std::move(rings), learner, settings, c.problem.limits, c.deadline, c.tte_evaluations).front();
 }
 
-std::vector<Plan> SomBezier::plan_rings(const TeamProblem& team, const Parameters& params, std::uint64_t seed,
-                                        double balance, const Deadline& deadline, std::int64_t& evaluations) const {
+std::vector<Plan> SomBezier::plan_team(const TeamPlanContext& c) const {
+  const TeamProblem& team = c.problem;
+  const Deadline& deadline = c.deadline;
   // Every row's radius written out, so that Problem::radius gives the team's (0 at every depot row, not only row 0).
   Problem problem{team.instance, team.delta, team.limits};
   for (std::size_t i = 0; i < problem.instance.size(); ++i) problem.instance.locations[i].radius = team.radius(i);
-  const Settings settings = read_settings(params, team.limits);
-  Learner learner(problem, team.depots, team.objective, balance, settings, seed, evaluations);
+  const Settings settings = read_settings(c.params, team.limits);
+  Learner learner(problem, team.depots, team.objective, c.balance, settings, c.seed, c.tte_evaluations);
   auto rings = learner.learn(deadline);
   if (rings.empty()) return std::vector<Plan>(team.depots.size());
-  return plans_of(std::move(rings), learner, settings, team.limits, deadline, evaluations);
+  return plans_of(std::move(rings), learner, settings, team.limits, deadline, c.tte_evaluations);
 }
 
 }  // namespace survplan

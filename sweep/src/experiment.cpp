@@ -182,12 +182,7 @@ void read_solvers(const Reader& r, const json& list, Experiment& e, const std::s
         } catch (const InputError& err) {
           r.fail(where, err.what());
         }
-        if (t.contains("balance")) {
-          s.team.ring_balance = r.number(t["balance"], where + ".balance");
-          if (s.team.ring_balance < 0.0 || s.team.ring_balance > 1e3) r.fail(where + ".balance", "expected [0, 1000]");
-        }
-        if (s.team.method == TeamOptions::Method::Rings && s.solver != "som-bezier")
-          r.fail(where + ".method", "rings is SOM-Bezier's team method");
+        if (t.contains("balance")) s.team.ring_balance = r.number(t["balance"], where + ".balance");
       }
       if (item.contains("command")) {
         const json& c = item["command"];
@@ -209,6 +204,11 @@ void read_solvers(const Reader& r, const json& list, Experiment& e, const std::s
       solver = require_solver(s.solver, field + ".solver", s.command);
     } catch (const InputError& err) {
       r.fail(field + ".command", err.what());
+    }
+    try {
+      s.team.validate(*solver);
+    } catch (const InputError& err) {
+      r.fail(field + ".team", err.what());
     }
     const auto specs = solver->parameters();
     for (std::size_t a = 0; a < e.axes.size(); ++a) {

@@ -2,7 +2,6 @@
 
 #include <fcntl.h>
 #include <poll.h>
-#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -16,6 +15,8 @@
 #include <map>
 #include <stdexcept>
 #include <vector>
+
+#include "survplan/core/child_process.hpp"
 
 namespace survplan::sweep {
 namespace {
@@ -50,24 +51,12 @@ void run_in_processes(std::size_t count, const std::function<std::string(std::si
   auto spawn = [&](std::size_t job) {
     int fds[2];
     if (::pipe2(fds, O_CLOEXEC) != 0) throw std::runtime_error(fmt::format("pipe: {}", std::strerror(errno)));
-    std::fflush(stdout);
-    std::fflush(stderr);
-    const pid_t parent = ::getpid();
-    const pid_t pid = ::fork();
-    if (pid < 0) throw std::runtime_error(fmt::format("fork: {}", std::strerror(errno)));
-    if (pid == 0) {
-      // The child dies with the parent, and writes only to its pipe.
-      ::prctl(PR_SET_PDEATHSIG, SIGKILL);
-      if (::getppid() != parent) ::_exit(1);
-      ::close(fds[0]);
-      int code = 0;
-      try {
-        write_all(fds[1], work(job));
-      } catch (...) {
-        code = 1;
-      }
-      ::_exit(code);
-    }
+    ChildSetup setup;  // the child dies with the parent, and writes only to its pipe
+    setup.close_fds = {fds[0]};
+    const pid_t pid = spawn_child(setup, [&] {
+      write_all(fds[1], work(job));
+      return 0;
+    });
     ::close(fds[1]);
     Child c;
     c.pid = pid;
@@ -88,10 +77,8 @@ void run_in_processes(std::size_t count, const std::function<std::string(std::si
     o.completed = !c.timed_out && WIFEXITED(status) && WEXITSTATUS(status) == 0;
     if (c.timed_out) {
       o.failure = fmt::format("killed after the trial timeout of {} s", *options.timeout_s);
-    } else if (WIFSIGNALED(status)) {
-      o.failure = fmt::format("trial process killed by signal {} ({})", WTERMSIG(status), strsignal(WTERMSIG(status)));
     } else if (!o.completed) {
-      o.failure = fmt::format("trial process exited with code {}", WEXITSTATUS(status));
+      o.failure = "trial process " + describe_exit(status);
     }
     o.wall_s = std::chrono::duration<double>(Clock::now() - c.start).count();
     done(o);

@@ -10,9 +10,9 @@
 
 #include "survplan/core/numbers.hpp"
 #include "survplan/core/solution.hpp"
+#include "survplan/core/team_file.hpp"
 #include "survplan/core/velocity_profile.hpp"
-#include "survplan/registry/registry.hpp"
-#include "survplan/team/team_solver.hpp"
+#include "survplan/request/solve_request.hpp"
 
 #include <algorithm>
 
@@ -85,66 +85,57 @@ double peak_rss_mb() {
 
 }  // namespace
 
+// The request of a trial: the experiment's limits, the trial's solver, instance, delta, seed and team.
+SolveRequest trial_request(const Experiment& e, const Trial& t) {
+  SolveRequest r;
+  r.solver = t.solver->solver;
+  r.command = t.solver->command;
+  r.instance = t.instance->instance;
+  r.delta = t.delta;
+  r.limits = e.limits;
+  r.options.seed = t.seed;
+  r.options.time_limit_s = t.solver->time_limit_s;
+  r.options.params = t.params;
+  if (t.vehicles > 0) r.vehicles = t.vehicles;
+  r.depots = t.instance->depots;
+  r.team = t.solver->team;
+  return r;
+}
+
 TrialRecord run_trial(const Experiment& e, const Trial& t, const std::string& results_dir, const std::string& keep_as) {
   using Clock = std::chrono::steady_clock;
   TrialRecord row = trial_record(e, t);
   const auto start = Clock::now();
   try {
-    const Problem problem{t.instance->instance, t.delta, e.limits};
-    SolverOptions options;
-    options.seed = t.seed;
-    options.time_limit_s = t.solver->time_limit_s;
-    options.params = t.params;
-    const auto solver = require_solver(t.solver->solver, t.config, t.solver->command);
-    if (t.vehicles > 0 || !t.instance->depots.empty()) {
-      TeamProblem team = t.vehicles > 0 ? TeamProblem::from_first_row(problem.instance, t.delta, e.limits, t.vehicles)
-                                        : TeamProblem{problem.instance, t.delta, e.limits, t.instance->depots};
-      TeamResult r = solve_team(*solver, team, options, t.solver->team);
-      const bool any = std::any_of(r.solution.vehicles.begin(), r.solution.vehicles.end(),
-                                   [](const Solution& v) { return !v.path.empty(); });
-      row.status = r.stats.feasible ? "ok" : "infeasible";
-      row.feasible = r.stats.feasible;
-      if (any) {
-        row.tte_s = r.solution.tte_s;
-        row.length_m = r.solution.length_m();
-      }
-      row.cpu_s = r.stats.cpu_s;
-      row.wall_s = std::chrono::duration<double>(Clock::now() - start).count();
-      row.epochs = r.stats.epochs;
-      row.tte_evaluations = r.stats.tte_evaluations;
-      row.message = r.stats.message;
-      row.peak_rss_mb = peak_rss_mb();
-      if (!keep_as.empty() && any) {
-        const KeptFiles files = kept_files((fs::path(results_dir) / keep_as).string());
-        r.solution.instance = fs::relative(t.instance->path, fs::path(files.solution).parent_path()).generic_string();
-        fs::create_directories(fs::path(files.solution).parent_path());
-        write_team_solution(r.solution, files.solution);
-        write_kept_files(r.solution, files);
-        row.solution_file = keep_as;
-      }
-      return row;
-    }
-    const SolverResult r = solver->solve(problem, options);
+    SolveOutcome outcome = run_request(trial_request(e, t));
     // The solve flow verified the returned solution once; its verdict is the row's.
-    row.status = r.stats.feasible ? "ok" : "infeasible";
-    row.feasible = r.stats.feasible;
-    if (!r.solution.path.empty()) {
-      row.tte_s = r.solution.tte_s;
-      row.length_m = r.solution.length_m;
+    const SolverStats& stats = outcome.stats();
+    row.status = stats.feasible ? "ok" : "infeasible";
+    row.feasible = stats.feasible;
+    if (outcome.has_tour()) {
+      row.tte_s = outcome.tte_s();
+      row.length_m = outcome.length_m();
     }
-    row.cpu_s = r.stats.cpu_s;
+    row.cpu_s = stats.cpu_s;
     row.wall_s = std::chrono::duration<double>(Clock::now() - start).count();
-    row.epochs = r.stats.epochs;
-    row.tte_evaluations = r.stats.tte_evaluations;
-    row.message = r.stats.message;
+    row.epochs = stats.epochs;
+    row.tte_evaluations = stats.tte_evaluations;
+    row.message = stats.message;
     row.peak_rss_mb = peak_rss_mb();
-    if (!keep_as.empty() && !r.solution.path.empty()) {
+    if (!keep_as.empty() && outcome.has_tour()) {
       const KeptFiles files = kept_files((fs::path(results_dir) / keep_as).string());
-      Solution s = r.solution;
-      s.instance = fs::relative(t.instance->path, fs::path(files.solution).parent_path()).generic_string();
+      const std::string instance =
+          fs::relative(t.instance->path, fs::path(files.solution).parent_path()).generic_string();
       fs::create_directories(fs::path(files.solution).parent_path());
-      write_solution(s, files.solution);
-      write_kept_files(s, files);
+      if (outcome.team) {
+        outcome.team->solution.instance = instance;
+        write_team_solution(outcome.team->solution, files.solution);
+        write_kept_files(outcome.team->solution, files);
+      } else {
+        outcome.single->solution.instance = instance;
+        write_solution(outcome.single->solution, files.solution);
+        write_kept_files(outcome.single->solution, files);
+      }
       row.solution_file = keep_as;
     }
   } catch (const std::exception& err) {

@@ -12,7 +12,8 @@
 #include "survplan/core/error.hpp"
 #include "survplan/core/smooth_chain.hpp"
 #include "survplan/core/velocity_profile.hpp"
-#include "survplan/solvers/som_bezier.hpp"
+#include "survplan/core/numbers.hpp"
+#include "survplan/core/team_verification.hpp"
 
 namespace survplan {
 namespace {
@@ -238,21 +239,17 @@ TeamOptions::Method parse_team_method(const std::string& text, const std::string
 
 namespace {
 
-// SOM-Bezier's rings: one learning for the whole team.
-TeamResult solve_with_rings(const SomBezier& som, const TeamProblem& p, const SolverOptions& options,
-                            const TeamOptions& team, Clock::time_point wall_start, double cpu_start) {
-  if (!(team.ring_balance >= 0.0 && team.ring_balance <= 1e3))
-    throw InputError(fmt::format("the ring balance must be in [0, 1000], got {}", team.ring_balance));
-  const Parameters params = som.read_parameters(options.params);
-  Deadline deadline;
-  if (options.time_limit_s)
-    deadline = Deadline::after(*options.time_limit_s - epilogue_reserve_s(*options.time_limit_s, p.instance.size()));
+// A method that plans the whole team itself (Solver::plans_teams): one plan per vehicle.
+TeamResult solve_by_method(const Solver& method, const TeamProblem& p, const SolverOptions& options,
+                           const TeamOptions& team, const SolveClock& clock) {
+  const Parameters params = method.read_parameters(options.params);
   TeamResult r;
   SolverStats& stats = r.stats;
-  const std::vector<Plan> plans = som.plan_rings(p, params, options.seed, team.ring_balance, deadline,
-                                                 stats.tte_evaluations);
+  const std::vector<Plan> plans =
+      method.plan_team(TeamPlanContext{p, params, options.seed, team.ring_balance,
+                                       clock.deadline(options.time_limit_s, p.instance.size()), stats.tte_evaluations});
   TeamSolution& s = r.solution;
-  s.solver = som.name();
+  s.solver = method.name();
   s.parameters_json = params.json();
   s.limits = p.limits;
   s.delta = p.delta;
@@ -271,19 +268,17 @@ TeamResult solve_with_rings(const SomBezier& som, const TeamProblem& p, const So
     s.vehicles.push_back(std::move(v));
   }
   if (!any) {
-    stats.message = options.time_limit_s ? fmt::format("no feasible plan within {} s", *options.time_limit_s)
+    stats.message = options.time_limit_s ? fmt::format("no feasible plan within {} s", format_number(*options.time_limit_s))
                                          : "no plan found";
   } else {
     evaluate_team(s);
     stats.tte_evaluations += static_cast<std::int64_t>(plans.size());
     const VerificationReport report = verify_team(p, s);
     stats.feasible = report.ok();
-    if (!report.ok())
-      stats.message = fmt::format("{} violations; first: {}", report.violations.size(), report.violations.front());
+    stats.message = violation_message(report);
   }
-  stats.cpu_s = thread_cpu_seconds() - cpu_start;
-  s.cpu_time_s = stats.cpu_s;
-  stats.wall_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
+  stats.cpu_s = s.cpu_time_s = clock.cpu_s();
+  stats.wall_s = clock.wall_s();
   return r;
 }
 
@@ -320,23 +315,24 @@ double estimated_tte(const TeamProblem& p, std::size_t k, const std::vector<std:
   }
 }
 
+void TeamOptions::validate(const Solver& solver) const {
+  if (!(ring_balance >= 0.0 && ring_balance <= 1e3))
+    throw InputError(fmt::format("balance: expected a number in [0, 1000], got {}", format_number(ring_balance)));
+  if (method == Method::Rings && !solver.plans_teams())
+    throw InputError(fmt::format("team method rings: {} plans teams by partition; rings needs a method that plans "
+                                 "the whole team itself (som-bezier)", solver.name()));
+}
+
 TeamResult solve_team(const Solver& method, const TeamProblem& p, const SolverOptions& options,
                       const TeamOptions& team) {
-  const auto wall_start = Clock::now();
-  const double cpu_start = thread_cpu_seconds();
+  const SolveClock clock;
   p.validate();
   method.read_parameters(options.params);
-  if (options.time_limit_s && !(std::isfinite(*options.time_limit_s) && *options.time_limit_s > 0.0))
-    throw InputError(fmt::format("the time limit must be a positive number of seconds, got {}", *options.time_limit_s));
-  if (team.method == TeamOptions::Method::Rings) {
-    const auto* som = dynamic_cast<const SomBezier*>(&method);
-    if (!som) throw InputError(fmt::format("the rings team method is SOM-Bezier's; {} plans teams by partition", method.name()));
-    return solve_with_rings(*som, p, options, team, wall_start, cpu_start);
-  }
+  check_time_limit(method.name(), options.time_limit_s);
+  team.validate(method);
+  if (team.method == TeamOptions::Method::Rings) return solve_by_method(method, p, options, team, clock);
   const std::size_t m = p.depots.size();
-  Deadline deadline;
-  if (options.time_limit_s)
-    deadline = Deadline::after(*options.time_limit_s - epilogue_reserve_s(*options.time_limit_s, p.instance.size()));
+  const Deadline deadline = clock.deadline(options.time_limit_s, p.instance.size());
 
   std::int64_t estimates = 0;
   TeamResult best;
@@ -375,12 +371,10 @@ TeamResult solve_team(const Solver& method, const TeamProblem& p, const SolverOp
   } else {
     const VerificationReport report = verify_team(p, s);
     stats.feasible = report.ok();
-    stats.message = report.ok() ? "" : fmt::format("{} violations; first: {}", report.violations.size(),
-                                                   report.violations.front());
+    stats.message = violation_message(report);
   }
-  stats.cpu_s = thread_cpu_seconds() - cpu_start;
-  s.cpu_time_s = stats.cpu_s;
-  stats.wall_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
+  stats.cpu_s = s.cpu_time_s = clock.cpu_s();
+  stats.wall_s = clock.wall_s();
   return best;
 }
 

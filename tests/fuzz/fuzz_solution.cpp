@@ -10,6 +10,8 @@
 #include "survplan/core/json_fields.hpp"
 #include "survplan/core/solution.hpp"
 #include "survplan/core/team.hpp"
+#include "survplan/core/team_file.hpp"
+#include "survplan/core/team_verification.hpp"
 #include "survplan/core/verification.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

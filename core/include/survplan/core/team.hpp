@@ -1,19 +1,15 @@
 #pragma once
 // Several vehicles (the paper's future work; Faigl et al., J. Field Robotics 2018): each starts and ends at rest at
 // its own depot, every location is seen by at least one of them, and the mission time is the longest vehicle's TTE
-// (min-max) or the sum of all (min-sum). The team solution file is "survplan-solution/2".
+// (min-max) or the sum of all (min-sum). Its file: team_file.hpp; its verification: team_verification.hpp.
 #include <string>
 #include <vector>
 
-#include <nlohmann/json_fwd.hpp>
-
 #include "survplan/core/instance.hpp"
 #include "survplan/core/solution.hpp"
-#include "survplan/core/verification.hpp"
 
 namespace survplan {
 
-inline constexpr const char* kTeamSolutionFormat = "survplan-solution/2";
 /// The most vehicles a team problem may have.
 inline constexpr std::size_t kMaxVehicles = 1000;
 
@@ -65,29 +61,6 @@ struct TeamSolution {
 /// A single-vehicle solution with the team's solver, parameters, instance, limits, delta and seed, and no route:
 /// what every vehicle of the team starts from, and the header of a team file.
 Solution vehicle_header(const TeamSolution& team);
-
-/// Times every vehicle's path with the common profile and sets each tte_s and length_m, the mission's tte_s and
-/// total_tte_s. Throws InputError when a TTE or length is not finite.
-void evaluate_team(TeamSolution& solution);
-
-/// Every vehicle's path and trajectory as verify() checks a single vehicle (against its depot and the locations of
-/// its sequence), and that every location is within its radius of some vehicle's path; violations of vehicle k
-/// start with "vehicle k: ".
-VerificationReport verify_team(const TeamProblem& problem, const TeamSolution& solution, double dt = 0.01);
-
-nlohmann::ordered_json to_json(const TeamSolution& solution);
-TeamSolution team_solution_from_json(const nlohmann::json& j, const std::string& source);
-/// Reads "survplan-solution/2", or a "/1" file as a team of one vehicle.
-TeamSolution read_team_solution(const std::string& file);
-void write_team_solution(const TeamSolution& solution, const std::string& file);
-/// The format field of a solution file ("survplan-solution/1" or "/2"), as read_* would see it.
-std::string solution_format(const std::string& file);
-/// Every vehicle's trajectory (the common profile sampled every dt seconds) in one CSV with a leading `vehicle`
-/// column: vehicle,t,x,y,z,vx,vy,vz,ax,ay,az; a vehicle that stays at its depot has no rows. Written atomically.
-std::string team_trajectory_csv(const TeamSolution& solution, double dt, int digits = 12);
-void write_team_trajectory_csv(const TeamSolution& solution, double dt, const std::string& file, int digits = 12);
-/// Every vehicle's path sampled as path_csv does, with a leading `vehicle` column: vehicle,segment,u,x,y,z.
-void write_team_path_csv(const TeamSolution& solution, int per_segment, const std::string& file);
 
 /// The team problem a team solution was planned for: its depots, delta, limits and objective on `instance`.
 TeamProblem team_problem_of(const TeamSolution& solution, Instance instance);

@@ -2,6 +2,7 @@
 // The interface every method of the project implements: SOM-Bézier and the Dubins baselines alike. Solver::solve is
 // the one solve flow (validate, read the typed parameters, start the clock and the deadline, plan, evaluate with the
 // common profile, verify once); a method only implements plan().
+#include <chrono>
 #include <cstdint>
 #include <map>
 #include <optional>
@@ -12,6 +13,8 @@
 #include "survplan/core/deadline.hpp"
 #include "survplan/core/instance.hpp"
 #include "survplan/core/solution.hpp"
+#include "survplan/core/team.hpp"
+#include "survplan/core/verification.hpp"
 
 namespace survplan {
 
@@ -106,6 +109,17 @@ struct PlanContext {
   std::int64_t& tte_evaluations;
 };
 
+/// What solve_team hands a method that plans a whole team itself (Solver::plans_teams): the team problem, the
+/// parameters, the seed, the balance of the vehicles' shares, the deadline and the evaluation counter.
+struct TeamPlanContext {
+  const TeamProblem& problem;
+  const Parameters& params;
+  std::uint64_t seed;
+  double balance;
+  Deadline deadline;
+  std::int64_t& tte_evaluations;
+};
+
 class Solver {
 public:
   virtual ~Solver() = default;
@@ -120,6 +134,12 @@ public:
   /// The parameters of `given`, typed and checked, cross-checks of the method included (what `solve` and the
   /// experiment reader refuse before anything runs).
   Parameters read_parameters(const std::map<std::string, std::string>& given) const;
+
+  /// Whether the method plans a whole team at once (docs/team.md, the `rings` team method); SOM-Bézier does.
+  virtual bool plans_teams() const { return false; }
+  /// One plan per vehicle of context.problem, sequences in instance rows (an empty path: the vehicle stays). Called
+  /// by solve_team only when plans_teams(); the default throws std::logic_error.
+  virtual std::vector<Plan> plan_team(const TeamPlanContext& context) const;
 
 protected:
   /// The method itself. It checks `context.deadline` in every loop that can run long and returns its best tour
@@ -141,6 +161,30 @@ SolverResult solve_restarts(const Solver& solver, const Problem& problem, const 
 
 /// CPU time of the calling thread [s].
 double thread_cpu_seconds();
+
+/// The clocks of one solve and the deadline its method runs to: what Solver::solve and solve_team share. Started
+/// when made.
+class SolveClock {
+public:
+  SolveClock();
+  /// The deadline of a solve with this time limit (none: unlimited): the limit less epilogue_reserve_s, from the
+  /// clock's start.
+  Deadline deadline(std::optional<double> time_limit_s, std::size_t locations) const;
+  /// This thread's CPU time since the start plus `child_cpu_s` (what the method's programs used) [s].
+  double cpu_s(double child_cpu_s = 0.0) const;
+  /// Wall time since the start [s].
+  double wall_s() const;
+
+private:
+  std::chrono::steady_clock::time_point wall_start_;
+  double cpu_start_;
+};
+
+/// Throws InputError naming `who` unless the time limit is absent or a positive finite number of seconds.
+void check_time_limit(const std::string& who, std::optional<double> time_limit_s);
+
+/// "N violations; first: ..." for stats.message, or empty for a report without violations.
+std::string violation_message(const VerificationReport& report);
 
 /// The time a solve keeps back from its limit for the common evaluation and verification of what the method
 /// returns: 2 % of the limit plus an estimate for a tour of n locations (docs/performance.md).

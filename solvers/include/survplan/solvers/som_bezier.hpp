@@ -13,10 +13,9 @@ public:
 
   /// One ring per vehicle (docs/team.md): each ring starts around its depot and alone wins it; every other
   /// location goes to the ring whose chain is closest less balance * v_horiz * (the ring's TTE - the mean TTE), so
-  /// the rings with the longer tours attract fewer; the best rings by the team's objective are kept. A plan per
-  /// vehicle, its sequence in instance rows (an empty path: the vehicle stays). `params` as read_parameters gives.
-  std::vector<Plan> plan_rings(const TeamProblem& problem, const Parameters& params, std::uint64_t seed, double balance,
-                               const Deadline& deadline, std::int64_t& evaluations) const;
+  /// the rings with the longer tours attract fewer; the best rings by the team's objective are kept.
+  bool plans_teams() const override { return true; }
+  std::vector<Plan> plan_team(const TeamPlanContext& context) const override;
 
 protected:
   Plan plan(const PlanContext& context) const override;

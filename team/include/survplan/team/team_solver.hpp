@@ -4,6 +4,7 @@
 // profile), improve the partition by moving and swapping locations while the objective falls, then plan each
 // vehicle's part with the method itself. docs/team.md.
 #include "survplan/core/team.hpp"
+#include "survplan/core/team_verification.hpp"
 #include "survplan/solvers/solver.hpp"
 
 namespace survplan {
@@ -14,11 +15,14 @@ struct TeamOptions {
   /// idle vehicle is the natural alternative), else only the m-vehicle plan (about a third of the CPU time).
   enum class Nesting { Auto, Always, Never };
   Nesting nesting = Nesting::Auto;
-  /// Partition: the meta-solver above, for every method. Rings: SOM-Bezier's own team version, one ring per
-  /// vehicle learning its share (SomBezier::plan_rings); som-bezier only, no nesting.
+  /// Partition: the meta-solver above, for every method. Rings: the method plans the whole team itself
+  /// (Solver::plan_team; SOM-Bezier's one ring per vehicle learning its share); no nesting.
   enum class Method { Partition, Rings };
   Method method = Method::Partition;
-  double ring_balance = 0.05;  ///< Rings: the winner selection's balance (SomBezier::plan_rings), >= 0
+  double ring_balance = 0.05;  ///< Rings: the balance of the vehicles' shares (TeamPlanContext::balance), in [0, 1000]
+
+  /// Throws InputError for a balance out of range, or rings with a method that does not plan teams itself.
+  void validate(const Solver& solver) const;
 };
 /// "partition" or "rings"; throws InputError naming `what` otherwise.
 TeamOptions::Method parse_team_method(const std::string& text, const std::string& what);
