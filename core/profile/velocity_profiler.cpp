@@ -104,7 +104,7 @@ double VelocityProfiler::run(std::size_t m, SegmentAt&& segment_at, BoundarySpee
       planar = planar && derivative(segment_at(s), 0.0).z() == 0.0 && start_point(segment_at(s)).z() == z;
     }
   }
-  std::vector<double>& cap = work.samples.cap;
+  detail::Array& cap = work.samples.cap;
   std::vector<Vec3>& tangent = layout.tangent;
   for (std::size_t s = 0; s < m; ++s) {
     const std::size_t at = first[s], count = intervals[s];
@@ -139,7 +139,7 @@ double VelocityProfiler::run(std::size_t m, SegmentAt&& segment_at, BoundarySpee
     if (!is_g1(tangent[2 * s + 1], tangent[2 * s + 2])) cap[first[s + 1] - 1] = cap[first[s + 1]] = 0.0;
   }
   const std::size_t n = first[m];
-  std::vector<double>& w = work.passes.w;
+  detail::Array& w = work.passes.w;
   std::copy_n(cap.begin(), n, w.begin());
   w[0] = std::min(w[0], boundary_w(speeds.entry));
   w[n - 1] = std::min(w[n - 1], boundary_w(speeds.exit));
@@ -162,8 +162,8 @@ Trajectory VelocityProfiler::trajectory(const Path& path) {
   if (path.empty()) return {};
   travel_time(path);
   const detail::Layout& layout = work_->layout;
-  const std::vector<double>& w = work_->passes.w;
-  const std::vector<double>& ds = work_->intervals.ds;
+  const detail::Array& w = work_->passes.w;
+  const detail::Array& ds = work_->intervals.ds;
   std::vector<Trajectory::Knot> knots;
   knots.reserve(layout.first[path.size()]);
   double t = 0.0;

@@ -2,6 +2,8 @@
 // The profiler's memory, grouped by what it describes (structure of arrays, docs/tte.md). It grows to the largest
 // path seen and is reused, so that repeated evaluations allocate nothing.
 #include <cstdint>
+#include <memory>
+#include <utility>
 #include <vector>
 
 #include "survplan/core/bezier.hpp"
@@ -9,30 +11,52 @@
 
 namespace survplan::detail {
 
+// An allocator that leaves new elements uninitialised: every array is written before it is read, and a path of a
+// million samples would otherwise zero 180 MB on every new profiler.
+template <class T>
+struct UninitialisedAllocator : std::allocator<T> {
+  template <class U>
+  struct rebind {
+    using other = UninitialisedAllocator<U>;
+  };
+  UninitialisedAllocator() = default;
+  template <class U>
+  UninitialisedAllocator(const UninitialisedAllocator<U>&) noexcept {}
+  template <class U>
+  void construct(U* p) noexcept {
+    ::new (static_cast<void*>(p)) U;
+  }
+  template <class U, class... Args>
+  void construct(U* p, Args&&... args) {
+    ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+  }
+};
+using Array = std::vector<double, UninitialisedAllocator<double>>;
+
 // Per sample: what the limits allow there (profile::SampleLimits, one array per field).
 struct SampleArrays {
-  std::vector<double> speed;       // |dX/du|, for the arc length of the intervals
-  std::vector<double> cap;         // the largest w the speed and acceleration limits allow
-  std::vector<double> hp, hq, hr;  // horizontal: alpha in -w hp -+ sqrt(hq - w^2 hr)
-  std::vector<double> zp, zq;      // vertical:   alpha in -w zp -+ zq
-  std::vector<double> kind;        // what the vector loop left undecided (profile::kDecided, ...)
+  Array speed;       // |dX/du|, for the arc length of the intervals
+  Array cap;         // the largest w the speed and acceleration limits allow
+  Array hp, hq, hr;  // horizontal: alpha in -w hp -+ sqrt(hq - w^2 hr)
+  Array zp, zq;      // vertical:   alpha in -w zp -+ zq
+  Array kind;        // what the vector loop left undecided (profile::kDecided, ...)
 };
 
 // Per interval i (samples i, i + 1): its arc length and the coefficients of the limits at its far ends.
 struct IntervalArrays {
-  std::vector<double> ds, c;                                       // arc length ds and c = 1 / (2 ds)
-  std::vector<double> forward_kq, forward_kinv, forward_zinv;      // at sample i + 1, accelerating from sample i
-  std::vector<double> backward_kq, backward_kinv, backward_zinv;  // at sample i, braking to sample i + 1
+  Array ds, c;                                       // arc length ds and c = 1 / (2 ds)
+  Array forward_kq, forward_kinv, forward_zinv;      // at sample i + 1, accelerating from sample i
+  Array backward_kq, backward_kinv, backward_zinv;  // at sample i, braking to sample i + 1
 };
 
 // The passes' values.
 struct PassArrays {
-  std::vector<double> w;             // per sample: the profile, squared speed; the forward pass's result
-  std::vector<double> backward;      // per sample: the backward pass's result
+  Array w;             // per sample: the profile, squared speed; the forward pass's result
+  Array backward;      // per sample: the backward pass's result
   std::vector<std::uint8_t> joint;   // per sample: 1 where the step to the next is a joint of two curves
-  std::vector<double> candidate;     // per interval: a pass's step computed ahead of its chain
-  std::vector<double> root;          // per sample: sqrt(w), the speed
-  std::vector<double> dt;            // per interval: its time
+  Array candidate;     // per interval: a pass's step computed ahead of its chain
+  Array root;          // per sample: sqrt(w), the speed
+  Array dt;            // per interval: its time
 };
 
 // What was sampled last at a position of the path, so that an unchanged curve is not sampled again.
