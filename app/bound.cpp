@@ -31,13 +31,13 @@ Action add_bound(CLI::App& app) {
   };
   auto o = std::make_shared<Options>();
   app.add_option("INSTANCE", o->instance, "Instance file")->required();
-  app.add_option("--delta", o->delta, "Sensing distance [m]")->check(CLI::NonNegativeNumber);
+  app.add_option("--delta", o->delta, "Sensing distance [m]")->check(non_negative());
   app.add_option("--limits", o->limits, "Vehicle limits vh,ah,vv,av (default 5,2,1,1) for the TTE bound");
   app.add_option("--gap", o->gap, "Stop once the relative gap is at most this (default 1e-6)")
-      ->check(CLI::Range(0.0, 0.999));
+      ->check(within(0.0, 0.999));
   app.add_option("--time-limit", o->time_limit,
                  "Wall-clock budget [s]; then the bound proven so far (both searches of a 3D instance share it)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive());
   app.add_option("--out", o->out, "Write the best tour as a solution here, flown stop-and-go (replaced if it exists)");
   return [o] {
     refuse_same_paths({{"INSTANCE", o->instance}}, {{"--out", o->out}});

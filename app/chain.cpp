@@ -47,10 +47,10 @@ Action add_chain(CLI::App& app) {
   app.add_option("--out", o->out, "Write the solution file here (replaced if it exists)");
   app.add_option("--order", o->order, "Visiting order, comma-separated indices from 0 (default: 2-opt/Or-opt tour)");
   app.add_option("--scale", o->scale, "Tangent length as a multiple of a third of the chord")
-      ->check(CLI::Range(0.01, 3.0));
+      ->check(within(0.01, 3.0));
   app.add_option("--limits", o->limits, "Vehicle limits vh,ah,vv,av");
   app.add_option("--trajectory", o->trajectory, "Write the time-sampled trajectory CSV here (replaced if it exists)");
-  app.add_option("--dt", o->dt, "Time step of the trajectory CSV [s]")->check(CLI::PositiveNumber);
+  app.add_option("--dt", o->dt, "Time step of the trajectory CSV [s]")->check(positive());
   return [o] {
     refuse_same_paths({{"INSTANCE", o->instance}}, {{"--out", o->out}, {"--trajectory", o->trajectory}});
     const auto start = std::clock();

@@ -20,6 +20,13 @@ inline constexpr int kInternalError = 3;  ///< a bug of the program, never the i
 void refuse_same_paths(const std::vector<std::pair<std::string, std::string>>& inputs,
                        const std::vector<std::pair<std::string, std::string>>& outputs);
 
+/// Range checks of numeric flags (checks.cpp): "expected a number >= 0, got '-1'". Each refuses what is not a
+/// finite number.
+CLI::Validator non_negative();
+CLI::Validator positive();
+CLI::Validator within(double lo, double hi);
+CLI::Validator whole_within(long long lo, long long hi);
+
 using Action = std::function<int()>;
 
 Action add_evaluate(CLI::App& app);

@@ -24,8 +24,8 @@ Action add_evaluate(CLI::App& app) {
   app.add_option("--out", o->out,
                  "Write the evaluated solution here instead of back into SOLUTION (replaced if it exists)");
   app.add_option("--trajectory", o->trajectory, "Write the time-sampled trajectory CSV here (replaced if it exists)");
-  app.add_option("--dt", o->dt, "Time step of the trajectory CSV [s]")->check(CLI::PositiveNumber);
-  app.add_option("--samples", o->samples, "Profile samples per segment")->check(CLI::Range(2, 1000000));
+  app.add_option("--dt", o->dt, "Time step of the trajectory CSV [s]")->check(positive());
+  app.add_option("--samples", o->samples, "Profile samples per segment")->check(whole_within(2, 1000000));
   return [o] {
     const std::string out = o->out.empty() ? o->solution : o->out;
     refuse_same_paths({{"SOLUTION", o->solution}}, {{"--trajectory", o->trajectory}});

@@ -37,7 +37,7 @@ Action add_generate(CLI::App& app) {
   auto o = std::make_shared<Options>();
   app.add_option("--out", o->out, "Write the instance here (replaced if it exists)")->required();
   app.add_option("--from", o->from, "Keep the locations of this instance, draw new altitudes");
-  app.add_option("-n", o->n, "Number of random locations (without --from)")->check(CLI::Range(2, 100000));
+  app.add_option("-n", o->n, "Number of random locations (without --from)")->check(whole_within(2, 100000));
   app.add_option("--area", o->area, "Random locations in [0,W] x [0,H], as WxH [m]");
   app.add_option("--altitude", o->altitude, "Altitude range low,high [m]; the depot takes low");
   app.add_option("--seed", o->seed, "Random seed");

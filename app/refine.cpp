@@ -23,12 +23,12 @@ Action add_refine(CLI::App& app) {
   app.add_option("--out", o->out, "Write the refined solution here (replaced if it exists)")->required();
   app.add_option("--instance", o->instance,
                  "Instance file (default: the solution's, as written in it or relative to the solution's folder)");
-  app.add_option("--delta", o->delta, "Sensing distance [m] (default: the solution's)")->check(CLI::NonNegativeNumber);
+  app.add_option("--delta", o->delta, "Sensing distance [m] (default: the solution's)")->check(non_negative());
   app.add_option("--step", o->step, "Duration of each constant-acceleration piece [s] (default 0.3)")
-      ->check(CLI::Range(0.01, 10.0));
-  app.add_option("--sides", o->sides, "Sides of the inscribed polygons of the limits (default 24)")->check(CLI::Range(4, 256));
-  app.add_option("--rounds", o->rounds, "Re-timings of the visits (default 5)")->check(CLI::Range(1, 100));
-  app.add_option("--time-limit", o->time_limit, "Wall-clock budget [s]")->check(CLI::PositiveNumber);
+      ->check(within(0.01, 10.0));
+  app.add_option("--sides", o->sides, "Sides of the inscribed polygons of the limits (default 24)")->check(whole_within(4, 256));
+  app.add_option("--rounds", o->rounds, "Re-timings of the visits (default 5)")->check(whole_within(1, 100));
+  app.add_option("--time-limit", o->time_limit, "Wall-clock budget [s]")->check(positive());
   return [o] {
     refuse_same_paths({{"SOLUTION", o->solution}, {"--instance", o->instance}}, {{"--out", o->out}});
     const Solution s = read_solution(o->solution);

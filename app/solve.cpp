@@ -89,15 +89,15 @@ Action add_solve(CLI::App& app) {
   app.add_option("--command", o->command,
                  "The external solver's program and arguments, split at white space; placeholders {instance} "
                  "{delta} {limits} {seed} {time_limit} {out} {request} (docs/python.md)");
-  app.add_option("--delta", o->delta, "Sensing distance [m]")->check(CLI::NonNegativeNumber);
+  app.add_option("--delta", o->delta, "Sensing distance [m]")->check(non_negative());
   app.add_option("--seed", o->seed, "Random seed, a whole number in [0, 2^64 - 1]");
   app.add_option("--out", o->out, "Write the solution file here (replaced if it exists)");
   app.add_option("--trajectory", o->trajectory, "Write the time-sampled trajectory CSV here (replaced if it exists)");
-  app.add_option("--dt", o->dt, "Time step of the trajectory CSV [s]")->check(CLI::PositiveNumber);
+  app.add_option("--dt", o->dt, "Time step of the trajectory CSV [s]")->check(positive());
   app.add_option("--limits", o->limits, "Vehicle limits vh,ah,vv,av (default 5,2,1,1)");
   app.add_option("--time-limit", o->time_limit,
                  "Wall-clock budget of the whole solve [s]; the best tour by then, or exit 1 when there is none")
-      ->check(CLI::PositiveNumber);
+      ->check(positive());
   app.add_option("--rho", o->rho, "Short for --param rho=R: the turning radius of the Dubins solvers [m]");
   app.add_option("--param", o->params, "Solver parameter key=value (repeatable); --list-params shows them");
   app.add_flag("--list-params", o->list_params, "List the solver's parameters and exit");

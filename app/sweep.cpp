@@ -40,7 +40,7 @@ Action add_sweep(CLI::App& app) {
   app.add_option("EXPERIMENT", o->experiment, "Experiment file (JSON; bench/experiments/README.md)")->required();
   app.add_option("--out", o->out, "Results CSV (results/README.md); one row per trial, appended as each ends");
   app.add_option("--jobs", o->jobs, "Trials at once, each in its own process (default: all cores)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive());
   app.add_flag("--resume", o->resume, "Continue the file: skip the trials already in it");
   app.add_option("--shard", o->shard, "K/N: run only the trials whose index mod N is K-1 (e.g. a Slurm array)");
   app.add_option("--ompl-log", o->ompl_log, "Also write OMPL benchmark logs of the whole file (one per grid point; replaced if they exist)");

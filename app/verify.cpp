@@ -36,7 +36,7 @@ Action add_verify(CLI::App& app) {
   app.add_option("TRAJECTORY", o->trajectory, "Trajectory CSV; exported from the solution when omitted");
   app.add_option("--delta", o->delta, "Sensing distance [m] (default: the solution's)");
   app.add_option("--limits", o->limits, "Vehicle limits vh,ah,vv,av (default: the solution's)");
-  app.add_option("--dt", o->dt, "Time step of the exported trajectory [s]")->check(CLI::PositiveNumber);
+  app.add_option("--dt", o->dt, "Time step of the exported trajectory [s]")->check(positive());
   return [o] {
     if (solution_format(o->solution) == kTeamSolutionFormat) {
       if (!o->trajectory.empty())

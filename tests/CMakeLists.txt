@@ -1,26 +1,35 @@
+# The unit tests, one folder per source folder, each file named after what it tests (tests/README.md).
 add_executable(survplan_tests
-  test_bezier.cpp
-  test_instance.cpp
-  test_solution.cpp
-  test_velocity_profile.cpp
-  test_sample_limits.cpp
-  test_verification.cpp
-  test_sequencing.cpp
-  test_som_bezier.cpp
-  test_dubins.cpp
-  test_etsp.cpp
-  test_dubins_solvers.cpp
-  test_time_limit.cpp
-  test_sweep.cpp
-  test_team.cpp
-  test_restarts.cpp
-  test_bounds.cpp)
-target_link_libraries(survplan_tests PRIVATE survplan::sweep survplan::team survplan::bounds survplan::registry survplan::core survplan::solvers survplan::baselines GTest::gtest_main
+  core/test_bezier.cpp
+  core/test_child_process.cpp
+  core/test_files.cpp
+  core/test_instance.cpp
+  core/test_json_fields.cpp
+  core/test_numbers.cpp
+  core/test_sample_limits.cpp
+  core/test_solution.cpp
+  core/test_velocity_profile.cpp
+  core/test_verification.cpp
+  solvers/test_som_bezier.cpp
+  solvers/test_time_limit.cpp
+  solvers/test_restarts.cpp
+  baselines/test_dubins.cpp
+  baselines/test_dubins_solvers.cpp
+  baselines/test_etsp.cpp
+  baselines/test_sequencing.cpp
+  bounds/test_bounds.cpp
+  registry/test_refined_solver.cpp
+  team/test_team.cpp
+  request/test_solve_request.cpp
+  sweep/test_process_pool.cpp
+  sweep/test_progress.cpp
+  sweep/test_sweep.cpp)
+target_link_libraries(survplan_tests PRIVATE survplan::sweep survplan::request survplan::team survplan::bounds survplan::registry survplan::core survplan::solvers survplan::baselines GTest::gtest_main
   nlohmann_json::nlohmann_json survplan_warnings)
 target_compile_definitions(survplan_tests PRIVATE SURVPLAN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   SURVPLAN_INSTANCES="${PROJECT_SOURCE_DIR}/instances")
-# The profile's internal headers (core/profile/), for the tests of its per-sample limits.
-target_include_directories(survplan_tests PRIVATE ${PROJECT_SOURCE_DIR}/core)
+# The profile's internal headers (core/profile/), for the tests of its per-sample limits; random_cases.hpp.
+target_include_directories(survplan_tests PRIVATE ${PROJECT_SOURCE_DIR}/core ${CMAKE_CURRENT_SOURCE_DIR})
 include(GoogleTest)
 gtest_discover_tests(survplan_tests DISCOVERY_TIMEOUT 60)
 # The profile's vector loops on each narrower instruction set too (the default
@@ -70,3 +79,10 @@ if(SURVPLAN_PYTHON)
   set_tests_properties(python python_import PROPERTIES ENVIRONMENT "${python_env}")
   set_tests_properties(python_import PROPERTIES PASS_REGULAR_EXPRESSION "^6[0-9]\\.[0-9]+")
 endif()
+
+# tests/README.md's map of source files to their tests, against the tree.
+add_test(NAME test_map COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_test_map.sh ${PROJECT_SOURCE_DIR})
+
+# Every flag of every subcommand is in README.md's command table.
+add_test(NAME readme_flags COMMAND ${PROJECT_SOURCE_DIR}/scripts/check_readme_flags.sh $<TARGET_FILE:survplan>
+  ${PROJECT_SOURCE_DIR}/README.md)

@@ -36,7 +36,9 @@ expect("verify solve's output" 0 "feasible \\(0 violations\\)" verify ${INSTANCE
 expect("unknown solver" 2 "unknown solver 'nope'" solve ${INSTANCES}/paper22-2d.txt --solver nope)
 expect("unknown parameter" 2 "unknown parameter 'epoks'" solve ${INSTANCES}/paper22-2d.txt --param epoks=3)
 expect("parameter without value" 2 "expected key=value" solve ${INSTANCES}/paper22-2d.txt --param epochs)
-expect("negative delta" 2 "" solve ${INSTANCES}/paper22-2d.txt --delta -1)
+expect("negative delta names the range" 2 "--delta: expected a number >= 0, got '-1'" solve ${INSTANCES}/paper22-2d.txt --delta -1)
+expect("NaN is no number in range" 2 "--scale: expected a number in \\[0.01, 3\\], got 'nan'" chain ${INSTANCES}/paper22-2d.txt --scale nan)
+expect("a whole number" 2 "--sides: expected a whole number in \\[4, 256\\], got '3.5'" refine ${WORK}/none.json --out ${WORK}/r.json --sides 3.5)
 expect("list parameters" 0 "local_passes" solve ${INSTANCES}/paper22-2d.txt --list-params)
 # The external solver: survplan's own chain command as the program; its path timed and verified by the harness.
 expect("external solver" 0 "external on .*: TTE [0-9.]+ s, length 276.963 m.*feasible" solve

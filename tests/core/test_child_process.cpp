@@ -1,0 +1,65 @@
+// core/src/child_process.cpp: how the project starts children.
+#include <gtest/gtest.h>
+
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+
+#include "survplan/core/child_process.hpp"
+
+namespace survplan {
+namespace {
+
+int wait_for(pid_t pid) {
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0) {
+  }
+  return status;
+}
+
+TEST(ChildProcess, TheBodysValueIsTheExitCodeAndAThrowIsOne) {
+  EXPECT_EQ(describe_exit(wait_for(spawn_child({}, [] { return 7; }))), "exited with status 7");
+  EXPECT_EQ(describe_exit(wait_for(spawn_child({}, []() -> int { throw 1; }))), "exited with status 1");
+  const std::string killed = describe_exit(wait_for(spawn_child({}, [] {
+    ::raise(SIGKILL);
+    return 0;
+  })));
+  EXPECT_EQ(killed.rfind("was killed by signal 9", 0), 0u) << killed;
+}
+
+TEST(ChildProcess, ItRunsInItsFolderWithItsStreamsAndLeadsItsGroup) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / "survplan-test-child";
+  fs::create_directories(dir);
+  const fs::path out = dir / "out.txt";
+  const int fd = ::open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  ASSERT_GE(fd, 0);
+  ChildSetup setup;
+  setup.own_group = true;
+  setup.folder = dir.string();
+  setup.stdout_fd = fd;
+  const pid_t pid = spawn_child(setup, [] {
+    const bool leader = ::getpgid(0) == ::getpid();
+    const bool in_folder = std::filesystem::current_path().filename() == "survplan-test-child";
+    std::printf("%d %d\n", leader ? 1 : 0, in_folder ? 1 : 0);
+    std::fflush(stdout);
+    return 0;
+  });
+  ::close(fd);
+  EXPECT_EQ(describe_exit(wait_for(pid)), "exited with status 0");
+  std::ifstream in(out);
+  int leader = 0, in_folder = 0;
+  in >> leader >> in_folder;
+  EXPECT_EQ(leader, 1);
+  EXPECT_EQ(in_folder, 1);
+  setup.folder = (dir / "missing").string();
+  EXPECT_EQ(describe_exit(wait_for(spawn_child(setup, [] { return 0; }))), "exited with status 127");
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace survplan

@@ -1,0 +1,43 @@
+// core/src/json_fields.cpp: typed JSON fields whose errors name the file and the field.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "survplan/core/error.hpp"
+#include "survplan/core/json_fields.hpp"
+
+namespace survplan {
+namespace {
+
+std::string failure(auto&& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(JsonFields, ValuesAreTypedAndErrorsNameTheFileAndTheField) {
+  const JsonFields r("exp.json");
+  const nlohmann::json j = r.parse(R"({"a": {"n": 2.5, "k": 3, "s": "x", "b": true, "v": [1, 2, 3]}})");
+  const nlohmann::json& a = r.field(j, "a", "");
+  EXPECT_EQ(r.number(r.field(a, "n", "a"), "a.n"), 2.5);
+  EXPECT_EQ(r.integer(r.field(a, "k", "a"), "a.k", 1, 5), 3);
+  EXPECT_EQ(r.string(r.field(a, "s", "a"), "a.s"), "x");
+  EXPECT_TRUE(r.boolean(r.field(a, "b", "a"), "a.b"));
+  EXPECT_EQ(r.vec3(r.field(a, "v", "a"), "a.v"), Vec3(1, 2, 3));
+  EXPECT_EQ(JsonFields::join("", "a"), "a");
+  EXPECT_EQ(JsonFields::join("a", "n"), "a.n");
+  const std::string missing = failure([&] { r.field(a, "m", "a"); });
+  EXPECT_NE(missing.find("exp.json"), std::string::npos) << missing;
+  EXPECT_NE(missing.find("a.m"), std::string::npos) << missing;
+  EXPECT_NE(failure([&] { r.integer(a["k"], "a.k", 4, 5); }).find("a.k"), std::string::npos);
+  EXPECT_NE(failure([&] { r.positive(nlohmann::json(-1.0), "a.t"); }).find("a.t"), std::string::npos);
+  EXPECT_NE(failure([&] { r.only_keys(a, "a", {"n", "k", "s", "b"}); }).find("v"), std::string::npos);
+  EXPECT_NE(failure([&] { r.parse("{\"a\": 1e999}"); }).find("exp.json"), std::string::npos);
+  EXPECT_NE(failure([&] { r.parse("{"); }).find("exp.json"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace survplan
