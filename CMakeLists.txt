@@ -21,6 +21,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 include(GNUInstallDirs)
 include(cmake/Dependencies.cmake)
 include(cmake/Warnings.cmake)
+include(cmake/Library.cmake)
 
 add_subdirectory(core)
 add_subdirectory(solvers)

@@ -19,6 +19,47 @@ struct RingNode {
   Vec3 target = Vec3::Zero();
 };
 
+
+// One location presented to the ring: its winner is a new neuron at the closest point of the ring's polyline (or a
+// free endpoint there), whose target is the point of the location's ball towards it; unless the winner is inside the
+// ball already, its neighbours within a fifth of the ring move towards the target (eqs. 10 and 11).
+void present(std::vector<RingNode>& ring, std::size_t loc, const Vec3& s, double r, double ratio, double mu,
+             double sigma) {
+  const std::size_t m = ring.size();
+  std::size_t best_k = 0;
+  double best_u = 0.0, best_d = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < m; ++k) {
+    const Vec3& a = ring[k].position;
+    const Vec3 d = ring[(k + 1) % m].position - a;
+    const double len2 = d.squaredNorm();
+    const double u = len2 > 0.0 ? std::clamp((s - a).dot(d) / len2, 0.0, 1.0) : 0.0;
+    const double dist = (a + u * d - s).norm();
+    if (dist < best_d) best_d = dist, best_k = k, best_u = u;
+  }
+  std::size_t w;
+  if (best_u <= 1e-9 && ring[best_k].location < 0) {
+    w = best_k;
+  } else if (best_u >= 1.0 - 1e-9 && ring[(best_k + 1) % m].location < 0) {
+    w = (best_k + 1) % m;
+  } else {
+    const Vec3 p = ring[best_k].position + best_u * (ring[(best_k + 1) % m].position - ring[best_k].position);
+    ring.insert(ring.begin() + static_cast<std::ptrdiff_t>(best_k) + 1, RingNode{p});
+    w = best_k + 1;
+  }
+  const Vec3 p = ring[w].position;
+  const double d = (p - s).norm();
+  ring[w].location = static_cast<int>(loc);
+  ring[w].target = d <= r ? p : (r > 0.0 ? Vec3(s + ratio * r * (p - s) / d) : s);
+  if (d <= r) return;
+  const std::size_t size = ring.size();
+  for (std::size_t j = 0; j < size; ++j) {
+    const std::size_t diff = j > w ? j - w : w - j;
+    const double dist = static_cast<double>(std::min(diff, size - diff));
+    if (dist >= 0.2 * static_cast<double>(size)) continue;
+    ring[j].position += mu * std::exp(-dist * dist / (sigma * sigma)) * (ring[w].target - ring[j].position);
+  }
+}
+
 }  // namespace
 
 std::vector<ParameterSpec> SomDubins::parameters() const {
@@ -70,40 +111,7 @@ Plan SomDubins::plan(const PlanContext& c) const {
     for (auto& nu : ring) nu.location = -1;
     for (const std::size_t loc : order) {
       if (c.deadline.expired()) break;
-      const Vec3& s = locs[loc].position;
-      const std::size_t m = ring.size();
-      std::size_t best_k = 0;
-      double best_u = 0.0, best_d = std::numeric_limits<double>::infinity();
-      for (std::size_t k = 0; k < m; ++k) {
-        const Vec3& a = ring[k].position;
-        const Vec3 d = ring[(k + 1) % m].position - a;
-        const double len2 = d.squaredNorm();
-        const double u = len2 > 0.0 ? std::clamp((s - a).dot(d) / len2, 0.0, 1.0) : 0.0;
-        const double dist = (a + u * d - s).norm();
-        if (dist < best_d) best_d = dist, best_k = k, best_u = u;
-      }
-      std::size_t w;
-      if (best_u <= 1e-9 && ring[best_k].location < 0) {
-        w = best_k;
-      } else if (best_u >= 1.0 - 1e-9 && ring[(best_k + 1) % m].location < 0) {
-        w = (best_k + 1) % m;
-      } else {
-        const Vec3 p = ring[best_k].position + best_u * (ring[(best_k + 1) % m].position - ring[best_k].position);
-        ring.insert(ring.begin() + static_cast<std::ptrdiff_t>(best_k) + 1, RingNode{p});
-        w = best_k + 1;
-      }
-      const Vec3 p = ring[w].position;
-      const double r = problem.radius(loc), d = (p - s).norm();
-      ring[w].location = static_cast<int>(loc);
-      ring[w].target = d <= r ? p : (r > 0.0 ? Vec3(s + ratio * r * (p - s) / d) : s);
-      if (d <= r) continue;
-      const std::size_t size = ring.size();
-      for (std::size_t j = 0; j < size; ++j) {
-        const std::size_t diff = j > w ? j - w : w - j;
-        const double dist = static_cast<double>(std::min(diff, size - diff));
-        if (dist >= 0.2 * static_cast<double>(size)) continue;
-        ring[j].position += mu * std::exp(-dist * dist / (sigma * sigma)) * (ring[w].target - ring[j].position);
-      }
+      present(ring, loc, locs[loc].position, problem.radius(loc), ratio, mu, sigma);
     }
     if (c.deadline.expired()) {
       timed_out = true;

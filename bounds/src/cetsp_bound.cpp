@@ -97,6 +97,33 @@ struct Node {
   bool operator>(const Node& other) const { return bound > other.bound; }
 };
 
+// The best tour found so far: instance rows of the balls in `order`, its points and length.
+void take_tour(CetspResult& result, const Balls& balls, const std::vector<std::uint32_t>& order,
+               const OrderedTour& tour) {
+  result.order.clear();
+  for (const auto i : order) result.order.push_back(balls.row[i]);
+  result.points = tour.points;
+  result.upper_bound = tour.length;
+}
+
+// The close-enough TSP of points is the Euclidean TSP: solved exactly by branch-and-cut (etsp.hpp).
+void exact_tsp_of_points(const Balls& balls, const CetspOptions& options, CetspResult& result) {
+  std::vector<Vec3> centres;
+  for (const auto& b : balls.ball) centres.push_back(b.centre);
+  const TspTour tsp = solve_tsp(euclidean_distances(centres), options.deadline);
+  std::vector<std::uint32_t> order(tsp.order.begin(), tsp.order.end());
+  std::vector<Ball> in_order;
+  for (const auto i : order) in_order.push_back(balls.ball[i]);
+  take_tour(result, balls, order, shortest_ordered_tour(in_order));
+  result.exact_tsp = true, result.nodes = 1;
+  result.proven = tsp.optimal;
+  result.stopped_by = tsp.optimal ? "gap" : "deadline";
+  // Without the proof, the farthest location and back is still a bound.
+  double far = 0.0;
+  for (const auto& b : balls.ball) far = std::max(far, (b.centre - balls.ball[0].centre).norm());
+  result.lower_bound = tsp.optimal ? result.upper_bound : 2.0 * far;
+}
+
 }  // namespace
 
 CetspResult solve_cetsp(const Problem& given, const CetspOptions& options) {
@@ -110,10 +137,7 @@ CetspResult solve_cetsp(const Problem& given, const CetspOptions& options) {
   const Balls balls = kept_balls(problem, result.implied);
   const std::size_t m = balls.ball.size();
   auto take = [&](const std::vector<std::uint32_t>& order, const OrderedTour& tour) {
-    result.order.clear();
-    for (const auto i : order) result.order.push_back(balls.row[i]);
-    result.points = tour.points;
-    result.upper_bound = tour.length;
+    take_tour(result, balls, order, tour);
   };
 
   if (m == 1) {
@@ -123,21 +147,7 @@ CetspResult solve_cetsp(const Problem& given, const CetspOptions& options) {
   }
   const bool all_points = std::all_of(balls.ball.begin(), balls.ball.end(), [](const Ball& b) { return b.radius == 0.0; });
   if (all_points) {
-    // The close-enough TSP of points is the Euclidean TSP: solved exactly by branch-and-cut (etsp.hpp).
-    std::vector<Vec3> centres;
-    for (const auto& b : balls.ball) centres.push_back(b.centre);
-    const TspTour tsp = solve_tsp(euclidean_distances(centres), options.deadline);
-    std::vector<std::uint32_t> order(tsp.order.begin(), tsp.order.end());
-    std::vector<Ball> in_order;
-    for (const auto i : order) in_order.push_back(balls.ball[i]);
-    take(order, shortest_ordered_tour(in_order));
-    result.exact_tsp = true, result.nodes = 1;
-    result.proven = tsp.optimal;
-    result.stopped_by = tsp.optimal ? "gap" : "deadline";
-    // Without the proof, the farthest location and back is still a bound.
-    double far = 0.0;
-    for (const auto& b : balls.ball) far = std::max(far, (b.centre - balls.ball[0].centre).norm());
-    result.lower_bound = tsp.optimal ? result.upper_bound : 2.0 * far;
+    exact_tsp_of_points(balls, options, result);
     return result;
   }
 

@@ -76,12 +76,7 @@ double TeamSolution::length_m() const {
 
 Solution vehicle_header(const TeamSolution& s) {
   Solution h;
-  h.solver = s.solver;
-  h.parameters_json = s.parameters_json;
-  h.instance = s.instance;
-  h.limits = s.limits;
-  h.delta = s.delta;
-  h.seed = s.seed;
+  copy_header(s, h);
   return h;
 }
 

@@ -14,18 +14,6 @@ namespace survplan {
 using nlohmann::json;
 using nlohmann::ordered_json;
 
-namespace {
-
-void take_header(TeamSolution& t, const Solution& h) {
-  t.solver = h.solver;
-  t.parameters_json = h.parameters_json;
-  t.instance = h.instance;
-  t.limits = h.limits;
-  t.delta = h.delta;
-  t.seed = h.seed;
-}
-
-}  // namespace
 
 ordered_json to_json(const TeamSolution& s) {
   ordered_json j;
@@ -54,7 +42,7 @@ TeamSolution team_solution_from_json(const json& j, const std::string& source) {
     // A single-vehicle file: a team of one at its sequence's first row (row 0 without a sequence).
     Solution one = solution_from_json(j, source);
     TeamSolution t;
-    take_header(t, one);
+    copy_header(one, t);
     t.depots = {one.sequence.empty() ? 0 : one.sequence.front()};
     t.tte_s = t.total_tte_s = one.tte_s;
     t.cpu_time_s = one.cpu_time_s;
@@ -66,7 +54,7 @@ TeamSolution team_solution_from_json(const json& j, const std::string& source) {
   Solution header;
   read_header(r, j, header);
   TeamSolution t;
-  take_header(t, header);
+  copy_header(header, t);
   const json& objective = r.field(j, "objective", "");
   if (!objective.is_string()) r.fail("objective", "expected \"min-max\" or \"min-sum\"");
   try {

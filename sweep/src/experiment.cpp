@@ -142,6 +142,30 @@ std::string describe(const std::map<std::string, std::string>& point) {
   return out;
 }
 
+// A solver entry's `team`: method, nesting, balance (checked against the solver later, TeamOptions::validate).
+TeamOptions read_team(const Reader& r, const json& t, const std::string& where) {
+  TeamOptions team;
+  if (!t.is_object()) r.fail(where, "expected an object with method, balance or nesting");
+  r.only_keys(t, where, {"method", "balance", "nesting"});
+  try {
+    if (t.contains("method")) team.method = parse_team_method(r.string(t["method"], where + ".method"), where + ".method");
+    if (t.contains("nesting")) team.nesting = parse_nesting(r.string(t["nesting"], where + ".nesting"), where + ".nesting");
+  } catch (const InputError& err) {
+    r.fail(where, err.what());
+  }
+  if (t.contains("balance")) team.ring_balance = r.number(t["balance"], where + ".balance");
+  return team;
+}
+
+// The external solver's [program, arguments...], run in the experiment file's folder.
+ExternalCommand read_command(const Reader& r, const json& c, const std::string& where, const std::string& folder) {
+  if (!c.is_array() || c.empty()) r.fail(where, "expected a non-empty list of strings");
+  ExternalCommand command;
+  for (std::size_t k = 0; k < c.size(); ++k) command.argv.push_back(r.string(c[k], fmt::format("{}[{}]", where, k)));
+  command.folder = std::filesystem::absolute(folder).lexically_normal().string();
+  return command;
+}
+
 void read_solvers(const Reader& r, const json& list, Experiment& e, const std::string& folder) {
   if (!list.is_array() || list.empty()) r.fail("solvers", "expected a non-empty list");
   std::vector<bool> axis_used(e.axes.size(), false);
@@ -171,26 +195,8 @@ void read_solvers(const Reader& r, const json& list, Experiment& e, const std::s
       }
       if (item.contains("trials")) s.trials = r.positive_integer(item["trials"], field + ".trials");
       if (item.contains("keep_solutions")) s.keep_solutions = r.boolean(item["keep_solutions"], field + ".keep_solutions");
-      if (item.contains("team")) {
-        const json& t = item["team"];
-        const std::string where = field + ".team";
-        if (!t.is_object()) r.fail(where, "expected an object with method, balance or nesting");
-        r.only_keys(t, where, {"method", "balance", "nesting"});
-        try {
-          if (t.contains("method")) s.team.method = parse_team_method(r.string(t["method"], where + ".method"), where + ".method");
-          if (t.contains("nesting")) s.team.nesting = parse_nesting(r.string(t["nesting"], where + ".nesting"), where + ".nesting");
-        } catch (const InputError& err) {
-          r.fail(where, err.what());
-        }
-        if (t.contains("balance")) s.team.ring_balance = r.number(t["balance"], where + ".balance");
-      }
-      if (item.contains("command")) {
-        const json& c = item["command"];
-        if (!c.is_array() || c.empty()) r.fail(field + ".command", "expected a non-empty list of strings");
-        for (std::size_t k = 0; k < c.size(); ++k)
-          s.command.argv.push_back(r.string(c[k], fmt::format("{}.command[{}]", field, k)));
-        s.command.folder = std::filesystem::absolute(folder).lexically_normal().string();
-      }
+      if (item.contains("team")) s.team = read_team(r, item["team"], field + ".team");
+      if (item.contains("command")) s.command = read_command(r, item["command"], field + ".command", folder);
     } else {
       r.fail(field, "expected a solver name or an object with 'solver'");
     }

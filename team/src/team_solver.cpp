@@ -239,6 +239,18 @@ TeamOptions::Method parse_team_method(const std::string& text, const std::string
 
 namespace {
 
+// The ending of every team solve: the verifier's verdict, then the clocks.
+void verify_into(const TeamProblem& p, const TeamSolution& s, SolverStats& stats) {
+  const VerificationReport report = verify_team(p, s);
+  stats.feasible = report.ok();
+  stats.message = violation_message(report);
+}
+
+void stamp(const SolveClock& clock, TeamSolution& s, SolverStats& stats) {
+  stats.cpu_s = s.cpu_time_s = clock.cpu_s();
+  stats.wall_s = clock.wall_s();
+}
+
 // A method that plans the whole team itself (Solver::plans_teams): one plan per vehicle.
 TeamResult solve_by_method(const Solver& method, const TeamProblem& p, const SolverOptions& options,
                            const TeamOptions& team, const SolveClock& clock) {
@@ -273,12 +285,9 @@ TeamResult solve_by_method(const Solver& method, const TeamProblem& p, const Sol
   } else {
     evaluate_team(s);
     stats.tte_evaluations += static_cast<std::int64_t>(plans.size());
-    const VerificationReport report = verify_team(p, s);
-    stats.feasible = report.ok();
-    stats.message = violation_message(report);
+    verify_into(p, s, stats);
   }
-  stats.cpu_s = s.cpu_time_s = clock.cpu_s();
-  stats.wall_s = clock.wall_s();
+  stamp(clock, s, stats);
   return r;
 }
 
@@ -369,12 +378,9 @@ TeamResult solve_team(const Solver& method, const TeamProblem& p, const SolverOp
   if (!have) {
     if (stats.message.empty()) stats.message = "no vehicle found a tour";
   } else {
-    const VerificationReport report = verify_team(p, s);
-    stats.feasible = report.ok();
-    stats.message = violation_message(report);
+    verify_into(p, s, stats);
   }
-  stats.cpu_s = s.cpu_time_s = clock.cpu_s();
-  stats.wall_s = clock.wall_s();
+  stamp(clock, s, stats);
   return best;
 }
 

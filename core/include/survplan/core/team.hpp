@@ -62,6 +62,18 @@ struct TeamSolution {
 /// what every vehicle of the team starts from, and the header of a team file.
 Solution vehicle_header(const TeamSolution& team);
 
+/// The header fields a single-vehicle solution and a team solution share (solver, parameters, instance, limits,
+/// delta, seed), from one to the other.
+template <class From, class To>
+void copy_header(const From& from, To& to) {
+  to.solver = from.solver;
+  to.parameters_json = from.parameters_json;
+  to.instance = from.instance;
+  to.limits = from.limits;
+  to.delta = from.delta;
+  to.seed = from.seed;
+}
+
 /// The team problem a team solution was planned for: its depots, delta, limits and objective on `instance`.
 TeamProblem team_problem_of(const TeamSolution& solution, Instance instance);
 
