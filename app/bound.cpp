@@ -1,8 +1,11 @@
 #include <fmt/format.h>
 
+#include <chrono>
+
 
 #include "commands.hpp"
 #include "survplan/baselines/stop_and_go.hpp"
+#include "survplan/bounds/order_time_bound.hpp"
 #include "survplan/bounds/problem_bounds.hpp"
 #include "survplan/core/error.hpp"
 #include "survplan/core/instance.hpp"
@@ -21,11 +24,29 @@ void print_cetsp(const char* what, const CetspResult& r) {
              r.exact_tsp ? "exact Euclidean TSP" : r.stopped_by, r.nodes, r.implied);
 }
 
+// The flight-time bound of a solution's order, its TTE as the known flight time.
+int order_bound(const Problem& problem, const std::string& file, std::optional<double> time_limit, double gap) {
+  const Solution s = read_solution(file);
+  const double tte = VelocityProfiler(problem.limits).travel_time(s.path);
+  OrderTimeBoundOptions options;
+  options.upper_s = tte;
+  options.gap = std::max(gap, 1e-4);
+  options.max_nodes = std::size_t{1} << 40;
+  options.deadline = time_limit ? Deadline::after(*time_limit) : Deadline::after(60.0);
+  const auto start = std::chrono::steady_clock::now();
+  const OrderTimeBound b = order_time_bound(problem, s.sequence, options);
+  fmt::print("flight-time lower bound of {}'s order: {:.6f} s (its TTE {:.6f} s, gap {:.2f} %), {} nodes, {}, "
+             "{:.3f} s\n",
+             file, b.lower_s, tte, 100.0 * (tte - b.lower_s) / tte, b.nodes, b.converged ? "converged" : "stopped",
+             std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  return kOk;
+}
+
 }  // namespace
 
 Action add_bound(CLI::App& app) {
   struct Options {
-    std::string instance, out, limits;
+    std::string instance, out, limits, order;
     double delta = 0.0, gap = 1e-6;
     std::optional<double> time_limit;
   };
@@ -38,12 +59,15 @@ Action add_bound(CLI::App& app) {
   app.add_option("--time-limit", o->time_limit,
                  "Wall-clock budget [s]; then the bound proven so far (both searches of a 3D instance share it)")
       ->check(positive());
+  app.add_option("--order", o->order,
+                 "A solution file: the certified flight-time bound of its visiting order instead (docs/bounds.md)");
   app.add_option("--out", o->out, "Write the best tour as a solution here, flown stop-and-go (replaced if it exists)");
   return [o] {
     refuse_same_paths({{"INSTANCE", o->instance}}, {{"--out", o->out}});
     Problem problem{read_instance(o->instance), o->delta,
                     o->limits.empty() ? VehicleLimits{} : VehicleLimits::parse(o->limits)};
     problem.validate();
+    if (!o->order.empty()) return order_bound(problem, o->order, o->time_limit, o->gap);
     const ProblemBounds b = problem_bounds(problem, o->time_limit, o->gap);
     print_cetsp(b.planar ? "close-enough TSP" : "close-enough TSP in 3D", b.tour);
     if (b.horizontal) print_cetsp("horizontal projection", *b.horizontal);

@@ -18,6 +18,7 @@ add_executable(survplan_tests
   baselines/test_etsp.cpp
   baselines/test_sequencing.cpp
   bounds/test_bounds.cpp
+  bounds/test_order_time_bound.cpp
   registry/test_refined_solver.cpp
   team/test_team.cpp
   request/test_solve_request.cpp

@@ -113,6 +113,11 @@ expect("restarts out of range" 2 "restarts" solve ${INSTANCES}/paper22-2d.txt --
 expect("restarts for a team" 2 "for one vehicle only" solve ${INSTANCES}/paper22-2d.txt --vehicles 2 --restarts 2)
 
 # Bounds: the close-enough TSP proven, the TTE bound, the best tour as a stop-and-go solution that verifies.
+expect("bound of an order" 0 "flight-time lower bound of .*tour.json's order: [0-9.]+ s \\(its TTE [0-9.]+ s"
+       bound ${INSTANCES}/paper22-2d.txt --order ${WORK}/tour.json --time-limit 1)
+file(WRITE ${WORK}/three.txt "0 0 5\n10 0 5\n10 10 5\n")
+expect("bound of an order names a bad sequence" 2 "beyond the instance" bound ${WORK}/three.txt
+       --order ${WORK}/tour.json --time-limit 1)
 expect("bound proves a published optimum" 0 "lower bound 32.389.*proven.*TTE lower bound" bound
        ${INSTANCES}/cetsp/rotatingDiamonds1.txt --out ${WORK}/bound.json)
 expect("bound's tour verifies" 0 "feasible \\(0 violations\\)" verify ${INSTANCES}/cetsp/rotatingDiamonds1.txt

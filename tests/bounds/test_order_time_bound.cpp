@@ -1,0 +1,105 @@
+// bounds/src/order_time_bound.cpp: the certified flight time of a visiting order.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <string>
+
+#include "survplan/bounds/order_time_bound.hpp"
+#include "survplan/bounds/refine.hpp"
+#include "survplan/bounds/tte_bound.hpp"
+#include "survplan/core/error.hpp"
+#include "survplan/core/instance_generator.hpp"
+#include "survplan/registry/registry.hpp"
+
+namespace survplan {
+namespace {
+
+Instance points(std::vector<Vec3> xs) {
+  Instance inst;
+  for (const Vec3& x : xs) inst.locations.push_back({x, std::nullopt});
+  return inst;
+}
+
+// Out to one location d away and back, at rest at the depot: accelerating half way and braking the other half each
+// way (the speed limit never binds at d = 4 m), 4 sqrt(d / a) in all. The relaxation is exact here.
+TEST(OrderTimeBound, OutAndBackToOneLocationIsTheRestToRestTime) {
+  const Problem p{points({Vec3(0, 0, 5), Vec3(4, 0, 5)}), 0.0, {}};
+  const double exact = 4.0 * std::sqrt(4.0 / p.limits.a_horiz);
+  OrderTimeBoundOptions o;
+  o.upper_s = 2.0 * exact;  // loose: the tree, not the upper bound, must find it
+  o.max_nodes = 400;
+  const OrderTimeBound b = order_time_bound(p, {0, 1}, o);
+  EXPECT_LE(b.lower_s, exact * (1.0 + 1e-9));
+  EXPECT_GE(b.lower_s, 0.97 * exact) << b.nodes << " nodes";
+  // Climbing 0.8 m instead, on the vertical limits (a_vert = 1; the peak speed 0.89 m/s stays below v_vert).
+  const Problem up{points({Vec3(0, 0, 5), Vec3(0, 0, 5.8)}), 0.0, {}};
+  const double climb = 4.0 * std::sqrt(0.8 / up.limits.a_vert);
+  o.upper_s = 2.0 * climb;
+  const OrderTimeBound c = order_time_bound(up, {0, 1}, o);
+  EXPECT_LE(c.lower_s, climb * (1.0 + 1e-9));
+  EXPECT_GE(c.lower_s, 0.9 * climb) << c.nodes << " nodes";
+}
+
+// Where the speed limit binds, the truth is accelerate, cruise and brake each way. Vertically the order's length
+// bound gives it exactly; horizontally the relaxation sees the speed limit only at the visits, so it gives the
+// time without it, 2 sqrt(4 d / a) a way, below the truth but above the length bound.
+TEST(OrderTimeBound, OutAndBackAtTheSpeedLimit) {
+  const VehicleLimits l{};
+  OrderTimeBoundOptions o;
+  o.upper_s = 40.0;
+  o.max_nodes = 300;
+  const Problem far{points({Vec3(0, 0, 5), Vec3(30, 0, 5)}), 0.0, l};
+  const double truth = 2.0 * rest_to_rest_time(30.0, l.v_horiz, l.a_horiz);
+  const double b = order_time_bound(far, {0, 1}, o).lower_s;
+  EXPECT_LE(b, truth);
+  EXPECT_GE(b, 0.99 * 2.0 * std::sqrt(4.0 * 30.0 / l.a_horiz));
+  EXPECT_GT(b, 60.0 / l.v_horiz + l.v_horiz / l.a_horiz);  // section 2's bound of a 60 m closed tour
+  const Problem high{points({Vec3(0, 0, 5), Vec3(0, 0, 9)}), 0.0, l};
+  EXPECT_NEAR(order_time_bound(high, {0, 1}, o).lower_s, 2.0 * rest_to_rest_time(4.0, l.v_vert, l.a_vert), 1e-6);
+}
+
+// Never above a verified tour in its own order: every solver's, and refine's, on random 2D and 3D instances and
+// other limits.
+TEST(OrderTimeBound, NoVerifiedTourInItsOrderIsFaster) {
+  int checked = 0;
+  for (const std::uint64_t seed : {1u, 2u}) {
+    for (const double climb : {0.0, 6.0}) {
+      const Instance inst = random_instance(6, 40.0, 30.0, 5.0, 5.0 + climb, seed);
+      for (const VehicleLimits& limits : {VehicleLimits{}, VehicleLimits{3.0, 1.0, 2.0, 0.5}}) {
+        const Problem p{inst, 2.0, limits};
+        for (const char* solver : {"som-bezier", "stop-and-go", "lio"}) {
+          SolverOptions options;
+          options.seed = seed;
+          if (std::string(solver) == "lio") options.params.insert_or_assign("rho", std::string(1, '3'));
+          const SolverResult r = make_solver(solver)->solve(p, options);
+          if (!r.stats.feasible) continue;
+          OrderTimeBoundOptions o;
+          o.upper_s = r.solution.tte_s;
+          o.max_nodes = 10;
+          o.tighten_rounds = 1;
+          const OrderTimeBound b = order_time_bound(p, r.solution.sequence, o);
+          EXPECT_LE(b.lower_s, r.solution.tte_s) << solver << " seed " << seed << " climb " << climb;
+          EXPECT_GT(b.lower_s, 0.0);
+          ++checked;
+          if (std::string(solver) != "stop-and-go") continue;
+          const RefineResult refined = refine(p, r.solution, {0.3, 12, 2, {}});
+          if (!refined.improved) continue;
+          o.upper_s = std::nullopt;
+          EXPECT_LE(order_time_bound(p, refined.solution.sequence, o).lower_s, refined.solution.tte_s) << seed;
+        }
+      }
+    }
+  }
+  EXPECT_GT(checked, 15);
+}
+
+TEST(OrderTimeBound, ABadSequenceIsRefused) {
+  const Problem p{points({Vec3(0, 0, 5), Vec3(4, 0, 5), Vec3(4, 4, 5)}), 0.0, {}};
+  EXPECT_THROW(order_time_bound(p, {1, 0, 2}), InputError);
+  EXPECT_THROW(order_time_bound(p, {0, 1, 1}), InputError);
+  EXPECT_THROW(order_time_bound(p, {0, 3}), InputError);
+}
+
+}  // namespace
+}  // namespace survplan
