@@ -228,15 +228,22 @@ RefineResult refine(const Problem& problem, const Solution& input, const RefineO
   RefineResult result;
   result.solution = input;
   VelocityProfiler profiler(problem.limits);
-  const Trajectory trajectory = profiler.trajectory(input.path);
+  // Under a deadline the visits' first timing comes from a coarse profile, a starting guess that costs a few per
+  // cent of a full one, and the input's exact TTE is computed only to compare a flight found: the full profile of
+  // a tour of many near-cusps (a solver cut short on 500 locations) takes a good part of a second, which no
+  // deadline interrupts. Without one, as before.
+  const bool hurried = options.deadline.limited();
+  const Trajectory trajectory = hurried ? VelocityProfiler(problem.limits, {25, 4}).trajectory(input.path)
+                                        : profiler.trajectory(input.path);
   result.input_tte_s = trajectory.duration();
   const int pieces = static_cast<int>(std::clamp(std::ceil(result.input_tte_s / options.step_s), 8.0, 1500.0));
   const bool planar = problem.instance.planar();
   std::vector<int> visit = input_timing(input, trajectory, pieces);
   std::optional<Flight> best;
   std::vector<int> best_visit;
-  // The programs get three quarters of the time: the flight's profile and verification come after them.
-  const Deadline programs = options.deadline.share(0.75);
+  // The programs get half of the time left: the flight's profile and verification, and the input's exact profile,
+  // come after them.
+  const Deadline programs = options.deadline.share(0.5);
   const auto left = [&] { return std::min(programs.remaining_s(), 1e6); };
   std::vector<double> seen_z;
   for (const auto& w : input.waypoints) seen_z.push_back(w.z());
@@ -262,19 +269,21 @@ RefineResult refine(const Problem& problem, const Solution& input, const RefineO
     result.message = "no flight in the input's order was found";
     return result;
   }
+  if (hurried) result.input_tte_s = profiler.travel_time(input.path);
   Solution s = input;
   s.solver = input.solver + "+refine";
   s.path = flight_path(*best);
   s.waypoints.clear();
   for (std::size_t k = 0; k < n; ++k) s.waypoints.push_back(best->x[static_cast<std::size_t>(best_visit[k])]);
-  s.tte_s = profiler.travel_time(s.path);
+  const Trajectory flown = profiler.trajectory(s.path);  // timed once: its duration and its verification
+  s.tte_s = flown.duration();
   s.length_m = s.path.length();
   if (!(s.tte_s < result.input_tte_s)) {
     result.message = fmt::format("the refined flight takes {:.3f} s, not less than the input's {:.3f} s", s.tte_s,
                                  result.input_tte_s);
     return result;
   }
-  const VerificationReport report = verify(problem, s);
+  const VerificationReport report = verify(problem, s, flown);
   if (!report.ok()) {
     result.message = fmt::format("the refined flight fails the verifier: {}", report.violations.front());
     return result;

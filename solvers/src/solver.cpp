@@ -163,9 +163,9 @@ double thread_cpu_seconds() {
 
 double epilogue_reserve_s(double time_limit_s, std::size_t locations) {
   // Measured here (docs/performance.md): the final profile and verification of a 500-location tour take 0.2-0.3 s
-  // (at most kMaxVerifySamples trajectory samples), about 0.1 ms per location; twice that keeps a margin on a
-  // busier machine.
-  const double estimate = 0.02 * time_limit_s + 0.2 + 2e-4 * static_cast<double>(locations);
+  // (at most kMaxVerifySamples trajectory samples), about 0.1 ms per location, and 0.45 s for a ring of near-cusps
+  // that a deadline cut short (10^6 profile samples), which 0.8 ms per location covers on a busier machine.
+  const double estimate = 0.02 * time_limit_s + 0.2 + 8e-4 * static_cast<double>(locations);
   return std::min(estimate, 0.5 * time_limit_s);
 }
 
@@ -183,9 +183,7 @@ SolveClock::SolveClock() : wall_start_(std::chrono::steady_clock::now()), cpu_st
 
 Deadline SolveClock::deadline(std::optional<double> time_limit_s, std::size_t locations) const {
   if (!time_limit_s) return {};
-  const double budget = *time_limit_s - epilogue_reserve_s(*time_limit_s, locations);
-  return Deadline::at(wall_start_ + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                        std::chrono::duration<double>(budget)));
+  return Deadline::after(wall_start_, *time_limit_s - epilogue_reserve_s(*time_limit_s, locations));
 }
 
 double SolveClock::cpu_s(double child_cpu_s) const { return thread_cpu_seconds() - cpu_start_ + child_cpu_s; }
@@ -265,18 +263,26 @@ SolverResult solve_restarts(const Solver& solver, const Problem& problem, const 
   problem.validate();
   const auto count = static_cast<std::size_t>(restarts);
   const int workers = std::min(threads, restarts);
-  SolverOptions each = options;
+  // Under a time limit each seed gets an equal share of the rounds the threads make, but never less than it needs
+  // to return a tour (kShortestRun), and no seed starts once the whole budget is spent: the seeds after it are not
+  // run. So the solve ends by the limit (and its grace) however many restarts were asked.
+  constexpr double kShortestRun = 0.1;
+  const Deadline whole = options.time_limit_s ? SolveClock().deadline(options.time_limit_s, problem.instance.size())
+                                              : Deadline{};
+  std::optional<double> share;
   if (options.time_limit_s) {
     const int rounds = (restarts + workers - 1) / workers;
-    each.time_limit_s = *options.time_limit_s / static_cast<double>(rounds);
+    share = std::min(*options.time_limit_s, std::max(*options.time_limit_s / static_cast<double>(rounds), kShortestRun));
   }
   std::vector<std::optional<SolverResult>> results(count);
   std::vector<std::exception_ptr> errors(count);
   std::atomic<std::size_t> next{0};
   auto work = [&] {
     for (std::size_t i = next++; i < count; i = next++) {
-      SolverOptions o = each;
+      if (i > 0 && whole.expired()) continue;  // seed options.seed itself always runs
+      SolverOptions o = options;
       o.seed = options.seed + i;
+      if (share) o.time_limit_s = std::max(std::min(*share, whole.remaining_s()), 1e-3);
       try {
         results[i] = solver.solve(problem, o);
       } catch (...) {
@@ -290,24 +296,32 @@ SolverResult solve_restarts(const Solver& solver, const Problem& problem, const 
   for (auto& t : pool) t.join();
   for (const auto& e : errors)
     if (e) std::rethrow_exception(e);
-  std::size_t best = 0;
-  for (std::size_t i = 1; i < count; ++i) {
+  std::size_t best = 0, ran = 0;
+  for (std::size_t i = 0; i < count; ++i) {
+    if (!results[i]) continue;
+    ++ran;
     const SolverResult& a = *results[i];
     const SolverResult& b = *results[best];
     const bool a_ok = a.stats.feasible, b_ok = b.stats.feasible;
-    if ((a_ok && !b_ok) || (a_ok == b_ok && !a.solution.path.empty() &&
-                            (b.solution.path.empty() || a.solution.tte_s < b.solution.tte_s)))
+    if (i > 0 && ((a_ok && !b_ok) || (a_ok == b_ok && !a.solution.path.empty() &&
+                                      (b.solution.path.empty() || a.solution.tte_s < b.solution.tte_s))))
       best = i;
   }
   SolverResult out = std::move(*results[best]);
   double cpu = 0.0;
   std::int64_t evaluations = 0;
-  for (const auto& r : results) cpu += r->stats.cpu_s, evaluations += r->stats.tte_evaluations;
+  for (const auto& r : results)
+    if (r) cpu += r->stats.cpu_s, evaluations += r->stats.tte_evaluations;
   out.stats.cpu_s = cpu;
   out.stats.tte_evaluations = evaluations;
   out.stats.wall_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
+  const std::string untried = ran < count ? fmt::format(" ({} of {} run: the time limit left no room for the others)",
+                                                        ran, restarts)
+                                          : "";
   if (restarts > 1 && out.stats.feasible)
-    out.stats.message = fmt::format("best of {} seeds: seed {}", restarts, options.seed + best);
+    out.stats.message = fmt::format("best of {} seeds: seed {}{}", ran, options.seed + best, untried);
+  else if (out.solution.path.empty() && options.time_limit_s)
+    out.stats.message = fmt::format("no feasible tour within {} s{}", format_number(*options.time_limit_s), untried);
   return out;
 }
 

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
 
 #include "survplan/core/error.hpp"
 #include "survplan/core/instance.hpp"
@@ -41,4 +42,26 @@ TEST(Restarts, TheBestOfKSeedsIsTheSameOnAnyNumberOfThreads) {
   }
   EXPECT_EQ(one.solution.tte_s, best);
   EXPECT_THROW(solve_restarts(*method, problem, o, 0, 1), InputError);
+}
+
+// Many restarts under a short limit: the seeds that no longer fit are not run, the whole ends by the limit, and a
+// failure names the user's limit, not a share of it.
+TEST(Restarts, ATimeLimitBoundsTheWholeHoweverManySeedsAreAsked) {
+  const Problem problem{read_instance(kInstances + "/paper22-2d.txt"), 2.5, {}};
+  const auto method = require_solver("som-bezier", "test");
+  SolverOptions o = seed(1);
+  o.time_limit_s = 1.0;
+  const auto start = std::chrono::steady_clock::now();
+  const SolverResult r = solve_restarts(*method, problem, o, 3000, 1);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+#ifdef SURVPLAN_SANITIZED
+  EXPECT_LE(wall, 3.0);
+#else
+  EXPECT_LE(wall, 1.2);
+#endif
+  if (r.stats.feasible) {
+    EXPECT_NE(r.stats.message.find("of 3000 run"), std::string::npos) << r.stats.message;
+  } else {
+    EXPECT_EQ(r.stats.message.rfind("no feasible tour within 1 s", 0), 0u) << r.stats.message;
+  }
 }

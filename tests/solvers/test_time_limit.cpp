@@ -62,3 +62,28 @@ TEST(TimeLimit, ABadLimitIsRefused) {
 
 }  // namespace
 }  // namespace survplan
+
+namespace survplan {
+namespace {
+
+// Deadlines saturate: a limit of 1e10 s (beyond what the clock's nanoseconds hold) is no limit, not an
+// overflowed one that expired at once.
+TEST(TimeLimit, AHugeLimitIsNoLimit) {
+  EXPECT_FALSE(Deadline::after(1e10).limited());
+  EXPECT_FALSE(Deadline::after(1e300).expired());
+  EXPECT_TRUE(Deadline::after(-1.0).expired());
+  EXPECT_GT(Deadline::after(100.0).remaining_s(), 99.0);
+  const Problem p{random_instance(22, 100.0, 60.0, 5.0, 5.0, 1), 2.5, {}};
+  SolverOptions huge;
+  huge.time_limit_s = 1e10;
+  huge.params = {{"epochs", "20"}};
+  SolverOptions none = huge;
+  none.time_limit_s.reset();
+  const SolverResult a = make_solver("som-bezier")->solve(p, huge), b = make_solver("som-bezier")->solve(p, none);
+  ASSERT_TRUE(a.stats.feasible) << a.stats.message;
+  EXPECT_EQ(a.solution.tte_s, b.solution.tte_s);
+  EXPECT_FALSE(a.stats.timed_out);
+}
+
+}  // namespace
+}  // namespace survplan

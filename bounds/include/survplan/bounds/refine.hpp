@@ -20,7 +20,7 @@ struct RefineOptions {
 struct RefineResult {
   Solution solution;     ///< the refined solution, or the input itself when refining found nothing faster
   bool improved = false;
-  double input_tte_s = 0.0;
+  double input_tte_s = 0.0;  ///< the input's TTE (under a deadline, of a coarse profile unless a flight was found)
   int linear_programs = 0;
   std::string message;   ///< why the input was kept
 };

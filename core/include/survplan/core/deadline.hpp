@@ -13,10 +13,16 @@ public:
 
   /// No deadline: expired() is always false.
   Deadline() = default;
+  /// Budgets at or beyond this are no deadline (the clock's nanoseconds would overflow near 292 years).
+  static constexpr double kLongest = 1e9;
   static Deadline at(Clock::time_point when) { return Deadline(when); }
-  static Deadline after(double seconds) {
-    return Deadline(Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds)));
+  /// `seconds` after `start`, saturating: at or beyond kLongest (or NaN) none, at or below 0 `start` itself.
+  static Deadline after(Clock::time_point start, double seconds) {
+    if (!(seconds < kLongest)) return {};
+    if (!(seconds > 0.0)) return Deadline(start);
+    return Deadline(start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds)));
   }
+  static Deadline after(double seconds) { return after(Clock::now(), seconds); }
 
   bool limited() const { return when_.has_value(); }
   bool expired() const { return when_ && Clock::now() >= *when_; }

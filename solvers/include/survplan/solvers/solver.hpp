@@ -153,9 +153,11 @@ protected:
 
 /// The best of `restarts` solves with the seeds options.seed, options.seed + 1, ..., run on `threads` threads: the
 /// feasible solution with the lowest TTE (the lowest seed among equals), so the same for any number of threads when
-/// no time limit cuts a run short. A time limit bounds the whole: each run gets limit / ceil(restarts / threads).
-/// stats.cpu_s and tte_evaluations are summed over the runs, wall_s is the whole; stats.message names the best seed.
-/// Throws InputError for restarts or threads outside [1, 10000] (and what solve() throws).
+/// no time limit cuts a run short. A time limit T bounds the whole: each run gets T / ceil(restarts / threads), but
+/// at least 0.1 s (or T), and no seed after the first starts once T (less the epilogue) is spent, so the solve ends
+/// within T and its grace; stats.message then says how many ran. stats.cpu_s and tte_evaluations are summed over
+/// the runs, wall_s is the whole; stats.message names the best seed. Throws InputError for restarts or threads
+/// outside [1, 10000] (and what solve() throws).
 SolverResult solve_restarts(const Solver& solver, const Problem& problem, const SolverOptions& options, int restarts,
                             int threads);
 
