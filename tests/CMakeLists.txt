@@ -32,7 +32,11 @@ target_compile_definitions(survplan_tests PRIVATE SURVPLAN_TEST_DATA="${CMAKE_CU
 # The profile's internal headers (core/profile/), for the tests of its per-sample limits; random_cases.hpp.
 target_include_directories(survplan_tests PRIVATE ${PROJECT_SOURCE_DIR}/core ${CMAKE_CURRENT_SOURCE_DIR})
 include(GoogleTest)
-gtest_discover_tests(survplan_tests DISCOVERY_TIMEOUT 60)
+# The wall-clock promise of --time-limit on 500 locations is tested alone (RUN_SERIAL): beside another solve of
+# that size, memory traffic alone stretched refine's 2 s to 2.34 s.
+gtest_discover_tests(survplan_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "-EverySolver/TimeLimit.*")
+add_test(NAME time_limits_alone COMMAND survplan_tests --gtest_filter=EverySolver/TimeLimit.*)
+set_tests_properties(time_limits_alone PROPERTIES RUN_SERIAL TRUE)
 # The profile's vector loops on each narrower instruction set too (the default
 # is the widest one).
 foreach(isa baseline avx2)

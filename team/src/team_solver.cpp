@@ -329,7 +329,7 @@ void TeamOptions::validate(const Solver& solver) const {
     throw InputError(fmt::format("balance: expected a number in [0, 1000], got {}", format_number(ring_balance)));
   if (method == Method::Rings && !solver.plans_teams())
     throw InputError(fmt::format("team method rings: {} plans teams by partition; rings needs a method that plans "
-                                 "the whole team itself (som-bezier)", solver.name()));
+                                 "the whole team itself", solver.name()));
 }
 
 TeamResult solve_team(const Solver& method, const TeamProblem& p, const SolverOptions& options,
