@@ -7,6 +7,7 @@ add_executable(survplan_tests
   core/test_json_fields.cpp
   core/test_numbers.cpp
   core/test_sample_limits.cpp
+  core/test_smooth_chain.cpp
   core/test_solution.cpp
   core/test_velocity_profile.cpp
   core/test_verification.cpp

@@ -46,6 +46,12 @@ expect("external solver" 0 "external on .*: TTE [0-9.]+ s, length 276.963 m.*fea
        --out ${WORK}/external.json)
 expect("verify the external solver's output" 0 "feasible \\(0 violations\\)" verify ${INSTANCES}/paper22-2d.txt
        ${WORK}/external.json)
+# Of the program's file only the path is needed (docs/python.md): no limits, delta or solver in it.
+file(WRITE ${WORK}/two.txt "0 0 5\n8 0 5\n")
+file(WRITE ${WORK}/minimal.sh "#!/bin/sh\necho '{\"path\": [{\"kind\": \"line\", \"from\": [0, 0, 5], \"to\": [8, 0, 5]}, {\"kind\": \"line\", \"from\": [8, 0, 5], \"to\": [0, 0, 5]}]}' > \"$1\"\n")
+file(CHMOD ${WORK}/minimal.sh PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE)
+expect("an external file with only a path" 0 "external on .*: TTE [0-9.]+ s, length 16.000 m.*feasible" solve
+       ${WORK}/two.txt --solver external --command "${WORK}/minimal.sh {out}")
 expect("external solver without a command" 2 "the external solver needs a command" solve
        ${INSTANCES}/paper22-2d.txt --solver external)
 expect("a command for a built-in solver" 2 "a command is for the external solver only" solve

@@ -1,10 +1,24 @@
 #include "survplan/core/smooth_chain.hpp"
 
+#include <fmt/format.h>
+
 #include "survplan/core/error.hpp"
+#include "survplan/core/input_limits.hpp"
+#include "survplan/core/numbers.hpp"
 
 namespace survplan {
 
 Path catmull_rom_tour(const std::vector<Vec3>& points, double scale) {
+  // Refused here, where the chain is born: a NaN or huge scale or coordinate made control points that every later
+  // step (the profile, the length, the verifier) either refused or spun on.
+  if (!(scale >= kMinTangentScale && scale <= kMaxTangentScale))
+    throw InputError(fmt::format("the tangent scale must be in [{}, {}], got {}", format_number(kMinTangentScale),
+                                 format_number(kMaxTangentScale), format_number(scale)));
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    if (!(points[i].array().abs() <= kMaxCoordinate).all())
+      throw InputError(fmt::format("point {}: every coordinate must be finite and within {} m", i,
+                                   format_number(kMaxCoordinate)));
+  }
   std::vector<Vec3> p;
   for (const auto& q : points) {
     if (p.empty() || (q - p.back()).norm() > 1e-9) p.push_back(q);

@@ -20,6 +20,7 @@
 #include "survplan/core/child_process.hpp"
 #include "survplan/core/error.hpp"
 #include "survplan/core/files.hpp"
+#include "survplan/core/json_fields.hpp"
 #include "survplan/core/numbers.hpp"
 
 namespace survplan {
@@ -197,6 +198,17 @@ ProgramRun run_program(std::vector<std::string> arguments, const std::string& fo
   return run;
 }
 
+// What the harness keeps of the program's file (docs/python.md): its path, and its sequence and waypoints where
+// given; the rest (limits, delta, a claimed TTE) is the harness's own, so a file need not carry it.
+Solution route_of(const std::string& file) {
+  const JsonFields r(file);
+  const nlohmann::json j = r.parse(read_text_file(file, "the external program's solution file"));
+  if (!j.is_object()) r.fail("path", "the file is not a JSON object");
+  Solution s;
+  read_route(r, j, "", s, false);
+  return s;
+}
+
 // The plan from how the program ended and what it wrote.
 void read_outcome(const ProgramRun& run, const std::string& program, const RunFiles& files, double budget,
                   Plan& plan) {
@@ -218,7 +230,7 @@ void read_outcome(const ProgramRun& run, const std::string& program, const RunFi
     return;
   }
   try {
-    Solution s = read_solution(files.out.string());
+    Solution s = route_of(files.out.string());
     if (s.path.empty()) {
       plan.message = fmt::format("the external program {} wrote a solution with an empty path", program);
       return;

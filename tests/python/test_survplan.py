@@ -283,3 +283,13 @@ def test_bound_and_refine_agree_with_the_command_line():
     refined = survplan.refine(paper, som, rounds=1)
     assert refined.tte_s < som.tte_s and survplan.verify(paper, refined) == []
     assert list(refined.sequence) == list(som.sequence)
+
+
+def test_a_chain_refuses_what_would_poison_it():
+    # A NaN, infinite or huge scale, or a coordinate beyond 1e6 m, used to make a chain every later step spun on.
+    points = np.array([[0.0, 0.0], [10.0, 0.0], [10.0, 10.0]])
+    for scale in (float("nan"), float("inf"), 1e300):
+        with pytest.raises(survplan.InputError, match="tangent scale"):
+            survplan.catmull_rom_tour(points, scale)
+    with pytest.raises(survplan.InputError, match="within"):
+        survplan.catmull_rom_tour(np.array([[0.0, 0.0], [1e200, 0.0], [10.0, 10.0]]))
