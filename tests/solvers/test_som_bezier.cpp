@@ -123,7 +123,7 @@ TEST(SomBezier, HardCornersGiveVerifiedTours) {
 TEST(SomBezier, TimeLimitStopsEarlyWithAFeasibleTour) {
   const Problem p = paper("paper22-2d.txt", 2.5);
   SolverOptions o;
-  o.time_limit_s = 0.02;  // a fifth of a whole run here
+  o.time_limit_s = kSanitized ? 0.15 : 0.02;  // a fifth of a whole run here (under the sanitizers, 0.9 s)
   const auto r = make_solver("som-bezier")->solve(p, o);
   const auto whole = make_solver("som-bezier")->solve(p, SolverOptions{});
   EXPECT_TRUE(r.stats.timed_out);
