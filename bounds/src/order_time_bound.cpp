@@ -118,7 +118,6 @@ public:
   struct Built {
     Lp lp;
     std::vector<LegColumns> legs;
-    std::vector<int> slacks;
   };
 
   Relaxation(const Problem& problem, const std::vector<std::size_t>& sequence, int sides)
@@ -165,10 +164,8 @@ public:
       add_ball(lp, p[j], j);
       disc_rows(lp, {{v[j][0], 1.0}}, {{v[j][1], 1.0}}, {}, l.v_horiz);
     }
-    for (std::size_t k = 0; k < n; ++k) {
+    for (std::size_t k = 0; k < n; ++k)
       b.legs.push_back(add_leg(lp, static_cast<int>(k), lo[k], hi[k], p[k], p[k + 1], v[k], v[k + 1]));
-      b.slacks.push_back(b.legs.back().slack);
-    }
     return b;
   }
 
@@ -288,7 +285,7 @@ bool tighten(const Relaxation& relaxation, std::vector<double>& lo, std::vector<
     bool shrunk = false;
     for (std::size_t k = 0; k < legs && !deadline.expired(); ++k) {
       Relaxation::Built b = relaxation.build(lo, hi);
-      for (const int c : b.slacks) b.lp.hi[static_cast<std::size_t>(c)] = 0.0;
+      for (const auto& leg : b.legs) b.lp.hi[static_cast<std::size_t>(leg.slack)] = 0.0;
       Terms total;
       for (std::size_t j = 0; j < legs; ++j) total.push_back({static_cast<int>(j), 1.0});
       b.lp.row(total, -kInf, upper);

@@ -13,9 +13,7 @@ std::unique_ptr<Solver> check_request(const SolveRequest& r) {
   auto solver = require_solver(r.solver, "solver", r.command);
   solver->read_parameters(r.options.params);
   check_time_limit(solver->name(), r.options.time_limit_s);
-  if (r.restarts < 1 || r.restarts > 10000)
-    throw InputError(fmt::format("restarts: expected 1 to 10000, got {}", r.restarts));
-  if (r.threads < 1 || r.threads > 10000) throw InputError(fmt::format("threads: expected 1 to 10000, got {}", r.threads));
+  check_restarts(r.restarts, r.threads);
   if (r.vehicles && !r.depots.empty())
     throw InputError("vehicles and depots: give the team once (M vehicles at row 0, or one per depot row)");
   if (r.vehicles && (*r.vehicles < 1 || *r.vehicles > kMaxVehicles))

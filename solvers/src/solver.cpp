@@ -253,10 +253,14 @@ SolverResult Solver::solve(const Problem& problem, const SolverOptions& options)
 
 namespace survplan {
 
-SolverResult solve_restarts(const Solver& solver, const Problem& problem, const SolverOptions& options, int restarts,
-                            int threads) {
+void check_restarts(int restarts, int threads) {
   if (restarts < 1 || restarts > 10000) throw InputError(fmt::format("restarts: expected 1 to 10000, got {}", restarts));
   if (threads < 1 || threads > 10000) throw InputError(fmt::format("threads: expected 1 to 10000, got {}", threads));
+}
+
+SolverResult solve_restarts(const Solver& solver, const Problem& problem, const SolverOptions& options, int restarts,
+                            int threads) {
+  check_restarts(restarts, threads);
   using Clock = std::chrono::steady_clock;
   const auto wall_start = Clock::now();
   (void)solver.read_parameters(options.params);  // a bad parameter fails once, before any thread starts

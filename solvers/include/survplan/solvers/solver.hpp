@@ -158,6 +158,9 @@ protected:
 /// within T and its grace; stats.message then says how many ran. stats.cpu_s and tte_evaluations are summed over
 /// the runs, wall_s is the whole; stats.message names the best seed. Throws InputError for restarts or threads
 /// outside [1, 10000] (and what solve() throws).
+/// Throws InputError unless restarts and threads are in [1, 10000] (what solve_restarts and a solve request check).
+void check_restarts(int restarts, int threads);
+
 SolverResult solve_restarts(const Solver& solver, const Problem& problem, const SolverOptions& options, int restarts,
                             int threads);
 
