@@ -16,7 +16,8 @@ Action add_refine(CLI::App& app) {
     std::string solution, out, instance;
     std::optional<double> delta, time_limit;
     double step = 0.3;
-    int sides = 24, rounds = 5;
+    double tolerance = 1e-3;
+    int rounds = 5;
   };
   auto o = std::make_shared<Options>();
   app.add_option("SOLUTION", o->solution, "Solution file whose visiting order is kept")->required();
@@ -26,7 +27,9 @@ Action add_refine(CLI::App& app) {
   app.add_option("--delta", o->delta, "Sensing distance [m] (default: the solution's)")->check(non_negative());
   app.add_option("--step", o->step, "Duration of each constant-acceleration piece [s] (default 0.3)")
       ->check(within(0.01, 10.0));
-  app.add_option("--sides", o->sides, "Sides of the inscribed polygons of the limits (default 24)")->check(whole_within(4, 256));
+  app.add_option("--tolerance", o->tolerance,
+                 "Relative excess of the limits at which the cuts stop; the flight is then slowed by it (default 0.001)")
+      ->check(within(1e-6, 0.1));
   app.add_option("--rounds", o->rounds, "Re-timings of the visits (default 5)")->check(whole_within(1, 100));
   app.add_option("--time-limit", o->time_limit, "Wall-clock budget [s]")->check(positive());
   return [o] {
@@ -40,12 +43,12 @@ Action add_refine(CLI::App& app) {
       if (instance.empty()) throw InputError(fmt::format("{}: names no instance; give --instance", o->solution));
     }
     const Problem problem{read_instance(instance), o->delta.value_or(s.delta), s.limits};
-    RefineOptions options{o->step, o->sides, o->rounds, {}};
+    RefineOptions options{o->step, o->tolerance, o->rounds, {}};
     if (o->time_limit) options.deadline = Deadline::after(*o->time_limit);
     const double cpu = thread_cpu_seconds();
     const RefineResult r = refine(problem, s, options);
     write_solution(r.solution, o->out);
-    fmt::print("refine {}: TTE {:.3f} s -> {:.3f} s ({:+.2f} %), length {:.3f} m, {} linear programs, {:.3f} s CPU{}\n",
+    fmt::print("refine {}: TTE {:.3f} s -> {:.3f} s ({:+.2f} %), length {:.3f} m, {} simplex runs, {:.3f} s CPU{}\n",
                o->solution, r.input_tte_s, r.solution.tte_s, 100.0 * (r.solution.tte_s / r.input_tte_s - 1.0),
                r.solution.length_m, r.linear_programs, thread_cpu_seconds() - cpu,
                r.improved ? "" : "; kept the input: " + r.message);

@@ -3,5 +3,5 @@
 survplan_library(bounds
   SOURCES src/cetsp_bound.cpp src/tte_bound.cpp src/problem_bounds.cpp src/refine.cpp src/order_time_bound.cpp
   PUBLIC survplan::core
-  PRIVATE survplan::baselines fmt::fmt ${GLPK_LIBRARY})
-target_include_directories(survplan_bounds SYSTEM PRIVATE ${GLPK_INCLUDE_DIR})
+  PRIVATE survplan::baselines fmt::fmt ${GLPK_LIBRARY} ${CLP_LIBRARY} ${COINUTILS_LIBRARY})
+target_include_directories(survplan_bounds SYSTEM PRIVATE ${GLPK_INCLUDE_DIR} ${CLP_INCLUDE_DIR})

@@ -16,6 +16,12 @@ target_link_libraries(survplan_ompl INTERFACE ${OMPL_LIBRARIES})
 find_path(GLPK_INCLUDE_DIR glpk.h REQUIRED)
 find_library(GLPK_LIBRARY glpk REQUIRED)
 
+# CLP (coinor-libclp-dev) has no CMake config either: refine's linear programs, re-solved warm as cuts are added
+# (docs/bounds.md, section 5, says why CLP and not GLPK there).
+find_path(CLP_INCLUDE_DIR ClpSimplex.hpp PATH_SUFFIXES coin REQUIRED)
+find_library(CLP_LIBRARY Clp REQUIRED)
+find_library(COINUTILS_LIBRARY CoinUtils REQUIRED)
+
 if(SURVPLAN_BUILD_TESTS)
   find_package(GTest REQUIRED)
 endif()

@@ -64,17 +64,17 @@ void bind_bounds(py::module_& m) {
         py::arg("gap") = 1e-6, "What `survplan bound` prints: the close-enough TSP's certified bound and the TTE bound.");
 
   m.def("refine",
-        [](const py::object& instance, const PySolution& s, std::optional<double> delta, double step, int sides,
+        [](const py::object& instance, const PySolution& s, std::optional<double> delta, double step, double tolerance,
            int rounds, std::optional<double> time_limit) {
           Problem problem{instance_from(instance), delta.value_or(s.solution.delta), s.solution.limits};
           problem.validate();
-          RefineOptions options{step, sides, rounds, time_limit ? Deadline::after(*time_limit) : Deadline{}};
+          RefineOptions options{step, tolerance, rounds, time_limit ? Deadline::after(*time_limit) : Deadline{}};
           py::gil_scoped_release release;
           RefineResult r = refine(problem, s.solution, options);
           return PySolution{std::move(r.solution), std::nullopt};
         },
         py::arg("instance"), py::arg("solution"), py::arg("delta") = py::none(), py::arg("step") = 0.3,
-        py::arg("sides") = 24, py::arg("rounds") = 5, py::arg("time_limit") = py::none(),
+        py::arg("tolerance") = 1e-3, py::arg("rounds") = 5, py::arg("time_limit") = py::none(),
         "What `survplan refine` writes: the fastest point-mass flight in the solution's order (the input when "
         "nothing faster is found).");
 }

@@ -38,7 +38,7 @@ expect("unknown parameter" 2 "unknown parameter 'epoks'" solve ${INSTANCES}/pape
 expect("parameter without value" 2 "expected key=value" solve ${INSTANCES}/paper22-2d.txt --param epochs)
 expect("negative delta names the range" 2 "--delta: expected a number >= 0, got '-1'" solve ${INSTANCES}/paper22-2d.txt --delta -1)
 expect("NaN is no number in range" 2 "--scale: expected a number in \\[0.01, 3\\], got 'nan'" chain ${INSTANCES}/paper22-2d.txt --scale nan)
-expect("a whole number" 2 "--sides: expected a whole number in \\[4, 256\\], got '3.5'" refine ${WORK}/none.json --out ${WORK}/r.json --sides 3.5)
+expect("a whole number" 2 "--rounds: expected a whole number in \\[1, 100\\], got '3.5'" refine ${WORK}/none.json --out ${WORK}/r.json --rounds 3.5)
 expect("list parameters" 0 "local_passes" solve ${INSTANCES}/paper22-2d.txt --list-params)
 # The external solver: survplan's own chain command as the program; its path timed and verified by the harness.
 expect("external solver" 0 "external on .*: TTE [0-9.]+ s, length 276.963 m.*feasible" solve

@@ -1,6 +1,6 @@
 #include "survplan/bounds/refine.hpp"
 
-#include <glpk.h>
+#include <ClpSimplex.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -18,6 +18,64 @@ namespace survplan {
 
 namespace {
 
+using Terms = std::vector<std::pair<int, double>>;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr int kMaxCutRounds = 60;     // solves per timing of the visits at the most
+constexpr double kVisitMargin = 1e-4;  // the neighbourhoods' cuts are this much (relative) inside them
+constexpr double kCoarse = 1e-2;       // the cuts' excess while the rounds look for the visits' timing
+constexpr int kKeep = 1;               // CLP keeps its work areas between solves
+constexpr double kStall = 1e-3;        // the rounds end with one that gains less than this (relative)
+
+// A linear program whose rows grow between solves (cuts) and whose last rows may be replaced; every solve is CLP's
+// dual simplex from the previous basis.
+class CutProgram {
+public:
+  explicit CutProgram(int columns) {
+    model_.setLogLevel(0);
+    model_.scaling(0);  // CLP's scaling is not kept up to date for rows added later: warm solves then go astray
+    model_.resize(0, columns);
+    for (int c = 0; c < columns; ++c) model_.setColumnBounds(c, -COIN_DBL_MAX, COIN_DBL_MAX);
+  }
+  void bounds(int column, double lo, double hi) { model_.setColumnBounds(column, lo, hi); }
+  void cost(int column, double c) { model_.setObjectiveCoefficient(column, c); }
+  // Returns the row's index once added.
+  int row(const Terms& terms, double lo, double hi) {
+    for (const auto& [c, a] : terms) columns_.push_back(c), elements_.push_back(a);
+    starts_.push_back(static_cast<int>(columns_.size()));
+    lo_.push_back(std::isfinite(lo) ? lo : -COIN_DBL_MAX), hi_.push_back(std::isfinite(hi) ? hi : COIN_DBL_MAX);
+    return model_.numberRows() + static_cast<int>(lo_.size()) - 1;
+  }
+  void remove(const std::vector<int>& rows) {
+    flush();
+    model_.deleteRows(static_cast<int>(rows.size()), rows.data());
+    replaced_ = true;
+  }
+  // The first solve from scratch; after cuts the dual simplex (the last point stays dual feasible); after rows were
+  // replaced the primal simplex, whose last point the new rows usually keep feasible.
+  bool solve(double seconds) {
+    flush();
+    model_.setMaximumSeconds(std::clamp(seconds, 1e-3, 1e7));
+    if (!solved_) model_.initialSolve();
+    else if (replaced_) model_.primal(1, kKeep);
+    else model_.dual(0, kKeep);
+    solved_ = true, replaced_ = false;
+    return model_.isProvenOptimal();
+  }
+  double value(int column) const { return model_.primalColumnSolution()[column]; }
+
+private:
+  void flush() {
+    if (lo_.empty()) return;
+    model_.addRows(static_cast<int>(lo_.size()), lo_.data(), hi_.data(), starts_.data(), columns_.data(),
+                   elements_.data());
+    lo_.clear(), hi_.clear(), columns_.clear(), elements_.clear(), starts_.assign(1, 0);
+  }
+  ClpSimplex model_;
+  bool solved_ = false, replaced_ = false;
+  std::vector<double> lo_, hi_, elements_;
+  std::vector<int> starts_{0}, columns_;
+};
+
 // A flight of N pieces of constant acceleration, each h long: positions x_j and velocities v_j at the joints
 // (j = 0..N), accelerations a_j of the pieces.
 struct Flight {
@@ -26,142 +84,170 @@ struct Flight {
   double duration() const { return h * static_cast<double>(a.size()); }
 };
 
-// The transcription in scaled variables (docs/bounds.md): w_j = h v_j and b_j = h^2 a_j make the dynamics
-// x_{j+1} = x_j + w_j + b_j / 2, w_{j+1} = w_j + b_j independent of h; the limits become |b| <= A mu and
-// |w| <= V sqrt(mu) with mu = h^2. sqrt is replaced by its chord over [mu_lo, mu_hi], which lies below it, so
-// every solution of the linear program is feasible for the true limits; the program minimises mu.
+// The transcription in scaled variables (docs/bounds.md, section 5): with w_j = h v_j the dynamics
+// x_{j+1} = x_j + (w_j + w_{j+1}) / 2 do not depend on h, the acceleration limit of piece j is
+// |w_{j+1} - w_j| <= A mu and the speed limit |w_j| <= V sqrt(mu), mu = h^2. Both are convex in (w, mu), so the
+// fastest flight with the visits at fixed joints is a convex program: min mu. Each norm enters as tangent cuts
+// (outer, added where the last solution exceeds it), sqrt(mu) as its tangents, which lie above it.
 class Transcription {
 public:
-  // In 3D, location k is seen inside a prism of its ball around the height `seen_z[k]` (docs/bounds.md).
-  Transcription(const Problem& problem, const std::vector<std::size_t>& sequence, std::vector<int> visit,
-                std::vector<double> seen_z, int pieces, int sides, bool planar)
-      : problem_(problem), sequence_(sequence), visit_(std::move(visit)), seen_z_(std::move(seen_z)), n_(pieces),
-        sides_(sides), dims_(planar ? 2 : 3), z_(problem.instance.depot().z()) {}
-
-  // The fastest flight with mu in [mu_lo, mu_hi], or none.
-  std::optional<Flight> solve(double mu_lo, double mu_hi, double seconds) {
-    glp_prob* lp = glp_create_prob();
-    glp_set_obj_dir(lp, GLP_MIN);
-    const int columns = mu_col();
-    glp_add_cols(lp, columns);
-    for (int c = 1; c <= columns; ++c) glp_set_col_bnds(lp, c, GLP_FR, 0.0, 0.0);
-    glp_set_col_bnds(lp, mu_col(), GLP_DB, mu_lo, mu_hi);
-    glp_set_obj_coef(lp, mu_col(), 1.0);
-    const Vec3& depot = problem_.instance.depot();
-    const bool depot_point = problem_.radius(0) == 0.0;
+  Transcription(const Problem& problem, const std::vector<std::size_t>& sequence, int pieces, double h0)
+      : problem_(problem), sequence_(sequence), n_(pieces), dims_(problem.instance.planar() ? 2 : 3),
+        z_(problem.instance.depot().z()), lp_(mu_col() + 1) {
+    lp_.cost(mu_col(), 1.0);
+    lp_.bounds(mu_col(), 1e-6 * h0 * h0, 1e6 * h0 * h0);
+    const Vec3& depot = problem.instance.depot();
+    const bool depot_point = radius(0) == 0.0;
     for (int d = 0; d < dims_; ++d) {
-      glp_set_col_bnds(lp, w_col(0, d), GLP_FX, 0.0, 0.0);
-      glp_set_col_bnds(lp, w_col(n_, d), GLP_FX, 0.0, 0.0);
-      if (depot_point) {
-        glp_set_col_bnds(lp, x_col(0, d), GLP_FX, depot[d], depot[d]);
-        glp_set_col_bnds(lp, x_col(n_, d), GLP_FX, depot[d], depot[d]);
-      }
+      lp_.bounds(w_col(0, d), 0.0, 0.0), lp_.bounds(w_col(n_, d), 0.0, 0.0);
+      if (depot_point) lp_.bounds(x_col(0, d), depot[d], depot[d]), lp_.bounds(x_col(n_, d), depot[d], depot[d]);
+      else lp_.row({{x_col(n_, d), 1.0}, {x_col(0, d), -1.0}}, 0.0, 0.0);
     }
-    rows_.clear(), ia_.assign(1, 0), ja_.assign(1, 0), ar_.assign(1, 0.0);
-    const double c = std::cos(std::numbers::pi / sides_);
-    const auto& l = problem_.limits;
-    const double beta = 1.0 / (std::sqrt(mu_hi) + std::sqrt(mu_lo)), alpha = std::sqrt(mu_lo) - beta * mu_lo;
-    for (int j = 0; j < n_; ++j) {
-      for (int d = 0; d < dims_; ++d) {
-        row({{x_col(j + 1, d), 1.0}, {x_col(j, d), -1.0}, {w_col(j, d), -1.0}, {b_col(j, d), -0.5}}, GLP_FX, 0.0);
-        row({{w_col(j + 1, d), 1.0}, {w_col(j, d), -1.0}, {b_col(j, d), -1.0}}, GLP_FX, 0.0);
-      }
-      for (int m = 0; m < sides_; ++m) {
-        const auto [nx, ny] = normal(m);
-        row({{b_col(j, 0), nx}, {b_col(j, 1), ny}, {mu_col(), -l.a_horiz * c}}, GLP_UP, 0.0);
-      }
-      if (dims_ == 3)
-        for (const double s : {1.0, -1.0}) row({{b_col(j, 2), s}, {mu_col(), -l.a_vert}}, GLP_UP, 0.0);
+    const auto& l = problem.limits;
+    for (int j = 0; j < n_; ++j)
+      for (int d = 0; d < dims_; ++d)
+        lp_.row({{x_col(j + 1, d), 1.0}, {x_col(j, d), -1.0}, {w_col(j, d), -0.5}, {w_col(j + 1, d), -0.5}}, 0.0,
+                0.0);
+    for (int m = 0; m < 4; ++m) {  // a square around each disc: the cuts add the rest where needed
+      const double theta = std::numbers::pi * m / 2.0;
+      const Vec3 u(std::cos(theta), std::sin(theta), 0.0);
+      for (int j = 0; j < n_; ++j) acceleration_cut(j, u);
+      for (int j = 1; j < n_; ++j) speed_cut(j, u, h0 * h0);
     }
-    // Velocity is linear along a piece, so its limits at the joints hold throughout.
-    for (int j = 1; j < n_; ++j) {
-      for (int m = 0; m < sides_; ++m) {
-        const auto [nx, ny] = normal(m);
-        row({{w_col(j, 0), nx}, {w_col(j, 1), ny}, {mu_col(), -l.v_horiz * c * beta}}, GLP_UP, l.v_horiz * c * alpha);
-      }
-      if (dims_ == 3)
+    if (dims_ == 3) {
+      for (int j = 0; j < n_; ++j)
         for (const double s : {1.0, -1.0})
-          row({{w_col(j, 2), s}, {mu_col(), -l.v_vert * beta}}, GLP_UP, l.v_vert * alpha);
+          lp_.row({{w_col(j + 1, 2), s}, {w_col(j, 2), -s}, {mu_col(), -l.a_vert}}, -kInf, 0.0);
+      for (int j = 1; j < n_; ++j)
+        for (const double s : {1.0, -1.0}) climb_cut(j, s, h0 * h0);
     }
-    if (!depot_point)
-      for (int d = 0; d < dims_; ++d) row({{x_col(n_, d), 1.0}, {x_col(0, d), -1.0}}, GLP_FX, 0.0);
-    for (std::size_t k = 0; k < sequence_.size(); ++k) inside(sequence_[k], visit_[k], seen_z_[k], c);
-    glp_add_rows(lp, static_cast<int>(rows_.size()));
-    for (std::size_t r = 0; r < rows_.size(); ++r)
-      glp_set_row_bnds(lp, static_cast<int>(r) + 1, rows_[r].first, rows_[r].second, rows_[r].second);
-    glp_load_matrix(lp, static_cast<int>(ia_.size()) - 1, ia_.data(), ja_.data(), ar_.data());
-    glp_smcp parm;
-    glp_init_smcp(&parm);
-    parm.msg_lev = GLP_MSG_OFF;
-    parm.presolve = GLP_OFF;  // the time limit holds only for the simplex itself
-    parm.meth = GLP_DUALP;
-    parm.tm_lim = static_cast<int>(std::clamp(seconds * 1000.0, 1.0, 1e9));
-    std::optional<Flight> out;
-    if (glp_simplex(lp, &parm) == 0 && glp_get_status(lp) == GLP_OPT) {
-      Flight f;
-      const double mu = glp_get_col_prim(lp, mu_col());
-      f.h = std::sqrt(mu);
-      for (int j = 0; j <= n_; ++j) {
-        Vec3 x(0.0, 0.0, z_), w = Vec3::Zero(), b = Vec3::Zero();
-        for (int d = 0; d < dims_; ++d) {
-          x[d] = glp_get_col_prim(lp, x_col(j, d));
-          w[d] = glp_get_col_prim(lp, w_col(j, d));
-          if (j < n_) b[d] = glp_get_col_prim(lp, b_col(j, d));
-        }
-        f.x.push_back(x), f.v.push_back(w / f.h);
-        if (j < n_) f.a.push_back(b / mu);
-      }
-      out = std::move(f);
+    // The first directions of every neighbourhood's cuts: the axes, and in 3D the diagonals too.
+    directions_.resize(sequence.size());
+    for (auto& dirs : directions_) {
+      for (int d = 0; d < dims_; ++d)
+        for (const double s : {1.0, -1.0}) dirs.push_back(s * Vec3::Unit(d));
+      if (dims_ == 3)
+        for (int m = 0; m < 8; ++m) dirs.push_back(Vec3(m & 1 ? 1 : -1, m & 2 ? 1 : -1, m & 4 ? 1 : -1).normalized());
+      else
+        for (int m = 0; m < 4; ++m) dirs.push_back(Vec3(m & 1 ? 1 : -1, m & 2 ? 1 : -1, 0).normalized());
     }
-    glp_delete_prob(lp);
+  }
+
+  // The fastest flight with location sequence[k] seen at joint visit[k], within `tolerance` of the limits before
+  // it is slowed down to them; none if the program fails or the deadline ends the cuts with a location unseen.
+  std::optional<Flight> fly(const std::vector<int>& visit, double tolerance, const Deadline& deadline, int& solves) {
+    lp_.remove(visit_rows_);
+    visit_rows_.clear();
+    visit_ = visit;
+    for (std::size_t k = 0; k < sequence_.size(); ++k)
+      for (const Vec3& u : directions_[k]) visit_cut(k, u);
+    for (int round = 0; round < kMaxCutRounds; ++round) {
+      if (deadline.expired() || !lp_.solve(std::min(deadline.remaining_s(), 1e6))) return std::nullopt;
+      ++solves;
+      if (cut(tolerance) == 0) return flight();
+    }
+    return std::nullopt;
+  }
+
+private:
+  int x_col(int j, int d) const { return j * dims_ + d; }
+  int w_col(int j, int d) const { return (n_ + 1) * dims_ + j * dims_ + d; }
+  int mu_col() const { return 2 * (n_ + 1) * dims_; }
+  double radius(std::size_t k) const { return problem_.radius(sequence_[k]); }
+  Vec3 at(int j, bool velocity) const {
+    Vec3 out(0.0, 0.0, z_);
+    for (int d = 0; d < dims_; ++d) out[d] = lp_.value(velocity ? w_col(j, d) : x_col(j, d));
+    if (velocity && dims_ == 2) out.z() = 0.0;
     return out;
   }
 
-  const std::vector<int>& visit() const { return visit_; }
+  // u.(w_{j+1} - w_j) <= A mu (horizontal u).
+  void acceleration_cut(int j, const Vec3& u) {
+    lp_.row({{w_col(j + 1, 0), u.x()}, {w_col(j + 1, 1), u.y()}, {w_col(j, 0), -u.x()}, {w_col(j, 1), -u.y()},
+             {mu_col(), -problem_.limits.a_horiz}},
+            -kInf, 0.0);
+  }
+  // u.w_j <= V (sqrt(mu0) + (mu - mu0) / (2 sqrt(mu0))), the tangent of V sqrt(mu) at mu0, which lies above it.
+  void speed_cut(int j, const Vec3& u, double mu0) {
+    const double s = std::sqrt(mu0), v = problem_.limits.v_horiz;
+    lp_.row({{w_col(j, 0), u.x()}, {w_col(j, 1), u.y()}, {mu_col(), -v / (2.0 * s)}}, -kInf, v * s / 2.0);
+  }
+  void climb_cut(int j, double sign, double mu0) {
+    const double s = std::sqrt(mu0), v = problem_.limits.v_vert;
+    lp_.row({{w_col(j, 2), sign}, {mu_col(), -v / (2.0 * s)}}, -kInf, v * s / 2.0);
+  }
+  // u.(x - c) <= r, a tangent of the neighbourhood (the depot's is a point, fixed above).
+  void visit_cut(std::size_t k, const Vec3& u) {
+    const double r = radius(k);
+    if (k == 0 && r == 0.0) return;
+    const Vec3& c = problem_.instance.locations[sequence_[k]].position;
+    const double r_cut = r * (1.0 - kVisitMargin);
+    Terms t;
+    for (int d = 0; d < dims_; ++d) t.push_back({x_col(visit_[k], d), u[d]});
+    visit_rows_.push_back(lp_.row(t, -kInf, u.head(dims_).dot(c.head(dims_)) + r_cut));
+  }
 
-private:
-  using Entries = std::vector<std::pair<int, double>>;
-  int x_col(int j, int d) const { return 1 + j * dims_ + d; }
-  int w_col(int j, int d) const { return 1 + (n_ + 1) * dims_ + j * dims_ + d; }
-  int b_col(int j, int d) const { return 1 + 2 * (n_ + 1) * dims_ + j * dims_ + d; }
-  int mu_col() const { return 1 + 2 * (n_ + 1) * dims_ + n_ * dims_; }
-  std::pair<double, double> normal(int m) const {
-    const double theta = 2.0 * std::numbers::pi * (m + 0.5) / sides_;
-    return {std::cos(theta), std::sin(theta)};
-  }
-  void row(const Entries& entries, int type, double bound) {
-    const int r = static_cast<int>(rows_.size()) + 1;
-    rows_.emplace_back(type, bound);
-    for (const auto& [col, value] : entries) ia_.push_back(r), ja_.push_back(col), ar_.push_back(value);
-  }
-  // The joint `j` inside an inscribed polygon of the location's disk; in 3D inside a polygonal prism of its ball:
-  // heights within 0.1 r of `seen_z` (moved into the ball), the horizontal radius what the ball leaves there.
-  void inside(std::size_t location, int j, double seen_z, double c) {
-    const Vec3& centre = problem_.instance.locations[location].position;
-    const double r = problem_.radius(location);
-    if (location == 0 && r == 0.0) return;  // the start itself
-    double rh = r;
-    if (dims_ == 3) {
-      const double e = 0.1 * r, dz = std::clamp(seen_z - centre.z(), -(r - e), r - e);
-      rh = std::sqrt(std::max(0.0, r * r - (std::abs(dz) + e) * (std::abs(dz) + e)));
-      row({{x_col(j, 2), 1.0}}, GLP_UP, centre.z() + dz + e);
-      row({{x_col(j, 2), -1.0}}, GLP_UP, -(centre.z() + dz - e));
+  // Adds a cut where the last solution exceeds a limit by more than `tolerance` or leaves a neighbourhood; returns
+  // how many.
+  int cut(double tolerance) {
+    const auto& l = problem_.limits;
+    const double mu = lp_.value(mu_col()), h = std::sqrt(mu);
+    int added = 0;
+    for (int j = 0; j <= n_; ++j) {
+      const Vec3 w = at(j, true);
+      const Vec3 wh(w.x(), w.y(), 0.0);
+      if (j > 0 && j < n_ && wh.norm() > (1.0 + tolerance) * l.v_horiz * h) speed_cut(j, wh.normalized(), mu), ++added;
+      if (dims_ == 3 && j > 0 && j < n_ && std::abs(w.z()) > (1.0 + tolerance) * l.v_vert * h)
+        climb_cut(j, w.z() > 0 ? 1.0 : -1.0, mu), ++added;
+      if (j == n_) break;
+      Vec3 b = at(j + 1, true) - w;
+      b.z() = 0.0;
+      if (b.norm() > (1.0 + tolerance) * l.a_horiz * mu) acceleration_cut(j, b.normalized()), ++added;
     }
-    for (int m = 0; m < sides_; ++m) {
-      const auto [nx, ny] = normal(m);
-      row({{x_col(j, 0), nx}, {x_col(j, 1), ny}}, GLP_UP, nx * centre.x() + ny * centre.y() + rh * c);
+    for (std::size_t k = 0; k < sequence_.size(); ++k) {
+      if (k == 0 && radius(0) == 0.0) continue;
+      const Vec3& c = problem_.instance.locations[sequence_[k]].position;
+      Vec3 d = at(visit_[k], false) - c;
+      if (dims_ == 2) d.z() = 0.0;
+      if (d.norm() <= radius(k)) continue;
+      directions_[k].push_back(d.normalized());
+      visit_cut(k, directions_[k].back());
+      ++added;
     }
+    return added;
+  }
+
+  // The last solution slowed by the limits' largest excess: speeds scale by 1/s and accelerations by 1/s^2.
+  Flight flight() const {
+    const auto& l = problem_.limits;
+    const double mu = lp_.value(mu_col()), h = std::sqrt(mu);
+    double slow = 1.0;
+    for (int j = 0; j <= n_; ++j) {
+      const Vec3 w = at(j, true);
+      slow = std::max({slow, std::hypot(w.x(), w.y()) / (l.v_horiz * h), std::abs(w.z()) / (l.v_vert * h)});
+      if (j == n_) break;
+      const Vec3 b = at(j + 1, true) - w;
+      slow = std::max({slow, std::sqrt(std::hypot(b.x(), b.y()) / (l.a_horiz * mu)),
+                       std::sqrt(std::abs(b.z()) / (l.a_vert * mu))});
+    }
+    Flight f;
+    f.h = h * slow * (1.0 + 1e-9);
+    for (int j = 0; j <= n_; ++j) {
+      f.x.push_back(at(j, false));
+      f.v.push_back(at(j, true) / f.h);
+      if (j < n_) f.a.push_back((at(j + 1, true) - at(j, true)) / (f.h * f.h));
+    }
+    return f;
   }
 
   const Problem& problem_;
   const std::vector<std::size_t>& sequence_;
-  std::vector<int> visit_;  // the joint at which each location of the sequence is seen
-  std::vector<double> seen_z_;
-  int n_, sides_, dims_;
+  int n_, dims_;
   double z_;
-  std::vector<std::pair<int, double>> rows_;
-  std::vector<int> ia_, ja_;
-  std::vector<double> ar_;
+  CutProgram lp_;
+  std::vector<int> visit_;                   // the joint at which each location of the sequence is seen
+  std::vector<int> visit_rows_;              // the rows of the neighbourhoods' cuts, replaced at each timing
+  std::vector<std::vector<Vec3>> directions_;  // each neighbourhood's cut directions so far
 };
 
 // The piece j as a cubic Bézier curve: the parabola x_j + v_j t + a_j t^2 / 2 (its quadratic control points x_j,
@@ -176,46 +262,49 @@ Path flight_path(const Flight& f) {
   return path;
 }
 
+// Joints strictly increasing from 1 with room for the ones after: two locations never share a joint.
+std::vector<int> spread(std::vector<int> visit, int pieces) {
+  const int n = static_cast<int>(visit.size());
+  visit[0] = 0;
+  for (int k = 1; k < n; ++k) visit[k] = std::clamp(visit[k], visit[k - 1] + 1, pieces - (n - k));
+  return visit;
+}
+
 // The joint at which the input's trajectory passes each waypoint, in order.
 std::vector<int> input_timing(const Solution& s, const Trajectory& trajectory, int pieces) {
   const double duration = trajectory.duration();
   const auto states = trajectory.sample(duration / (8.0 * pieces));
-  std::vector<int> visit;
+  std::vector<int> visit{0};
   std::size_t from = 0;
-  for (std::size_t k = 0; k < s.sequence.size(); ++k) {
-    if (k == 0) {
-      visit.push_back(0);
-      continue;
-    }
+  for (std::size_t k = 1; k < s.sequence.size(); ++k) {
     std::size_t best = from;
     for (std::size_t i = from; i < states.size(); ++i)
       if ((states[i].position - s.waypoints[k]).norm() < (states[best].position - s.waypoints[k]).norm()) best = i;
     from = best;
-    const int j = static_cast<int>(std::lround(states[best].t / duration * pieces));
-    visit.push_back(std::clamp(j, std::max(1, visit.back()), pieces - 1));
+    visit.push_back(static_cast<int>(std::lround(states[best].t / duration * pieces)));
   }
-  return visit;
+  return spread(visit, pieces);
 }
 
-// Each location seen where a flight comes closest to its centre, between its neighbours' joints.
+// Each location seen where a flight comes closest to its centre, after the joint of the one before and not after
+// the next one's last joint.
 std::vector<int> flight_timing(const Problem& problem, const std::vector<std::size_t>& sequence, const Flight& f,
                                const std::vector<int>& previous) {
+  const int pieces = static_cast<int>(f.a.size()), n = static_cast<int>(sequence.size());
   std::vector<int> visit{0};
-  const int pieces = static_cast<int>(f.a.size());
-  for (std::size_t k = 1; k < sequence.size(); ++k) {
-    const int hi = k + 1 < sequence.size() ? previous[k + 1] : pieces - 1;
+  for (int k = 1; k < n; ++k) {
+    const int lo = visit.back() + 1;
+    const int hi = std::max(lo, std::min(k + 1 < n ? previous[k + 1] : pieces - 1, pieces - (n - k)));
     const Vec3& c = problem.instance.locations[sequence[k]].position;
-    int best = std::max(visit.back(), 1);
-    for (int j = best; j <= std::max(hi, best); ++j)
+    int best = lo;
+    for (int j = lo; j <= hi; ++j)
       if ((f.x[j] - c).norm() < (f.x[best] - c).norm()) best = j;
-    visit.push_back(std::min(best, pieces - 1));
+    visit.push_back(best);
   }
-  return visit;
+  return spread(visit, pieces);
 }
 
-}  // namespace
-
-RefineResult refine(const Problem& problem, const Solution& input, const RefineOptions& options) {
+void check(const Problem& problem, const Solution& input, const RefineOptions& options) {
   problem.validate();
   if (input.path.empty()) throw InputError("refine: the solution has no path");
   const std::size_t n = problem.instance.size();
@@ -223,8 +312,15 @@ RefineResult refine(const Problem& problem, const Solution& input, const RefineO
     throw InputError(fmt::format("refine: the solution needs its sequence of all {} locations from the depot and "
                                  "their waypoints",
                                  n));
-  if (!(options.step_s > 0.0 && options.sides >= 4 && options.rounds >= 1))
-    throw InputError("refine: the step must be positive, the polygons need at least 4 sides and 1 round");
+  if (!(options.step_s > 0.0 && options.rounds >= 1 && options.tolerance >= 1e-6 && options.tolerance <= 0.1))
+    throw InputError("refine: the step must be positive, the tolerance within [1e-6, 0.1] and at least 1 round");
+}
+
+}  // namespace
+
+RefineResult refine(const Problem& problem, const Solution& input, const RefineOptions& options) {
+  check(problem, input, options);
+  const std::size_t n = problem.instance.size();
   RefineResult result;
   result.solution = input;
   VelocityProfiler profiler(problem.limits);
@@ -236,35 +332,32 @@ RefineResult refine(const Problem& problem, const Solution& input, const RefineO
   const Trajectory trajectory = hurried ? VelocityProfiler(problem.limits, {25, 4}).trajectory(input.path)
                                         : profiler.trajectory(input.path);
   result.input_tte_s = trajectory.duration();
-  const int pieces = static_cast<int>(std::clamp(std::ceil(result.input_tte_s / options.step_s), 8.0, 1500.0));
-  const bool planar = problem.instance.planar();
+  const double least = static_cast<double>(2 * n + 2);
+  const int pieces =
+      static_cast<int>(std::clamp(std::ceil(result.input_tte_s / options.step_s), std::max(8.0, least),
+                                  std::max(1500.0, least)));
   std::vector<int> visit = input_timing(input, trajectory, pieces);
   std::optional<Flight> best;
   std::vector<int> best_visit;
   // The programs get half of the time left: the flight's profile and verification, and the input's exact profile,
   // come after them.
   const Deadline programs = options.deadline.share(0.5);
-  const auto left = [&] { return std::min(programs.remaining_s(), 1e6); };
-  std::vector<double> seen_z;
-  for (const auto& w : input.waypoints) seen_z.push_back(w.z());
+  Transcription t(problem, input.sequence, pieces, result.input_tte_s / pieces);
+  // The rounds look for the visits' timing with the cuts stopped at a coarse excess (they only choose the timing);
+  // the best timing is then flown to the tolerance asked for.
+  const double coarse = std::max(options.tolerance, kCoarse);
   for (int round = 0; round < options.rounds && !programs.expired(); ++round) {
-    Transcription t(problem, input.sequence, visit, seen_z, pieces, options.sides, planar);
-    // A bracket of the step that holds a solution, then two programs on ever tighter chords.
-    double h = (best ? best->h : result.input_tte_s / pieces), lo = 0.3 * h, hi = 1.1 * h;
-    std::optional<Flight> f;
-    for (int widen = 0; widen < 6 && !f && !programs.expired(); ++widen, lo = hi, hi *= 3.0) {
-      f = t.solve(lo * lo, hi * hi, left());
-      ++result.linear_programs;
-    }
-    for (int tighten = 0; tighten < 2 && f && !programs.expired(); ++tighten) {
-      if (auto g = t.solve(0.97 * 0.97 * f->h * f->h, f->h * f->h, left()); g && g->h <= f->h) f = std::move(g);
-      ++result.linear_programs;
-    }
+    const std::optional<Flight> f = t.fly(visit, coarse, programs, result.linear_programs);
     if (!f) break;
+    const bool stalled = best && f->h > (1.0 - kStall) * best->h;
     if (!best || f->h < best->h) best = f, best_visit = visit;
-    for (std::size_t k = 0; k < n; ++k) seen_z[k] = f->x[static_cast<std::size_t>(visit[k])].z();
-    visit = flight_timing(problem, input.sequence, *f, visit);
+    if (stalled) break;
+    std::vector<int> next = flight_timing(problem, input.sequence, *f, visit);
+    if (next == visit) break;
+    visit = std::move(next);
   }
+  if (best && coarse > options.tolerance)
+    if (auto f = t.fly(best_visit, options.tolerance, programs, result.linear_programs); f && f->h < best->h) best = f;
   if (!best) {
     result.message = "no flight in the input's order was found";
     return result;

@@ -12,7 +12,7 @@ std::vector<ParameterSpec> RefinedSolver::parameters() const {
   return {P::choice("base", "som-bezier", {"som-bezier", "aa", "lio", "som-dubins", "stop-and-go"},
                     "the method whose tour is refined (with its default parameters and the trial's seed)"),
           P::real("step", 0.3, 0.01, 10.0, "duration of each constant-acceleration piece [s]"),
-          P::integer("sides", 24, 4, 256, "sides of the inscribed polygons of the limits and neighbourhoods"),
+          P::real("tolerance", 1e-3, 1e-6, 0.1, "relative excess of the limits at which the cuts stop (then slowed by it)"),
           P::integer("rounds", 5, 1, 100, "re-timings of the visits")};
 }
 
@@ -30,7 +30,7 @@ Plan RefinedSolver::plan(const PlanContext& c) const {
     if (!c.deadline.limited()) plan.message = fmt::format("{} found no tour: {}", base->name(), first.stats.message);
     return plan;
   }
-  RefineOptions refine_options{c.params.real("step"), static_cast<int>(c.params.integer("sides")),
+  RefineOptions refine_options{c.params.real("step"), c.params.real("tolerance"),
                                static_cast<int>(c.params.integer("rounds")), c.deadline};
   const RefineResult r = refine(c.problem, first.solution, refine_options);
   plan.sequence = r.solution.sequence;

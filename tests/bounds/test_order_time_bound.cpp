@@ -83,7 +83,7 @@ TEST(OrderTimeBound, NoVerifiedTourInItsOrderIsFaster) {
           EXPECT_GT(b.lower_s, 0.0);
           ++checked;
           if (std::string(solver) != "stop-and-go") continue;
-          const RefineResult refined = refine(p, r.solution, {0.3, 12, 2, {}});
+          const RefineResult refined = refine(p, r.solution, {0.3, 1e-3, 2, {}});
           if (!refined.improved) continue;
           o.upper_s = std::nullopt;
           EXPECT_LE(order_time_bound(p, refined.solution.sequence, o).lower_s, refined.solution.tte_s) << seed;

@@ -29,7 +29,7 @@ TEST(RefinedSolver, KeepsTheBaseOrderAndIsNeverSlowerThanTheBase) {
 TEST(RefinedSolver, ItsParametersAreTyped) {
   const auto refine = require_solver("refine", "test");
   EXPECT_THROW(refine->read_parameters({{"base", "refine"}}), InputError);  // not itself
-  EXPECT_THROW(refine->read_parameters({{"sides", "3"}}), InputError);
+  EXPECT_THROW(refine->read_parameters({{"tolerance", "0.5"}}), InputError);
   EXPECT_NO_THROW(refine->read_parameters({{"base", "lio"}, {"step", "0.5"}}));
 }
 
