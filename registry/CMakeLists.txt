@@ -1,6 +1,6 @@
 # The registry of every method by name: above both method folders, so neither depends on the other; and `refine`,
 # any of them followed by the time-optimal reference of bounds/.
 survplan_library(registry
-  SOURCES src/registry.cpp src/refined_solver.cpp
+  SOURCES src/registry.cpp src/refined_solver.cpp src/order_search.cpp
   PUBLIC survplan::solver_api
   PRIVATE survplan::solvers survplan::baselines survplan::bounds fmt::fmt)

@@ -21,6 +21,7 @@ add_executable(survplan_tests
   bounds/test_bounds.cpp
   bounds/test_order_time_bound.cpp
   registry/test_refined_solver.cpp
+  registry/test_order_search.cpp
   team/test_team.cpp
   request/test_solve_request.cpp
   sweep/test_process_pool.cpp

@@ -7,6 +7,7 @@
 #include "survplan/baselines/som_dubins.hpp"
 #include "survplan/baselines/stop_and_go.hpp"
 #include "survplan/core/error.hpp"
+#include "survplan/registry/order_search.hpp"
 #include "survplan/registry/refined_solver.hpp"
 #include "survplan/solvers/external.hpp"
 #include "survplan/solvers/som_bezier.hpp"
@@ -21,10 +22,12 @@ std::unique_ptr<Solver> make_solver(const std::string& name) {
   if (name == "memetic") return std::make_unique<Memetic>();
   if (name == "stop-and-go") return std::make_unique<StopAndGo>();
   if (name == "refine") return std::make_unique<RefinedSolver>();
+  if (name == "order-search") return std::make_unique<OrderSearch>();
   return nullptr;
 }
 
-std::vector<std::string> solver_names() { return {"som-bezier", "aa", "lio", "som-dubins", "memetic", "stop-and-go", "refine"}; }
+std::vector<std::string> solver_names() { return {"som-bezier", "aa", "lio", "som-dubins", "memetic", "stop-and-go", "refine",
+                                                      "order-search"}; }
 
 std::string solver_list() {
   std::string names;

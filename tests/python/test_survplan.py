@@ -128,7 +128,8 @@ def test_errors_are_value_errors_with_the_command_lines_message(tmp_path):
 
 
 def test_the_registry_and_its_typed_parameters():
-    assert survplan.solvers() == ["som-bezier", "aa", "lio", "som-dubins", "memetic", "stop-and-go", "refine"]
+    assert survplan.solvers() == ["som-bezier", "aa", "lio", "som-dubins", "memetic", "stop-and-go", "refine",
+                                  "order-search"]
     epochs = {p.name: p for p in survplan.parameters("som-bezier")}["epochs"]
     assert epochs.type == "integer" and epochs.default == "100" and "[" in epochs.range
     assert "Parameter('rho', real" in repr(survplan.parameters("aa")[0])

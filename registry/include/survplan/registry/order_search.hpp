@@ -1,0 +1,19 @@
+#pragma once
+// `order-search`: the planner that searches visiting orders for flight time (docs/bounds.md, section 7). Its orders
+// come from the length search (the shortest tour's order) and SOM-Bézier's tours; moves of the best order are
+// ranked by a quick flight-time estimate, and the best of them are flown by refine (bounds/refine.hpp). The best
+// verified flight is kept.
+#include "survplan/solvers/solver.hpp"
+
+namespace survplan {
+
+class OrderSearch : public Solver {
+public:
+  std::string name() const override { return "order-search"; }
+  std::vector<ParameterSpec> parameters() const override;
+
+protected:
+  Plan plan(const PlanContext& context) const override;
+};
+
+}  // namespace survplan

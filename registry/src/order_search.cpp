@@ -1,0 +1,179 @@
+#include "survplan/registry/order_search.hpp"
+
+#include <algorithm>
+#include <set>
+
+#include <fmt/format.h>
+
+#include "survplan/baselines/ordered_tour.hpp"
+#include "survplan/baselines/stop_and_go.hpp"
+#include "survplan/bounds/refine.hpp"
+#include "survplan/core/smooth_chain.hpp"
+#include "survplan/core/velocity_profile.hpp"
+#include "survplan/registry/registry.hpp"
+
+namespace survplan {
+
+std::vector<ParameterSpec> OrderSearch::parameters() const {
+  using P = ParameterSpec;
+  return {P::integer("starts", 2, 0, 100,
+                     "SOM-Bézier tours (seeds drawn from the trial's) flown besides the shortest tour's order"),
+          P::integer("passes", 2, 0, 1000, "passes of the local search, each from the best flight so far; a pass that finds nothing faster ends it"),
+          P::integer("screened", 12, 1, 1000, "the moves of a pass flown coarsely: those the estimate ranks first"),
+          P::integer("flown", 2, 1, 100, "the screened moves flown in full: the fastest coarse flights"),
+          P::integer("segment", 3, 1, 10, "longest run of locations a move shifts or reverses"),
+          P::integer("rounds", 10, 1, 100, "refine's re-timings of the visits for every order flown")};
+}
+
+namespace {
+
+using Order = std::vector<std::size_t>;
+
+Solution tour(const Problem& problem, const Order& sequence, std::vector<Vec3> waypoints, Path path,
+              VelocityProfiler& profiler) {
+  Solution s;
+  s.solver = "order-search";
+  s.limits = problem.limits;
+  s.delta = problem.delta;
+  s.sequence = sequence;
+  s.waypoints = std::move(waypoints);
+  s.path = std::move(path);
+  s.tte_s = profiler.travel_time(s.path);
+  s.length_m = s.path.length();
+  return s;
+}
+
+// The estimate of an order's flight time, and refine's first flight in it: the shortest polygon that meets the
+// balls in that order (its vertices are the waypoints), smoothed into the Catmull-Rom chain through its vertices and
+// timed by the common profile. None when the polygon is a point (every ball holds the depot).
+std::optional<Solution> sketch(const Problem& problem, const Order& order, VelocityProfiler& profiler) {
+  std::vector<Ball> balls;
+  for (const auto row : order) balls.push_back({problem.instance.locations[row].position, problem.radius(row)});
+  const OrderedTour t = shortest_ordered_tour(balls);
+  std::vector<Vec3> points = t.points;
+  for (std::size_t k = 0; k < points.size(); ++k) points[k] = problem.into_neighbourhood(order[k], points[k]);
+  if (t.length <= 1e-9) return std::nullopt;
+  return tour(problem, order, points, catmull_rom_tour(points), profiler);
+}
+
+// Every order that moves a run of 1..longest locations of `order` elsewhere, as it is or reversed (reversed in its
+// own place too); the depot stays first.
+std::vector<Order> moves(const Order& order, int longest) {
+  std::vector<Order> out;
+  const std::size_t n = order.size();
+  for (std::size_t len = 1; len <= static_cast<std::size_t>(longest) && len < n; ++len) {
+    for (std::size_t i = 1; i + len <= n; ++i) {
+      Order rest(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(i));
+      rest.insert(rest.end(), order.begin() + static_cast<std::ptrdiff_t>(i + len), order.end());
+      const Order run(order.begin() + static_cast<std::ptrdiff_t>(i),
+                      order.begin() + static_cast<std::ptrdiff_t>(i + len));
+      for (std::size_t at = 1; at <= rest.size(); ++at) {
+        for (const bool reversed : {false, true}) {
+          if ((reversed && len == 1) || (!reversed && at == i)) continue;
+          Order o(rest.begin(), rest.begin() + static_cast<std::ptrdiff_t>(at));
+          if (reversed) o.insert(o.end(), run.rbegin(), run.rend());
+          else o.insert(o.end(), run.begin(), run.end());
+          o.insert(o.end(), rest.begin() + static_cast<std::ptrdiff_t>(at), rest.end());
+          out.push_back(std::move(o));
+        }
+      }
+    }
+  }
+  return out;
+}
+
+// The search's state: the best verified flight, the orders flown so far, and what flying costs.
+class Search {
+public:
+  Search(const PlanContext& c, int rounds) : c_(c), profiler_(c.problem.limits) {
+    options_.rounds = rounds;
+    options_.deadline = c.deadline;
+  }
+
+  // Flies `start` by refine and keeps it if it is the fastest yet.
+  void fly(const Solution& start) {
+    if (!flown_.insert(start.sequence).second || c_.deadline.expired()) return;
+    const RefineResult r = refine(c_.problem, start, options_);
+    const Solution& s = r.improved ? r.solution : start;
+    if (!best_ || s.tte_s < best_->tte_s) best_ = s;
+  }
+  void fly(const Order& order) {
+    if (auto s = sketch(c_.problem, order, profiler_)) fly(*s);
+  }
+
+  // One pass: the moves of the best order not flown yet, ranked by their estimate; the first `screen` of them
+  // flown coarsely (pieces of 0.9 s, 2 rounds, 1 % excess) and ranked again, the first `count` of those flown in
+  // full. Returns whether the best flight improved.
+  bool pass(int segment, int screen, int count) {
+    if (!best_ || c_.deadline.expired()) return false;
+    const double before = best_->tte_s;
+    std::vector<std::pair<double, Order>> ranked;
+    for (Order& o : moves(best_->sequence, segment)) {
+      if (c_.deadline.expired()) return false;
+      if (flown_.count(o)) continue;
+      if (auto s = sketch(c_.problem, o, profiler_)) ranked.emplace_back(s->tte_s, std::move(o));
+      ++c_.tte_evaluations;
+    }
+    std::sort(ranked.begin(), ranked.end());
+    ranked.erase(std::unique(ranked.begin(), ranked.end()), ranked.end());
+    std::vector<std::pair<double, Order>> screened;
+    RefineOptions quick{0.9, 1e-2, 2, c_.deadline};
+    for (std::size_t k = 0; k < ranked.size() && k < static_cast<std::size_t>(screen) && !c_.deadline.expired(); ++k) {
+      const std::optional<Solution> s = sketch(c_.problem, ranked[k].second, profiler_);
+      screened.emplace_back(refine(c_.problem, *s, quick).solution.tte_s, ranked[k].second);
+    }
+    std::sort(screened.begin(), screened.end());
+    ranked = std::move(screened);
+    for (std::size_t k = 0; k < ranked.size() && k < static_cast<std::size_t>(count); ++k) fly(ranked[k].second);
+    return best_->tte_s < before;
+  }
+
+  const std::optional<Solution>& best() const { return best_; }
+
+private:
+  const PlanContext& c_;
+  VelocityProfiler profiler_;
+  RefineOptions options_;
+  std::set<Order> flown_;
+  std::optional<Solution> best_;
+};
+
+}  // namespace
+
+Plan OrderSearch::plan(const PlanContext& c) const {
+  Search search(c, static_cast<int>(c.params.integer("rounds")));
+  // The length search's order, then SOM-Bézier's tours, each flown.
+  const Plan shortest = polygon_plan(c.problem, neighbourhood_polygon(c.problem, c.deadline));
+  Plan plan;
+  if (shortest.path.empty()) {
+    plan.message = "every location is at the depot: there is nothing to fly";
+    return plan;
+  }
+  search.fly(shortest.sequence);
+  const auto som = make_solver("som-bezier");
+  for (long long k = 0; k < c.params.integer("starts") && !c.deadline.expired(); ++k) {
+    SolverOptions options;
+    options.seed = c.seed * 1000003ULL + static_cast<std::uint64_t>(k);
+    if (c.deadline.limited()) options.time_limit_s = std::max(0.25 * c.deadline.remaining_s(), 1e-3);
+    const SolverResult r = som->solve(c.problem, options);
+    c.tte_evaluations += r.stats.tte_evaluations;
+    if (r.stats.feasible) search.fly(r.solution);
+  }
+  int passes = 0;
+  const auto integer = [&](const char* key) { return static_cast<int>(c.params.integer(key)); };
+  while (passes < integer("passes") && search.pass(integer("segment"), integer("screened"), integer("flown")))
+    ++passes;
+  if (!search.best()) {
+    if (!c.deadline.limited()) plan.message = "no order could be flown";
+    return plan;
+  }
+  const Solution& best = *search.best();
+  plan.sequence = best.sequence;
+  plan.waypoints = best.waypoints;
+  plan.path = best.path;
+  plan.iterations = passes;
+  plan.timed_out = c.deadline.expired();
+  return plan;
+}
+
+}  // namespace survplan

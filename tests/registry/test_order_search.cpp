@@ -1,0 +1,57 @@
+// registry/src/order_search.cpp: the planner `order-search`, orders searched for flight time and flown by refine.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "survplan/baselines/stop_and_go.hpp"
+#include "survplan/core/error.hpp"
+#include "survplan/core/instance.hpp"
+#include "survplan/core/verification.hpp"
+#include "survplan/registry/registry.hpp"
+
+namespace survplan {
+namespace {
+
+Problem paper(double delta) { return {read_instance(std::string(SURVPLAN_INSTANCES) + "/paper22-2d.txt"), delta, {}}; }
+
+// Without starts and passes it is the shortest tour's order flown: that order, faster than stop-and-go flies it.
+TEST(OrderSearch, AloneItFliesTheShortestToursOrder) {
+  const Problem p = paper(5.0);
+  SolverOptions options;
+  options.params = {{"starts", "0"}, {"passes", "0"}, {"rounds", "3"}};
+  const SolverResult r = require_solver("order-search", "test")->solve(p, options);
+  const SolverResult base = require_solver("stop-and-go", "test")->solve(p, {});
+  ASSERT_TRUE(r.stats.feasible) << r.stats.message;
+  EXPECT_EQ(r.solution.sequence, base.solution.sequence);
+  EXPECT_LT(r.solution.tte_s, 0.75 * base.solution.tte_s) << "the order flown, not stopped at every corner";
+  EXPECT_TRUE(verify(p, r.solution).ok());
+}
+
+// With its starts and a pass it is verified and faster than SOM-Bézier's tour of the same seed: it flies
+// SOM-Bézier's tours among its candidates and keeps the fastest.
+TEST(OrderSearch, IsVerifiedAndFasterThanSomBezier) {
+  const Problem p = paper(5.0);
+  SolverOptions options;
+  options.seed = 3;
+  options.params = {{"starts", "1"}, {"passes", "1"}, {"flown", "1"}, {"rounds", "3"}};
+  const SolverResult r = require_solver("order-search", "test")->solve(p, options);
+  SolverOptions som_options;
+  som_options.seed = 3;
+  const SolverResult som = require_solver("som-bezier", "test")->solve(p, som_options);
+  ASSERT_TRUE(r.stats.feasible) << r.stats.message;
+  EXPECT_TRUE(verify(p, r.solution).ok());
+  EXPECT_LT(r.solution.tte_s, som.solution.tte_s);
+  // The same seed gives the same tour.
+  EXPECT_EQ(require_solver("order-search", "test")->solve(p, options).solution.tte_s, r.solution.tte_s);
+}
+
+TEST(OrderSearch, ItsParametersAreTyped) {
+  const auto search = require_solver("order-search", "test");
+  EXPECT_THROW(search->read_parameters({{"flown", "0"}}), InputError);
+  EXPECT_THROW(search->read_parameters({{"segment", "11"}}), InputError);
+  EXPECT_THROW(search->read_parameters({{"sides", "3"}}), InputError);
+  EXPECT_NO_THROW(search->read_parameters({{"starts", "0"}, {"passes", "10"}}));
+}
+
+}  // namespace
+}  // namespace survplan
