@@ -30,6 +30,8 @@ STYLE = {
     "stop-and-go": ("tab:olive", "<", "Stop-and-go polygon"),
     "refine-som-bezier": ("tab:pink", "o", "SOM (Bézier), refined"),
     "refine-stop-and-go": ("tab:cyan", "<", "Stop-and-go order, refined"),
+    "order-search": ("black", "*", "Order search (refined flights)"),
+    "order-search-1s": ("dimgray", "*", "Order search (1 s)"),
 }
 
 

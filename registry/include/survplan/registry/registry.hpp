@@ -10,7 +10,8 @@
 
 namespace survplan {
 
-/// The solver called `name` ("som-bezier", "aa", "lio", "som-dubins", "memetic", "stop-and-go", "refine");
+/// The solver called `name` ("som-bezier", "aa", "lio", "som-dubins", "memetic", "stop-and-go", "refine",
+/// "order-search");
 /// nullptr for an unknown name (solver_names() lists them; "external" is made by require_solver).
 std::unique_ptr<Solver> make_solver(const std::string& name);
 /// Every name, in the order tables list them.
