@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "survplan/core/error.hpp"
+#include "survplan/core/input_limits.hpp"
 
 namespace survplan {
 namespace {
@@ -17,6 +18,9 @@ void check_range(double low, double high) {
   if (!std::isfinite(low) || !std::isfinite(high) || low > high) {
     throw InputError(fmt::format("altitude range [{}, {}] is not a finite interval", low, high));
   }
+  if (std::abs(low) > kMaxCoordinate || std::abs(high) > kMaxCoordinate)
+    throw InputError(fmt::format("altitude range [{}, {}] leaves +-{:g} m, the range the model supports", low, high,
+                                 kMaxCoordinate));
 }
 
 }  // namespace
@@ -37,6 +41,9 @@ Instance random_instance(std::size_t n, double width, double height, double z_lo
   if (!(width > 0.0) || !(height > 0.0) || !std::isfinite(width) || !std::isfinite(height)) {
     throw InputError(fmt::format("area {} x {} must be positive and finite", width, height));
   }
+  if (width > kMaxCoordinate || height > kMaxCoordinate)
+    throw InputError(fmt::format("area {} x {} leaves +-{:g} m, the range the model supports", width, height,
+                                 kMaxCoordinate));
   check_range(z_low, z_high);
   std::mt19937_64 rng(seed);
   Instance out;

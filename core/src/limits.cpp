@@ -18,6 +18,10 @@ void VehicleLimits::validate() const {
     if (!std::isfinite(value) || value <= 0.0) {
       throw InputError(fmt::format("vehicle limit {} must be finite and positive, got {}", name, value));
     }
+    // Beyond these the profile's times and squares leave double precision (1e-300 m/s made every TTE 0).
+    if (value < kMinLimit || value > kMaxLimit)
+      throw InputError(fmt::format("vehicle limit {} must lie within [{:g}, {:g}], got {}", name, kMinLimit,
+                                   kMaxLimit, value));
   }
 }
 

@@ -93,6 +93,10 @@ Segment segment_from_json(const JsonFields& r, const json& j, const std::string&
 }  // namespace
 
 void write_header(const Solution& s, ordered_json& j) {
+  // What the reader refuses is never written: a file every command would then reject.
+  if (!(s.delta >= 0.0 && s.delta <= kMaxRadius))
+    throw InputError(fmt::format("a solution's delta must lie within [0, {:g}] m, got {}", kMaxRadius, s.delta));
+  s.limits.validate();
   j["solver"] = s.solver;
   j["parameters"] = ordered_json::parse(s.parameters_json);
   j["instance"] = s.instance;
@@ -105,6 +109,9 @@ void write_header(const Solution& s, ordered_json& j) {
 }
 
 void write_route(const Solution& s, ordered_json& j) {
+  for (const auto& [name, value] : {std::pair{"tte_s", s.tte_s}, std::pair{"length_m", s.length_m}})
+    if (!(value >= 0.0 && std::isfinite(value)))
+      throw InputError(fmt::format("a solution's {} must be a finite number >= 0, got {}", name, value));
   j["sequence"] = s.sequence;
   j["waypoints"] = ordered_json::array();
   for (const auto& w : s.waypoints) j["waypoints"].push_back(point(w));
@@ -161,7 +168,10 @@ void read_header(const JsonFields& r, const json& j, Solution& s) {
 
 double optional_number(const JsonFields& r, const json& j, const std::string& where, const char* key) {
   const auto it = j.find(key);
-  return it == j.end() || it->is_null() ? 0.0 : r.number(*it, JsonFields::join(where, key));
+  if (it == j.end() || it->is_null()) return 0.0;
+  const double value = r.number(*it, JsonFields::join(where, key));
+  if (value < 0.0) r.fail(JsonFields::join(where, key), fmt::format("expected a number >= 0, got {}", value));
+  return value;
 }
 
 void read_route(const JsonFields& r, const json& j, const std::string& where, Solution& s, bool allow_empty_path) {

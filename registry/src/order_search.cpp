@@ -22,6 +22,7 @@ std::vector<ParameterSpec> OrderSearch::parameters() const {
           P::integer("screened", 12, 1, 1000, "the moves of a pass flown coarsely: those the estimate ranks first"),
           P::integer("flown", 2, 1, 100, "the screened moves flown in full: the fastest coarse flights"),
           P::integer("segment", 3, 1, 10, "longest run of locations a move shifts or reverses"),
+          P::integer("reach", 24, 1, 100000, "farthest a move shifts a run, in places of the order"),
           P::integer("rounds", 10, 1, 100, "refine's re-timings of the visits for every order flown")};
 }
 
@@ -56,10 +57,10 @@ std::optional<Solution> sketch(const Problem& problem, const Order& order, Veloc
   return tour(problem, order, points, catmull_rom_tour(points), profiler);
 }
 
-// Every order that moves a run of 1..longest locations of `order` elsewhere, as it is or reversed (reversed in its
-// own place too); the depot stays first.
-std::vector<Order> moves(const Order& order, int longest) {
-  std::vector<Order> out;
+// Calls `visit` with every order that moves a run of 1..longest locations of `order` at most `reach` places away,
+// as it is or reversed (reversed in its own place too); the depot stays first. Stops when `visit` returns false.
+template <class Visit>
+void moves(const Order& order, int longest, std::size_t reach, Visit&& visit) {
   const std::size_t n = order.size();
   for (std::size_t len = 1; len <= static_cast<std::size_t>(longest) && len < n; ++len) {
     for (std::size_t i = 1; i + len <= n; ++i) {
@@ -67,19 +68,19 @@ std::vector<Order> moves(const Order& order, int longest) {
       rest.insert(rest.end(), order.begin() + static_cast<std::ptrdiff_t>(i + len), order.end());
       const Order run(order.begin() + static_cast<std::ptrdiff_t>(i),
                       order.begin() + static_cast<std::ptrdiff_t>(i + len));
-      for (std::size_t at = 1; at <= rest.size(); ++at) {
+      const std::size_t from = i > reach ? i - reach : 1, to = std::min(rest.size(), i + reach);
+      for (std::size_t at = from; at <= to; ++at) {
         for (const bool reversed : {false, true}) {
           if ((reversed && len == 1) || (!reversed && at == i)) continue;
           Order o(rest.begin(), rest.begin() + static_cast<std::ptrdiff_t>(at));
           if (reversed) o.insert(o.end(), run.rbegin(), run.rend());
           else o.insert(o.end(), run.begin(), run.end());
           o.insert(o.end(), rest.begin() + static_cast<std::ptrdiff_t>(at), rest.end());
-          out.push_back(std::move(o));
+          if (!visit(std::move(o))) return;
         }
       }
     }
   }
-  return out;
 }
 
 // The search's state: the best verified flight, the orders flown so far, and what flying costs.
@@ -104,16 +105,18 @@ public:
   // One pass: the moves of the best order not flown yet, ranked by their estimate; the first `screen` of them
   // flown coarsely (pieces of 0.9 s, 2 rounds, 1 % excess) and ranked again, the first `count` of those flown in
   // full. Returns whether the best flight improved.
-  bool pass(int segment, int screen, int count) {
+  bool pass(int segment, int reach, int screen, int count) {
     if (!best_ || c_.deadline.expired()) return false;
     const double before = best_->tte_s;
     std::vector<std::pair<double, Order>> ranked;
-    for (Order& o : moves(best_->sequence, segment)) {
+    moves(best_->sequence, segment, static_cast<std::size_t>(reach), [&](Order o) {
       if (c_.deadline.expired()) return false;
-      if (flown_.count(o)) continue;
+      if (flown_.count(o)) return true;
       if (auto s = sketch(c_.problem, o, profiler_)) ranked.emplace_back(s->tte_s, std::move(o));
       ++c_.tte_evaluations;
-    }
+      return true;
+    });
+    if (c_.deadline.expired()) return false;
     std::sort(ranked.begin(), ranked.end());
     ranked.erase(std::unique(ranked.begin(), ranked.end()), ranked.end());
     std::vector<std::pair<double, Order>> screened;
@@ -161,7 +164,8 @@ Plan OrderSearch::plan(const PlanContext& c) const {
   }
   int passes = 0;
   const auto integer = [&](const char* key) { return static_cast<int>(c.params.integer(key)); };
-  while (passes < integer("passes") && search.pass(integer("segment"), integer("screened"), integer("flown")))
+  while (passes < integer("passes") && search.pass(integer("segment"), integer("reach"), integer("screened"),
+                                                        integer("flown")))
     ++passes;
   if (!search.best()) {
     if (!c.deadline.limited()) plan.message = "no order could be flown";

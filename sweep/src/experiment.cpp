@@ -322,6 +322,12 @@ Experiment parse_experiment(const std::string& json_text, const std::string& sou
       if (!e.instances[i].depots.empty())
         r.fail(fmt::format("instances[{}].depots", i), "and grid.vehicles: give the team once");
   read_solvers(r, r.field(j, "solvers", ""), e, folder);
+  // Trial t's seed is first_seed + t - 1: it must not wrap (2^64 - 1 and 2 trials made the second seed 0).
+  int most = 0;
+  for (const auto& i : e.instances) most = std::max(most, i.trials);
+  for (const auto& s : e.solvers) most = std::max(most, s.trials.value_or(0));
+  if (e.first_seed > std::numeric_limits<std::uint64_t>::max() - static_cast<std::uint64_t>(most - 1))
+    r.fail("first_seed", fmt::format("{} and {} trials: the last seed would pass 2^64 - 1", e.first_seed, most));
   if (j.contains("bounds")) {
     const json& b = j["bounds"];
     if (!b.is_object()) r.fail("bounds", "expected an object such as {\"time_limit_s\": 60}");

@@ -20,7 +20,9 @@ ResultFile parse_results(const std::string& text, const std::string& path) {
   if (text.find('\0') != std::string::npos)
     throw InputError(fmt::format("{}: not a text file (it holds NUL bytes); expected a survplan results CSV", path));
   ResultFile file;
-  std::size_t pos = 0, line_number = 0;
+  // A UTF-8 byte-order mark and CR line ends (a file saved by a spreadsheet or an editor on Windows) are read as if
+  // absent; rows appended by a resumed sweep end in LF, which reads the same.
+  std::size_t pos = text.rfind("\xEF\xBB\xBF", 0) == 0 ? 3 : 0, line_number = 0;
   const std::vector<std::string>* columns = &result_columns();
   std::string legacy_header;
   for (const auto& c : legacy_result_columns()) legacy_header += (legacy_header.empty() ? "" : ",") + c;
@@ -31,7 +33,8 @@ ResultFile parse_results(const std::string& text, const std::string& path) {
       break;
     }
     ++line_number;
-    const std::string line = text.substr(pos, end - pos);
+    const std::size_t length = end > pos && text[end - 1] == '\r' ? end - pos - 1 : end - pos;
+    const std::string line = text.substr(pos, length);
     pos = end + 1;
     if (line_number == 1) {
       if (line == legacy_header) columns = &legacy_result_columns(), file.legacy = true;

@@ -133,7 +133,7 @@ std::vector<std::string> check_thresholds(const std::vector<SettingSummary>& set
   for (const auto& s : settings) by_key[setting_key(s.instance, s.config, s.rho, s.delta)] = &s;
   std::vector<std::string> regressions;
   std::string line;
-  std::size_t number = 0;
+  std::size_t number = 0, settings_named = 0;
   while (std::getline(in, line)) {
     ++number;
     if (number == 1) {
@@ -143,6 +143,7 @@ std::vector<std::string> check_thresholds(const std::vector<SettingSummary>& set
       continue;
     }
     if (line.empty()) continue;
+    ++settings_named;
     const auto fields = split_csv_line(line);
     double threshold = 0.0;
     try {
@@ -169,6 +170,11 @@ std::vector<std::string> check_thresholds(const std::vector<SettingSummary>& set
                                         what, s.mean_tte_s, 100.0 * (s.mean_tte_s / threshold - 1.0), threshold,
                                         100.0 * tolerance));
   }
+  // A check that checks nothing passes any results: an empty file (or a header alone) is an error, not success.
+  if (settings_named == 0)
+    throw InputError(fmt::format("{}: names no setting (expected the header instance,config,rho,delta,mean_tte_s "
+                                 "and a line per setting)",
+                                 thresholds_file));
   return regressions;
 }
 

@@ -91,9 +91,15 @@ TrialRecord record_from_fields(const Fields& f, const std::string& where) {
   };
   const auto what = [&](const char* column) { return fmt::format("{}: column {}", where, column); };
   const auto number = [&](const char* column) { return parse_number(text(column), what(column)); };
+  // Times, lengths, distances and radii are never negative: such a row is no trial of a sweep.
+  const auto non_negative = [&](const char* column) {
+    const double v = number(column);
+    if (v < 0.0) throw InputError(fmt::format("{}: expected a number >= 0, got {}", what(column), text(column)));
+    return v;
+  };
   const auto optional = [&](const char* column) -> std::optional<double> {
     if (text(column).empty()) return std::nullopt;
-    return number(column);
+    return non_negative(column);
   };
   const auto optional_int = [&](const char* column) -> std::optional<std::int64_t> {
     if (text(column).empty()) return std::nullopt;
@@ -106,7 +112,7 @@ TrialRecord record_from_fields(const Fields& f, const std::string& where) {
   r.solver = text("solver");
   r.config = text("config");
   r.rho = optional("rho");
-  r.delta = number("delta");
+  r.delta = non_negative("delta");
   r.altitude_lo = number("altitude_lo");
   r.altitude_hi = number("altitude_hi");
   r.time_limit_s = optional("time_limit_s");

@@ -170,6 +170,10 @@ TEST(InstanceGenerator, AltitudesStayInRangeAndTheDepotTakesTheLowest) {
   EXPECT_THROW(with_random_altitudes(base, 10, 5, 1), InputError);
   EXPECT_THROW(random_instance(1, 10, 10, 0, 0, 1), InputError);
   EXPECT_THROW(random_instance(5, -10, 10, 0, 0, 1), InputError);
+  // Never an instance the reader refuses (issue #24, finding 10: --area 1e7x5).
+  EXPECT_THROW(random_instance(5, 1e7, 5, 0, 0, 1), InputError);
+  EXPECT_THROW(with_random_altitudes(base, 0, 2e6, 1), InputError);
+  EXPECT_NO_THROW(random_instance(5, 1e6, 5, 0, 0, 1));
 }
 
 // The committed 3D instances are what instances/generate.sh makes from their recorded seeds.

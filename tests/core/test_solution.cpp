@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <numbers>
 
 #include <fstream>
@@ -92,6 +94,26 @@ TEST(Solution, ErrorsNameTheField) {
   j = good;
   j.erase("limits");
   EXPECT_EQ(read_error(j), "s.json: field 'limits': missing");
+}
+
+// Issue #24, finding 10: a negative time was read as a result, and files the reader refuses were written.
+TEST(Solution, NeitherReadsNorWritesValuesOutsideTheirDomain) {
+  const nlohmann::json good = nlohmann::json::parse(to_json(sample_solution()).dump());
+  nlohmann::json j = good;
+  j["tte_s"] = -5.0;
+  EXPECT_EQ(read_error(j), "s.json: field 'tte_s': expected a number >= 0, got -5");
+  j = good;
+  j["limits"]["v_horiz"] = 1e-300;
+  EXPECT_NE(read_error(j).find("vehicle limit v_horiz must lie within [1e-06, 1e+06]"), std::string::npos)
+      << read_error(j);
+  for (const double delta : {std::nan(""), -1.0}) {
+    Solution s = sample_solution();
+    s.delta = delta;
+    EXPECT_THROW(to_json(s), InputError) << delta;
+  }
+  Solution s = sample_solution();
+  s.tte_s = -1.0;
+  EXPECT_THROW(to_json(s), InputError);
 }
 
 TEST(Solution, FileErrors) {

@@ -418,6 +418,33 @@ TEST(Summary, ThresholdsCatchASlowerMeanAnInfeasibleTrialAndAMissingSetting) {
   const auto own = check_thresholds(settings, (dir / "own.csv").string(), 0.0);
   ASSERT_EQ(own.size(), 1u);
   EXPECT_NE(own[0].find("not feasible"), std::string::npos);
+  // A thresholds file that names no setting checks nothing: refused, not passed (issue #24, finding 10).
+  for (const char* text : {"", "instance,config,rho,delta,mean_tte_s\n"}) {
+    std::ofstream(dir / "empty.csv") << text;
+    EXPECT_THROW(check_thresholds(settings, (dir / "empty.csv").string(), 0.02), InputError) << text;
+  }
+}
+
+// Issue #24, findings 10 and 11: the last seed must not wrap; a results file saved with CR line ends or a
+// byte-order mark reads as the same rows; a row with a negative time or distance is refused.
+TEST(Sweep, SeedsDoNotWrapAndResultsReadWhateverTheirLineEnds) {
+  EXPECT_NE(error_of(minimal(R"(, "first_seed": 18446744073709551615)")).find("first_seed"), std::string::npos);
+  EXPECT_EQ(error_of(minimal(R"(, "first_seed": 18446744073709551614)")), "no error");
+  std::string text = csv_header();
+  TrialRecord r;
+  r.experiment = "e", r.instance = "i", r.solver = "s", r.config = "s", r.trial = 1, r.seed = 1, r.status = "ok";
+  r.feasible = true, r.tte_s = 10.0, r.length_m = 20.0, r.cpu_s = 0.1, r.delta = 2.5;
+  text += csv_line(r);
+  std::string crlf;
+  for (const char c : text) crlf += c == '\n' ? std::string("\r\n") : std::string(1, c);
+  for (const std::string& variant : {crlf, "\xEF\xBB\xBF" + text}) {
+    const ResultFile f = parse_results(variant, "r.csv");
+    ASSERT_EQ(f.records.size(), 1u);
+    EXPECT_EQ(*f.records[0].tte_s, 10.0);
+  }
+  std::string negative = text;
+  negative.replace(negative.find(",2.5,"), 5, ",-2.5,");
+  EXPECT_THROW(parse_results(negative, "r.csv"), InputError);
 }
 
 TEST(Summary, TheTableIsTheSameHoweverTheTrialsInterleaved) {

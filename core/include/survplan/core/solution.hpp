@@ -37,6 +37,7 @@ void write_route(const Solution& solution, nlohmann::ordered_json& j);
 void read_header(const JsonFields& r, const nlohmann::json& j, Solution& solution);
 void read_route(const JsonFields& r, const nlohmann::json& j, const std::string& where, Solution& solution,
                 bool allow_empty_path);
+/// The non-negative number at `key` (a time, a length), 0 when absent or null; InputError naming it when negative.
 double optional_number(const JsonFields& r, const nlohmann::json& j, const std::string& where, const char* key);
 
 /// The file's JSON, fields in the documented order.

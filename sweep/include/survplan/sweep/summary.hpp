@@ -31,8 +31,8 @@ std::string format_summary(const std::vector<SettingSummary>& settings);
 /// The thresholds file: instance,config,rho,delta,mean_tte_s (results/README.md).
 std::string format_thresholds(const std::vector<SettingSummary>& settings);
 /// One message per regression: a setting of the thresholds missing from the results, a trial that is not
-/// feasible, or a mean TTE above threshold * (1 + tolerance). Throws InputError for a malformed thresholds file or
-/// a tolerance that is not a finite non-negative number.
+/// feasible, or a mean TTE above threshold * (1 + tolerance). Throws InputError for a malformed thresholds file, one
+/// that names no setting, or a tolerance that is not a finite non-negative number.
 std::vector<std::string> check_thresholds(const std::vector<SettingSummary>& settings,
                                           const std::string& thresholds_file, double tolerance);
 
