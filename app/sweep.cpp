@@ -65,12 +65,20 @@ Action add_sweep(CLI::App& app) {
       return kOk;
     }
     if (o->out.empty()) throw InputError("--out: required (the results CSV)");
-    refuse_same_paths({{"EXPERIMENT", o->experiment}}, {{"--out", o->out}, {"--ompl-log", o->ompl_log}});
+    std::vector<std::pair<std::string, std::string>> read{{"EXPERIMENT", o->experiment}};
+    for (const auto& i : e.instances) read.push_back({"instance", i.path});
+    refuse_same_paths(read, {{"--out", o->out}, {"--ompl-log", o->ompl_log}});
     const SweepCounts c = run_sweep(e, options);
     fmt::print("{}: {} trials in {}{}: {} run now, {} already there; {} infeasible, {} errors\n", e.name, c.total,
                o->out, options.shard ? fmt::format(" (shard {})", o->shard) : "", c.ran, c.skipped, c.infeasible,
                c.errors);
-    if (!o->ompl_log.empty()) report_logs(write_ompl_logs(read_results(o->out).records, o->ompl_log));
+    if (!o->ompl_log.empty()) {
+      // No log over what the sweep read, the numbered ones included (issue #24, finding 7).
+      read.push_back({"--out", o->out});
+      report_logs(write_ompl_logs(read_results(o->out).records, o->ompl_log, [&](const std::string& file) {
+        refuse_same_paths(read, {{"--ompl-log", file}});
+      }));
+    }
     return c.infeasible + c.errors == 0 ? kOk : kInfeasible;
   };
 }
@@ -113,7 +121,10 @@ Action add_merge(CLI::App& app) {
     write_file_atomically(o->out, text);
     fmt::print("{}: {} rows from {} files ({} duplicates dropped)\n", o->out, merged.size(), o->inputs.size(),
                duplicates);
-    if (!o->ompl_log.empty()) report_logs(write_ompl_logs(merged, o->ompl_log));
+    if (!o->ompl_log.empty())
+      report_logs(write_ompl_logs(merged, o->ompl_log, [&](const std::string& file) {
+        refuse_same_paths(inputs, {{"--ompl-log", file}});
+      }));
     return kOk;
   };
 }

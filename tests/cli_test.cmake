@@ -77,6 +77,11 @@ expect("sweep" 0 "cli: 4 trials in .*: 4 run now, 0 already there; 0 infeasible,
        --out ${WORK}/s.csv --quiet)
 expect("sweep: no overwrite" 2 "s.csv: exists; pass --resume" sweep ${WORK}/exp.json --out ${WORK}/s.csv)
 expect("sweep: resume" 0 "0 run now, 4 already there" sweep ${WORK}/exp.json --out ${WORK}/s.csv --resume --quiet)
+# A copy, so that a regression replaces nothing of the project's.
+file(COPY ${INSTANCES}/paper22-2d.txt DESTINATION ${WORK}/own)
+file(WRITE ${WORK}/own/exp.json "{\"name\": \"own\", \"trials\": 1, \"instances\": [\"paper22-2d.txt\"], \"solvers\": [\"aa\"]}")
+expect("sweep: no log over an instance" 2 "--ompl-log .*: that is the instance it reads" sweep ${WORK}/own/exp.json
+       --out ${WORK}/own/s.csv --quiet --ompl-log ${WORK}/own/paper22-2d.txt)
 expect("sweep: shard" 0 "2 trials in .* \\(shard 1/2\\): 2 run now" sweep ${WORK}/exp.json --out ${WORK}/s1.csv
        --shard 1/2 --quiet)
 expect("merge" 0 "m.csv: 4 rows from 2 files \\(2 duplicates dropped\\)" merge ${WORK}/s.csv ${WORK}/s1.csv

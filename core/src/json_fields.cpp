@@ -93,6 +93,29 @@ Vec3 JsonFields::vec3(const json& v, const std::string& where) const {
 }
 
 json JsonFields::parse(const std::string& text) const {
+  // Refused before the document is built: a file of deep nesting ([ x 100 000) crashed every reader, and a large
+  // one took 13 times its size in memory.
+  if (text.size() > kMaxJsonBytes)
+    throw InputError(fmt::format("{}: {} bytes, beyond the {} MB a survplan JSON file may have", source_, text.size(),
+                                 kMaxJsonBytes >> 20));
+  int depth = 0;
+  bool quoted = false, escaped = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (quoted) {
+      if (escaped) escaped = false;
+      else if (c == '\\') escaped = true;
+      else if (c == '"') quoted = false;
+    } else if (c == '"') {
+      quoted = true;
+    } else if (c == '[' || c == '{') {
+      if (++depth > kMaxJsonDepth)
+        throw InputError(fmt::format("{}: nested deeper than {} levels (at byte {}); no survplan file is",
+                                     source_, kMaxJsonDepth, i));
+    } else if (c == ']' || c == '}') {
+      --depth;
+    }
+  }
   try {
     return json::parse(text);
   } catch (const json::exception& e) {

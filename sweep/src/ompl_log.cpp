@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <functional>
 #include <chrono>
 #include <ctime>
 #include <filesystem>
@@ -106,7 +107,8 @@ void write_log(const std::vector<const TrialRecord*>& records, const std::string
 
 }  // namespace
 
-std::vector<std::string> write_ompl_logs(const std::vector<TrialRecord>& records, const std::string& path) {
+std::vector<std::string> write_ompl_logs(const std::vector<TrialRecord>& records, const std::string& path,
+                                         const std::function<void(const std::string&)>& check) {
   // A solver without rho (SOM-Bezier) belongs to every rho of its (instance, delta): it is the reference the
   // Dubins solvers are compared with at each radius.
   const auto base_key = [](const TrialRecord& r) {
@@ -139,9 +141,11 @@ std::vector<std::string> write_ompl_logs(const std::vector<TrialRecord>& records
     std::string file = path;
     if (points.size() > 1)
       file = (p.parent_path() / fmt::format("{}-{}{}", p.stem().string(), k + 1, p.extension().string())).string();
-    write_log(by_point[points[k]], points[k].substr(points[k].rfind('\x1f') + 1), file);
+    if (check) check(file);  // every name before the first file is written
     files.push_back(file);
   }
+  for (std::size_t k = 0; k < points.size(); ++k)
+    write_log(by_point[points[k]], points[k].substr(points[k].rfind('\x1f') + 1), files[k]);
   return files;
 }
 

@@ -18,6 +18,19 @@ std::string failure(auto&& f) {
   return "";
 }
 
+// Issue #24, finding 1: [ x 100 000 crashed every reader (exit 139); refused before the document is built, as is
+// a file beyond the size any survplan file has. Brackets inside strings are text, not nesting.
+TEST(JsonFields, DeepNestingAndHugeFilesAreRefusedNotCrashedOn) {
+  const JsonFields r("s.json");
+  const std::string deep = "{\"parameters\": " + std::string(100000, '[') + std::string(100000, ']') + "}";
+  EXPECT_NE(failure([&] { r.parse(deep); }).find("s.json: nested deeper than 64 levels"), std::string::npos);
+  const std::string ok = std::string(64, '[') + std::string(64, ']');
+  EXPECT_NO_THROW(r.parse(ok));
+  EXPECT_NO_THROW(r.parse("{\"s\": \"" + std::string(1000, '[') + "\\\"\"}"));
+  EXPECT_NE(failure([&] { r.parse(std::string(kMaxJsonBytes + 1, ' ')); }).find("beyond the 64 MB"),
+            std::string::npos);
+}
+
 TEST(JsonFields, ValuesAreTypedAndErrorsNameTheFileAndTheField) {
   const JsonFields r("exp.json");
   const nlohmann::json j = r.parse(R"({"a": {"n": 2.5, "k": 3, "s": "x", "b": true, "v": [1, 2, 3]}})");

@@ -3,6 +3,7 @@
 // "<source>: field '<path>': <what>". The one reader of JSON values in the project.
 #include <cstdint>
 #include <initializer_list>
+#include <cstddef>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -10,6 +11,10 @@
 #include "survplan/core/vec.hpp"
 
 namespace survplan {
+
+/// What JsonFields::parse accepts: a survplan JSON file (solution, team, experiment) is far smaller and flatter.
+inline constexpr std::size_t kMaxJsonBytes = std::size_t{64} << 20;
+inline constexpr int kMaxJsonDepth = 64;
 
 class JsonFields {
 public:
@@ -34,7 +39,8 @@ public:
   std::string string(const nlohmann::json& v, const std::string& where, bool allow_empty = false) const;
   Vec3 vec3(const nlohmann::json& v, const std::string& where) const;
 
-  /// Parses text as JSON; a syntax error or a number out of range names the file.
+  /// Parses text as JSON; a syntax error, a number out of range, more than kMaxJsonBytes or nesting deeper than
+  /// kMaxJsonDepth names the file.
   nlohmann::json parse(const std::string& text) const;
 
 private:
