@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -23,6 +24,18 @@
 
 namespace survplan::sweep {
 namespace {
+
+// A name that becomes part of file names (kept solutions, logs) and of the rows' keys: letters, digits and . _ + -
+// only, neither "." nor "..", at most 100 characters. ".." as a config wrote solutions outside their folder; a CR
+// in a name made every resume rerun every trial (issue #24, finding 6).
+bool safe_name(const std::string& name) {
+  if (name.empty() || name.size() > 100 || name == "." || name == "..") return false;
+  for (const unsigned char c : name)
+    if (!(std::isalnum(c) || c == '.' || c == '_' || c == '+' || c == '-')) return false;
+  return true;
+}
+constexpr const char* kSafeName = "letters, digits and . _ + - only (neither . nor ..), at most 100 characters";
+
 
 using nlohmann::json;
 
@@ -91,6 +104,8 @@ void read_instances(const Reader& r, const json& list, const std::string& folder
       if (ei.depots.size() > kMaxVehicles) r.fail(field + ".depots", fmt::format("more than {} vehicles", kMaxVehicles));
     }
     ei.name = std::filesystem::path(ei.path).stem().string();
+    if (!safe_name(ei.name))
+      r.fail(field, fmt::format("the file name's stem '{}' names the rows: it needs {}", ei.name, kSafeName));
     for (const auto& other : e.instances)
       if (other.name == ei.name)
         r.fail(field, fmt::format("two instances named '{}' ({} and {}); rows would be ambiguous", ei.name,
@@ -182,8 +197,7 @@ void read_solvers(const Reader& r, const json& list, Experiment& e, const std::s
                                 "team"});
       s.solver = r.string(r.field(item, "solver", field), field + ".solver");
       if (item.contains("config")) config = r.string(item["config"], field + ".config");
-      if (config.find_first_of(",\"\n\t /") != std::string::npos)
-        r.fail(field + ".config", "no commas, quotes, slashes or white space");
+      if (item.contains("config") && !safe_name(config)) r.fail(field + ".config", kSafeName);
       if (item.contains("params")) {
         if (!item["params"].is_object()) r.fail(field + ".params", "expected an object of key: value");
         for (const auto& [k, v] : item["params"].items())
@@ -271,7 +285,7 @@ Experiment parse_experiment(const std::string& json_text, const std::string& sou
   Experiment e;
   e.file = source;
   e.name = r.string(r.field(j, "name", ""), "name");
-  if (e.name.find_first_of(" ,\"\n\t") != std::string::npos) r.fail("name", "no spaces, commas or quotes");
+  if (!safe_name(e.name)) r.fail("name", kSafeName);
   if (j.contains("description")) e.description = r.string(j["description"], "description");
   const int trials = r.positive_integer(r.field(j, "trials", ""), "trials");
   if (j.contains("first_seed")) e.first_seed = r.unsigned_integer(j["first_seed"], "first_seed");
@@ -313,7 +327,7 @@ Experiment parse_experiment(const std::string& json_text, const std::string& sou
       axis.values.push_back(param_text(values, r, field));
     }
     for (const auto& v : axis.values)
-      if (v.find_first_of(",\"\n\t /") != std::string::npos) r.fail(field, fmt::format("value '{}' would break the configuration label", v));
+      if (!safe_name(v)) r.fail(field, fmt::format("value '{}' would break the configuration label: {}", v, kSafeName));
     e.axes.push_back(std::move(axis));
   }
   read_instances(r, r.field(j, "instances", ""), folder, trials, e);

@@ -1,6 +1,7 @@
 #include "survplan/sweep/results_file.hpp"
 
 #include <fcntl.h>
+
 #include <sys/file.h>
 #include <unistd.h>
 
@@ -8,6 +9,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <filesystem>
 
 #include "survplan/core/error.hpp"
 #include "survplan/core/files.hpp"
@@ -72,7 +74,17 @@ std::vector<TrialRecord> read_all_results(const std::vector<std::string>& files,
   return records;
 }
 
-ResultsLock::ResultsLock(const std::string& results_path) : path_(results_path + ".lock") {
+// The lock sits beside the file the path resolves to, so that two names of one file (a symbolic link and its
+// target) share it: a sweep on link.csv -> two.csv and one on two.csv both ran (issue #24, finding 5).
+namespace {
+std::string lock_path(const std::string& results_path) {
+  std::error_code error;
+  const std::filesystem::path target = std::filesystem::weakly_canonical(results_path, error);
+  return (error ? std::filesystem::path(results_path) : target).string() + ".lock";
+}
+}  // namespace
+
+ResultsLock::ResultsLock(const std::string& results_path) : path_(lock_path(results_path)) {
   fd_ = ::open(path_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
   if (fd_ < 0) throw InputError(fmt::format("{}: cannot create the lock file: {}", path_, std::strerror(errno)));
   if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {

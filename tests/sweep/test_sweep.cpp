@@ -428,6 +428,13 @@ TEST(Summary, ThresholdsCatchASlowerMeanAnInfeasibleTrialAndAMissingSetting) {
 // Issue #24, findings 10 and 11: the last seed must not wrap; a results file saved with CR line ends or a
 // byte-order mark reads as the same rows; a row with a negative time or distance is refused.
 TEST(Sweep, SeedsDoNotWrapAndResultsReadWhateverTheirLineEnds) {
+  // Names that become file names and keys (finding 6): ".." and a CR are refused, plain ones pass.
+  EXPECT_NE(error_of(minimal(R"(, "solvers": [{"solver": "aa", "config": ".."}])")).find("config"),
+            std::string::npos);
+  EXPECT_NE(error_of(R"({"name": "t\r", "trials": 2, "instances": ["../../instances/paper22-2d.txt"], )"
+                     R"("solvers": ["aa"]})").find("name"),
+            std::string::npos);
+  EXPECT_EQ(error_of(minimal(R"(, "grid": {"delta": [0.5]})")), "no error");
   EXPECT_NE(error_of(minimal(R"(, "first_seed": 18446744073709551615)")).find("first_seed"), std::string::npos);
   EXPECT_EQ(error_of(minimal(R"(, "first_seed": 18446744073709551614)")), "no error");
   std::string text = csv_header();
@@ -526,4 +533,14 @@ TEST(Sweep, BoundsAreComputedOnceAndTheSummaryShowsTheGap) {
                 .find("the bounds are for one vehicle"),
             std::string::npos);
   EXPECT_NE(error_of(minimal(R"(, "bounds": {"time_limit_s": -1})")).find("bounds.time_limit_s"), std::string::npos);
+}
+
+// Issue #24, finding 5: two names of one results file, a symbolic link and its target, share one lock.
+TEST(ResultsLock, ALinkAndItsTargetShareTheLock) {
+  const fs::path dir = fresh_dir("lock");
+  std::ofstream(dir / "two.csv") << csv_header();
+  fs::create_symlink(dir / "two.csv", dir / "link.csv");
+  const ResultsLock first((dir / "two.csv").string());
+  EXPECT_THROW(ResultsLock((dir / "link.csv").string()), InputError);
+  EXPECT_THROW(ResultsLock((dir / "two.csv").string()), InputError);
 }
