@@ -1,7 +1,9 @@
 // survplan: surveillance planning for multi-rotor UAVs. Exit codes: 0 ok, 1 infeasible, 2 bad input.
 #include <fmt/format.h>
 
+#include <filesystem>
 #include <iostream>
+#include <new>
 
 #include "commands.hpp"
 #include "survplan/core/error.hpp"
@@ -47,6 +49,15 @@ int main(int argc, char** argv) {
       if (sub->parsed()) return action();
   } catch (const survplan::InputError& e) {
     std::cerr << "survplan: error: " << e.what() << '\n';
+    return kBadInput;
+  } catch (const std::filesystem::filesystem_error& e) {
+    // The environment, not a bug: a folder that is not there, a device or a folder where a file belongs, a full
+    // disk (issue #24, finding 8). The message names the path.
+    std::cerr << "survplan: error: " << e.what() << '\n';
+    return kBadInput;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "survplan: error: out of memory: the problem or the experiment's grid is too large for this "
+                 "machine\n";
     return kBadInput;
   } catch (const std::exception& e) {
     std::cerr << "survplan: internal error: " << e.what() << '\n';

@@ -65,6 +65,8 @@ Action add_sweep(CLI::App& app) {
       return kOk;
     }
     if (o->out.empty()) throw InputError("--out: required (the results CSV)");
+    if (std::filesystem::exists(o->out) && !std::filesystem::is_regular_file(o->out))
+      throw InputError(fmt::format("--out {}: not a regular file; the results are appended to a CSV file", o->out));
     std::vector<std::pair<std::string, std::string>> read{{"EXPERIMENT", o->experiment}};
     for (const auto& i : e.instances) read.push_back({"instance", i.path});
     refuse_same_paths(read, {{"--out", o->out}, {"--ompl-log", o->ompl_log}});

@@ -77,6 +77,9 @@ expect("sweep" 0 "cli: 4 trials in .*: 4 run now, 0 already there; 0 infeasible,
        --out ${WORK}/s.csv --quiet)
 expect("sweep: no overwrite" 2 "s.csv: exists; pass --resume" sweep ${WORK}/exp.json --out ${WORK}/s.csv)
 expect("sweep: resume" 0 "0 run now, 4 already there" sweep ${WORK}/exp.json --out ${WORK}/s.csv --resume --quiet)
+# The environment's errors are bad input naming the path, not "internal error" (issue #24, finding 8).
+expect("sweep: --out a device" 2 "--out /dev/null: not a regular file" sweep ${WORK}/exp.json --out /dev/null)
+expect("sweep: --out a folder" 2 "--out .*: not a regular file" sweep ${WORK}/exp.json --out ${WORK})
 # A copy, so that a regression replaces nothing of the project's.
 file(COPY ${INSTANCES}/paper22-2d.txt DESTINATION ${WORK}/own)
 file(WRITE ${WORK}/own/exp.json "{\"name\": \"own\", \"trials\": 1, \"instances\": [\"paper22-2d.txt\"], \"solvers\": [\"aa\"]}")

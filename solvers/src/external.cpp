@@ -30,10 +30,17 @@ namespace {
 // A fresh folder for one run of the program, removed with everything in it.
 struct TemporaryFolder {
   fs::path path;
+  // The environment's fault, not a bug, when it fails: said as bad input naming the folder (issue #24, finding 8).
   TemporaryFolder() {
-    std::string pattern = (fs::temp_directory_path() / "survplan-external-XXXXXX").string();
+    std::error_code error;
+    const fs::path base = fs::temp_directory_path(error);
+    if (error)
+      throw InputError(fmt::format("external solver: no folder for temporary files ({}; set TMPDIR to one)",
+                                   error.message()));
+    std::string pattern = (base / "survplan-external-XXXXXX").string();
     if (::mkdtemp(pattern.data()) == nullptr)
-      throw std::runtime_error(fmt::format("external solver: cannot create a temporary folder: {}", std::strerror(errno)));
+      throw InputError(fmt::format("external solver: cannot create a temporary folder in {}: {}", base.string(),
+                                   std::strerror(errno)));
     path = pattern;
   }
   ~TemporaryFolder() {

@@ -188,6 +188,13 @@ def test_solve_releases_the_gil():
     assert max(np.diff(stamps)) < 0.1
 
 
+def test_no_folder_for_temporary_files_is_bad_input_not_a_bug(monkeypatch):
+    # issue #24, finding 8: TMPDIR naming no folder was "internal error", exit 3
+    monkeypatch.setenv("TMPDIR", "/nonexistent")
+    with pytest.raises(ValueError, match="no folder for temporary files"):
+        survplan.solve(PAPER22, "external", command=["/bin/true"])
+
+
 def test_the_example_planner_and_its_five_line_version(tmp_path):
     s = survplan.solve(PAPER22, "external", delta=2.5, seed=1,
                        command=["/usr/bin/python3", PLANNER, "{instance}", "{out}", "--delta", "{delta}"])
