@@ -34,6 +34,7 @@ bool safe_name(const std::string& name) {
     if (!(std::isalnum(c) || c == '.' || c == '_' || c == '+' || c == '-')) return false;
   return true;
 }
+constexpr double kMaxTrials = 1e6;
 constexpr const char* kSafeName = "letters, digits and . _ + - only (neither . nor ..), at most 100 characters";
 
 
@@ -241,6 +242,14 @@ void read_solvers(const Reader& r, const json& list, Experiment& e, const std::s
       s.axes.push_back(name);
       axis_used[a] = true;
     }
+    // The grid's size before a point of it is made: 4 axes of 100 values took all memory (issue #24, finding 8).
+    double points = static_cast<double>(e.delta.size()) * static_cast<double>(e.instances.size());
+    for (const auto& axis : e.axes)
+      if (std::find(s.axes.begin(), s.axes.end(), axis.parameter) != s.axes.end())
+        points *= static_cast<double>(axis.values.size());
+    if (points * s.trials.value_or(1) > kMaxTrials)
+      r.fail("grid", fmt::format("{} trials or more for {}, beyond the {:g} a sweep runs; split the experiment",
+                                 points * s.trials.value_or(1), field, kMaxTrials));
     // Every grid point's parameters, typed and checked now, so that no trial fails on a bad value later.
     try {
       solver->read_parameters(s.params);
@@ -342,6 +351,13 @@ Experiment parse_experiment(const std::string& json_text, const std::string& sou
   for (const auto& s : e.solvers) most = std::max(most, s.trials.value_or(0));
   if (e.first_seed > std::numeric_limits<std::uint64_t>::max() - static_cast<std::uint64_t>(most - 1))
     r.fail("first_seed", fmt::format("{} and {} trials: the last seed would pass 2^64 - 1", e.first_seed, most));
+  // And the whole, every solver's trials together.
+  double trials_at_most = static_cast<double>(e.instances.size()) * static_cast<double>(e.delta.size()) *
+                          static_cast<double>(e.solvers.size()) * std::max(most, 1);
+  for (const auto& axis : e.axes) trials_at_most *= static_cast<double>(axis.values.size());
+  if (trials_at_most > kMaxTrials)
+    r.fail("grid", fmt::format("up to {:.3g} trials, beyond the {:g} a sweep runs; split the experiment",
+                               trials_at_most, kMaxTrials));
   if (j.contains("bounds")) {
     const json& b = j["bounds"];
     if (!b.is_object()) r.fail("bounds", "expected an object such as {\"time_limit_s\": 60}");

@@ -435,6 +435,15 @@ TEST(Sweep, SeedsDoNotWrapAndResultsReadWhateverTheirLineEnds) {
                      R"("solvers": ["aa"]})").find("name"),
             std::string::npos);
   EXPECT_EQ(error_of(minimal(R"(, "grid": {"delta": [0.5]})")), "no error");
+  // A grid beyond a million trials is refused before it is expanded (finding 8).
+  std::string values;
+  for (int i = 1; i <= 100; ++i) {
+    if (i > 1) values.push_back(',');
+    values.append(std::to_string(i));
+  }
+  const std::string axes = R"(, "solvers": ["som-bezier"], "grid": {"epochs": [)" + values + R"(], "ring_factor": [)" +
+                           values + R"(], "gain_offset": [)" + values + R"(], "gain_per_location": [)" + values + "]}";
+  EXPECT_NE(error_of(minimal(axes)).find("beyond the 1e+06 a sweep runs"), std::string::npos) << error_of(minimal(axes));
   EXPECT_NE(error_of(minimal(R"(, "first_seed": 18446744073709551615)")).find("first_seed"), std::string::npos);
   EXPECT_EQ(error_of(minimal(R"(, "first_seed": 18446744073709551614)")), "no error");
   std::string text = csv_header();
