@@ -35,9 +35,20 @@ std::vector<double> numbers(const std::string& line, const std::string& where) {
 
 bool is_tsplib(const std::string& text) { return text.find("NODE_COORD_SECTION") != std::string::npos; }
 
-// The CETSP benchmark files (Mennell 2009) carry their depot in a comment line "//Depot is X, Y, Z".
-constexpr const char* kCetspDepot = "//Depot is";
-bool is_cetsp(const std::string& text) { return text.find(kCetspDepot) != std::string::npos; }
+// The CETSP benchmark files (Mennell 2009) carry their depot in a comment line: "//Depot is X, Y, Z" in the 2D
+// files, "//Depot: X, Y, Z" in the team and bonus ones.
+constexpr const char* kCetspDepots[] = {"//Depot is", "//Depot:"};
+bool is_cetsp(const std::string& text) {
+  for (const char* d : kCetspDepots)
+    if (text.find(d) != std::string::npos) return true;
+  return false;
+}
+// The length of the depot comment's prefix `t` starts with, or 0.
+std::size_t cetsp_depot_prefix(const std::string& t) {
+  for (const char* d : kCetspDepots)
+    if (t.rfind(d, 0) == 0) return std::string(d).size();
+  return 0;
+}
 
 // `//` comments, `x y z radius demand` per location (the demand ignored), the depot in its comment; the depot
 // becomes location 0 with radius 0.
@@ -53,9 +64,9 @@ Instance parse_cetsp(const std::string& text, const std::string& source) {
     ++number;
     const std::string t = trim(line);
     const std::string where = fmt::format("{}:{}", source, number);
-    if (t.rfind(kCetspDepot, 0) == 0) {
+    if (const std::size_t prefix = cetsp_depot_prefix(t); prefix > 0) {
       if (depot) throw InputError(fmt::format("{}: a second depot line", where));
-      std::string coords = t.substr(std::string(kCetspDepot).size());
+      std::string coords = t.substr(prefix);
       for (char& c : coords)
         if (c == ',') c = ' ';
       const auto v = numbers(coords, where);

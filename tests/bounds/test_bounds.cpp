@@ -7,6 +7,7 @@
 #include "survplan/baselines/ordered_tour.hpp"
 #include "survplan/baselines/stop_and_go.hpp"
 #include "survplan/bounds/cetsp_bound.hpp"
+#include "survplan/core/instance_generator.hpp"
 #include "survplan/bounds/refine.hpp"
 #include "survplan/core/error.hpp"
 #include "survplan/bounds/tte_bound.hpp"
@@ -107,6 +108,21 @@ TEST(CetspBound, ProvesThePublishedOptimaOfTheBenchmark) {
     EXPECT_LE(r.lower_bound, optimum + 1e-3) << name;  // never above a published tour
     EXPECT_NEAR(r.upper_bound, optimum, 1e-3) << name;
   }
+}
+
+// The team and bonus files write their depot "//Depot: X, Y, Z" (issue #25); read in the plane, as the literature
+// solves them, team1_100's best-known tour (Lei & Hao 2024) is proven optimal.
+TEST(CetspBound, ReadsTheTeamFilesAndProvesTeam1InThePlane) {
+  const Instance team = read_instance(instances("cetsp/team1_100.txt"));
+  ASSERT_EQ(team.size(), 101u);
+  EXPECT_EQ(team.depot(), Vec3(50, 10, 0));
+  EXPECT_EQ(team.locations[1].radius, std::optional<double>(9.0));
+  EXPECT_EQ(read_instance(instances("cetsp/bonus1000.txt")).size(), 1001u);
+  Problem planar{with_random_altitudes(team, 0.0, 0.0, 1), 0.0, {}};
+  const CetspResult r = solve_cetsp(planar);
+  EXPECT_TRUE(r.proven);
+  EXPECT_LE(r.lower_bound, 307.337 + 1e-3);
+  EXPECT_NEAR(r.upper_bound, 307.337, 1e-3);
 }
 
 TEST(CetspBound, PointsAreTheExactEuclideanTsp) {

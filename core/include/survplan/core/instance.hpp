@@ -25,7 +25,7 @@ struct Instance {
 };
 
 /// Reads the text format (`x y [z [radius]]` per line, `#` comments, depot first) or, when the file holds a
-/// NODE_COORD_SECTION, TSPLIB (EUC_2D, EUC_3D); when it holds a "//Depot is X, Y, Z" line, the CETSP benchmark
+/// NODE_COORD_SECTION, TSPLIB (EUC_2D, EUC_3D); when it holds a "//Depot is X, Y, Z" or "//Depot: X, Y, Z" line, the CETSP benchmark
 /// format (`x y z radius demand`, `//` comments; the depot becomes location 0 with radius 0). Throws InputError naming file, line and what is wrong.
 Instance read_instance(const std::string& path);
 /// What every reader checks of what it read: at least 2 and at most kMaxLocations locations, coordinates and radii
