@@ -6,10 +6,12 @@
 #include <new>
 
 #include "commands.hpp"
+#include "survplan/core/child_process.hpp"
 #include "survplan/core/error.hpp"
 
 int main(int argc, char** argv) {
   using namespace survplan::app;
+  survplan::install_termination_handlers();  // an external program's group goes with a signal that ends us
   CLI::App app{"survplan: fast, flyable surveillance tours for multi-rotor UAVs"};
   app.set_version_flag("--version", SURVPLAN_VERSION);
   app.require_subcommand(1);
@@ -50,6 +52,9 @@ int main(int argc, char** argv) {
   } catch (const survplan::InputError& e) {
     std::cerr << "survplan: error: " << e.what() << '\n';
     return kBadInput;
+  } catch (const survplan::Terminated&) {
+    survplan::end_by_termination_signal();  // what the run made is gone: die as the signal asked
+    return kInternalError;
   } catch (const std::filesystem::filesystem_error& e) {
     // The environment, not a bug: a folder that is not there, a device or a folder where a file belongs, a full
     // disk (issue #24, finding 8). The message names the path.

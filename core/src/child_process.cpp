@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include <atomic>
 #include <cerrno>
 #include <csignal>
 #include <cstdio>
@@ -46,6 +47,59 @@ pid_t spawn_child(const ChildSetup& setup, const std::function<int()>& body) {
   }
   if (setup.own_group) ::setpgid(pid, pid);  // also here, so that a kill right after fork reaches the group
   return pid;
+}
+
+namespace {
+
+// The groups a run of the command line must not leave behind, and the signal that ended it; touched by the
+// handler, so lock-free atomics only.
+constexpr int kMaxGroups = 64;
+std::atomic<pid_t> groups[kMaxGroups];
+std::atomic<int> ending_signal{0};
+
+// With no group to stop, the signal does what it did before the handler: it ends the process at once.
+extern "C" void on_termination(int signal) {
+  bool any = false;
+  for (auto& g : groups)
+    if (const pid_t pgid = g.load(); pgid > 0) ::kill(-pgid, SIGKILL), any = true;
+  if (!any) {
+    ::signal(signal, SIG_DFL);
+    ::raise(signal);
+    return;
+  }
+  ending_signal.store(signal);
+}
+
+}  // namespace
+
+void install_termination_handlers() {
+  struct sigaction action {};
+  action.sa_handler = on_termination;
+  sigemptyset(&action.sa_mask);
+  for (const int s : {SIGTERM, SIGINT, SIGHUP}) ::sigaction(s, &action, nullptr);
+}
+
+int termination_signal() { return ending_signal.load(); }
+
+void register_group(pid_t pgid) {
+  for (auto& g : groups) {
+    pid_t empty = 0;
+    if (g.compare_exchange_strong(empty, pgid)) return;
+  }
+}
+
+void unregister_group(pid_t pgid) {
+  for (auto& g : groups) {
+    pid_t mine = pgid;
+    if (g.compare_exchange_strong(mine, 0)) return;
+  }
+}
+
+void end_by_termination_signal() {
+  const int s = termination_signal();
+  if (s == 0) return;
+  ::signal(s, SIG_DFL);
+  ::raise(s);
 }
 
 std::string describe_exit(int status) {

@@ -182,6 +182,11 @@ ProgramRun run_program(std::vector<std::string> arguments, const std::string& fo
   }
   ::close(in_fd);
   ::close(log_fd);
+  register_group(pid);
+  struct Unregister {
+    pid_t pid;
+    ~Unregister() { unregister_group(pid); }
+  } unregister{pid};
   ProgramRun run;
   rusage usage{};
   auto pause = std::chrono::microseconds(500);
@@ -189,6 +194,12 @@ ProgramRun run_program(std::vector<std::string> arguments, const std::string& fo
     const pid_t done = ::wait4(pid, &run.status, WNOHANG, &usage);
     if (done == pid) break;
     if (done < 0 && errno != EINTR) throw std::runtime_error(fmt::format("external solver: wait: {}", std::strerror(errno)));
+    if (termination_signal() != 0) {  // the handler killed the group: reap it, and unwind (the folder goes)
+      ::kill(-pid, SIGKILL);
+      while (::wait4(pid, &run.status, 0, &usage) < 0 && errno == EINTR) {
+      }
+      throw Terminated();
+    }
     if (deadline.expired()) {
       ::kill(-pid, SIGKILL);
       while (::wait4(pid, &run.status, 0, &usage) < 0 && errno == EINTR) {
@@ -201,6 +212,7 @@ ProgramRun run_program(std::vector<std::string> arguments, const std::string& fo
     pause = std::min(pause * 2, std::chrono::microseconds(20'000));
   }
   ::kill(-pid, SIGKILL);  // whatever the program left running in its group
+  if (termination_signal() != 0) throw Terminated();  // the program ended because the handler killed it
   run.cpu_s = seconds(usage.ru_utime) + seconds(usage.ru_stime);
   return run;
 }

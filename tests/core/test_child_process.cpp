@@ -61,5 +61,34 @@ TEST(ChildProcess, ItRunsInItsFolderWithItsStreamsAndLeadsItsGroup) {
   fs::remove_all(dir);
 }
 
+
+// Issue #24, finding 4: a signal that ends the command line takes the registered groups with it at once, and is
+// kept for the waiting loop to unwind; with no group registered it ends the process as before.
+TEST(ChildProcess, ATerminationSignalKillsTheRegisteredGroupsAndIsKept) {
+  install_termination_handlers();
+  ChildSetup setup;
+  setup.own_group = true;
+  const pid_t pid = spawn_child(setup, [] {
+    ::execlp("sleep", "sleep", "30", static_cast<char*>(nullptr));
+    return 127;
+  });
+  register_group(pid);
+  ::raise(SIGTERM);
+  EXPECT_EQ(termination_signal(), SIGTERM);
+  int status = 0;
+  ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+  EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL) << describe_exit(status);
+  unregister_group(pid);
+}
+
+TEST(ChildProcess, WithNoGroupATerminationSignalEndsTheProcess) {
+  EXPECT_EXIT(
+      {
+        install_termination_handlers();
+        ::raise(SIGINT);
+      },
+      testing::KilledBySignal(SIGINT), "");
+}
+
 }  // namespace
 }  // namespace survplan

@@ -4,6 +4,7 @@
 // runs in a folder with its standard streams redirected.
 #include <sys/types.h>
 
+#include <exception>
 #include <functional>
 #include <string>
 #include <vector>
@@ -20,6 +21,20 @@ struct ChildSetup {
 /// Flushes stdout and stderr, forks, and in the child applies `setup` and returns `body()` as its exit code (127,
 /// with a line on its stderr, if the setup fails). Returns the child's pid; throws std::runtime_error if fork fails.
 pid_t spawn_child(const ChildSetup& setup, const std::function<int()>& body);
+
+/// Ending the command line by a signal without leaving children behind (issue #24, finding 4): after
+/// install_termination_handlers(), SIGTERM, SIGINT and SIGHUP kill every registered process group at once and are
+/// kept (with none registered they end the process as before). A loop that waits on a child sees termination_signal() != 0, throws Terminated, and the unwinding removes
+/// what the run made (temporary folders); main then calls end_by_termination_signal(), which dies by that signal.
+/// Without the handlers (the Python module) nothing changes.
+struct Terminated : std::exception {
+  const char* what() const noexcept override { return "ended by a signal"; }
+};
+void install_termination_handlers();
+int termination_signal();
+void register_group(pid_t pgid);
+void unregister_group(pid_t pgid);
+void end_by_termination_signal();
 
 /// A waitpid status in words: "exited with status N" or "was killed by signal N (NAME)".
 std::string describe_exit(int status);
