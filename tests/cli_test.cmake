@@ -139,7 +139,7 @@ expect("bound's tour verifies" 0 "feasible \\(0 violations\\)" verify ${INSTANCE
 expect("bound of points is the ETSP" 0 "lower bound 261.705.*exact Euclidean TSP" bound
        ${INSTANCES}/paper22-2d.txt --delta 0)
 expect("bound in 3D also bounds the horizontal projection" 0 "horizontal projection.*vertical 17" bound
-       ${INSTANCES}/paper22-3d.txt --delta 2.5 --gap 1e-3)
+       ${INSTANCES}/paper22-3d.txt --delta 2.5 --gap 1e-3 --time-limit 20)  # the sanitizer build is 30x slower
 expect("bound's gap out of range" 2 "gap" bound ${INSTANCES}/paper22-2d.txt --gap 2)
 expect("bound onto its instance" 2 "INSTANCE" bound ${WORK}/bad.txt --out ${WORK}/bad.txt)
 expect("stop-and-go" 0 "stop-and-go on .*length 218.61.*feasible" solve ${INSTANCES}/paper22-2d.txt --solver
