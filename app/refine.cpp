@@ -29,7 +29,7 @@ Action add_refine(CLI::App& app) {
       ->check(within(0.01, 10.0));
   app.add_option("--tolerance", o->tolerance,
                  "Relative excess of the limits at which the cuts stop; the flight is then slowed by it (default 0.001)")
-      ->check(within(1e-6, 0.1));
+      ->check(within(kMinRefineTolerance, kMaxRefineTolerance));
   app.add_option("--rounds", o->rounds, "Re-timings of the visits (default 5)")->check(whole_within(1, 100));
   app.add_option("--time-limit", o->time_limit, "Wall-clock budget [s]")->check(positive());
   return [o] {

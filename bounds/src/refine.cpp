@@ -26,8 +26,8 @@ constexpr double kCoarse = 1e-2;       // the cuts' excess while the rounds look
 constexpr int kKeep = 1;               // CLP keeps its work areas between solves
 constexpr double kStall = 1e-3;        // the rounds end with one that gains less than this (relative)
 
-// A linear program whose rows grow between solves (cuts) and whose last rows may be replaced; every solve is CLP's
-// dual simplex from the previous basis.
+// A linear program whose rows grow between solves (cuts) and some of whose rows may be replaced; every solve after
+// the first starts from the previous basis (solve() says which simplex).
 class CutProgram {
 public:
   explicit CutProgram(int columns) {
@@ -134,7 +134,7 @@ public:
   }
 
   // The fastest flight with location sequence[k] seen at joint visit[k], within `tolerance` of the limits before
-  // it is slowed down to them; none if the program fails or the deadline ends the cuts with a location unseen.
+  // it is slowed down to them; none if the program fails, the deadline ends the cuts or they do not settle.
   std::optional<Flight> fly(const std::vector<int>& visit, double tolerance, const Deadline& deadline, int& solves) {
     lp_.remove(visit_rows_);
     visit_rows_.clear();
@@ -187,22 +187,38 @@ private:
     visit_rows_.push_back(lp_.row(t, -kInf, u.head(dims_).dot(c.head(dims_)) + r_cut));
   }
 
+  // The last solution at joint j against the limits: its scaled velocity w and, for j < N, piece j's change of it
+  // b, each norm as a share of its limit (the accelerations' without the square root of the slowing-down).
+  struct Excess {
+    Vec3 w, b = Vec3::Zero();
+    double speed = 0.0, climb = 0.0, acceleration = 0.0, vertical = 0.0;
+  };
+  Excess excess(int j) const {
+    const auto& l = problem_.limits;
+    const double mu = lp_.value(mu_col()), h = std::sqrt(mu);
+    Excess e{at(j, true)};
+    e.speed = std::hypot(e.w.x(), e.w.y()) / (l.v_horiz * h);
+    e.climb = std::abs(e.w.z()) / (l.v_vert * h);
+    if (j < n_) {
+      e.b = at(j + 1, true) - e.w;
+      e.acceleration = std::hypot(e.b.x(), e.b.y()) / (l.a_horiz * mu);
+      e.vertical = std::abs(e.b.z()) / (l.a_vert * mu);
+    }
+    return e;
+  }
+
   // Adds a cut where the last solution exceeds a limit by more than `tolerance` or leaves a neighbourhood; returns
   // how many.
   int cut(double tolerance) {
-    const auto& l = problem_.limits;
-    const double mu = lp_.value(mu_col()), h = std::sqrt(mu);
+    const double mu = lp_.value(mu_col());
     int added = 0;
     for (int j = 0; j <= n_; ++j) {
-      const Vec3 w = at(j, true);
-      const Vec3 wh(w.x(), w.y(), 0.0);
-      if (j > 0 && j < n_ && wh.norm() > (1.0 + tolerance) * l.v_horiz * h) speed_cut(j, wh.normalized(), mu), ++added;
-      if (dims_ == 3 && j > 0 && j < n_ && std::abs(w.z()) > (1.0 + tolerance) * l.v_vert * h)
-        climb_cut(j, w.z() > 0 ? 1.0 : -1.0, mu), ++added;
-      if (j == n_) break;
-      Vec3 b = at(j + 1, true) - w;
-      b.z() = 0.0;
-      if (b.norm() > (1.0 + tolerance) * l.a_horiz * mu) acceleration_cut(j, b.normalized()), ++added;
+      const Excess e = excess(j);
+      const bool inner = j > 0 && j < n_;  // the ends are at rest
+      if (inner && e.speed > 1.0 + tolerance) speed_cut(j, Vec3(e.w.x(), e.w.y(), 0.0).normalized(), mu), ++added;
+      if (inner && dims_ == 3 && e.climb > 1.0 + tolerance) climb_cut(j, e.w.z() > 0 ? 1.0 : -1.0, mu), ++added;
+      if (j < n_ && e.acceleration > 1.0 + tolerance)
+        acceleration_cut(j, Vec3(e.b.x(), e.b.y(), 0.0).normalized()), ++added;
     }
     for (std::size_t k = 0; k < sequence_.size(); ++k) {
       if (k == 0 && radius(0) == 0.0) continue;
@@ -219,19 +235,13 @@ private:
 
   // The last solution slowed by the limits' largest excess: speeds scale by 1/s and accelerations by 1/s^2.
   Flight flight() const {
-    const auto& l = problem_.limits;
-    const double mu = lp_.value(mu_col()), h = std::sqrt(mu);
     double slow = 1.0;
     for (int j = 0; j <= n_; ++j) {
-      const Vec3 w = at(j, true);
-      slow = std::max({slow, std::hypot(w.x(), w.y()) / (l.v_horiz * h), std::abs(w.z()) / (l.v_vert * h)});
-      if (j == n_) break;
-      const Vec3 b = at(j + 1, true) - w;
-      slow = std::max({slow, std::sqrt(std::hypot(b.x(), b.y()) / (l.a_horiz * mu)),
-                       std::sqrt(std::abs(b.z()) / (l.a_vert * mu))});
+      const Excess e = excess(j);
+      slow = std::max({slow, e.speed, e.climb, std::sqrt(e.acceleration), std::sqrt(e.vertical)});
     }
     Flight f;
-    f.h = h * slow * (1.0 + 1e-9);
+    f.h = std::sqrt(lp_.value(mu_col())) * slow * (1.0 + 1e-9);
     for (int j = 0; j <= n_; ++j) {
       f.x.push_back(at(j, false));
       f.v.push_back(at(j, true) / f.h);
@@ -312,8 +322,11 @@ void check(const Problem& problem, const Solution& input, const RefineOptions& o
     throw InputError(fmt::format("refine: the solution needs its sequence of all {} locations from the depot and "
                                  "their waypoints",
                                  n));
-  if (!(options.step_s > 0.0 && options.rounds >= 1 && options.tolerance >= 1e-6 && options.tolerance <= 0.1))
-    throw InputError("refine: the step must be positive, the tolerance within [1e-6, 0.1] and at least 1 round");
+  if (!(options.step_s > 0.0 && options.rounds >= 1 && options.tolerance >= kMinRefineTolerance &&
+        options.tolerance <= kMaxRefineTolerance))
+    throw InputError(fmt::format("refine: the step must be positive, the tolerance within [{:g}, {:g}] and at least "
+                                 "1 round",
+                                 kMinRefineTolerance, kMaxRefineTolerance));
 }
 
 }  // namespace

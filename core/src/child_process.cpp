@@ -57,16 +57,18 @@ constexpr int kMaxGroups = 64;
 std::atomic<pid_t> groups[kMaxGroups];
 std::atomic<int> ending_signal{0};
 
+// The signal's own action: the process ends as if no handler had been there.
+void die_by(int signal) {
+  ::signal(signal, SIG_DFL);
+  ::raise(signal);
+}
+
 // With no group to stop, the signal does what it did before the handler: it ends the process at once.
 extern "C" void on_termination(int signal) {
   bool any = false;
   for (auto& g : groups)
     if (const pid_t pgid = g.load(); pgid > 0) ::kill(-pgid, SIGKILL), any = true;
-  if (!any) {
-    ::signal(signal, SIG_DFL);
-    ::raise(signal);
-    return;
-  }
+  if (!any) return die_by(signal);
   ending_signal.store(signal);
 }
 
@@ -96,10 +98,7 @@ void unregister_group(pid_t pgid) {
 }
 
 void end_by_termination_signal() {
-  const int s = termination_signal();
-  if (s == 0) return;
-  ::signal(s, SIG_DFL);
-  ::raise(s);
+  if (const int s = termination_signal(); s != 0) die_by(s);
 }
 
 std::string describe_exit(int status) {

@@ -119,15 +119,18 @@ public:
     if (c_.deadline.expired()) return false;
     std::sort(ranked.begin(), ranked.end());
     ranked.erase(std::unique(ranked.begin(), ranked.end()), ranked.end());
-    std::vector<std::pair<double, Order>> screened;
+    // Each screened order with its coarse flight time and its sketch, which the full flight starts from.
+    std::vector<std::pair<double, Solution>> screened;
     RefineOptions quick{0.9, 1e-2, 2, c_.deadline};
     for (std::size_t k = 0; k < ranked.size() && k < static_cast<std::size_t>(screen) && !c_.deadline.expired(); ++k) {
-      const std::optional<Solution> s = sketch(c_.problem, ranked[k].second, profiler_);
-      screened.emplace_back(refine(c_.problem, *s, quick).solution.tte_s, ranked[k].second);
+      Solution s = *sketch(c_.problem, ranked[k].second, profiler_);
+      const double coarse = refine(c_.problem, s, quick).solution.tte_s;
+      screened.emplace_back(coarse, std::move(s));
     }
-    std::sort(screened.begin(), screened.end());
-    ranked = std::move(screened);
-    for (std::size_t k = 0; k < ranked.size() && k < static_cast<std::size_t>(count); ++k) fly(ranked[k].second);
+    std::sort(screened.begin(), screened.end(), [](const auto& a, const auto& b) {
+      return a.first != b.first ? a.first < b.first : a.second.sequence < b.second.sequence;
+    });
+    for (std::size_t k = 0; k < screened.size() && k < static_cast<std::size_t>(count); ++k) fly(screened[k].second);
     return best_->tte_s < before;
   }
 

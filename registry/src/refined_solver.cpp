@@ -12,7 +12,7 @@ std::vector<ParameterSpec> RefinedSolver::parameters() const {
   return {P::choice("base", "som-bezier", {"som-bezier", "aa", "lio", "som-dubins", "stop-and-go"},
                     "the method whose tour is refined (with its default parameters and the trial's seed)"),
           P::real("step", 0.3, 0.01, 10.0, "duration of each constant-acceleration piece [s]"),
-          P::real("tolerance", 1e-3, 1e-6, 0.1, "relative excess of the limits at which the cuts stop (then slowed by it)"),
+          P::real("tolerance", 1e-3, kMinRefineTolerance, kMaxRefineTolerance, "relative excess of the limits at which the cuts stop (then slowed by it)"),
           P::integer("rounds", 5, 1, 100, "re-timings of the visits")};
 }
 

@@ -194,12 +194,6 @@ ProgramRun run_program(std::vector<std::string> arguments, const std::string& fo
     const pid_t done = ::wait4(pid, &run.status, WNOHANG, &usage);
     if (done == pid) break;
     if (done < 0 && errno != EINTR) throw std::runtime_error(fmt::format("external solver: wait: {}", std::strerror(errno)));
-    if (termination_signal() != 0) {  // the handler killed the group: reap it, and unwind (the folder goes)
-      ::kill(-pid, SIGKILL);
-      while (::wait4(pid, &run.status, 0, &usage) < 0 && errno == EINTR) {
-      }
-      throw Terminated();
-    }
     if (deadline.expired()) {
       ::kill(-pid, SIGKILL);
       while (::wait4(pid, &run.status, 0, &usage) < 0 && errno == EINTR) {
@@ -212,7 +206,8 @@ ProgramRun run_program(std::vector<std::string> arguments, const std::string& fo
     pause = std::min(pause * 2, std::chrono::microseconds(20'000));
   }
   ::kill(-pid, SIGKILL);  // whatever the program left running in its group
-  if (termination_signal() != 0) throw Terminated();  // the program ended because the handler killed it
+  // A signal's handler killed the group, so the wait ended: unwind, and the folder goes with the stack.
+  if (termination_signal() != 0) throw Terminated();
   run.cpu_s = seconds(usage.ru_utime) + seconds(usage.ru_stime);
   return run;
 }

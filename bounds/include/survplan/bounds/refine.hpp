@@ -11,6 +11,9 @@
 
 namespace survplan {
 
+/// The range of RefineOptions::tolerance, which every front end checks.
+inline constexpr double kMinRefineTolerance = 1e-6, kMaxRefineTolerance = 0.1;
+
 struct RefineOptions {
   double step_s = 0.3;       ///< about this long each constant-acceleration piece (its count is fixed from the input)
   double tolerance = 1e-3;   ///< the limits' relative excess at which the cuts stop (the flight is then slowed by it)
