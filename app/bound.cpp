@@ -31,13 +31,13 @@ int order_bound(const Problem& problem, const std::string& file, std::optional<d
   OrderTimeBoundOptions options;
   options.upper_s = tte;
   options.gap = std::max(gap, 1e-4);
-  options.max_nodes = std::size_t{1} << 40;
   options.deadline = time_limit ? Deadline::after(*time_limit) : Deadline::after(60.0);
   const auto start = std::chrono::steady_clock::now();
   const OrderTimeBound b = order_time_bound(problem, s.sequence, options);
-  fmt::print("flight-time lower bound of {}'s order: {:.6f} s (its TTE {:.6f} s, gap {:.2f} %), {} nodes, {}, "
-             "{:.3f} s\n",
-             file, b.lower_s, tte, 100.0 * (tte - b.lower_s) / tte, b.nodes, b.converged ? "converged" : "stopped",
+  fmt::print("flight-time lower bound of {}'s order: {:.6f} s (its TTE {:.6f} s, gap {:.2f} %), {} rounds, {} LPs, "
+             "{}, {:.3f} s\n",
+             file, b.lower_s, tte, 100.0 * (tte - b.lower_s) / tte, b.rounds, b.nodes,
+             b.converged ? "converged" : "stopped",
              std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   return kOk;
 }

@@ -1,7 +1,15 @@
-// The certified flight-time bound of one visiting order (order_time_bound.hpp, docs/bounds.md).
+// The certified flight-time bound of one visiting order (order_time_bound.hpp, docs/bounds.md section 6).
+//
+// Leg k joins visit k to visit k + 1; its relaxation, sampled at M equal steps of its duration tau, is convex for a
+// fixed tau. The legs are coupled only through the position and velocity they share at each visit. Dualising that
+// coupling with multipliers y (Lagrangian decomposition) gives, for ANY y,
+//   T >= sum_k min over tau_k, leg k of [tau_k + y_k . s0_k - y_{k+1} . s1_k]          (y_0 = y_n = 0),
+// since for a trajectory the y terms telescope to zero. Column generation (Dantzig-Wolfe) finds good multipliers,
+// pricing each leg on a grid of durations; the last step certifies the bound of the best multipliers by a
+// one-dimensional branch-and-bound over each leg's duration, with Lagrangian bounds of LP duals.
 #include "survplan/bounds/order_time_bound.hpp"
 
-#include <glpk.h>
+#include <ClpSimplex.hpp>
 
 #include <fmt/format.h>
 
@@ -9,6 +17,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <numbers>
 #include <queue>
 
@@ -20,41 +29,49 @@ namespace survplan {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr double kLongestLeg = 1e5;  // [s] without a known flight time
-constexpr double kPenalty = 1e4;     // [s per m, s per m/s] of the slack that keeps every node's LP feasible
-constexpr double kMaxSlack = 1e4;    // [m, m/s]
+constexpr double kLongestLeg = 1e5;    // [s] without a known flight time
+constexpr double kArtificial = 20.0;   // [s per m, s per m/s] of the master's slack on a visit's coupling
+constexpr double kShortestStep = 0.05; // [s] between the pricing grid's durations, at the least
+constexpr double kGridRatio = 1.3;      // and their ratio, at the least
+constexpr int kRefinements = 1;            // grid refinements about each round's best point
+constexpr std::size_t kMostGridPoints = 28;  // per leg
+constexpr double kFinestGrid = 2e-3;       // [relative] spacing below which the grid is not refined    // and their ratio, at the least
+constexpr double kPenalty = 1e4;        // [s per m, s per m/s] of the certification's slack
+constexpr double kMaxSlack = 1e4;       // [m, m/s]
+constexpr int kFirstDirections = 16;    // tangents of every norm before any cut
+// [relative] excess of a norm at which the leg LPs' cuts stop, and their rounds per solve at the most: none while
+// pricing (it only steers the multipliers, and the first 16 tangents do that at half the time), fine where the
+// bound is certified.
+constexpr double kPricingTolerance = 1.0;
+constexpr int kPricingCutRounds = 0;
+constexpr double kSmoothing = 0.5;      // Wentges: the next multipliers' weight on the best so far
+constexpr double kCertifyTolerance = 1e-4;
+constexpr int kCertifyCutRounds = 30;
+constexpr double kFinestInterval = 1e-4;  // [s] the certification splits no duration range further
+
+using Terms = std::vector<std::pair<int, double>>;
 
 // A linear program with boxed columns: min cost.x, rows lo <= a.x <= hi (one side may be infinite).
 struct Lp {
   struct Row {
-    std::vector<std::pair<int, double>> a;
+    Terms a;
     double lo, hi;
   };
   std::vector<double> lo, hi, cost;
   std::vector<Row> rows;
 
-  int column(double l, double h, double c = 0.0) {
-    lo.push_back(l), hi.push_back(h), cost.push_back(c);
-    return static_cast<int>(lo.size()) - 1;
-  }
-  void row(std::vector<std::pair<int, double>> a, double l, double h) { rows.push_back({std::move(a), l, h}); }
-};
-
-struct Solved {
-  double bound = -kInf;  // certified: no x in the columns' box that meets every row has a lower cost
-  std::vector<double> x;
-  bool solved = false;
+  void row(Terms a, double l, double h) { rows.push_back({std::move(a), l, h}); }
 };
 
 // The Lagrangian bound of the duals y: sum_i y_i b_i + sum_j min over [lo_j, hi_j] of (c - A^T y)_j x_j, b_i the
 // row bound on y_i's side (y_i = 0 where that side is infinite). It holds for any y; in long double with a margin
 // of 1e-12 of the sum of the terms' magnitudes, which covers the rounding of the sums (docs/bounds.md).
-double lagrangian_bound(const Lp& lp, const std::vector<double>& y) {
+double lagrangian_bound(const Lp& lp, const double* y) {
   std::vector<long double> d(lp.cost.begin(), lp.cost.end());
   long double value = 0.0L, magnitude = 0.0L;
   for (std::size_t i = 0; i < lp.rows.size(); ++i) {
     const Lp::Row& r = lp.rows[i];
-    long double yi = y[i];
+    const long double yi = y[i];
     const double b = yi > 0.0L ? r.lo : r.hi;
     if (yi == 0.0L || !std::isfinite(b)) continue;
     value += yi * b, magnitude += std::fabs(yi * b);
@@ -67,200 +84,429 @@ double lagrangian_bound(const Lp& lp, const std::vector<double>& y) {
   return static_cast<double>(value - 1e-12L * magnitude);
 }
 
-Solved solve(const Lp& lp, double seconds) {
-  glp_prob* p = glp_create_prob();
-  glp_set_obj_dir(p, GLP_MIN);
-  const int n = static_cast<int>(lp.lo.size()), m = static_cast<int>(lp.rows.size());
-  glp_add_cols(p, n);
+void load(ClpSimplex& model, const Lp& lp) {
+  model.setLogLevel(0);
+  model.scaling(0);
+  const int n = static_cast<int>(lp.lo.size());
+  model.resize(0, n);
   for (int j = 0; j < n; ++j) {
     const auto k = static_cast<std::size_t>(j);
-    glp_set_col_bnds(p, j + 1, lp.lo[k] == lp.hi[k] ? GLP_FX : GLP_DB, lp.lo[k], lp.hi[k]);
-    glp_set_obj_coef(p, j + 1, lp.cost[k]);
+    model.setColumnBounds(j, lp.lo[k], lp.hi[k]);
+    model.setObjectiveCoefficient(j, lp.cost[k]);
   }
-  glp_add_rows(p, m);
-  std::vector<int> ia{0}, ja{0};
-  std::vector<double> ar{0.0};
-  for (int i = 0; i < m; ++i) {
-    const Lp::Row& r = lp.rows[static_cast<std::size_t>(i)];
-    const int type = std::isfinite(r.lo) ? (std::isfinite(r.hi) ? GLP_DB : GLP_LO) : GLP_UP;
-    glp_set_row_bnds(p, i + 1, type, std::isfinite(r.lo) ? r.lo : 0.0, std::isfinite(r.hi) ? r.hi : 0.0);
-    for (const auto& [j, a] : r.a) ia.push_back(i + 1), ja.push_back(j + 1), ar.push_back(a);
+  std::vector<double> lo, hi, elements;
+  std::vector<int> starts{0}, columns;
+  for (const Lp::Row& r : lp.rows) {
+    for (const auto& [c, a] : r.a) columns.push_back(c), elements.push_back(a);
+    starts.push_back(static_cast<int>(columns.size()));
+    lo.push_back(std::isfinite(r.lo) ? r.lo : -COIN_DBL_MAX), hi.push_back(std::isfinite(r.hi) ? r.hi : COIN_DBL_MAX);
   }
-  glp_load_matrix(p, static_cast<int>(ia.size()) - 1, ia.data(), ja.data(), ar.data());
-  glp_smcp parm;
-  glp_init_smcp(&parm);
-  parm.msg_lev = GLP_MSG_OFF;
-  parm.presolve = GLP_OFF;
-  parm.tm_lim = static_cast<int>(std::clamp(1e3 * seconds, 1.0, 1e9));
-  Solved out;
-  if (glp_simplex(p, &parm) == 0 && glp_get_status(p) == GLP_OPT) {
-    std::vector<double> y(static_cast<std::size_t>(m));
-    for (int i = 0; i < m; ++i) y[static_cast<std::size_t>(i)] = glp_get_row_dual(p, i + 1);
-    out.x.resize(static_cast<std::size_t>(n));
-    for (int j = 0; j < n; ++j) out.x[static_cast<std::size_t>(j)] = glp_get_col_prim(p, j + 1);
-    out.bound = lagrangian_bound(lp, y);
-    out.solved = true;
-  }
-  glp_delete_prob(p);
-  return out;
+  model.addRows(static_cast<int>(lo.size()), lo.data(), hi.data(), starts.data(), columns.data(), elements.data());
 }
 
-using Terms = std::vector<std::pair<int, double>>;
+// What both ends of a leg share with the neighbouring legs: position and velocity, 2 * dims numbers.
+using State = std::array<double, 6>;
 
-// The relaxation of one order on a box of leg durations. Visits j = 0..n (the depot at both ends), legs k = 0..n-1
-// from visit k to k + 1; the columns tau_k come first.
-class Relaxation {
+// One leg's relaxation, visit a to visit b in M steps of h = tau / M, on columns x_i, v_i (i = 0..M) and a slack.
+// Every trajectory of duration tau within the limits satisfies, between samples,
+//   |v+ - v| <= a h,  |x+ - x| <= V h,  |x+ - x - h (v + v+) / 2| <= a h^2 / 4,  |v| <= V
+// (horizontal norms, the vertical part alike), its ends in their balls. Each norm |u| <= r enters as tangent rows
+// n.u <= r, which every point of the disc (ball) meets, so any set of them is a relaxation: the LPs start from a
+// few directions and add the tangent where their point exceeds a norm (cutting planes).
+class Leg {
 public:
-  struct LegColumns {
-    std::array<int, 3> w{}, v0{}, v1{};
-    int slack = 0;
+  struct End {
+    Vec3 centre;
+    double radius;
+    bool rest;  // the depot: at rest
   };
-  struct Built {
-    Lp lp;
-    std::vector<LegColumns> legs;
+  // A norm constraint: the ball of end sample i, or the speed at sample i, or the acceleration, step length or
+  // drift of step i.
+  enum class Kind { ball, speed, accel, step, drift };
+  struct Norm {
+    Kind kind;
+    int i, span = 1;  // the step from sample i to i + span
+  };
+  struct Cut {
+    int norm;
+    Vec3 n;
   };
 
-  Relaxation(const Problem& problem, const std::vector<std::size_t>& sequence, int sides)
-      : problem_(problem), planar_(problem.instance.planar()), dims_(planar_ ? 2 : 3) {
-    rows_ = sequence;
-    rows_.push_back(sequence.front());
-    for (int m = 0; m < sides; ++m) {
-      const double a = 2.0 * std::numbers::pi * m / sides;
-      discs_.emplace_back(std::cos(a), std::sin(a));
-    }
-    // Directions around a 3D ball: the disc's at five elevations, and the poles.
-    for (const double e : {-1.0, -0.5, 0.0, 0.5, 1.0})
-      for (const auto& [x, y] : discs_) sphere_.push_back(Vec3(x * std::cos(e), y * std::cos(e), std::sin(e)));
-    sphere_.push_back(Vec3(0, 0, 1)), sphere_.push_back(Vec3(0, 0, -1));
-  }
-
-  std::size_t legs() const { return rows_.size() - 1; }
-
-  // The shortest each leg can take: the horizontal and vertical gaps between its balls at full speed.
-  double shortest_leg(std::size_t k) const {
-    const Vec3 &a = centre(k), &b = centre(k + 1);
-    const double gap = radius(k) + radius(k + 1);
-    const double h = std::max(0.0, std::hypot(a.x() - b.x(), a.y() - b.y()) - gap);
-    const double v = std::max(0.0, std::abs(a.z() - b.z()) - gap);
-    return std::max(h / problem_.limits.v_horiz, planar_ ? 0.0 : v / problem_.limits.v_vert);
-  }
-
-  // The LP on the legs' durations in [lo_k, hi_k].
-  Built build(const std::vector<double>& lo, const std::vector<double>& hi) const {
-    const VehicleLimits& l = problem_.limits;
-    Built b;
-    Lp& lp = b.lp;
-    const std::size_t n = legs();
-    for (std::size_t k = 0; k < n; ++k) lp.column(lo[k], hi[k], 1.0);
-    std::vector<std::array<int, 3>> p(n + 1), v(n + 1);
-    for (std::size_t j = 0; j <= n; ++j) {
-      const double r = radius(j);
-      const bool rest = j == 0 || j == n;
-      for (std::size_t d = 0; d < static_cast<std::size_t>(dims_); ++d) {
-        const double c = centre(j)[static_cast<int>(d)], vmax = d < 2 ? l.v_horiz : l.v_vert;
-        p[j][d] = lp.column(c - r, c + r);
-        v[j][d] = lp.column(rest ? 0.0 : -vmax, rest ? 0.0 : vmax);
+  Leg(const Problem& problem, End a, End b, int steps)
+      : limits_(problem.limits), dims_(problem.instance.planar() ? 2 : 3), steps_(steps), ends_{a, b} {
+    for (int e = 0; e < 2; ++e)
+      if (ends_[e].radius > 0.0) norms_.push_back({Kind::ball, e == 0 ? 0 : steps_});
+    for (int i = 0; i <= steps_; ++i)
+      if (!((i == 0 && a.rest) || (i == steps_ && b.rest))) norms_.push_back({Kind::speed, i});
+    // Steps of 1, 2, 4, ... samples and the whole leg: so that M samples are never weaker than M / 2, nor than one.
+    std::vector<int> spans;
+    for (int span = 1; span <= steps_ && steps_ % span == 0; span *= 2) spans.push_back(span);
+    if (spans.back() != steps_) spans.push_back(steps_);
+    for (const int span : spans)
+      for (int i = 0; i + span <= steps_; i += span)
+        for (const Kind k : {Kind::accel, Kind::step, Kind::drift}) norms_.push_back({k, i, span});
+    // The first directions: the axes' four (and in 3D the balls' six) and the diagonals.
+    for (std::size_t f = 0; f < norms_.size(); ++f) {
+      const bool sphere = norms_[f].kind == Kind::ball && dims_ == 3;
+      for (int m = 0; m < kFirstDirections; ++m) {
+        const double t = 2.0 * std::numbers::pi * m / kFirstDirections;
+        first_.push_back({static_cast<int>(f), Vec3(std::cos(t), std::sin(t), 0.0)});
       }
-      add_ball(lp, p[j], j);
-      disc_rows(lp, {{v[j][0], 1.0}}, {{v[j][1], 1.0}}, {}, l.v_horiz);
+      if (!sphere) continue;
+      for (int m = 0; m < 8; ++m)
+        first_.push_back({static_cast<int>(f), Vec3(m & 1 ? 1 : -1, m & 2 ? 1 : -1, m & 4 ? 1 : -1).normalized()});
+      for (const double z : {1.0, -1.0}) first_.push_back({static_cast<int>(f), Vec3(0, 0, z)});
     }
-    for (std::size_t k = 0; k < n; ++k)
-      b.legs.push_back(add_leg(lp, static_cast<int>(k), lo[k], hi[k], p[k], p[k + 1], v[k], v[k + 1]));
-    return b;
   }
 
-  // How far the LP's point is from the leg's true constraints: |w - tau m| and the secant's excess over tau^2.
-  double violation(const Built& b, const std::vector<double>& x, std::size_t k) const {
-    const LegColumns& cols = b.legs[k];
-    const double tau = x[k];
-    const auto at = [&](int column) { return x[static_cast<std::size_t>(column)]; };
-    double worst = (b.lp.hi[k] - tau) * (tau - b.lp.lo[k]) * problem_.limits.a_horiz / 4.0;
-    for (std::size_t d = 0; d < static_cast<std::size_t>(dims_); ++d)
-      worst += std::abs(at(cols.w[d]) - tau * 0.5 * (at(cols.v0[d]) + at(cols.v1[d])));
-    return worst;
+  int state_size() const { return 2 * dims_; }
+  int steps() const { return steps_; }
+  int x(int i, int d) const { return i * 2 * dims_ + d; }
+  int v(int i, int d) const { return i * 2 * dims_ + dims_ + d; }
+  int slack() const { return (steps_ + 1) * 2 * dims_; }
+  // The column of state component c (positions, then velocities) at end e (0 or 1).
+  int state_column(int e, int c) const {
+    const int i = e == 0 ? 0 : steps_;
+    return c < dims_ ? x(i, c) : v(i, c - dims_);
+  }
+  const std::vector<Cut>& first_cuts() const { return first_; }
+
+  // The least duration: the horizontal and vertical gaps between the two balls at full speed.
+  double shortest() const {
+    const Vec3 &a = ends_[0].centre, &b = ends_[1].centre;
+    const double gap = ends_[0].radius + ends_[1].radius;
+    const double h = std::max(0.0, std::hypot(a.x() - b.x(), a.y() - b.y()) - gap);
+    const double z = std::max(0.0, std::abs(a.z() - b.z()) - gap);
+    return std::max(h / limits_.v_horiz, dims_ == 3 ? z / limits_.v_vert : 0.0);
+  }
+
+  // The relaxation at duration tau with these cuts, its positions boxed for every duration up to box_tau (so that
+  // the same columns serve a range of durations). The slack (at kPenalty per unit, boxed [0, slack_max]) loosens
+  // every dynamics row: with slack_max > 0 the LP is feasible at every duration, and one no trajectory fits gets a
+  // high value, never a wrong one.
+  Lp build(double tau, double box_tau, double slack_max, const std::vector<Cut>& cuts) const {
+    const double h = tau / steps_;
+    Lp lp;
+    lp.lo.assign(static_cast<std::size_t>(slack() + 1), 0.0);
+    lp.hi = lp.lo, lp.cost = lp.lo;
+    lp.hi.back() = slack_max, lp.cost.back() = kPenalty;
+    for (int d = 0; d < dims_; ++d) {
+      const double vmax = d < 2 ? limits_.v_horiz : limits_.v_vert;
+      const double lo0 = ends_[0].centre[d] - ends_[0].radius, lo1 = ends_[1].centre[d] - ends_[1].radius;
+      const double hi0 = ends_[0].centre[d] + ends_[0].radius, hi1 = ends_[1].centre[d] + ends_[1].radius;
+      // |x(t) - x(0)| <= V t and |x(t) - x(tau)| <= V (tau - t) keep every sample within these.
+      const double lo = 0.5 * (lo0 + lo1 - vmax * box_tau) - 1e-9, hi = 0.5 * (hi0 + hi1 + vmax * box_tau) + 1e-9;
+      for (int i = 0; i <= steps_; ++i) {
+        const auto xi = static_cast<std::size_t>(x(i, d)), vi = static_cast<std::size_t>(v(i, d));
+        lp.lo[xi] = std::min(lo, std::min(lo0, lo1)), lp.hi[xi] = std::max(hi, std::max(hi0, hi1));
+        const bool rest = (i == 0 && ends_[0].rest) || (i == steps_ && ends_[1].rest);
+        lp.lo[vi] = rest ? 0.0 : -vmax, lp.hi[vi] = rest ? 0.0 : vmax;
+      }
+      for (int e = 0; e < 2; ++e) {
+        const auto xi = static_cast<std::size_t>(x(e == 0 ? 0 : steps_, d));
+        lp.lo[xi] = e == 0 ? lo0 : lo1, lp.hi[xi] = e == 0 ? hi0 : hi1;
+        if (ends_[e].radius == 0.0) lp.lo[xi] = lp.hi[xi] = ends_[e].centre[d];
+      }
+    }
+    if (dims_ == 3) {  // the vertical part of each step: one-sided rows, each side apart
+      const double av = limits_.a_vert, vv = limits_.v_vert;
+      for (const Norm& f : norms_) {
+        const int i = f.i, j = f.i + f.span;
+        const double t = h * f.span;
+        for (const double s : {1.0, -1.0}) {
+          if (f.kind == Kind::accel) lp.row({{v(j, 2), s}, {v(i, 2), -s}, {slack(), -1.0}}, -kInf, av * t);
+          if (f.kind == Kind::step) lp.row({{x(j, 2), s}, {x(i, 2), -s}, {slack(), -1.0}}, -kInf, vv * t);
+          if (f.kind == Kind::drift)
+            lp.row({{x(j, 2), s}, {x(i, 2), -s}, {v(i, 2), -0.5 * s * t}, {v(j, 2), -0.5 * s * t}, {slack(), -1.0}},
+                   -kInf, av * t * t / 4.0);
+        }
+      }
+    }
+    for (const Cut& c : cuts) add_cut(lp, c, h);
+    return lp;
+  }
+
+  // The tangent row of cut c at step h.
+  void add_cut(Lp& lp, const Cut& c, double h) const {
+    Terms a;
+    double bound = 0.0;
+    vector_terms(norms_[static_cast<std::size_t>(c.norm)], h, [&](int d, int column, double s) {
+      a.push_back({column, s * c.n[d]});
+    }, bound);
+    const Norm& f = norms_[static_cast<std::size_t>(c.norm)];
+    if (f.kind == Kind::ball) bound += c.n.dot(ends_[f.i == 0 ? 0 : 1].centre);
+    else a.push_back({slack(), -1.0});
+    lp.row(std::move(a), -kInf, bound);
+  }
+
+  // The cuts that the point x (the LP's columns) needs: the tangent of every norm that it exceeds by more than
+  // tolerance (relative to the norm's bound).
+  std::vector<Cut> violated(const double* sol, double tau, double tolerance) const {
+    const double h = tau / steps_;
+    std::vector<Cut> out;
+    for (std::size_t f = 0; f < norms_.size(); ++f) {
+      Vec3 u = Vec3::Zero();
+      double bound = 0.0;
+      vector_terms(norms_[f], h, [&](int d, int column, double s) { u[d] += s * sol[column]; }, bound);
+      if (norms_[f].kind == Kind::ball) u -= ends_[norms_[f].i == 0 ? 0 : 1].centre;
+      else if (sol[slack()] > 0.0) bound += sol[slack()];
+      if (norms_[f].kind != Kind::ball || dims_ == 2) u.z() = 0.0;
+      const double length = u.norm();
+      if (length > bound * (1.0 + tolerance) + 1e-9) out.push_back({static_cast<int>(f), u / length});
+    }
+    return out;
   }
 
 private:
-  const Vec3& centre(std::size_t j) const { return problem_.instance.locations[rows_[j]].position; }
-  double radius(std::size_t j) const { return problem_.radius(rows_[j]); }
-
-  // For every direction n of the discs: n.(x, y) + extra <= bound, x and y sums of columns. Every point of the
-  // disc |(x, y)| <= r meets these: the polygon lies outside the disc, a relaxation of it.
-  void disc_rows(Lp& lp, const Terms& x, const Terms& y, const Terms& extra, double bound) const {
-    for (const auto& [nx, ny] : discs_) {
-      Terms a = extra;
-      for (const auto& [c, s] : x) a.push_back({c, s * nx});
-      for (const auto& [c, s] : y) a.push_back({c, s * ny});
-      lp.row(std::move(a), -kInf, bound);
-    }
-  }
-
-  void add_ball(Lp& lp, const std::array<int, 3>& p, std::size_t j) const {
-    const double r = radius(j);
-    if (r == 0.0) return;  // the columns are fixed at the centre
-    const Vec3& c = centre(j);
-    if (planar_) {
-      disc_rows(lp, {{p[0], 1.0}}, {{p[1], 1.0}}, {}, r);  // about the centre: shifted below
-      for (std::size_t i = lp.rows.size() - discs_.size(), m = 0; i < lp.rows.size(); ++i, ++m)
-        lp.rows[i].hi += discs_[m].first * c.x() + discs_[m].second * c.y();
-    } else {
-      for (const Vec3& u : sphere_) lp.row({{p[0], u.x()}, {p[1], u.y()}, {p[2], u.z()}}, -kInf, r + u.dot(c));
-    }
-  }
-
-  // One leg: the velocity change, the displacement at full speed and the displacement about the mean velocity,
-  // each within its limit, w = tau (v0 + v1) / 2 by McCormick on the box. A slack per leg at a high cost keeps the
-  // LP feasible on boxes no trajectory fits: their bound is then high, never wrong.
-  LegColumns add_leg(Lp& lp, int k, double lo, double hi, const std::array<int, 3>& p0, const std::array<int, 3>& p1,
-                     const std::array<int, 3>& v0, const std::array<int, 3>& v1) const {
-    const VehicleLimits& l = problem_.limits;
-    LegColumns cols;
-    const int slack = cols.slack = lp.column(0.0, kMaxSlack, kPenalty);
-    for (std::size_t d = 0; d < static_cast<std::size_t>(dims_); ++d) {
-      const double vmax = d < 2 ? l.v_horiz : l.v_vert;
-      cols.v0[d] = v0[d], cols.v1[d] = v1[d];
-      const int w = cols.w[d] = lp.column(-hi * vmax, hi * vmax);
-      // McCormick of w = tau m with m = (v0 + v1) / 2 in [-vmax, vmax] and tau in [lo, hi].
-      const auto mccormick = [&](double tau_coef, double m_coef, double wlo, double whi) {
-        lp.row({{w, 1.0}, {k, tau_coef}, {v0[d], 0.5 * m_coef}, {v1[d], 0.5 * m_coef}}, wlo, whi);
-      };
-      mccormick(vmax, -lo, lo * vmax, kInf);     // w >= lo m - vmax tau + lo vmax
-      mccormick(-vmax, -hi, -hi * vmax, kInf);   // w >= hi m + vmax tau - hi vmax
-      mccormick(vmax, -hi, -kInf, hi * vmax);    // w <= hi m - vmax tau + hi vmax
-      mccormick(-vmax, -lo, -kInf, -lo * vmax);  // w <= lo m + vmax tau - lo vmax
-    }
-    // tau^2 <= (lo + hi) tau - lo hi on [lo, hi]: the right side of the mean-velocity rule, made linear.
-    const double secant = lo + hi, offset = lo * hi;
-    const Terms dvx{{v1[0], 1.0}, {v0[0], -1.0}}, dvy{{v1[1], 1.0}, {v0[1], -1.0}};
-    const Terms dpx{{p1[0], 1.0}, {p0[0], -1.0}}, dpy{{p1[1], 1.0}, {p0[1], -1.0}};
-    Terms ex = dpx, ey = dpy;
-    ex.push_back({cols.w[0], -1.0}), ey.push_back({cols.w[1], -1.0});
-    disc_rows(lp, dvx, dvy, {{k, -l.a_horiz}, {slack, -1.0}}, 0.0);
-    disc_rows(lp, dpx, dpy, {{k, -l.v_horiz}, {slack, -1.0}}, 0.0);
-    disc_rows(lp, ex, ey, {{k, -l.a_horiz / 4.0 * secant}, {slack, -1.0}}, -l.a_horiz / 4.0 * offset);
-    if (dims_ == 3) {
-      for (const double s : {1.0, -1.0}) {
-        lp.row({{v1[2], s}, {v0[2], -s}, {k, -l.a_vert}, {slack, -1.0}}, -kInf, 0.0);
-        lp.row({{p1[2], s}, {p0[2], -s}, {k, -l.v_vert}, {slack, -1.0}}, -kInf, 0.0);
-        lp.row({{p1[2], s}, {p0[2], -s}, {cols.w[2], -s}, {k, -l.a_vert / 4.0 * secant}, {slack, -1.0}}, -kInf,
-               -l.a_vert / 4.0 * offset);
+  // The vector u of a norm, as terms (component d, column, coefficient), and the norm's bound at step h.
+  template <class Term>
+  void vector_terms(const Norm& f, double step, Term&& term, double& bound) const {
+    const double h = step * f.span;
+    const int j = f.i + f.span;
+    const int dims = f.kind == Kind::ball ? dims_ : 2;
+    for (int d = 0; d < dims; ++d) {
+      switch (f.kind) {
+        case Kind::ball: term(d, x(f.i, d), 1.0); break;
+        case Kind::speed: term(d, v(f.i, d), 1.0); break;
+        case Kind::accel: term(d, v(j, d), 1.0), term(d, v(f.i, d), -1.0); break;
+        case Kind::step: term(d, x(j, d), 1.0), term(d, x(f.i, d), -1.0); break;
+        case Kind::drift:
+          term(d, x(j, d), 1.0), term(d, x(f.i, d), -1.0);
+          term(d, v(j, d), -0.5 * h), term(d, v(f.i, d), -0.5 * h);
+          break;
       }
     }
-    return cols;
+    switch (f.kind) {
+      case Kind::ball: bound = ends_[f.i == 0 ? 0 : 1].radius; break;
+      case Kind::speed: bound = limits_.v_horiz; break;
+      case Kind::accel: bound = limits_.a_horiz * h; break;
+      case Kind::step: bound = limits_.v_horiz * h; break;
+      case Kind::drift: bound = limits_.a_horiz * h * h / 4.0; break;
+    }
   }
 
-  const Problem& problem_;
-  bool planar_;
-  int dims_;
-  std::vector<std::size_t> rows_;
-  std::vector<std::pair<double, double>> discs_;
-  std::vector<Vec3> sphere_;
+  VehicleLimits limits_;
+  int dims_, steps_;
+  std::array<End, 2> ends_;
+  std::vector<Norm> norms_;
+  std::vector<Cut> first_;
 };
 
-struct Node {
-  double bound;
-  std::vector<double> lo, hi;
-  bool operator>(const Node& other) const { return bound > other.bound; }
+// An LP of one leg at one duration with its cuts, kept so that later solves start from its basis.
+struct LegLp {
+  double tau = 0.0, box_tau = 0.0;
+  std::vector<Leg::Cut> cuts;
+  std::unique_ptr<ClpSimplex> model;
+  bool solved = false;
+};
+
+struct Priced {
+  double value = kInf;  // tau + the objective
+  double tau = 0.0;
+  State s0{}, s1{};
+};
+
+class LegPricer {
+public:
+  LegPricer(Leg leg, double lo, double hi) : leg_(std::move(leg)), lo_(lo), hi_(hi) {
+    for (double t = lo;; t = std::max(t + kShortestStep, t * kGridRatio)) {
+      const double tau = std::min(t, hi);
+      grid_.push_back(make(tau, tau, 0.0, leg_.first_cuts()));
+      if (tau >= hi) break;
+    }
+  }
+  struct Range {
+    double ta, tb;
+  };
+  // The grid's ranges, which cover [lo, hi].
+  std::vector<Range> ranges() const {
+    std::vector<Range> out;
+    if (grid_.size() == 1) out.push_back({grid_[0].tau, grid_[0].tau});
+    for (std::size_t i = 0; i + 1 < grid_.size(); ++i) out.push_back({grid_[i].tau, grid_[i + 1].tau});
+    return out;
+  }
+
+  // The objective's coefficients on the state columns of both ends.
+  void objective(const State& in, const State& out) { in_ = in, out_ = out; }
+
+  // The least value over the grid, after refining the grid about its best point (the new points stay).
+  Priced price(std::size_t& lps) {
+    Priced best;
+    std::size_t at = 0;
+    for (std::size_t i = 0; i < grid_.size(); ++i) {
+      const Priced p = solve(grid_[i], lps, kPricingTolerance, kPricingCutRounds);
+      if (p.value < best.value) best = p, at = i;
+    }
+    for (int level = 0; level < kRefinements && std::isfinite(best.value); ++level) {
+      for (const std::size_t side : {at, at + 1}) {  // between at - 1 and at, then between at and at + 1
+        if (side == 0 || side >= grid_.size() || grid_.size() >= kMostGridPoints) continue;
+        const double ta = grid_[side - 1].tau, tb = grid_[side].tau;
+        if (tb - ta < kFinestGrid * (1.0 + tb)) continue;
+        LegLp g = make(0.5 * (ta + tb), 0.5 * (ta + tb), 0.0, grid_[side].cuts);
+        const Priced p = solve(g, lps, kPricingTolerance, kPricingCutRounds);
+        grid_.insert(grid_.begin() + static_cast<std::ptrdiff_t>(side), std::move(g));
+        if (side <= at) ++at;
+        if (p.value < best.value) best = p, at = side;
+      }
+    }
+    return best;
+  }
+
+  // Over durations [ta, tb]: a certified lower bound of the least tau + the objective, and that sum at the middle
+  // (where no trajectory of that duration exists, a high value). The bound takes the duals y of the middle's LP: the
+  // Lagrangian bound of y is concave in tau (its tau terms are y_i a h, y_i V h, y_i a h^2 / 4 with y_i <= 0 on
+  // upper rows, and mins of affine functions of h over the columns' boxes), so its least over the range is at one
+  // of its ends.
+  std::pair<double, double> range_bound(double ta, double tb, std::size_t& lps) const {
+    const double mid = 0.5 * (ta + tb);
+    LegLp middle = make(mid, tb, kMaxSlack, nearest(mid).cuts);
+    const Priced p = solve(middle, lps, kCertifyTolerance, kCertifyCutRounds);
+    std::vector<double> y(static_cast<std::size_t>(middle.model->numberRows()), 0.0);  // zero duals bound too
+    if (std::isfinite(p.value)) std::copy(middle.model->dualRowSolution(), middle.model->dualRowSolution() + y.size(), y.begin());
+    double bound = kInf;
+    for (const double tau : {ta, tb}) {
+      Lp at = leg_.build(tau, tb, kMaxSlack, middle.cuts);
+      set_costs(at);
+      bound = std::min(bound, tau + lagrangian_bound(at, y.data()));
+    }
+    return {bound, p.value};
+  }
+
+  // A bound over the grid's range r from the duals its two grid points' LPs hold (their last solve's, for the
+  // current objective if price() ran last): no LP is solved. -inf where neither point was solved to optimality.
+  double grid_bound(std::size_t r) const {
+    const std::size_t a = std::min(r, grid_.size() - 1), b = std::min(r + 1, grid_.size() - 1);
+    const double ta = grid_[a].tau, tb = grid_[b].tau;
+    double best = -kInf;
+    for (const std::size_t g : {a, b}) {
+      const ClpSimplex& model = *grid_[g].model;
+      if (!grid_[g].solved || !model.isProvenOptimal()) continue;
+      double bound = kInf;
+      for (const double tau : {ta, tb}) {
+        Lp at = leg_.build(tau, tb, kMaxSlack, grid_[g].cuts);
+        set_costs(at);
+        bound = std::min(bound, tau + lagrangian_bound(at, model.dualRowSolution()));
+      }
+      best = std::max(best, bound);
+    }
+    return best;
+  }
+
+private:
+  LegLp make(double tau, double box_tau, double slack_max, const std::vector<Leg::Cut>& cuts) const {
+    LegLp g{tau, box_tau, cuts, std::make_unique<ClpSimplex>(), false};
+    load(*g.model, leg_.build(tau, box_tau, slack_max, cuts));
+    return g;
+  }
+  const LegLp& nearest(double tau) const {
+    const auto it = std::lower_bound(grid_.begin(), grid_.end(), tau, [](const LegLp& g, double t) { return g.tau < t; });
+    return it == grid_.end() ? grid_.back() : *it;
+  }
+
+  void set_costs(Lp& lp) const {
+    for (int c = 0; c < leg_.state_size(); ++c) {
+      lp.cost[static_cast<std::size_t>(leg_.state_column(0, c))] += in_[static_cast<std::size_t>(c)];
+      lp.cost[static_cast<std::size_t>(leg_.state_column(1, c))] -= out_[static_cast<std::size_t>(c)];
+    }
+  }
+
+  // Solves g for the current objective: the primal simplex from its last basis, then the dual after each round of
+  // cuts, until no norm is exceeded by more than tolerance or after `rounds` of them.
+  Priced solve(LegLp& g, std::size_t& lps, double tolerance, int rounds) const {
+    ClpSimplex& model = *g.model;
+    for (int c = 0; c < leg_.state_size(); ++c) {
+      model.setObjectiveCoefficient(leg_.state_column(0, c), in_[static_cast<std::size_t>(c)]);
+      model.setObjectiveCoefficient(leg_.state_column(1, c), -out_[static_cast<std::size_t>(c)]);
+    }
+    if (g.solved) model.primal(0, 1);
+    else model.dual();
+    g.solved = true;
+    ++lps;
+    for (int round = 0; round < rounds && model.isProvenOptimal(); ++round) {
+      const std::vector<Leg::Cut> cuts = leg_.violated(model.primalColumnSolution(), g.tau, tolerance);
+      if (cuts.empty()) break;
+      Lp rows;
+      rows.lo.assign(static_cast<std::size_t>(leg_.slack() + 1), 0.0);
+      for (const Leg::Cut& c : cuts) leg_.add_cut(rows, c, g.tau / leg_.steps()), g.cuts.push_back(c);
+      std::vector<double> lo, hi, elements;
+      std::vector<int> starts{0}, columns;
+      for (const Lp::Row& r : rows.rows) {
+        for (const auto& [c, a] : r.a) columns.push_back(c), elements.push_back(a);
+        starts.push_back(static_cast<int>(columns.size()));
+        lo.push_back(-COIN_DBL_MAX), hi.push_back(r.hi);
+      }
+      model.addRows(static_cast<int>(lo.size()), lo.data(), hi.data(), starts.data(), columns.data(), elements.data());
+      model.dual(0, 1);
+      ++lps;
+    }
+    Priced p;
+    if (!model.isProvenOptimal()) return p;
+    p.tau = g.tau, p.value = g.tau + model.objectiveValue();
+    const double* x = model.primalColumnSolution();
+    for (int c = 0; c < leg_.state_size(); ++c) {
+      p.s0[static_cast<std::size_t>(c)] = x[leg_.state_column(0, c)];
+      p.s1[static_cast<std::size_t>(c)] = x[leg_.state_column(1, c)];
+    }
+    return p;
+  }
+  Leg leg_;
+  double lo_, hi_;
+  std::vector<LegLp> grid_;
+  State in_{}, out_{};
+};
+
+// The restricted master of the decomposition: convex weights over each leg's columns, the coupled visits' states
+// equal (slack at kArtificial per unit keeps it feasible from the first column on).
+class Master {
+public:
+  Master(std::size_t legs, int state) : legs_(legs), state_(state) {
+    model_.setLogLevel(0);
+    const int rows = static_cast<int>(legs + (legs - 1) * static_cast<std::size_t>(state));
+    model_.resize(rows, 0);
+    for (int r = 0; r < rows; ++r) {
+      const double b = r < static_cast<int>(legs) ? 1.0 : 0.0;
+      model_.setRowBounds(r, b, b);
+    }
+    for (int r = static_cast<int>(legs); r < rows; ++r)
+      for (const double s : {1.0, -1.0}) {
+        const int row = r;
+        const double element = s;
+        model_.addColumn(1, &row, &element, 0.0, COIN_DBL_MAX, kArtificial);
+      }
+  }
+  // The coupling row of state component c at visit j (1..legs-1).
+  int coupling(std::size_t j, int c) const { return static_cast<int>(legs_ + (j - 1) * static_cast<std::size_t>(state_)) + c; }
+
+  void add(std::size_t k, const Priced& p) {
+    std::vector<int> rows{static_cast<int>(k)};
+    std::vector<double> elements{1.0};
+    for (int c = 0; c < state_; ++c) {
+      if (k + 1 < legs_) rows.push_back(coupling(k + 1, c)), elements.push_back(p.s1[static_cast<std::size_t>(c)]);
+      if (k > 0) rows.push_back(coupling(k, c)), elements.push_back(-p.s0[static_cast<std::size_t>(c)]);
+    }
+    model_.addColumn(static_cast<int>(rows.size()), rows.data(), elements.data(), 0.0, COIN_DBL_MAX, p.tau);
+  }
+  bool solve() {
+    if (!solved_) model_.initialSolve();
+    else model_.primal(0, 1);
+    solved_ = true;
+    return model_.isProvenOptimal();
+  }
+  double value() const { return model_.objectiveValue(); }
+  double convexity_dual(std::size_t k) const { return model_.dualRowSolution()[k]; }
+  // The multipliers of visit j's state (zero at the depot's ends, which are not coupled).
+  State multipliers(std::size_t j) const {
+    State y{};
+    if (j == 0 || j >= legs_) return y;
+    for (int c = 0; c < state_; ++c) y[static_cast<std::size_t>(c)] = model_.dualRowSolution()[coupling(j, c)];
+    return y;
+  }
+
+private:
+  std::size_t legs_;
+  int state_;
+  ClpSimplex model_;
+  bool solved_ = false;
 };
 
 void check_sequence(const Problem& problem, const std::vector<std::size_t>& sequence) {
@@ -275,39 +521,6 @@ void check_sequence(const Problem& problem, const std::vector<std::size_t>& sequ
   }
 }
 
-// Bound tightening: each leg's shortest and longest duration over the relaxation of the box with every slack at 0
-// and the whole no longer than `upper`, in rounds while a leg's range shrinks by 1 % or more. What it cuts away is
-// no trajectory, or one of at least `upper`. Returns false if the box holds none of them.
-bool tighten(const Relaxation& relaxation, std::vector<double>& lo, std::vector<double>& hi, double upper,
-             const Deadline& deadline, int rounds, std::size_t& lps) {
-  const std::size_t legs = lo.size();
-  for (int round = 0; round < rounds; ++round) {
-    bool shrunk = false;
-    for (std::size_t k = 0; k < legs && !deadline.expired(); ++k) {
-      Relaxation::Built b = relaxation.build(lo, hi);
-      for (const auto& leg : b.legs) b.lp.hi[static_cast<std::size_t>(leg.slack)] = 0.0;
-      Terms total;
-      for (std::size_t j = 0; j < legs; ++j) total.push_back({static_cast<int>(j), 1.0});
-      b.lp.row(total, -kInf, upper);
-      std::fill(b.lp.cost.begin(), b.lp.cost.end(), 0.0);
-      const double before = hi[k] - lo[k];
-      for (const double sign : {1.0, -1.0}) {
-        b.lp.cost[k] = sign;
-        const Solved s = solve(b.lp, deadline.limited() ? deadline.remaining_s() : 60.0);
-        ++lps;
-        if (!s.solved) continue;
-        if (sign > 0) lo[k] = std::max(lo[k], s.bound);
-        else hi[k] = std::min(hi[k], -s.bound);
-        if (lo[k] > hi[k]) return false;
-        b.lp.lo[k] = lo[k], b.lp.hi[k] = hi[k];
-      }
-      shrunk = shrunk || hi[k] - lo[k] < 0.99 * before;
-    }
-    if (!shrunk) break;
-  }
-  return true;
-}
-
 // Section 2's bound for this order alone: the rest-to-rest time of the shortest horizontal polygon that meets the
 // balls in this order (certified by its dual), and the vertical part.
 double length_bound(const Problem& problem, const std::vector<std::size_t>& sequence) {
@@ -320,70 +533,117 @@ double length_bound(const Problem& problem, const std::vector<std::size_t>& sequ
   return tte_lower_bound(problem, shortest_ordered_tour(balls).lower_bound).tte_s;
 }
 
+// The certified minimum over leg k's durations of tau + the objective: a best-first search over duration ranges
+// that splits the lowest until it is within `tolerance` of the least value found at a duration. The grid's ranges
+// start with the bounds of their points' duals; one is solved at its middle when it comes first.
+double certify(LegPricer& pricer, double tolerance, const Deadline& deadline, std::size_t& lps) {
+  struct Range {
+    double bound, ta, tb;
+    bool solved;
+    bool operator>(const Range& other) const { return bound > other.bound; }
+  };
+  std::priority_queue<Range, std::vector<Range>, std::greater<>> open;
+  pricer.price(lps);  // the grid's duals now belong to this objective
+  double best = kInf;  // the least value of a certification LP at a duration
+  const auto push = [&](double ta, double tb, double floor) {
+    const auto [bound, value] = pricer.range_bound(ta, tb, lps);
+    open.push({std::max(bound, floor), ta, tb, true});
+    best = std::min(best, value);
+  };
+  const std::vector<LegPricer::Range> ranges = pricer.ranges();
+  for (std::size_t r = 0; r < ranges.size(); ++r) open.push({pricer.grid_bound(r), ranges[r].ta, ranges[r].tb, false});
+  while (!deadline.expired()) {
+    const Range r = open.top();
+    if (r.bound >= best - tolerance || r.tb - r.ta < kFinestInterval) break;
+    open.pop();
+    if (!r.solved) {
+      push(r.ta, r.tb, r.bound);
+      continue;
+    }
+    const double mid = 0.5 * (r.ta + r.tb);
+    push(r.ta, mid, r.bound);
+    push(mid, r.tb, r.bound);
+  }
+  return std::min(best, open.top().bound);
+}
+
 }  // namespace
 
 OrderTimeBound order_time_bound(const Problem& problem, const std::vector<std::size_t>& sequence,
                                 const OrderTimeBoundOptions& options) {
   problem.validate();
   check_sequence(problem, sequence);
-  Relaxation relaxation(problem, sequence, std::max(options.sides, 4));
-  const std::size_t legs = relaxation.legs();
-  const double upper = options.upper_s ? *options.upper_s : kLongestLeg * static_cast<double>(legs);
-  // A trajectory with a leg longer than upper - (the other legs' shortest) takes at least `upper`: the boxes below
-  // cover every faster one, so the bound is min(upper, the tree's) whether or not `upper` is achievable.
-  Node root{0.0, std::vector<double>(legs), std::vector<double>(legs)};
+  if (options.samples < 1 || options.samples > 64)
+    throw InputError(fmt::format("the flight-time bound's samples per leg must lie in 1..64, not {}", options.samples));
+  const int samples = options.samples;
+  std::vector<std::size_t> visits = sequence;
+  visits.push_back(sequence.front());
+  const std::size_t legs = sequence.size();
+  const auto end = [&](std::size_t j) {
+    const std::size_t row = visits[j];
+    return Leg::End{problem.instance.locations[row].position, problem.radius(row), j == 0 || j == legs};
+  };
+  std::vector<Leg> raw;
   double shortest = 0.0;
-  for (std::size_t k = 0; k < legs; ++k) root.lo[k] = relaxation.shortest_leg(k), shortest += root.lo[k];
+  for (std::size_t k = 0; k < legs; ++k) {
+    raw.emplace_back(problem, end(k), end(k + 1), samples);
+    shortest += raw.back().shortest();
+  }
+  const double upper = options.upper_s ? *options.upper_s : kLongestLeg * static_cast<double>(legs);
   OrderTimeBound out;
+  const double by_length = length_bound(problem, sequence);
   if (shortest >= upper) {
     out.lower_s = upper, out.converged = true;
     return out;
   }
-  for (std::size_t k = 0; k < legs; ++k) root.hi[k] = std::max(root.lo[k], upper - (shortest - root.lo[k]));
-  root.bound = shortest;
-  if (!tighten(relaxation, root.lo, root.hi, upper, options.deadline, options.tighten_rounds, out.nodes)) {
-    out.lower_s = upper, out.converged = true;
-    return out;
+  // A trajectory with a leg longer than upper - (the other legs' shortest) takes at least `upper`: the ranges
+  // below cover every faster one, so the bound is min(upper, the decomposition's) whether or not upper is flown.
+  std::vector<LegPricer> pricers;
+  for (std::size_t k = 0; k < legs; ++k) {
+    const double lo = raw[k].shortest();
+    pricers.emplace_back(raw[k], lo, std::max(lo, upper - (shortest - lo)));
   }
-  std::priority_queue<Node, std::vector<Node>, std::greater<>> open;
-  open.push(root);
-  double floor = upper;  // the least bound of the boxes closed without children
-  while (!open.empty()) {
-    if (open.top().bound >= upper * (1.0 - options.gap)) break;  // every open box is within the gap
-    if (options.deadline.expired() || out.nodes >= options.max_nodes) break;
-    Node node = open.top();
-    open.pop();
-    const Relaxation::Built built = relaxation.build(node.lo, node.hi);
-    const Solved s = solve(built.lp, options.deadline.limited() ? options.deadline.remaining_s() : 60.0);
-    ++out.nodes;
-    const double bound = s.solved ? std::max(node.bound, s.bound) : node.bound;
-    if (!s.solved || bound >= upper * (1.0 - options.gap)) {
-      floor = std::min(floor, bound);
-      continue;
+  const int state = raw.front().state_size();
+  std::vector<State> best_y(legs + 1, State{});
+  double best_estimate = -kInf;
+  if (legs > 1) {
+    Master master(legs, state);
+    std::vector<State> y(legs + 1, State{});
+    const Deadline generation = options.deadline.share(0.5);  // the rest is the certification's
+    for (int round = 0; round < options.max_rounds && !generation.expired(); ++round) {
+      double estimate = 0.0;  // the Lagrangian value of y on the grid (not certified: an estimate)
+      std::vector<Priced> priced(legs);
+      for (std::size_t k = 0; k < legs; ++k) {
+        pricers[k].objective(y[k], y[k + 1]);
+        priced[k] = pricers[k].price(out.nodes);
+        estimate += priced[k].value;
+      }
+      if (estimate > best_estimate) best_estimate = estimate, best_y = y;
+      for (std::size_t k = 0; k < legs; ++k)
+        if (std::isfinite(priced[k].value)) master.add(k, priced[k]);
+      if (!master.solve()) break;
+      ++out.rounds;
+      const double value = master.value();
+      if (value - best_estimate <= options.gap * value) break;  // the estimate meets the master's value
+      // Wentges smoothing: price next about the best multipliers so far, which damps the master's swings.
+      for (std::size_t j = 0; j <= legs; ++j) {
+        const State m = master.multipliers(j);
+        for (std::size_t c = 0; c < m.size(); ++c) y[j][c] = kSmoothing * best_y[j][c] + (1.0 - kSmoothing) * m[c];
+      }
     }
-    // Split the leg whose relaxation is loosest at the LP's point, near that point.
-    std::size_t split = 0;
-    double worst = -1.0;
-    for (std::size_t k = 0; k < legs; ++k) {
-      if (node.hi[k] - node.lo[k] < 1e-6 * (1.0 + node.hi[k])) continue;
-      const double v = relaxation.violation(built, s.x, k);
-      if (v > worst) worst = v, split = k;
-    }
-    if (worst <= 1e-9) {  // the LP's point is a trajectory of the relaxation's own constraints: nothing to split
-      floor = std::min(floor, bound);
-      continue;
-    }
-    const double lo = node.lo[split], hi = node.hi[split];
-    const double at = std::clamp(s.x[split], lo + 0.2 * (hi - lo), hi - 0.2 * (hi - lo));
-    Node left{bound, node.lo, node.hi}, right{bound, node.lo, node.hi};
-    left.hi[split] = at, right.lo[split] = at;
-    open.push(std::move(left));
-    open.push(std::move(right));
   }
-  out.converged = open.empty() || open.top().bound >= upper * (1.0 - options.gap);
-  double lower = floor;
-  if (!open.empty()) lower = std::min(lower, open.top().bound);
-  out.lower_s = std::max(std::min(lower, upper), length_bound(problem, sequence));
+  // Certify the best multipliers: each leg's minimum bounded from below over all its durations.
+  double lower = 0.0;
+  const double tolerance = std::max(1e-4, options.gap * 0.5 * (best_estimate > 0 ? best_estimate : upper) /
+                                              static_cast<double>(legs));
+  for (std::size_t k = 0; k < legs; ++k) {
+    pricers[k].objective(best_y[k], best_y[k + 1]);
+    lower += certify(pricers[k], tolerance, options.deadline.share(1.0 / static_cast<double>(legs - k)), out.nodes);
+  }
+  out.estimate_s = best_estimate;
+  out.relaxation_s = lower;
+  out.converged = lower >= upper * (1.0 - options.gap) || lower >= best_estimate * (1.0 - options.gap);
+  out.lower_s = std::max(std::min(lower, upper), std::min(by_length, upper));
   return out;
 }
 

@@ -27,33 +27,33 @@ TEST(OrderTimeBound, OutAndBackToOneLocationIsTheRestToRestTime) {
   const Problem p{points({Vec3(0, 0, 5), Vec3(4, 0, 5)}), 0.0, {}};
   const double exact = 4.0 * std::sqrt(4.0 / p.limits.a_horiz);
   OrderTimeBoundOptions o;
-  o.upper_s = 2.0 * exact;  // loose: the tree, not the upper bound, must find it
-  o.max_nodes = 400;
+  o.upper_s = 2.0 * exact;  // loose: the decomposition, not the upper bound, must find it
+  o.samples = 4;
   const OrderTimeBound b = order_time_bound(p, {0, 1}, o);
   EXPECT_LE(b.lower_s, exact * (1.0 + 1e-9));
-  EXPECT_GE(b.lower_s, 0.97 * exact) << b.nodes << " nodes";
+  EXPECT_GE(b.lower_s, 0.99 * exact) << b.nodes << " LPs";
   // Climbing 0.8 m instead, on the vertical limits (a_vert = 1; the peak speed 0.89 m/s stays below v_vert).
   const Problem up{points({Vec3(0, 0, 5), Vec3(0, 0, 5.8)}), 0.0, {}};
   const double climb = 4.0 * std::sqrt(0.8 / up.limits.a_vert);
   o.upper_s = 2.0 * climb;
   const OrderTimeBound c = order_time_bound(up, {0, 1}, o);
   EXPECT_LE(c.lower_s, climb * (1.0 + 1e-9));
-  EXPECT_GE(c.lower_s, 0.9 * climb) << c.nodes << " nodes";
+  EXPECT_GE(c.lower_s, 0.99 * climb) << c.nodes << " LPs";
 }
 
 // Where the speed limit binds, the truth is accelerate, cruise and brake each way. Vertically the order's length
-// bound gives it exactly; horizontally the relaxation sees the speed limit only at the visits, so it gives the
-// time without it, 2 sqrt(4 d / a) a way, below the truth but above the length bound.
+// bound gives it exactly; horizontally the relaxation sees the speed limit at its samples only, so it lies below
+// the truth, but above the time without the speed limit and above the length bound.
 TEST(OrderTimeBound, OutAndBackAtTheSpeedLimit) {
   const VehicleLimits l{};
   OrderTimeBoundOptions o;
   o.upper_s = 40.0;
-  o.max_nodes = 300;
   const Problem far{points({Vec3(0, 0, 5), Vec3(30, 0, 5)}), 0.0, l};
   const double truth = 2.0 * rest_to_rest_time(30.0, l.v_horiz, l.a_horiz);
   const double b = order_time_bound(far, {0, 1}, o).lower_s;
   EXPECT_LE(b, truth);
-  EXPECT_GE(b, 0.99 * 2.0 * std::sqrt(4.0 * 30.0 / l.a_horiz));
+  EXPECT_GE(b, 0.93 * truth);  // it sees the speed limit at every sample: 15.99 s with 8 a leg
+  EXPECT_GT(b, 2.0 * std::sqrt(4.0 * 30.0 / l.a_horiz));  // the time without the speed limit, 15.49 s
   EXPECT_GT(b, 60.0 / l.v_horiz + l.v_horiz / l.a_horiz);  // section 2's bound of a 60 m closed tour
   const Problem high{points({Vec3(0, 0, 5), Vec3(0, 0, 9)}), 0.0, l};
   EXPECT_NEAR(order_time_bound(high, {0, 1}, o).lower_s, 2.0 * rest_to_rest_time(4.0, l.v_vert, l.a_vert), 1e-6);
@@ -76,8 +76,9 @@ TEST(OrderTimeBound, NoVerifiedTourInItsOrderIsFaster) {
           if (!r.stats.feasible) continue;
           OrderTimeBoundOptions o;
           o.upper_s = r.solution.tte_s;
-          o.max_nodes = 10;
-          o.tighten_rounds = 1;
+          o.max_rounds = 8;
+          o.samples = 2;
+          o.deadline = Deadline::after(0.5);  // the bound holds whenever it stops
           const OrderTimeBound b = order_time_bound(p, r.solution.sequence, o);
           EXPECT_LE(b.lower_s, r.solution.tte_s) << solver << " seed " << seed << " climb " << climb;
           EXPECT_GT(b.lower_s, 0.0);
