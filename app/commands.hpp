@@ -27,6 +27,10 @@ CLI::Validator positive();
 CLI::Validator within(double lo, double hi);
 CLI::Validator whole_within(long long lo, long long hi);
 
+/// The instance a solution file was solved on: `given` when not empty, else the path written in the solution, as
+/// it is or relative to the solution's folder. Throws InputError when the solution names none.
+std::string solution_instance(const std::string& given, const std::string& solution_file, const std::string& written);
+
 using Action = std::function<int()>;
 
 Action add_evaluate(CLI::App& app);

@@ -57,21 +57,4 @@ Action add_evaluate(CLI::App& app) {
   };
 }
 
-Action add_export(CLI::App& app) {
-  auto files = std::make_shared<std::vector<std::string>>();
-  app.add_option("SOLUTION", *files, "Solution files (survplan-solution/1 JSON)")->required();
-  return [files] {
-    for (const auto& file : *files) {
-      const sweep::KeptFiles kept = sweep::kept_files(file);
-      refuse_same_paths({{"SOLUTION", file}}, {{"trajectory", kept.trajectory}, {"path", kept.path}});
-      if (solution_format(file) == kTeamSolutionFormat)
-        sweep::write_kept_files(read_team_solution(file), kept);
-      else
-        sweep::write_kept_files(read_solution(file), kept);
-      fmt::print("{}: {} and {}\n", file, kept.trajectory, kept.path);
-    }
-    return kOk;
-  };
-}
-
 }  // namespace survplan::app

@@ -32,4 +32,12 @@ void refuse_same_paths(const std::vector<std::pair<std::string, std::string>>& i
   }
 }
 
+std::string solution_instance(const std::string& given, const std::string& solution_file, const std::string& written) {
+  if (!given.empty()) return given;
+  if (written.empty()) throw InputError(fmt::format("{}: names no instance; give --instance", solution_file));
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  return fs::exists(written, ec) ? written : (fs::path(solution_file).parent_path() / written).string();
+}
+
 }  // namespace survplan::app

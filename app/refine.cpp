@@ -1,7 +1,5 @@
 #include <fmt/format.h>
 
-#include <filesystem>
-
 #include "commands.hpp"
 #include "survplan/bounds/refine.hpp"
 #include "survplan/core/error.hpp"
@@ -35,13 +33,7 @@ Action add_refine(CLI::App& app) {
   return [o] {
     refuse_same_paths({{"SOLUTION", o->solution}, {"--instance", o->instance}}, {{"--out", o->out}});
     const Solution s = read_solution(o->solution);
-    std::string instance = o->instance;
-    if (instance.empty()) {
-      namespace fs = std::filesystem;
-      const fs::path beside = fs::path(o->solution).parent_path() / s.instance;
-      instance = fs::exists(s.instance) || s.instance.empty() ? s.instance : beside.string();
-      if (instance.empty()) throw InputError(fmt::format("{}: names no instance; give --instance", o->solution));
-    }
+    const std::string instance = solution_instance(o->instance, o->solution, s.instance);
     const Problem problem{read_instance(instance), o->delta.value_or(s.delta), s.limits};
     RefineOptions options{o->step, o->tolerance, o->rounds, {}};
     if (o->time_limit) options.deadline = Deadline::after(*o->time_limit);

@@ -22,6 +22,11 @@ find_path(CLP_INCLUDE_DIR ClpSimplex.hpp PATH_SUFFIXES coin REQUIRED)
 find_library(CLP_LIBRARY Clp REQUIRED)
 find_library(COINUTILS_LIBRARY CoinUtils REQUIRED)
 
+# GeographicLib (libgeographiclib-dev): WGS84 <-> the local east-north frame of instances read from a map. Its
+# Debian package ships a find module, not a config; the header and the library are all it takes.
+find_path(GEOGRAPHICLIB_INCLUDE_DIR GeographicLib/LocalCartesian.hpp REQUIRED)
+find_library(GEOGRAPHICLIB_LIBRARY NAMES GeographicLib REQUIRED)
+
 if(SURVPLAN_BUILD_TESTS)
   find_package(GTest REQUIRED)
 endif()

@@ -3,8 +3,10 @@ add_executable(survplan_tests
   core/test_bezier.cpp
   core/test_child_process.cpp
   core/test_files.cpp
+  core/test_geodesy.cpp
   core/test_instance.cpp
   core/test_json_fields.cpp
+  core/test_mission_export.cpp
   core/test_numbers.cpp
   core/test_sample_limits.cpp
   core/test_smooth_chain.cpp

@@ -33,6 +33,20 @@ expect("solve" 0 "som-bezier on .*: TTE [0-9.]+ s.*feasible" solve ${INSTANCES}/
        --seed 3 --param epochs=10 --out ${WORK}/som.json --trajectory ${WORK}/som.csv)
 expect("verify solve's output" 0 "feasible \\(0 violations\\)" verify ${INSTANCES}/paper22-2d.txt ${WORK}/som.json
        ${WORK}/som.csv)
+expect("solve on a map" 0 "TTE [0-9.]+ s.*feasible" solve ${INSTANCES}/paper22-field.geojson --delta 2.5
+       --param epochs=20 --out ${WORK}/field.json)
+expect("export a QGroundControl plan" 0 "plan mission of 23 waypoints" export ${WORK}/field.json --format plan
+       --out ${WORK}/field.plan)
+expect("export path samples as KML" 0 "kml mission of [0-9]+ waypoints" export ${WORK}/field.json --format kml
+       --waypoints samples --step 2 --out ${WORK}/field.kml)
+expect("export without an origin" 2 "no geodetic origin .* give --origin" export ${WORK}/som.json --format wpl
+       --out ${WORK}/som.waypoints)
+expect("export with a given origin" 0 "wpl mission" export ${WORK}/som.json --format wpl --origin 50.1,14.415
+       --out ${WORK}/som.waypoints)
+expect("export to an unknown format" 2 "unknown mission format 'kmz'" export ${WORK}/field.json --format kmz)
+expect("an origin off the Earth" 2 "--origin: latitude 95" export ${WORK}/som.json --format plan --origin 95,14)
+file(WRITE ${WORK}/nodepot.geojson "{\"type\": \"FeatureCollection\", \"features\": [{\"type\": \"Feature\", \"geometry\": {\"type\": \"Point\", \"coordinates\": [14.4, 50.1]}}, {\"type\": \"Feature\", \"geometry\": {\"type\": \"Point\", \"coordinates\": [14.41, 50.1]}}]}")
+expect("a map without a depot" 2 "no feature is the depot" solve ${WORK}/nodepot.geojson)
 expect("unknown solver" 2 "unknown solver 'nope'" solve ${INSTANCES}/paper22-2d.txt --solver nope)
 expect("unknown parameter" 2 "unknown parameter 'epoks'" solve ${INSTANCES}/paper22-2d.txt --param epoks=3)
 expect("parameter without value" 2 "expected key=value" solve ${INSTANCES}/paper22-2d.txt --param epochs)

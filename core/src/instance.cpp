@@ -9,6 +9,7 @@
 
 #include "survplan/core/error.hpp"
 #include "survplan/core/files.hpp"
+#include "survplan/core/geo_instance.hpp"
 #include "survplan/core/input_limits.hpp"
 #include "survplan/core/numbers.hpp"
 
@@ -135,6 +136,8 @@ Instance parse_tsplib(const std::string& text, const std::string& source) {
   return instance;
 }
 
+constexpr const char* kOriginComment = "geodetic origin:";
+
 Instance parse_text(const std::string& text, const std::string& source) {
   Instance instance;
   instance.name = std::filesystem::path(source).stem().string();
@@ -144,9 +147,19 @@ Instance parse_text(const std::string& text, const std::string& source) {
   while (std::getline(in, line)) {
     ++number;
     const auto hash = line.find('#');
+    const std::string where = fmt::format("{}:{}", source, number);
+    if (hash != std::string::npos) {
+      const std::string comment = trim(line.substr(hash + 1));
+      if (comment.rfind(kOriginComment, 0) == 0) {
+        const auto v = numbers(comment.substr(std::string(kOriginComment).size()), where);
+        if (v.size() != 3) throw InputError(fmt::format("{}: expected '# {} LAT LON HEIGHT'", where, kOriginComment));
+        check_geo_point(v[0], v[1], where);
+        if (instance.origin) throw InputError(fmt::format("{}: a second geodetic origin", where));
+        instance.origin = GeoOrigin{v[0], v[1], v[2]};
+      }
+    }
     const std::string t = trim(hash == std::string::npos ? line : line.substr(0, hash));
     if (t.empty()) continue;
-    const std::string where = fmt::format("{}:{}", source, number);
     const auto v = numbers(t, where);
     if (v.size() < 2 || v.size() > 4) {
       throw InputError(fmt::format("{}: expected 2 to 4 columns (x y [z [radius]]), found {}", where, v.size()));
@@ -195,9 +208,11 @@ void check_instance(const Instance& instance, const std::string& source) {
 }
 
 Instance parse_instance(const std::string& text, const std::string& source) {
-  Instance instance = is_tsplib(text)  ? parse_tsplib(text, source)
-                      : is_cetsp(text) ? parse_cetsp(text, source)
-                                       : parse_text(text, source);
+  Instance instance = is_tsplib(text)    ? parse_tsplib(text, source)
+                      : is_cetsp(text)   ? parse_cetsp(text, source)
+                      : is_geojson(text) ? parse_geojson(text, source)
+                      : is_geo_csv(text) ? parse_geo_csv(text, source)
+                                         : parse_text(text, source);
   check_instance(instance, source);
   return instance;
 }
@@ -213,6 +228,9 @@ void write_instance(const Instance& instance, const std::string& path, const std
     std::string line;
     while (std::getline(lines, line)) out += "# " + line + '\n';
   }
+  if (instance.origin)
+    out += fmt::format("# {} {:.10f} {:.10f} {:.4f}\n", kOriginComment, instance.origin->latitude,
+                       instance.origin->longitude, instance.origin->height);
   for (const auto& l : instance.locations) {
     out += fmt::format("{:.10g} {:.10g} {:.10g}", l.position.x(), l.position.y(), l.position.z());
     if (l.radius) out += fmt::format(" {:.10g}", *l.radius);

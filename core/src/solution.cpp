@@ -106,6 +106,8 @@ void write_header(const Solution& s, ordered_json& j) {
                  {"a_vert", s.limits.a_vert}};
   j["delta"] = s.delta;
   j["seed"] = s.seed;
+  if (s.origin)
+    j["origin"] = {{"latitude", s.origin->latitude}, {"longitude", s.origin->longitude}, {"height_m", s.origin->height}};
 }
 
 void write_route(const Solution& s, ordered_json& j) {
@@ -163,6 +165,16 @@ void read_header(const JsonFields& r, const json& j, Solution& s) {
   if (const auto it = j.find("seed"); it != j.end() && !it->is_null()) {
     if (!it->is_number_unsigned()) r.fail("seed", "expected a non-negative whole number");
     s.seed = it->get<std::uint64_t>();
+  }
+  if (const auto it = j.find("origin"); it != j.end() && !it->is_null()) {
+    const auto part = [&](const char* key) { return r.number(r.field(*it, key, "origin"), JsonFields::join("origin", key)); };
+    GeoOrigin o{part("latitude"), part("longitude"), part("height_m")};
+    try {
+      check_geo_point(o.latitude, o.longitude, "origin");
+    } catch (const InputError& e) {
+      r.fail("origin", e.what());
+    }
+    s.origin = o;
   }
 }
 

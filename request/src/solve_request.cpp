@@ -43,11 +43,14 @@ SolveOutcome run_request(const SolveRequest& r) {
     problem.objective = r.objective;
     out.team = solve_team(*solver, problem, r.options, r.team);
     out.team->solution.instance = r.instance_label;
+    out.team->solution.origin = r.instance.origin;
+    for (Solution& v : out.team->solution.vehicles) v.origin = r.instance.origin;
   } else {
     const Problem problem{r.instance, r.delta, r.limits};
     out.single = r.restarts > 1 || r.threads > 1 ? solve_restarts(*solver, problem, r.options, r.restarts, r.threads)
                                                  : solver->solve(problem, r.options);
     out.single->solution.instance = r.instance_label;
+    out.single->solution.origin = r.instance.origin;
   }
   return out;
 }

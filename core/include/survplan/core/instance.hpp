@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "survplan/core/geodesy.hpp"
 #include "survplan/core/limits.hpp"
 #include "survplan/core/vec.hpp"
 
@@ -17,6 +18,7 @@ struct Location {
 struct Instance {
   std::string name;                ///< file stem, or the TSPLIB NAME
   std::vector<Location> locations;  ///< locations[0] is the depot
+  std::optional<GeoOrigin> origin;  ///< where the local frame lies on the Earth, when it was read from a map
 
   std::size_t size() const { return locations.size(); }
   const Vec3& depot() const { return locations.front().position; }
@@ -26,14 +28,16 @@ struct Instance {
 
 /// Reads the text format (`x y [z [radius]]` per line, `#` comments, depot first) or, when the file holds a
 /// NODE_COORD_SECTION, TSPLIB (EUC_2D, EUC_3D); when it holds a "//Depot is X, Y, Z" or "//Depot: X, Y, Z" line, the CETSP benchmark
-/// format (`x y z radius demand`, `//` comments; the depot becomes location 0 with radius 0). Throws InputError naming file, line and what is wrong.
+/// format (`x y z radius demand`, `//` comments; the depot becomes location 0 with radius 0); GeoJSON and lat,lon CSV
+/// (geo_instance.hpp). The text format keeps a geodetic origin in a `# geodetic origin: LAT LON HEIGHT` comment.
+/// Throws InputError naming file, line and what is wrong.
 Instance read_instance(const std::string& path);
 /// What every reader checks of what it read: at least 2 and at most kMaxLocations locations, coordinates and radii
 /// finite and within the model's range (input_limits.hpp), radii not negative. Throws InputError naming `source`.
 void check_instance(const Instance& instance, const std::string& source);
 /// Parses the text format from a string; `source` names it in error messages.
 Instance parse_instance(const std::string& text, const std::string& source);
-/// Writes the text format; a location's radius is written only where it has its own.
+/// Writes the text format; a location's radius is written only where it has its own, the origin as its comment.
 void write_instance(const Instance& instance, const std::string& path, const std::string& comment = {});
 
 /// The problem every solver answers: visit the radius-neighbourhood of every location on a closed tour that starts

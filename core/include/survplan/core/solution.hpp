@@ -7,6 +7,7 @@
 
 #include <nlohmann/json_fwd.hpp>
 
+#include "survplan/core/geodesy.hpp"
 #include "survplan/core/limits.hpp"
 #include "survplan/core/path.hpp"
 
@@ -21,6 +22,7 @@ struct Solution {
   VehicleLimits limits;
   double delta = 0.0;
   std::uint64_t seed = 0;
+  std::optional<GeoOrigin> origin;    ///< the instance's, when it was read from a map: the frame's place on Earth
   std::vector<std::size_t> sequence;  ///< visiting order, indices into the instance, depot first
   std::vector<Vec3> waypoints;        ///< where each location of `sequence` is seen
   Path path;

@@ -47,6 +47,7 @@ struct TeamSolution {
   VehicleLimits limits;
   double delta = 0.0;
   std::uint64_t seed = 0;
+  std::optional<GeoOrigin> origin;  ///< the instance's, when it was read from a map
   TeamObjective objective = TeamObjective::MinMax;
   std::vector<std::size_t> depots;
   std::vector<Solution> vehicles;
@@ -72,6 +73,7 @@ void copy_header(const From& from, To& to) {
   to.limits = from.limits;
   to.delta = from.delta;
   to.seed = from.seed;
+  to.origin = from.origin;
 }
 
 /// The team problem a team solution was planned for: its depots, delta, limits and objective on `instance`.

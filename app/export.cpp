@@ -1,0 +1,119 @@
+// `survplan export`: a solution's trajectory and path as CSV beside it, or as a mission an autopilot loads.
+#include <fmt/format.h>
+
+#include <filesystem>
+
+#include "commands.hpp"
+#include "survplan/core/error.hpp"
+#include "survplan/core/files.hpp"
+#include "survplan/core/mission_export.hpp"
+#include "survplan/core/numbers.hpp"
+#include "survplan/core/solution.hpp"
+#include "survplan/core/team_file.hpp"
+#include "survplan/core/velocity_profile.hpp"
+#include "survplan/sweep/trial_runner.hpp"
+
+namespace survplan::app {
+namespace {
+
+// "LAT,LON" or "LAT,LON,HEIGHT".
+GeoOrigin parse_origin(const std::string& text) {
+  std::vector<double> v;
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    const std::size_t comma = text.find(',', start);
+    v.push_back(parse_number(text.substr(start, comma - start), "--origin"));
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  if (v.size() != 2 && v.size() != 3) throw InputError(fmt::format("--origin '{}': expected LAT,LON[,HEIGHT]", text));
+  check_geo_point(v[0], v[1], "--origin");
+  return {v[0], v[1], v.size() == 3 ? v[2] : 0.0};
+}
+
+std::string default_extension(MissionFormat f) {
+  switch (f) {
+    case MissionFormat::plan: return ".plan";
+    case MissionFormat::wpl: return ".waypoints";
+    case MissionFormat::geojson: return ".geojson";
+    case MissionFormat::kml: return ".kml";
+  }
+  return ".txt";
+}
+
+}  // namespace
+
+Action add_export(CLI::App& app) {
+  struct Options {
+    std::vector<std::string> files;
+    std::string format = "csv", out, instance, waypoints = "visits", firmware = "px4", origin;
+    double step = 1.0, acceptance = 1.0;
+  };
+  auto o = std::make_shared<Options>();
+  app.add_option("SOLUTION", o->files, "Solution files (survplan-solution/1 JSON)")->required();
+  app.add_option("--format", o->format,
+                 "csv (trajectory and path CSV beside each solution; the default), or a mission: plan "
+                 "(QGroundControl), wpl (QGC WPL 110), geojson, kml");
+  app.add_option("--out", o->out, "The mission file (default: the solution's name with the format's extension)");
+  app.add_option("--instance", o->instance,
+                 "Instance file (default: the solution's, as written in it or relative to the solution's folder)");
+  app.add_option("--waypoints", o->waypoints, "visits (where each location is seen; the default) or samples (of the "
+                                              "trajectory, every --step seconds)");
+  app.add_option("--step", o->step, "Seconds between path samples (default 1)")->check(within(0.02, 3600.0));
+  app.add_option("--acceptance", o->acceptance, "Acceptance radius of each waypoint [m] (default 1)")
+      ->check(within(0.01, 1000.0));
+  app.add_option("--firmware", o->firmware, "px4 (the default) or ardupilot, for a .plan's firmwareType");
+  app.add_option("--origin", o->origin,
+                 "LAT,LON[,HEIGHT]: where the local frame's origin (the depot) lies, for a solution whose instance "
+                 "was not read from a map");
+  return [o] {
+    if (o->format == "csv") {
+      if (!o->out.empty() || !o->origin.empty()) throw InputError("--out and --origin go with a mission --format");
+      for (const auto& file : o->files) {
+        const sweep::KeptFiles kept = sweep::kept_files(file);
+        refuse_same_paths({{"SOLUTION", file}}, {{"trajectory", kept.trajectory}, {"path", kept.path}});
+        if (solution_format(file) == kTeamSolutionFormat)
+          sweep::write_kept_files(read_team_solution(file), kept);
+        else
+          sweep::write_kept_files(read_solution(file), kept);
+        fmt::print("{}: {} and {}\n", file, kept.trajectory, kept.path);
+      }
+      return kOk;
+    }
+    const MissionFormat format = parse_mission_format(o->format);
+    MissionOptions options;
+    options.waypoints = parse_mission_waypoints(o->waypoints);
+    options.sample_step_s = o->step, options.acceptance_radius_m = o->acceptance;
+    if (o->firmware != "px4" && o->firmware != "ardupilot")
+      throw InputError(fmt::format("--firmware '{}': expected px4 or ardupilot", o->firmware));
+    options.ardupilot = o->firmware == "ardupilot";
+    if (o->files.size() > 1 && !o->out.empty())
+      throw InputError("--out names one mission file: give one SOLUTION, or leave --out out");
+    for (const auto& file : o->files) {
+      const std::string out = o->out.empty() ? std::filesystem::path(file).replace_extension(default_extension(format)).string() : o->out;
+      refuse_same_paths({{"SOLUTION", file}, {"--instance", o->instance}}, {{"--out", out}});
+      if (solution_format(file) == kTeamSolutionFormat)
+        throw InputError(fmt::format("{}: a team solution; export each vehicle's mission from its own solution file "
+                                     "(survplan solve --team writes them with --keep)",
+                                     file));
+      const Solution s = read_solution(file);
+      std::optional<GeoOrigin> origin = s.origin;
+      if (!o->origin.empty()) origin = parse_origin(o->origin);
+      if (!origin)
+        throw InputError(fmt::format("{}: no geodetic origin (its instance was not read from GeoJSON or a lat,lon "
+                                     "CSV); give --origin LAT,LON[,HEIGHT] of its depot",
+                                     file));
+      const Problem problem{read_instance(solution_instance(o->instance, file, s.instance)), s.delta, s.limits};
+      const LocalFrame frame(*origin);
+      const Trajectory trajectory = VelocityProfiler(s.limits).trajectory(s.path);
+      const MissionSource source{s, problem, trajectory, frame};
+      const std::vector<MissionWaypoint> waypoints = mission_waypoints(source, options);
+      write_file_atomically(out, mission_file(format, source, waypoints, options));
+      fmt::print("{}: {} mission of {} waypoints in {} (TTE {:.3f} s)\n", file, o->format, waypoints.size(), out,
+                 trajectory.duration());
+    }
+    return kOk;
+  };
+}
+
+}  // namespace survplan::app

@@ -1,0 +1,219 @@
+// core/src/mission_export.cpp: every mission file read back by a reader of its own format here, checking the
+// fields the formats require, reproduces the waypoints within 1 cm and the speeds within 0.1 m/s.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <regex>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "survplan/core/error.hpp"
+#include "survplan/core/geo_instance.hpp"
+#include "survplan/core/mission_export.hpp"
+#include "survplan/core/velocity_profile.hpp"
+#include "survplan/registry/registry.hpp"
+
+namespace survplan {
+namespace {
+
+using nlohmann::json;
+
+struct Exported {
+  Problem problem;
+  Solution solution;
+  Trajectory trajectory;
+  LocalFrame frame;
+};
+
+// Five locations on a field near Prague, solved by SOM-Bezier at delta 2 m.
+Exported solved() {
+  const Instance inst = parse_instance(
+      "lat,lon,alt\n50.1,14.415,0\n50.1003,14.4155,6\n50.1006,14.4149,6\n50.1004,14.4142,8\n50.1001,14.4144,6\n",
+      "field.csv");
+  Problem problem{inst, 2.0, {}};
+  SolverOptions options;
+  SolverResult r = make_solver("som-bezier")->solve(problem, options);
+  EXPECT_TRUE(r.stats.feasible);
+  r.solution.origin = inst.origin;
+  const Trajectory t = VelocityProfiler(problem.limits).trajectory(r.solution.path);
+  return {problem, r.solution, t, LocalFrame(*inst.origin)};
+}
+
+void expect_same_point(const LocalFrame& frame, double lat, double lon, double alt, const MissionWaypoint& w) {
+  const Vec3 a = frame.to_local({lat, lon, alt}), b = frame.to_local(w.point);
+  EXPECT_LT((a - b).norm(), 0.01) << lat << " " << lon;
+}
+
+TEST(MissionExport, VisitWaypointsAreTheTourOwnVisitPointsInFlightOrder) {
+  const Exported e = solved();
+  const MissionSource src{e.solution, e.problem, e.trajectory, e.frame};
+  const std::vector<MissionWaypoint> w = mission_waypoints(src, {});
+  ASSERT_EQ(w.size(), e.solution.waypoints.size() + 1);  // and back at the depot
+  for (std::size_t k = 0; k < e.solution.waypoints.size(); ++k) {
+    EXPECT_LT((e.frame.to_local(w[k].point) - e.solution.waypoints[k]).norm(), 1e-6);
+    if (k > 0) {
+      EXPECT_GT(w[k].time_s, w[k - 1].time_s);
+    }
+    const std::size_t row = e.solution.sequence[k];
+    EXPECT_LE((e.solution.waypoints[k] - e.problem.instance.locations[row].position).norm(), e.problem.radius(row) + 1e-9);
+  }
+  EXPECT_NEAR(w.back().time_s, e.trajectory.duration(), 1e-9);
+  EXPECT_LT(w.back().speed_mps, 1e-6);  // at rest at the depot
+  // A trajectory sample at each waypoint's time lies at the waypoint, at its speed.
+  for (const MissionWaypoint& p : w) {
+    const TrajectoryState s = e.trajectory.at_time(p.time_s);
+    EXPECT_LT((s.position - e.frame.to_local(p.point)).norm(), 0.05);
+    EXPECT_NEAR(s.velocity.norm(), p.speed_mps, 0.1);
+  }
+  MissionOptions samples;
+  samples.waypoints = MissionWaypoints::samples, samples.sample_step_s = 0.5;
+  const auto s = mission_waypoints(src, samples);
+  EXPECT_NEAR(static_cast<double>(s.size()), std::ceil(e.trajectory.duration() / 0.5) + 1, 1.0);
+}
+
+TEST(MissionExport, ThePlanFileHasQGroundControlsFieldsAndTheWaypoints) {
+  const Exported e = solved();
+  const MissionSource src{e.solution, e.problem, e.trajectory, e.frame};
+  const auto w = mission_waypoints(src, {});
+  MissionOptions o;
+  o.acceptance_radius_m = 1.5;
+  const json plan = json::parse(mission_file(MissionFormat::plan, src, w, o));
+  EXPECT_EQ(plan.at("fileType"), "Plan");
+  EXPECT_EQ(plan.at("version"), 1);
+  EXPECT_EQ(plan.at("groundStation"), "QGroundControl");
+  EXPECT_EQ(plan.at("geoFence").at("version"), 2);
+  EXPECT_EQ(plan.at("rallyPoints").at("version"), 2);
+  const json& m = plan.at("mission");
+  EXPECT_EQ(m.at("version"), 2);
+  EXPECT_EQ(m.at("firmwareType"), 12);
+  EXPECT_EQ(m.at("vehicleType"), 2);
+  EXPECT_DOUBLE_EQ(m.at("cruiseSpeed").get<double>(), e.problem.limits.v_horiz);
+  EXPECT_DOUBLE_EQ(m.at("hoverSpeed").get<double>(), e.problem.limits.v_horiz);
+  EXPECT_EQ(m.at("plannedHomePosition").size(), 3u);
+  const json& items = m.at("items");
+  ASSERT_EQ(items.size(), 2 * (w.size() - 2) + 2);
+  EXPECT_EQ(items.front().at("command"), 22);  // take-off
+  EXPECT_EQ(items.back().at("command"), 20);   // return to launch
+  std::size_t k = 1;
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    const json& it = items[i];
+    EXPECT_EQ(it.at("type"), "SimpleItem");
+    EXPECT_EQ(it.at("doJumpId"), i + 1);
+    EXPECT_TRUE(it.at("autoContinue").get<bool>());
+    ASSERT_EQ(it.at("params").size(), 7u);
+    if (it.at("command") == 178) {
+      EXPECT_EQ(it.at("frame"), 2);
+      EXPECT_NEAR(it.at("params")[1].get<double>(), w[k].leg_speed_mps, 0.1);
+    }
+    if (it.at("command") == 16) {
+      EXPECT_EQ(it.at("frame"), 3);
+      EXPECT_EQ(it.at("AltitudeMode"), 1);
+      const json& p = it.at("params");
+      EXPECT_DOUBLE_EQ(p[1].get<double>(), 1.5);
+      expect_same_point(e.frame, p[4].get<double>(), p[5].get<double>(), p[6].get<double>(), w[k]);
+      ++k;
+    }
+  }
+  EXPECT_EQ(k, w.size() - 1);
+  o.ardupilot = true;
+  EXPECT_EQ(json::parse(mission_file(MissionFormat::plan, src, w, o)).at("mission").at("firmwareType"), 3);
+}
+
+TEST(MissionExport, TheWplFileIsTabSeparatedMavlinkItems) {
+  const Exported e = solved();
+  const MissionSource src{e.solution, e.problem, e.trajectory, e.frame};
+  const auto w = mission_waypoints(src, {});
+  std::istringstream in(mission_file(MissionFormat::wpl, src, w, {}));
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line, "QGC WPL 110");
+  std::size_t index = 0, k = 1;
+  while (std::getline(in, line)) {
+    std::vector<std::string> f;
+    std::istringstream fields(line);
+    for (std::string s; std::getline(fields, s, '\t');) f.push_back(s);
+    ASSERT_EQ(f.size(), 12u) << line;
+    EXPECT_EQ(std::stoul(f[0]), index);
+    EXPECT_EQ(f[1], index == 0 ? "1" : "0");  // the home item is the current one
+    EXPECT_EQ(f[11], "1");
+    const int command = std::stoi(f[3]);
+    if (command == 178) {
+      EXPECT_NEAR(std::stod(f[5]), w[k].leg_speed_mps, 0.1);
+    }
+    if (command == 16 && index > 0) {
+      EXPECT_EQ(f[2], "3");
+      expect_same_point(e.frame, std::stod(f[8]), std::stod(f[9]), std::stod(f[10]), w[k]);
+      ++k;
+    }
+    ++index;
+  }
+  EXPECT_EQ(k, w.size() - 1);
+}
+
+TEST(MissionExport, GeoJsonAndKmlCarryThePathTheWaypointsAndTheLocations) {
+  const Exported e = solved();
+  const MissionSource src{e.solution, e.problem, e.trajectory, e.frame};
+  const auto w = mission_waypoints(src, {});
+  const json g = json::parse(mission_file(MissionFormat::geojson, src, w, {}));
+  EXPECT_EQ(g.at("type"), "FeatureCollection");
+  std::size_t waypoints = 0, locations = 0;
+  for (const json& f : g.at("features")) {
+    const std::string kind = f.at("properties").at("kind");
+    const json& c = f.at("geometry").at("coordinates");
+    if (kind == "flight") {
+      EXPECT_EQ(f.at("geometry").at("type"), "LineString");
+      const json& times = f.at("properties").at("times_s");
+      const json& speeds = f.at("properties").at("speeds_mps");
+      ASSERT_EQ(times.size(), c.size());
+      for (std::size_t i = 0; i < c.size(); i += 7) {
+        const TrajectoryState s = e.trajectory.at_time(times[i].get<double>());
+        EXPECT_LT((e.frame.to_local({c[i][1], c[i][0], c[i][2]}) - s.position).norm(), 0.01);
+        EXPECT_NEAR(speeds[i].get<double>(), s.velocity.norm(), 0.1);
+      }
+    } else if (kind == "waypoint") {
+      const auto k = f.at("properties").at("index").get<std::size_t>();
+      expect_same_point(e.frame, c[1], c[0], c[2], w.at(k));
+      EXPECT_NEAR(f.at("properties").at("speed_mps").get<double>(), w[k].speed_mps, 0.1);
+      ++waypoints;
+    } else {
+      const auto row = f.at("properties").at("row").get<std::size_t>();
+      EXPECT_LT((e.frame.to_local({c[1], c[0], c[2]}) - e.problem.instance.locations.at(row).position).norm(), 0.01);
+      EXPECT_DOUBLE_EQ(f.at("properties").at("radius_m").get<double>(), e.problem.radius(row));
+      ++locations;
+    }
+  }
+  EXPECT_EQ(waypoints, w.size());
+  EXPECT_EQ(locations, e.problem.instance.size());
+
+  const std::string kml = mission_file(MissionFormat::kml, src, w, {});
+  EXPECT_NE(kml.find("<kml xmlns=\"http://www.opengis.net/kml/2.2\">"), std::string::npos);
+  const std::regex point("<Point>\\s*<altitudeMode>relativeToGround</altitudeMode>\\s*<coordinates>([^<]+)</coordinates>");
+  const std::regex speed("<Data name=\"speed_mps\"><value>([^<]+)</value>");
+  std::vector<std::string> points, speeds;
+  for (auto it = std::sregex_iterator(kml.begin(), kml.end(), point); it != std::sregex_iterator(); ++it)
+    points.push_back((*it)[1]);
+  for (auto it = std::sregex_iterator(kml.begin(), kml.end(), speed); it != std::sregex_iterator(); ++it)
+    speeds.push_back((*it)[1]);
+  ASSERT_EQ(points.size(), w.size());
+  ASSERT_EQ(speeds.size(), w.size());
+  for (std::size_t k = 0; k < w.size(); ++k) {
+    double lon = 0, lat = 0, alt = 0;
+    ASSERT_EQ(std::sscanf(points[k].c_str(), "%lf,%lf,%lf", &lon, &lat, &alt), 3);
+    expect_same_point(e.frame, lat, lon, alt, w[k]);
+    EXPECT_NEAR(std::stod(speeds[k]), w[k].speed_mps, 0.1);
+  }
+}
+
+TEST(MissionExport, BadChoicesAreRefused) {
+  EXPECT_THROW(parse_mission_format("kmz"), InputError);
+  EXPECT_THROW(parse_mission_waypoints("centres"), InputError);
+  const Exported e = solved();
+  Solution empty = e.solution;
+  empty.path = {};
+  const MissionSource src{empty, e.problem, e.trajectory, e.frame};
+  EXPECT_THROW(mission_waypoints(src, {}), InputError);
+}
+
+}  // namespace
+}  // namespace survplan
