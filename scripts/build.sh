@@ -6,7 +6,10 @@ config=${1:-release}
 jobs=$(nproc 2>/dev/null || echo 2)
 case "$config" in
   release) flags=(-DCMAKE_BUILD_TYPE=Release -DSURVPLAN_WERROR=ON) ;;
-  sanitize) flags=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DSURVPLAN_SANITIZE=ON -DSURVPLAN_BUILD_BENCHMARKS=OFF -DSURVPLAN_PYTHON=OFF) ;;
+  # The sanitizer build also holds the libFuzzer targets (coverage instrumentation throughout), so that
+  # scripts/fuzz.sh needs no third build of the libraries.
+  sanitize) flags=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DSURVPLAN_SANITIZE=ON -DSURVPLAN_BUILD_BENCHMARKS=OFF -DSURVPLAN_PYTHON=OFF
+                   -DSURVPLAN_FUZZ=ON -DCMAKE_CXX_FLAGS=-fsanitize=fuzzer-no-link) ;;
   *) echo "build: unknown configuration '$config' (release or sanitize)" >&2; exit 2 ;;
 esac
 # The sanitizer build uses clang 14 (as the fuzz targets do): it compiles this project in 251 s here against

@@ -14,4 +14,4 @@ scripts/slowdown.sh build/release
 scripts/build.sh sanitize
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build/sanitize --output-on-failure -j "$jobs"
-scripts/fuzz.sh 15
+FUZZ_BUILD=build/sanitize scripts/fuzz.sh 15
