@@ -606,6 +606,7 @@ OrderTimeBound order_time_bound(const Problem& problem, const std::vector<std::s
   const int state = raw.front().state_size();
   std::vector<State> best_y(legs + 1, State{});
   double best_estimate = -kInf;
+  bool settled = legs <= 1;  // the column generation met its gap (not the deadline or the rounds)
   if (legs > 1) {
     Master master(legs, state);
     std::vector<State> y(legs + 1, State{});
@@ -624,7 +625,10 @@ OrderTimeBound order_time_bound(const Problem& problem, const std::vector<std::s
       if (!master.solve()) break;
       ++out.rounds;
       const double value = master.value();
-      if (value - best_estimate <= options.gap * value) break;  // the estimate meets the master's value
+      if (value - best_estimate <= options.gap * value) {  // the estimate meets the master's value
+        settled = true;
+        break;
+      }
       // Wentges smoothing: price next about the best multipliers so far, which damps the master's swings.
       for (std::size_t j = 0; j <= legs; ++j) {
         const State m = master.multipliers(j);
@@ -642,7 +646,7 @@ OrderTimeBound order_time_bound(const Problem& problem, const std::vector<std::s
   }
   out.estimate_s = best_estimate;
   out.relaxation_s = lower;
-  out.converged = lower >= upper * (1.0 - options.gap) || lower >= best_estimate * (1.0 - options.gap);
+  out.converged = lower >= upper * (1.0 - options.gap) || (settled && lower >= best_estimate * (1.0 - options.gap));
   out.lower_s = std::max(std::min(lower, upper), std::min(by_length, upper));
   return out;
 }

@@ -32,7 +32,8 @@ struct OrderTimeBound {
   double estimate_s = 0.0;    ///< its best multipliers' value on the pricing grid (not certified)
   std::size_t nodes = 0;      ///< linear programs solved
   int rounds = 0;             ///< column-generation rounds
-  bool converged = false;     ///< the certified value within the gap of the estimate (or of upper_s)
+  bool converged = false;     ///< the column generation met its gap and the certified value is within the gap of
+                              ///< its estimate (or of upper_s)
 };
 
 /// The bound for `sequence` (instance rows, the depot first, each location once, as a solution's sequence).
