@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "commands.hpp"
+#include "survplan/baselines/stop_and_go.hpp"
 #include "survplan/core/error.hpp"
 #include "survplan/core/files.hpp"
 #include "survplan/core/mission_export.hpp"
@@ -109,8 +110,15 @@ Action add_export(CLI::App& app) {
       const MissionSource source{s, problem, trajectory, frame};
       const std::vector<MissionWaypoint> waypoints = mission_waypoints(source, options);
       write_file_atomically(out, mission_file(format, source, waypoints, options));
-      fmt::print("{}: {} mission of {} waypoints in {} (TTE {:.3f} s)\n", file, o->format, waypoints.size(), out,
+      fmt::print("{}: {} mission of {} waypoints in {} (TTE {:.3f} s", file, o->format, waypoints.size(), out,
                  trajectory.duration());
+      if (options.waypoints == MissionWaypoints::visits) {
+        // What flying the waypoints costs against streaming the trajectory: straight legs between the visit points,
+        // stopping wherever the heading changes, timed by the common profile (stop-and-go's plan of this polygon).
+        const Plan legs = polygon_plan(problem, NeighbourhoodPolygon{s.sequence, s.waypoints, 0.0});
+        fmt::print("; its waypoints flown stop-and-go {:.3f} s", VelocityProfiler(s.limits).travel_time(legs.path));
+      }
+      fmt::print(")\n");
     }
     return kOk;
   };

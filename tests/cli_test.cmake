@@ -35,7 +35,7 @@ expect("verify solve's output" 0 "feasible \\(0 violations\\)" verify ${INSTANCE
        ${WORK}/som.csv)
 expect("solve on a map" 0 "TTE [0-9.]+ s.*feasible" solve ${INSTANCES}/paper22-field.geojson --delta 2.5
        --param epochs=20 --out ${WORK}/field.json)
-expect("export a QGroundControl plan" 0 "plan mission of 23 waypoints" export ${WORK}/field.json --format plan
+expect("export a QGroundControl plan" 0 "plan mission of 23 waypoints .*TTE [0-9.]+ s; its waypoints flown stop-and-go [0-9.]+ s" export ${WORK}/field.json --format plan
        --out ${WORK}/field.plan)
 expect("export path samples as KML" 0 "kml mission of [0-9]+ waypoints" export ${WORK}/field.json --format kml
        --waypoints samples --step 2 --out ${WORK}/field.kml)
