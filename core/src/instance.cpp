@@ -208,9 +208,10 @@ void check_instance(const Instance& instance, const std::string& source) {
 }
 
 Instance parse_instance(const std::string& text, const std::string& source) {
-  Instance instance = is_tsplib(text)    ? parse_tsplib(text, source)
+  // GeoJSON first: a JSON object never is one of the text formats, but its strings may hold their keywords.
+  Instance instance = is_geojson(text)   ? parse_geojson(text, source)
+                      : is_tsplib(text)  ? parse_tsplib(text, source)
                       : is_cetsp(text)   ? parse_cetsp(text, source)
-                      : is_geojson(text) ? parse_geojson(text, source)
                       : is_geo_csv(text) ? parse_geo_csv(text, source)
                                          : parse_text(text, source);
   check_instance(instance, source);

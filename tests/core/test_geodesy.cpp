@@ -114,6 +114,10 @@ TEST(GeoInstance, BadGeoJsonIsRefusedNamingTheFeature) {
                                 "{\"name\": \"EPSG:32633\"}}, \"features\": [" + depot + "]}";
   EXPECT_NE(error_of(projected).find("not WGS84"), std::string::npos);
   EXPECT_NE(error_of("{\"type\": \"FeatureCollection\", \"features\": [").find("not valid JSON"), std::string::npos);
+  // A description that names another format's keyword does not make it that format.
+  const std::string described = "{\"type\": \"FeatureCollection\", \"description\": \"not a NODE_COORD_SECTION, "
+                                "no //Depot: line\", \"features\": [" + depot + ", " + feature(14.416, 50.1, "") + "]}";
+  EXPECT_EQ(parse_instance(described, "d.geojson").size(), 2u);
 }
 
 TEST(GeoInstance, LatLonCsvHasItsDepotFirst) {
