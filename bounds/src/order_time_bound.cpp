@@ -294,7 +294,7 @@ private:
 
 // An LP of one leg at one duration with its cuts, kept so that later solves start from its basis.
 struct LegLp {
-  double tau = 0.0, box_tau = 0.0;
+  double tau = 0.0;
   std::vector<Leg::Cut> cuts;
   std::unique_ptr<ClpSimplex> model;
   bool solved = false;
@@ -308,7 +308,7 @@ struct Priced {
 
 class LegPricer {
 public:
-  LegPricer(Leg leg, double lo, double hi) : leg_(std::move(leg)), lo_(lo), hi_(hi) {
+  LegPricer(Leg leg, double lo, double hi) : leg_(std::move(leg)) {
     for (double t = lo;; t = std::max(t + kShortestStep, t * kGridRatio)) {
       const double tau = std::min(t, hi);
       grid_.push_back(make(tau, tau, 0.0, leg_.first_cuts()));
@@ -394,7 +394,7 @@ public:
 
 private:
   LegLp make(double tau, double box_tau, double slack_max, const std::vector<Leg::Cut>& cuts) const {
-    LegLp g{tau, box_tau, cuts, std::make_unique<ClpSimplex>(), false};
+    LegLp g{tau, cuts, std::make_unique<ClpSimplex>(), false};
     load(*g.model, leg_.build(tau, box_tau, slack_max, cuts));
     return g;
   }
@@ -450,7 +450,6 @@ private:
     return p;
   }
   Leg leg_;
-  double lo_, hi_;
   std::vector<LegLp> grid_;
   State in_{}, out_{};
 };
