@@ -9,6 +9,8 @@ set(PYBIND11_FINDPYTHON ON)
 find_package(pybind11 2.10 CONFIG REQUIRED)
 pybind11_add_module(survplan_python MODULE module.cpp convert.cpp bind_geometry.cpp bind_solutions.cpp bind_solvers.cpp
   bind_bounds.cpp bind_team.cpp)
+# Two unity files (one per core): each pybind11 file otherwise compiles the same binding templates again.
+set_target_properties(survplan_python PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 4)
 set_target_properties(survplan_python PROPERTIES OUTPUT_NAME survplan
   LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
 target_link_libraries(survplan_python PRIVATE survplan::request survplan::registry survplan::team survplan::bounds survplan::baselines survplan::solvers survplan::core

@@ -35,6 +35,8 @@ target_compile_definitions(survplan_tests PRIVATE SURVPLAN_TEST_DATA="${CMAKE_CU
   SURVPLAN_INSTANCES="${PROJECT_SOURCE_DIR}/instances")
 # The profile's internal headers (core/profile/), for the tests of its per-sample limits; random_cases.hpp.
 target_include_directories(survplan_tests PRIVATE ${PROJECT_SOURCE_DIR}/core ${CMAKE_CURRENT_SOURCE_DIR})
+# The tests themselves are glue over the optimised libraries: compiled at -O1, which halves their build time.
+target_compile_options(survplan_tests PRIVATE -O1)
 include(GoogleTest)
 # The wall-clock promise of --time-limit on 500 locations is tested alone (RUN_SERIAL): beside another solve of
 # that size, memory traffic alone stretched refine's 2 s to 2.34 s.
