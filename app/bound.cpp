@@ -1,10 +1,12 @@
 #include <fmt/format.h>
 
 #include <chrono>
-
+#include <cstdio>
+#include <fstream>
 
 #include "commands.hpp"
 #include "survplan/baselines/stop_and_go.hpp"
+#include "survplan/bounds/flight_time_bound.hpp"
 #include "survplan/bounds/order_time_bound.hpp"
 #include "survplan/bounds/problem_bounds.hpp"
 #include "survplan/core/error.hpp"
@@ -12,6 +14,7 @@
 #include "survplan/core/solution.hpp"
 #include "survplan/core/velocity_profile.hpp"
 #include "survplan/core/verification.hpp"
+#include "survplan/registry/registry.hpp"
 
 namespace survplan::app {
 
@@ -42,6 +45,74 @@ int order_bound(const Problem& problem, const std::string& file, std::optional<d
   return kOk;
 }
 
+struct FlightTimeRequest {
+  std::string tour, history;
+  int samples = 2;
+  double node_seconds = 1.0;
+};
+
+// The fastest verified tour the flight-time search prunes with: the given solution, or order-search's (seed 1) in
+// a fifth of the time. Throws InputError when it is not a feasible tour of this problem.
+Solution known_tour(const Problem& problem, const std::string& file, std::optional<double> time_limit) {
+  Solution s;
+  if (!file.empty()) {
+    s = read_solution(file);
+  } else {
+    SolverOptions options;
+    if (time_limit) options.time_limit_s = 0.2 * *time_limit;
+    const SolverResult r = make_solver("order-search")->solve(problem, options);
+    if (!r.stats.feasible) throw InputError("--flight-time: order-search found no feasible tour to prune with: " + r.stats.message);
+    s = r.solution;
+  }
+  s.tte_s = VelocityProfiler(problem.limits).travel_time(s.path);
+  const VerificationReport report = verify(problem, s);
+  if (!report.ok())
+    throw InputError(fmt::format("--tour {}: not a feasible tour of this problem: {}", file, report.violations.front()));
+  return s;
+}
+
+// The flight-time bound over all orders (docs/bounds.md section 8), a progress line on stderr every 10 s.
+int flight_time(const Problem& problem, const ProblemBounds& bounds, const FlightTimeRequest& request,
+                std::optional<double> time_limit, const std::chrono::steady_clock::time_point start,
+                const std::string& out) {
+  const Solution best = known_tour(problem, request.tour, time_limit);
+  fmt::print("fastest verified tour: {} {:.6f} s ({})\n", best.solver, best.tte_s,
+             request.tour.empty() ? "order-search, seed 1" : request.tour);
+  FlightTimeBoundOptions options;
+  options.upper_s = best.tte_s;
+  options.floor_s = bounds.tte.tte_s;
+  options.samples = request.samples;
+  options.node_seconds = request.node_seconds;
+  const double budget = time_limit.value_or(300.0);
+  options.deadline = Deadline::after(start, budget);
+  double next_line = 10.0;
+  options.progress = [&](const FlightTimeProgress& p) {
+    if (p.elapsed_s < next_line) return;
+    next_line += 10.0;
+    fmt::print(stderr, "flight-time bound: {:.3f} s after {} nodes ({} open), fastest tour {:.3f} s, {:.0f} s\n",
+               p.lower_s, p.nodes, p.open, p.upper_s, p.elapsed_s);
+  };
+  const FlightTimeBoundResult r = flight_time_bound(problem, options);
+  fmt::print("flight-time lower bound {:.6f} s (fastest tour {:.6f} s, gap {:.2f} %; length-only bound {:.6f} s), "
+             "{} nodes by flight time, {} by length, {} open, deepest {} of {} locations, {}, {:.3f} s\n",
+             r.lower_s, r.upper_s, 100.0 * (r.upper_s - r.lower_s) / r.upper_s, bounds.tte.tte_s, r.nodes, r.children,
+             r.open, r.depth, problem.instance.size() - 1 - r.implied, r.proven ? "proven" : r.stopped_by,
+             r.history.empty() ? 0.0 : r.history.back().elapsed_s);
+  if (!request.history.empty()) {
+    std::ofstream f(request.history);
+    if (!f) throw InputError("--history " + request.history + ": cannot be written");
+    f << "elapsed_s,lower_s,upper_s,nodes,open\n";
+    for (const FlightTimeProgress& p : r.history)
+      f << fmt::format("{:.3f},{:.6f},{:.6f},{},{}\n", p.elapsed_s, p.lower_s, p.upper_s, p.nodes, p.open);
+    if (!f) throw InputError("--history " + request.history + ": writing failed");
+  }
+  if (!out.empty()) {
+    write_solution(best, out);
+    fmt::print("fastest verified tour -> {}\n", out);
+  }
+  return kOk;
+}
+
 }  // namespace
 
 Action add_bound(CLI::App& app) {
@@ -49,6 +120,8 @@ Action add_bound(CLI::App& app) {
     std::string instance, out, limits, order;
     double delta = 0.0, gap = 1e-6;
     std::optional<double> time_limit;
+    bool flight_time = false;
+    FlightTimeRequest request;
   };
   auto o = std::make_shared<Options>();
   app.add_option("INSTANCE", o->instance, "Instance file")->required();
@@ -61,9 +134,28 @@ Action add_bound(CLI::App& app) {
       ->check(positive());
   app.add_option("--order", o->order,
                  "A solution file: the certified flight-time bound of its visiting order instead (docs/bounds.md)");
-  app.add_option("--out", o->out, "Write the best tour as a solution here, flown stop-and-go (replaced if it exists)");
+  app.add_option("--out", o->out,
+                 "Write the best tour as a solution here, flown stop-and-go (with --flight-time the fastest verified "
+                 "tour; replaced if it exists)");
+  app.add_flag("--flight-time", o->flight_time,
+               "Also the certified flight-time bound over all orders (docs/bounds.md section 8), anytime under "
+               "--time-limit (default 300 s)");
+  app.add_option("--tour", o->request.tour,
+                 "With --flight-time: a solution whose verified TTE prunes the search (default: order-search's tour "
+                 "in a fifth of the time limit)");
+  app.add_option("--samples", o->request.samples, "With --flight-time: steps per leg of each order's bound (default 2)")
+      ->check(whole_within(1, 64));
+  app.add_option("--node-time", o->request.node_seconds,
+                 "With --flight-time: seconds for each partial order's bound at the most (default 1)")
+      ->check(positive());
+  app.add_option("--history", o->request.history,
+                 "With --flight-time: write how the bound rose (CSV elapsed_s,lower_s,upper_s,nodes,open) here");
   return [o] {
-    refuse_same_paths({{"INSTANCE", o->instance}}, {{"--out", o->out}});
+    const auto start = std::chrono::steady_clock::now();
+    refuse_same_paths({{"INSTANCE", o->instance}, {"--tour", o->request.tour}},
+                      {{"--out", o->out}, {"--history", o->request.history}});
+    if (!o->flight_time && (!o->request.tour.empty() || !o->request.history.empty()))
+      throw InputError("--tour and --history belong to --flight-time");
     Problem problem{read_instance(o->instance), o->delta,
                     o->limits.empty() ? VehicleLimits{} : VehicleLimits::parse(o->limits)};
     problem.validate();
@@ -74,6 +166,11 @@ Action add_bound(CLI::App& app) {
     fmt::print("TTE lower bound {:.6f} s (horizontal {:.6f} s, vertical {:.6f} s; limits {},{},{},{}), {:.3f} s\n",
                b.tte.tte_s, b.tte.horizontal_s, b.tte.vertical_s, problem.limits.v_horiz, problem.limits.a_horiz,
                problem.limits.v_vert, problem.limits.a_vert, b.seconds);
+    if (o->flight_time) {
+      std::optional<double> left;
+      if (o->time_limit) left = std::max(1e-3, *o->time_limit - std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+      return flight_time(problem, b, o->request, left, std::chrono::steady_clock::now(), o->out);
+    }
     const CetspResult& tour = b.tour;
     if (!o->out.empty()) {
       const Plan plan = polygon_plan(problem, NeighbourhoodPolygon{tour.order, tour.points, tour.upper_bound});

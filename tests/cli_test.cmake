@@ -146,6 +146,17 @@ expect("bound of an order" 0 "flight-time lower bound of .*tour.json's order: [0
 file(WRITE ${WORK}/three.txt "0 0 5\n10 0 5\n10 10 5\n")
 expect("bound of an order names a bad sequence" 2 "beyond the instance" bound ${WORK}/three.txt
        --order ${WORK}/tour.json --time-limit 1)
+expect("flight-time bound over all orders" 0 "flight-time lower bound [0-9.]+ s \\(fastest tour [0-9.]+ s.*nodes by flight time"
+       bound ${WORK}/three.txt --flight-time --time-limit 4 --node-time 0.5 --history ${WORK}/rise.csv)
+file(READ ${WORK}/rise.csv rise)
+if(NOT rise MATCHES "^elapsed_s,lower_s,upper_s,nodes,open\n[0-9.]+,[0-9.]+,")
+  message(SEND_ERROR "the flight-time bound's history is not its CSV: ${rise}")
+  math(EXPR failures "${failures} + 1")
+endif()
+expect("flight-time bound refuses another instance's tour" 2 "--tour .*tour.json" bound ${WORK}/three.txt
+       --flight-time --tour ${WORK}/tour.json)
+expect("a flight-time flag without --flight-time" 2 "belong to --flight-time" bound ${WORK}/three.txt
+       --history ${WORK}/rise.csv)
 expect("bound proves a published optimum" 0 "lower bound 32.389.*proven.*TTE lower bound" bound
        ${INSTANCES}/cetsp/rotatingDiamonds1.txt --out ${WORK}/bound.json)
 expect("bound's tour verifies" 0 "feasible \\(0 violations\\)" verify ${INSTANCES}/cetsp/rotatingDiamonds1.txt

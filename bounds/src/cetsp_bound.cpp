@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <limits>
 #include <queue>
+#include <tuple>
 
 #include <fmt/format.h>
 
@@ -10,6 +11,7 @@
 #include "survplan/baselines/ordered_tour.hpp"
 #include "survplan/baselines/stop_and_go.hpp"
 #include "survplan/core/error.hpp"
+#include "partial_orders.hpp"
 
 namespace survplan {
 
@@ -17,40 +19,7 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// The balls of the search, index 0 the depot; `row` maps each back to the instance.
-struct Balls {
-  std::vector<Ball> ball;
-  std::vector<std::size_t> row;
-};
-
-// Keeps the depot and the locations no other ball implies: a tour meeting ball i meets every ball that contains
-// it, and one from a depot of radius 0 meets every ball around the depot.
-Balls kept_balls(const Problem& problem, std::size_t& implied) {
-  const auto& locations = problem.instance.locations;
-  std::vector<Ball> all;
-  for (std::size_t i = 0; i < locations.size(); ++i) {
-    all.push_back(Ball{locations[i].position, problem.radius(i)});
-  }
-  Balls kept;
-  kept.ball.push_back(all[0]), kept.row.push_back(0);
-  implied = 0;
-  for (std::size_t j = 1; j < all.size(); ++j) {
-    bool is_implied = false;
-    for (std::size_t i = 0; i < all.size() && !is_implied; ++i) {
-      if (i == j) continue;
-      // Ball i inside ball j (with a margin for rounding); of two equal balls the lower row stays.
-      const double d = (all[i].centre - all[j].centre).norm();
-      const bool equal = d == 0.0 && all[i].radius == all[j].radius;
-      is_implied = equal ? i < j : d + all[i].radius <= all[j].radius * (1.0 - 1e-12);
-    }
-    if (is_implied) {
-      ++implied;
-    } else {
-      kept.ball.push_back(all[j]), kept.row.push_back(j);
-    }
-  }
-  return kept;
-}
+using detail::Balls;
 
 struct Evaluated {
   OrderedTour tour;
@@ -68,16 +37,7 @@ public:
     Evaluated e;
     e.tour = shortest_ordered_tour(scratch_);
     ++nodes_;
-    in_order_.assign(balls_.ball.size(), false);
-    for (const auto i : order) in_order_[i] = true;
-    const auto& p = e.tour.points;
-    for (std::uint32_t j = 0; j < balls_.ball.size(); ++j) {
-      if (in_order_[j]) continue;
-      double d = kInf;
-      for (std::size_t s = 0; s < p.size() && d > balls_.ball[j].radius; ++s)
-        d = std::min(d, closest_on_segment(balls_.ball[j].centre, p[s], p[(s + 1) % p.size()]).distance);
-      if (d - balls_.ball[j].radius > e.farthest_gap) e.farthest_gap = d - balls_.ball[j].radius, e.farthest = j;
-    }
+    std::tie(e.farthest, e.farthest_gap) = detail::farthest_ball(balls_, order, e.tour.points);
     return e;
   }
 
@@ -86,7 +46,6 @@ public:
 private:
   const Balls& balls_;
   std::vector<Ball> scratch_;
-  std::vector<bool> in_order_;
   std::int64_t nodes_ = 0;
 };
 
@@ -134,7 +93,7 @@ CetspResult solve_cetsp(const Problem& given, const CetspOptions& options) {
   if (!(options.gap >= 0.0 && options.gap < 1.0))
     throw InputError(fmt::format("the bound's gap must be in [0, 1), got {}", options.gap));
   CetspResult result;
-  const Balls balls = kept_balls(problem, result.implied);
+  const Balls balls = detail::kept_balls(problem, result.implied);
   const std::size_t m = balls.ball.size();
   auto take = [&](const std::vector<std::uint32_t>& order, const OrderedTour& tour) {
     take_tour(result, balls, order, tour);
@@ -157,20 +116,8 @@ CetspResult solve_cetsp(const Problem& given, const CetspOptions& options) {
     result.order = first.rows, result.points = first.points, result.upper_bound = first.length;
   }
 
-  // The root: the depot, the ball farthest from it, and the ball farthest from that out-and-back tour. Fixing the
-  // root's orientation counts every cyclic order once, not with its reverse.
-  std::vector<std::uint32_t> root{0};
-  std::uint32_t far = 1;
-  for (std::uint32_t j = 1; j < m; ++j) {
-    const auto gap = [&](std::uint32_t i) { return (balls.ball[i].centre - balls.ball[0].centre).norm() - balls.ball[i].radius; };
-    if (gap(j) > gap(far)) far = j;
-  }
-  root.push_back(far);
-  Evaluated first = search.evaluate(root);
-  if (first.farthest_gap > 0.0) {
-    root.push_back(first.farthest);
-    first = search.evaluate(root);
-  }
+  const std::vector<std::uint32_t> root = detail::search_root(balls);
+  const Evaluated first = search.evaluate(root);
 
   double upper = result.upper_bound;
   double floor = kInf;  // the least bound of the nodes closed without children (met every ball, or pruned)

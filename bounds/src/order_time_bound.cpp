@@ -48,6 +48,7 @@ constexpr double kSmoothing = 0.5;      // Wentges: the next multipliers' weight
 constexpr double kCertifyTolerance = 1e-4;
 constexpr int kCertifyCutRounds = 30;
 constexpr double kFinestInterval = 1e-4;  // [s] the certification splits no duration range further
+constexpr std::size_t kWarmColumns = 48;  // per leg, passed on in a warm start
 
 using Terms = std::vector<std::pair<int, double>>;
 
@@ -566,7 +567,34 @@ double certify(LegPricer& pricer, double tolerance, const Deadline& deadline, st
   return std::min(best, open.top().bound);
 }
 
+OrderTimeColumn column(const Priced& p) {
+  OrderTimeColumn c;
+  c.tau = p.tau, c.start = p.s0, c.end = p.s1;
+  return c;
+}
+
+Priced as_priced(const OrderTimeColumn& c) {
+  Priced p;
+  p.tau = c.tau, p.s0 = c.start, p.s1 = c.end, p.value = 0.0;
+  return p;
+}
+
 }  // namespace
+
+OrderTimeWarmStart warm_start_with_insertion(const OrderTimeWarmStart& start, std::size_t position) {
+  OrderTimeWarmStart out = start;
+  if (position == 0 || position >= start.multipliers.size() || start.columns.size() + 1 != start.multipliers.size())
+    throw InputError(fmt::format("a warm start of {} visits has no position {} to insert at",
+                                 start.multipliers.size(), position));
+  std::array<double, 6> mean{};
+  for (std::size_t c = 0; c < mean.size(); ++c)
+    mean[c] = 0.5 * (start.multipliers[position - 1][c] + start.multipliers[position][c]);
+  out.multipliers.insert(out.multipliers.begin() + static_cast<std::ptrdiff_t>(position), mean);
+  // Leg position - 1 joined the visits either side of the new one: its two halves start without columns.
+  out.columns[position - 1].clear();
+  out.columns.insert(out.columns.begin() + static_cast<std::ptrdiff_t>(position), std::vector<OrderTimeColumn>{});
+  return out;
+}
 
 OrderTimeBound order_time_bound(const Problem& problem, const std::vector<std::size_t>& sequence,
                                 const OrderTimeBoundOptions& options) {
@@ -603,12 +631,18 @@ OrderTimeBound order_time_bound(const Problem& problem, const std::vector<std::s
     pricers.emplace_back(raw[k], lo, std::max(lo, upper - (shortest - lo)));
   }
   const int state = raw.front().state_size();
-  std::vector<State> best_y(legs + 1, State{});
+  const bool warm = options.warm && options.warm->multipliers.size() == legs + 1 && options.warm->columns.size() == legs;
+  std::vector<State> best_y = warm ? options.warm->multipliers : std::vector<State>(legs + 1, State{});
+  best_y.front() = best_y.back() = State{};
   double best_estimate = -kInf;
+  std::vector<std::vector<OrderTimeColumn>> columns(legs);
   bool settled = legs <= 1;  // the column generation met its gap (not the deadline or the rounds)
   if (legs > 1) {
     Master master(legs, state);
-    std::vector<State> y(legs + 1, State{});
+    if (warm)
+      for (std::size_t k = 0; k < legs; ++k)
+        for (const OrderTimeColumn& c : options.warm->columns[k]) master.add(k, as_priced(c)), columns[k].push_back(c);
+    std::vector<State> y = best_y;
     const Deadline generation = options.deadline.share(0.5);  // the rest is the certification's
     for (int round = 0; round < options.max_rounds && !generation.expired(); ++round) {
       double estimate = 0.0;  // the Lagrangian value of y on the grid (not certified: an estimate)
@@ -620,7 +654,7 @@ OrderTimeBound order_time_bound(const Problem& problem, const std::vector<std::s
       }
       if (estimate > best_estimate) best_estimate = estimate, best_y = y;
       for (std::size_t k = 0; k < legs; ++k)
-        if (std::isfinite(priced[k].value)) master.add(k, priced[k]);
+        if (std::isfinite(priced[k].value)) master.add(k, priced[k]), columns[k].push_back(column(priced[k]));
       if (!master.solve()) break;
       ++out.rounds;
       const double value = master.value();
@@ -647,6 +681,10 @@ OrderTimeBound order_time_bound(const Problem& problem, const std::vector<std::s
   out.relaxation_s = lower;
   out.converged = lower >= upper * (1.0 - options.gap) || (settled && lower >= best_estimate * (1.0 - options.gap));
   out.lower_s = std::max(std::min(lower, upper), std::min(by_length, upper));
+  out.warm.multipliers = std::move(best_y);
+  for (auto& leg : columns)  // the latest columns, so that a chain of starts keeps its masters small
+    if (leg.size() > kWarmColumns) leg.erase(leg.begin(), leg.end() - static_cast<std::ptrdiff_t>(kWarmColumns));
+  out.warm.columns = std::move(columns);
   return out;
 }
 

@@ -95,6 +95,36 @@ TEST(OrderTimeBound, NoVerifiedTourInItsOrderIsFaster) {
   EXPECT_GT(checked, 15);
 }
 
+// A start from a neighbouring order: still a bound whatever it starts from, and the insertion keeps every leg's
+// columns but the split one's.
+TEST(OrderTimeBound, AWarmStartStaysABoundAndMapsItsLegs) {
+  const Problem p{points({Vec3(0, 0, 5), Vec3(12, 0, 5), Vec3(12, 9, 5), Vec3(0, 9, 5)}), 1.0, {}};
+  OrderTimeBoundOptions o;
+  o.samples = 2;
+  o.upper_s = 40.0;
+  const OrderTimeBound three = order_time_bound(p, {0, 1, 3}, o);
+  ASSERT_EQ(three.warm.multipliers.size(), 4u);
+  ASSERT_EQ(three.warm.columns.size(), 3u);
+  for (const auto& leg : three.warm.columns) EXPECT_FALSE(leg.empty());
+  const OrderTimeWarmStart start = warm_start_with_insertion(three.warm, 2);  // 0 1 [2] 3
+  ASSERT_EQ(start.multipliers.size(), 5u);
+  ASSERT_EQ(start.columns.size(), 4u);
+  EXPECT_EQ(start.columns[0].size(), three.warm.columns[0].size());
+  EXPECT_TRUE(start.columns[1].empty() && start.columns[2].empty());
+  EXPECT_EQ(start.columns[3].size(), three.warm.columns[2].size());
+  EXPECT_EQ(start.multipliers[3], three.warm.multipliers[2]);
+  EXPECT_THROW(warm_start_with_insertion(three.warm, 0), InputError);
+  EXPECT_THROW(warm_start_with_insertion(three.warm, 4), InputError);
+  o.warm = &start;
+  const OrderTimeBound warm = order_time_bound(p, {0, 1, 2, 3}, o);
+  o.warm = nullptr;
+  const OrderTimeBound cold = order_time_bound(p, {0, 1, 2, 3}, o);
+  // Both are bounds of the same order: neither above the other's known flight, and close to each other.
+  EXPECT_LE(warm.lower_s, 40.0);
+  EXPECT_NEAR(warm.lower_s, cold.lower_s, 0.02 * cold.lower_s);
+  EXPECT_GE(warm.lower_s, three.lower_s * (1.0 - 1e-3));  // one more ball: no faster (within the gap)
+}
+
 TEST(OrderTimeBound, ABadSequenceIsRefused) {
   const Problem p{points({Vec3(0, 0, 5), Vec3(4, 0, 5), Vec3(4, 4, 5)}), 0.0, {}};
   EXPECT_THROW(order_time_bound(p, {1, 0, 2}), InputError);

@@ -7,6 +7,7 @@
 // apart), the visits' positions in their balls. The legs share only the visits' states; a Lagrangian decomposition
 // over them (multipliers from column generation) bounds the whole by a sum over legs, each certified over all its
 // durations by Lagrangian bounds of LP duals, so an inexact solve only weakens it.
+#include <array>
 #include <cstddef>
 #include <optional>
 #include <vector>
@@ -16,6 +17,26 @@
 
 namespace survplan {
 
+/// A point of one leg's relaxation: its duration and the states (position, then velocity; 2 or 3 components each)
+/// at its two ends. A column of the decomposition's master, valid for any multipliers.
+struct OrderTimeColumn {
+  double tau = 0.0;
+  std::array<double, 6> start{}, end{};
+};
+
+/// What a bound of a neighbouring order can start from: multipliers of every visit's state (the depot at both ends
+/// included, where they are 0) and each leg's columns. Any multipliers give a valid bound, so a start only changes
+/// how fast the column generation gets there.
+struct OrderTimeWarmStart {
+  std::vector<std::array<double, 6>> multipliers;    ///< sequence.size() + 1
+  std::vector<std::vector<OrderTimeColumn>> columns;  ///< sequence.size() legs
+};
+
+/// The start for the order with one more location at `position` (1..sequence.size()) of the sequence: the legs
+/// that stay keep their columns, the split leg's two halves start empty, the new visit takes the mean of its
+/// neighbours' multipliers.
+OrderTimeWarmStart warm_start_with_insertion(const OrderTimeWarmStart& start, std::size_t position);
+
 struct OrderTimeBoundOptions {
   /// A known flight time of this order (a verified tour's TTE): legs longer than it need not be searched. Without
   /// it the bound searches legs up to 1e5 s.
@@ -24,6 +45,7 @@ struct OrderTimeBoundOptions {
   int max_rounds = 400;  ///< column-generation rounds at the most
   int samples = 8;       ///< steps per leg (1..64): more is tighter and slower
   Deadline deadline;     ///< ends the column generation; the certification of its best multipliers follows
+  const OrderTimeWarmStart* warm = nullptr;  ///< a start of this sequence's shape (ignored when it is not)
 };
 
 struct OrderTimeBound {
@@ -34,6 +56,7 @@ struct OrderTimeBound {
   int rounds = 0;             ///< column-generation rounds
   bool converged = false;     ///< the column generation met its gap and the certified value is within the gap of
                               ///< its estimate (or of upper_s)
+  OrderTimeWarmStart warm;    ///< the best multipliers and every column: a start for a neighbouring order
 };
 
 /// The bound for `sequence` (instance rows, the depot first, each location once, as a solution's sequence).
