@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "commands.hpp"
+#include "survplan/core/energy.hpp"
 #include "survplan/core/team.hpp"
 #include "survplan/core/team_file.hpp"
 #include "survplan/core/team_verification.hpp"
@@ -49,10 +50,11 @@ Action add_evaluate(CLI::App& app) {
     if (!std::isfinite(s.tte_s) || !std::isfinite(s.length_m))
       throw InputError(fmt::format("{}: the path's {} is not finite (TTE {} s, length {} m)", o->solution,
                                    std::isfinite(s.length_m) ? "travel time" : "length", s.tte_s, s.length_m));
+    s.energy_wh = joules_to_wh(trajectory_energy_j(trajectory));
     write_solution(s, out);
     if (!o->trajectory.empty()) write_trajectory_csv(trajectory.sample(o->dt), o->trajectory);
-    fmt::print("{}: TTE {:.3f} s, length {:.3f} m, {} segments{}\n", o->solution, s.tte_s, s.length_m,
-               s.path.size(), out != o->solution ? fmt::format(" (written to {})", out) : "");
+    fmt::print("{}: TTE {:.3f} s, length {:.3f} m, {} segments, energy {:.3f} Wh{}\n", o->solution, s.tte_s,
+               s.length_m, s.path.size(), *s.energy_wh, out != o->solution ? fmt::format(" (written to {})", out) : "");
     return kOk;
   };
 }

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "commands.hpp"
+#include "survplan/core/energy.hpp"
 #include "survplan/core/error.hpp"
 #include "survplan/core/instance.hpp"
 #include "survplan/core/solution.hpp"
@@ -23,10 +24,30 @@ struct SolveOptions {
   double balance = 0.05;
   int restarts = 1, threads = 1;
   double delta = 0.0, dt = 0.01;
-  std::optional<double> time_limit;
+  std::optional<double> time_limit, battery_wh;
+  double reserve = 0.2;
   std::vector<std::string> params;
   bool list_params = false;
 };
+
+// A flight's energy: the solver's, or computed from its path where it gave none.
+double energy_of(const Solution& s) { return s.energy_wh ? *s.energy_wh : path_energy_wh(s.path, s.limits); }
+
+// The battery check: the flight's energy against the battery less its reserve. Exit 1 when it does not fit.
+int check_battery(const std::vector<const Solution*>& flights, const SolveOptions& o) {
+  if (!o.battery_wh) return kOk;
+  const double usable = *o.battery_wh * (1.0 - o.reserve);
+  int code = kOk;
+  for (std::size_t k = 0; k < flights.size(); ++k) {
+    const double e = energy_of(*flights[k]);
+    const bool fits = e <= usable;
+    fmt::print("battery{}: {:.2f} Wh of {:.2f} Wh usable ({:g} Wh less a {:g} % reserve): {}\n",
+               flights.size() > 1 ? fmt::format(" of vehicle {}", k + 1) : "", e, usable, *o.battery_wh,
+               100.0 * o.reserve, fits ? "fits" : "DOES NOT FIT");
+    if (!fits) code = kInfeasible;
+  }
+  return code;
+}
 
 std::vector<std::size_t> parse_rows(const std::string& text, const std::string& what) {
   std::vector<std::size_t> rows;
@@ -48,16 +69,19 @@ int report_team(const TeamResult& r, const SolveRequest& request, const SolveOpt
   if (!o.trajectory.empty() && any) write_team_trajectory_csv(r.solution, o.dt, o.trajectory);
   std::string each;
   for (const auto& v : r.solution.vehicles) each += fmt::format("{}{:.3f}", each.empty() ? "" : ", ", v.tte_s);
+  double energy = 0.0;
+  std::vector<const Solution*> flights;
+  for (const auto& v : r.solution.vehicles) energy += energy_of(v), flights.push_back(&v);
   fmt::print("{} team of {} on {} (delta {} m, seed {}, {}): mission time {:.3f} s (vehicles {} s), total {:.3f} s, "
-             "length {:.3f} m, {:.3f} s CPU, {:.3f} s wall, {}\n",
+             "length {:.3f} m, {:.3f} s CPU, {:.3f} s wall, {}, energy {:.3f} Wh\n",
              o.solver, r.solution.depots.size(), o.instance, o.delta, request.options.seed,
              objective_name(request.objective), r.solution.tte_s, each, r.solution.total_tte_s, r.solution.length_m(),
-             r.stats.cpu_s, r.stats.wall_s, r.stats.feasible ? "feasible" : "INFEASIBLE");
+             r.stats.cpu_s, r.stats.wall_s, r.stats.feasible ? "feasible" : "INFEASIBLE", energy);
   if (!r.stats.feasible) {
     fmt::print("reason: {}\n", r.stats.message);
     return kInfeasible;
   }
-  return kOk;
+  return check_battery(flights, o);
 }
 
 int report_single(const SolverResult& r, const SolveRequest& request, const SolveOptions& o) {
@@ -67,16 +91,17 @@ int report_single(const SolverResult& r, const SolveRequest& request, const Solv
     write_trajectory_csv(profiler.trajectory(r.solution.path).sample(o.dt), o.trajectory);
   }
   fmt::print("{} on {} (delta {} m, seed {}): TTE {:.3f} s, length {:.3f} m, {} epochs, {} TTE evaluations, "
-             "{:.3f} s CPU, {:.3f} s wall, {}\n",
+             "{:.3f} s CPU, {:.3f} s wall, {}{}\n",
              o.solver, o.instance, o.delta, r.solution.path.empty() ? request.options.seed : r.solution.seed,
              r.solution.tte_s, r.solution.length_m, r.stats.epochs, r.stats.tte_evaluations, r.stats.cpu_s,
-             r.stats.wall_s, r.stats.feasible ? "feasible" : "INFEASIBLE");
+             r.stats.wall_s, r.stats.feasible ? "feasible" : "INFEASIBLE",
+             r.solution.energy_wh ? fmt::format(", energy {:.3f} Wh", *r.solution.energy_wh) : "");
   if (!r.stats.feasible) {
     fmt::print("reason: {}\n", r.stats.message);
     return kInfeasible;
   }
   if (request.restarts > 1) fmt::print("{}\n", r.stats.message);
-  return kOk;
+  return check_battery({&r.solution}, o);
 }
 
 }  // namespace
@@ -101,6 +126,11 @@ Action add_solve(CLI::App& app) {
   app.add_option("--rho", o->rho, "Short for --param rho=R: the turning radius of the Dubins solvers [m]");
   app.add_option("--param", o->params, "Solver parameter key=value (repeatable); --list-params shows them");
   app.add_flag("--list-params", o->list_params, "List the solver's parameters and exit");
+  app.add_option("--battery", o->battery_wh,
+                 "Battery capacity [Wh]: exit 1 unless the flight's energy (docs/energy.md) fits, less the reserve")
+      ->check(positive());
+  app.add_option("--reserve", o->reserve, "With --battery: the share kept in reserve, 0 to 0.9 (default 0.2)")
+      ->check(within(0.0, 0.9));
   app.add_option("--vehicles", o->vehicles, "A team of M vehicles, all starting at row 0 (docs/team.md)");
   app.add_option("--depots", o->depots,
                  "A team, one vehicle per listed row i,j,...: those rows are depots, not locations (docs/team.md)");

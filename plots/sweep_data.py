@@ -16,7 +16,7 @@ matplotlib.use("Agg")  # files only; before any script imports pyplot
 import numpy as np  # noqa: E402
 
 NUMERIC = ("n", "rho", "delta", "altitude_lo", "altitude_hi", "time_limit_s", "trial", "seed", "tte_s",
-           "length_m", "cpu_s", "wall_s", "epochs", "tte_evaluations", "peak_rss_mb")
+           "length_m", "cpu_s", "wall_s", "epochs", "tte_evaluations", "peak_rss_mb", "energy_wh")
 
 # One colour and marker per solver configuration, the same in every figure.
 STYLE = {
@@ -62,7 +62,7 @@ def read_results(path):
     rows = []
     with open(path, newline="") as f:
         for row in csv.DictReader(f):
-            for key in NUMERIC:  # peak_rss_mb is missing from files of the first schema
+            for key in NUMERIC:  # peak_rss_mb and energy_wh are missing from files of earlier schemas
                 row[key] = float(row[key]) if row.get(key, "") not in ("", None) else None
             row["feasible"] = row["feasible"] == "true"
             row["file"] = path

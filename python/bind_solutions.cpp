@@ -14,6 +14,7 @@
 #include "survplan/baselines/etsp.hpp"
 #include "survplan/bounds/problem_bounds.hpp"
 #include "survplan/bounds/refine.hpp"
+#include "survplan/core/energy.hpp"
 #include "survplan/core/error.hpp"
 #include "survplan/core/input_limits.hpp"
 #include "survplan/core/instance.hpp"
@@ -84,6 +85,8 @@ void bind_solutions(py::module_& m) {
       .def_property_readonly("path", [](const PySolution& s) { return s.solution.path; })
       .def_property_readonly("tte_s", [](const PySolution& s) { return s.solution.tte_s; })
       .def_property_readonly("length_m", [](const PySolution& s) { return s.solution.length_m; })
+      .def_property_readonly("energy_wh", [](const PySolution& s) { return s.solution.energy_wh; },
+                             "The flight's battery energy [Wh] (docs/energy.md) where computed, else None.")
       .def_property_readonly("cpu_time_s", [](const PySolution& s) { return s.solution.cpu_time_s; })
       .def_property_readonly("stats", [](const PySolution& s) { return s.stats; },
                              "The solver's statistics when solve() made it, else None.")
@@ -93,11 +96,13 @@ void bind_solutions(py::module_& m) {
       }, "Whether it passed the verifier in solve(); None for a solution that did not come from solve().")
       .def("evaluated", [](const PySolution& s, int samples) {
              PySolution out = s;
-             out.solution.tte_s = profile(s.solution, samples).duration();
+             const Trajectory t = profile(s.solution, samples);
+             out.solution.tte_s = t.duration();
              out.solution.length_m = s.solution.path.length();
+             out.solution.energy_wh = joules_to_wh(trajectory_energy_j(t));
              return out;
            }, py::arg("samples") = 200, py::call_guard<py::gil_scoped_release>(),
-           "A copy with tte_s and length_m of the common profile, as `survplan evaluate` writes them.")
+           "A copy with tte_s, length_m and energy_wh of the common profile, as `survplan evaluate` writes them.")
       .def("write", [](const PySolution& s, const std::string& path) { write_solution(s.solution, path); },
            py::arg("path"), py::call_guard<py::gil_scoped_release>(), "Writes the solution file (atomically).")
       .def("__repr__", [](const PySolution& s) {

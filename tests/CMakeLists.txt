@@ -2,6 +2,7 @@
 add_executable(survplan_tests
   core/test_bezier.cpp
   core/test_child_process.cpp
+  core/test_energy.cpp
   core/test_files.cpp
   core/test_geodesy.cpp
   core/test_instance.cpp

@@ -157,6 +157,11 @@ expect("flight-time bound refuses another instance's tour" 2 "--tour .*tour.json
        --flight-time --tour ${WORK}/tour.json)
 expect("a flight-time flag without --flight-time" 2 "belong to --flight-time" bound ${WORK}/three.txt
        --history ${WORK}/rise.csv)
+expect("a tour that fits in the battery" 0 "energy [0-9.]+ Wh.*battery: [0-9.]+ Wh of 4.00 Wh usable .*: fits" solve
+       ${INSTANCES}/paper22-2d.txt --delta 2.5 --solver stop-and-go --battery 5)
+expect("a tour beyond the battery" 1 "battery: [0-9.]+ Wh of 0.50 Wh usable .*: DOES NOT FIT" solve
+       ${INSTANCES}/paper22-2d.txt --delta 2.5 --solver stop-and-go --battery 1 --reserve 0.5)
+expect("a reserve out of range" 2 "--reserve" solve ${INSTANCES}/paper22-2d.txt --battery 5 --reserve 0.95)
 expect("bound proves a published optimum" 0 "lower bound 32.389.*proven.*TTE lower bound" bound
        ${INSTANCES}/cetsp/rotatingDiamonds1.txt --out ${WORK}/bound.json)
 expect("bound's tour verifies" 0 "feasible \\(0 violations\\)" verify ${INSTANCES}/cetsp/rotatingDiamonds1.txt

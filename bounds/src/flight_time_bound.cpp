@@ -26,12 +26,18 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kHistoryStep = 1e-3;  // [relative] a rise of the bound recorded in the history
+// A complete order (complete() below) is not branched on, so when it comes first again its bound is computed again with 4x the time,
+// twice the samples (up to 8, or the option's) and a third of the gap, warm-started from its last: a weak first
+// bound of one full order would otherwise hold the search's bound down for good. After this many, or once it
+// converged at the most samples, it is closed.
+constexpr int kFullOrderLevels = 4;
 
 struct Node {
   double bound = 0.0;
   std::vector<std::uint32_t> order;
   std::uint32_t branch = 0;  // the ball the children insert; the number of balls when every ball is in the order
-  bool timed = false;        // the bound holds the order's flight-time bound
+  bool covered = false;      // its shortest polygon meets every ball
+  int level = -1;            // how often its flight-time bound was computed, each time with more effort; -1: never
   // Before timing, the parent's column generation and where this order inserted its ball; after, its own.
   std::shared_ptr<const OrderTimeWarmStart> warm;
   std::size_t inserted = 0;
@@ -55,7 +61,8 @@ public:
         problem_.instance.planar() ? tour.lower_bound : shortest_ordered_tour(projected).lower_bound;
     Node n;
     n.bound = std::max(parent, order.size() > 1 ? tte_lower_bound(problem_, horizontal).tte_s : 0.0);
-    n.branch = detail::farthest_ball(balls_, order, tour.points).first;
+    const auto [farthest, distance] = detail::farthest_ball(balls_, order, tour.points);
+    n.branch = farthest, n.covered = distance <= 0.0;
     n.order = std::move(order);
     return n;
   }
@@ -66,7 +73,9 @@ public:
     return out;
   }
 
-  bool full(const Node& n) const { return n.branch >= balls_.ball.size(); }
+  // Every ball is in the order, or its polygon already meets the others: inserting them adds no length, and
+  // branching on them would multiply nodes of the same value; more effort on this order is what raises it.
+  bool complete(const Node& n) const { return n.branch >= balls_.ball.size() || n.covered; }
 
 private:
   const Problem& problem_;
@@ -129,25 +138,31 @@ FlightTimeBoundResult flight_time_bound(const Problem& problem, const FlightTime
     }
     Node node = open.top();
     open.pop();
-    if (!node.timed) {
+    if (node.level < 0 || search.complete(node)) {
+      const int level = node.level + 1;  // 0 the first time
+      const double effort = std::pow(4.0, level);
       OrderTimeBoundOptions o;
       if (std::isfinite(upper)) o.upper_s = upper;
-      o.samples = options.samples;
-      o.gap = options.node_gap;
+      const int most_samples = std::max(options.samples, 8);
+      o.samples = std::min(most_samples, options.samples << level);
+      o.gap = std::max(1e-3, options.node_gap / std::pow(3.0, level));
       OrderTimeWarmStart warm_start;
       if (node.warm && node.inserted > 0) {
         warm_start = warm_start_with_insertion(*node.warm, node.inserted);
         o.warm = &warm_start;
+      } else if (node.warm) {
+        o.warm = node.warm.get();  // its own last bound's
       }
-      o.deadline = options.deadline.limited() && options.deadline.remaining_s() < options.node_seconds
-                       ? options.deadline
-                       : Deadline::after(options.node_seconds);
+      const double seconds = options.node_seconds * effort;
+      o.deadline = options.deadline.limited() && options.deadline.remaining_s() < seconds ? options.deadline
+                                                                                         : Deadline::after(seconds);
       OrderTimeBound b = order_time_bound(problem, search.rows(node.order), o);
       node.warm = std::make_shared<const OrderTimeWarmStart>(std::move(b.warm)), node.inserted = 0;
       ++result.nodes;
       result.depth = std::max(result.depth, node.order.size() - 1);
-      node.bound = std::max(node.bound, b.lower_s), node.timed = true;
-      if (search.full(node)) closed = std::min(closed, node.bound);  // every ball is in it: nothing more to learn
+      node.bound = std::max(node.bound, b.lower_s), node.level = level;
+      const bool settled = b.converged && o.samples == most_samples;  // more effort would not change it much
+      if (search.complete(node) && (settled || level + 1 >= kFullOrderLevels)) closed = std::min(closed, node.bound);
       else offer(std::move(node));
       record(false);
       continue;

@@ -121,6 +121,11 @@ void write_route(const Solution& s, ordered_json& j) {
   for (const auto& seg : s.path.segments) j["path"].push_back(segment_json(seg));
   j["tte_s"] = s.tte_s;
   j["length_m"] = s.length_m;
+  if (s.energy_wh) {
+    if (!(*s.energy_wh >= 0.0 && std::isfinite(*s.energy_wh)))
+      throw InputError(fmt::format("a solution's energy_wh must be a finite number >= 0, got {}", *s.energy_wh));
+    j["energy_wh"] = *s.energy_wh;
+  }
 }
 
 ordered_json to_json(const Solution& s) {
@@ -215,6 +220,7 @@ void read_route(const JsonFields& r, const json& j, const std::string& where, So
   }
   s.tte_s = optional_number(r, j, where, "tte_s");
   s.length_m = optional_number(r, j, where, "length_m");
+  if (j.contains("energy_wh") && !j["energy_wh"].is_null()) s.energy_wh = optional_number(r, j, where, "energy_wh");
 }
 
 Solution solution_from_json(const json& j, const std::string& source) {

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 
+#include "survplan/core/energy.hpp"
 #include "survplan/core/error.hpp"
 #include "survplan/registry/registry.hpp"
 
@@ -33,6 +34,14 @@ bool SolveOutcome::has_tour() const {
 
 double SolveOutcome::tte_s() const { return single ? single->solution.tte_s : team->solution.tte_s; }
 double SolveOutcome::length_m() const { return single ? single->solution.length_m : team->solution.length_m(); }
+
+double SolveOutcome::energy_wh() const {
+  const auto of = [](const Solution& s) { return s.energy_wh ? *s.energy_wh : path_energy_wh(s.path, s.limits); };
+  if (single) return of(single->solution);
+  double sum = 0.0;
+  for (const auto& v : team->solution.vehicles) sum += of(v);
+  return sum;
+}
 
 SolveOutcome run_request(const SolveRequest& r) {
   const auto solver = check_request(r);

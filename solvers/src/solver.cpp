@@ -13,6 +13,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "survplan/core/energy.hpp"
 #include "survplan/core/error.hpp"
 #include "survplan/core/numbers.hpp"
 #include "survplan/core/velocity_profile.hpp"
@@ -234,6 +235,7 @@ SolverResult Solver::solve(const Problem& problem, const SolverOptions& options)
     ++stats.tte_evaluations;
   }
   stats.cpu_s = s.cpu_time_s = clock.cpu_s(plan.child_cpu_s);
+  if (trajectory && std::isfinite(s.tte_s)) s.energy_wh = joules_to_wh(trajectory_energy_j(*trajectory));
   if (!s.path.empty() && !(std::isfinite(s.tte_s) && std::isfinite(s.length_m))) {
     stats.message = fmt::format("the tour's TTE ({} s) or length ({} m) is not finite", s.tte_s, s.length_m);
   } else if (s.path.empty()) {

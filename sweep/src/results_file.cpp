@@ -26,8 +26,11 @@ ResultFile parse_results(const std::string& text, const std::string& path) {
   // absent; rows appended by a resumed sweep end in LF, which reads the same.
   std::size_t pos = text.rfind("\xEF\xBB\xBF", 0) == 0 ? 3 : 0, line_number = 0;
   const std::vector<std::string>* columns = &result_columns();
-  std::string legacy_header;
-  for (const auto& c : legacy_result_columns()) legacy_header += (legacy_header.empty() ? "" : ",") + c;
+  const auto header_of = [](const std::vector<std::string>& names) {
+    std::string h;
+    for (const auto& c : names) h += (h.empty() ? "" : ",") + c;
+    return h;
+  };
   while (pos < text.size()) {
     const auto end = text.find('\n', pos);
     if (end == std::string::npos) {
@@ -39,8 +42,9 @@ ResultFile parse_results(const std::string& text, const std::string& path) {
     const std::string line = text.substr(pos, length);
     pos = end + 1;
     if (line_number == 1) {
-      if (line == legacy_header) columns = &legacy_result_columns(), file.legacy = true;
-      else if (line + '\n' != csv_header())
+      for (const auto& schema : earlier_result_columns())
+        if (line == header_of(schema)) columns = &schema, file.legacy = true;
+      if (!file.legacy && line + '\n' != csv_header())
         throw InputError(fmt::format("{}:1: the header is not that of a survplan sweep (expected '{}')", path,
                                      csv_header().substr(0, csv_header().size() - 1)));
     } else if (!line.empty()) {

@@ -36,12 +36,12 @@ bool read_done(const Experiment& e, const SweepOptions& o, std::set<std::string>
     header = file.complete_bytes == 0;
   }
   if (file.legacy) {
-    // A file of the first schema gets the current header and its rows the new (empty) column before anything is
+    // A file of an earlier schema gets the current header and its rows the new (empty) columns before anything is
     // appended, replaced atomically: the same trials, nothing lost.
     std::string text = csv_header();
     for (const auto& r : file.records) text += csv_line(r);
     write_file_atomically(o.out, text);
-    fmt::print(stderr, "survplan sweep: {}: rewrote its {} rows with the column peak_rss_mb\n", o.out,
+    fmt::print(stderr, "survplan sweep: {}: rewrote its {} rows with the current columns (energy_wh)\n", o.out,
                file.records.size());
     header = false;
   }

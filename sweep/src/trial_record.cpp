@@ -14,13 +14,14 @@ const std::vector<std::string>& result_columns() {
       "experiment", "instance", "n",        "solver",   "config",  "rho",         "delta",
       "altitude_lo", "altitude_hi", "time_limit_s", "trial", "seed", "status",  "feasible",
       "tte_s",      "length_m", "cpu_s",    "wall_s",   "epochs",  "tte_evaluations", "solution_file",
-      "host",       "version",  "message",  "peak_rss_mb"};
+      "host",       "version",  "message",  "peak_rss_mb", "energy_wh"};
   return columns;
 }
 
-const std::vector<std::string>& legacy_result_columns() {
-  static const std::vector<std::string> columns(result_columns().begin(), result_columns().end() - 1);
-  return columns;
+const std::vector<std::vector<std::string>>& earlier_result_columns() {
+  static const std::vector<std::vector<std::string>> schemas{
+      {result_columns().begin(), result_columns().end() - 2}, {result_columns().begin(), result_columns().end() - 1}};
+  return schemas;
 }
 
 const std::vector<std::string>& key_columns() {
@@ -80,7 +81,8 @@ Fields to_fields(const TrialRecord& r) {
           {"host", r.host},
           {"version", r.version},
           {"message", r.message},
-          {"peak_rss_mb", r.peak_rss_mb ? fmt::format("{:.1f}", *r.peak_rss_mb) : ""}};
+          {"peak_rss_mb", r.peak_rss_mb ? fmt::format("{:.1f}", *r.peak_rss_mb) : ""},
+          {"energy_wh", r.energy_wh ? fmt::format("{:.4f}", *r.energy_wh) : ""}};
 }
 
 TrialRecord record_from_fields(const Fields& f, const std::string& where) {
@@ -138,6 +140,7 @@ TrialRecord record_from_fields(const Fields& f, const std::string& where) {
   r.version = text("version");
   r.message = text("message");
   if (f.count("peak_rss_mb")) r.peak_rss_mb = optional("peak_rss_mb");  // none in a file of the first schema
+  if (f.count("energy_wh")) r.energy_wh = optional("energy_wh");        // nor of the second
   return r;
 }
 

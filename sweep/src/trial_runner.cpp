@@ -115,6 +115,7 @@ TrialRecord run_trial(const Experiment& e, const Trial& t, const std::string& re
     if (outcome.has_tour()) {
       row.tte_s = outcome.tte_s();
       row.length_m = outcome.length_m();
+      row.energy_wh = outcome.energy_wh();
     }
     row.cpu_s = stats.cpu_s;
     row.wall_s = std::chrono::duration<double>(Clock::now() - start).count();

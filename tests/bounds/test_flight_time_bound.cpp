@@ -64,7 +64,7 @@ TEST(FlightTimeBound, OneLocationIsTheOutAndBackTime) {
   const FlightTimeBoundResult r = flight_time_bound(p, o);
   EXPECT_LE(r.lower_s, exact * (1.0 + 1e-9));
   EXPECT_GE(r.lower_s, 0.99 * exact);
-  EXPECT_EQ(r.nodes, 1);
+  EXPECT_LE(r.nodes, 4);  // the one full order, again with more effort until it converges
 }
 
 // The corners of a square: no order beats the brute force's fastest flight, and the bound charges the turns,
@@ -73,8 +73,8 @@ TEST(FlightTimeBound, ChargesTurnsAndNeverBeatsTheFastestFlightOfAnyOrder) {
   const Problem p{points({Vec3(0, 0, 5), Vec3(10, 0, 5), Vec3(10, 10, 5), Vec3(0, 10, 5)}), 0.0, {}};
   const double fastest = fastest_over_every_order(p);
   FlightTimeBoundOptions o;
-  o.node_seconds = 0.5;
-  o.deadline = Deadline::after(10.0);
+  o.node_seconds = 0.3;
+  o.deadline = Deadline::after(5.0);
   const FlightTimeBoundResult r = flight_time_bound(p, o);  // no known tour: nothing is pruned
   const double by_length = tte_lower_bound(p, 40.0).tte_s;
   EXPECT_LE(r.lower_s, fastest) << r.nodes << " nodes";

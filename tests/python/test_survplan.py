@@ -77,6 +77,7 @@ def test_solve_agrees_with_the_command_line(tmp_path, solver, delta, seed, param
     py = survplan.solve(PAPER22, solver, delta=delta, seed=seed, params=params)
     assert py.feasible
     assert py.tte_s == cli["tte_s"] and py.length_m == cli["length_m"]
+    assert py.energy_wh == cli["energy_wh"] and py.energy_wh > 0
     assert py.sequence == cli["sequence"]
     assert py.waypoints.tolist() == cli["waypoints"]
     assert py.parameters == cli["parameters"]
@@ -89,6 +90,9 @@ def test_evaluate_agrees_with_the_command_line(tmp_path):
     cli = json.loads((tmp_path / "e.json").read_text())
     e = survplan.evaluate(survplan.read_solution(str(tmp_path / "s.json")), dt=0.05)
     assert e.tte_s == cli["tte_s"] == s.tte_s and e.length_m == cli["length_m"]
+    # The same energy as solve() gave, from the same profile.
+    assert cli["energy_wh"] == pytest.approx(s.energy_wh, rel=1e-12)
+    assert survplan.read_solution(str(tmp_path / "s.json")).evaluated().energy_wh == pytest.approx(s.energy_wh, rel=1e-9)
     table = np.loadtxt(tmp_path / "t.csv", delimiter=",", skiprows=1)
     assert table.shape == (len(e.t), 10)
     assert e.t[-1] == pytest.approx(e.tte_s, abs=1e-12)

@@ -265,8 +265,9 @@ TEST(Sweep, ResumeRunsOnlyWhatIsMissingAndMendsATornLine) {
   EXPECT_EQ(again.ran, 0u);
 }
 
-// A file of the first schema (no peak_rss_mb) is read, and a resumed sweep rewrites it before appending.
-TEST(Sweep, AFileOfTheFirstSchemaIsReadAndRewrittenOnResume) {
+// Files of the earlier schemas (no peak_rss_mb and energy_wh; no energy_wh) are read, and a resumed sweep rewrites
+// them before appending.
+TEST(Sweep, FilesOfEarlierSchemasAreReadAndRewrittenOnResume) {
   const Experiment e = read_experiment(kData + "/sweep-small.json");
   const fs::path dir = fresh_dir("legacy");
   SweepOptions o;
@@ -274,27 +275,40 @@ TEST(Sweep, AFileOfTheFirstSchemaIsReadAndRewrittenOnResume) {
   o.jobs = 2;
   o.out = (dir / "new.csv").string();
   run_sweep(e, o);
-  std::ifstream in(o.out);
-  std::string line, text;
-  for (int i = 0; i < 11 && std::getline(in, line); ++i) text += line.substr(0, line.rfind(',')) + '\n';
-  const fs::path old = dir / "old.csv";
-  {
-    std::ofstream f(old);
-    f << text;
+  for (const int dropped : {2, 1}) {  // the first schema, then the second
+    std::ifstream in((dir / "new.csv").string());
+    std::string line, text;
+    for (int i = 0; i < 11 && std::getline(in, line); ++i) {
+      for (int k = 0; k < dropped; ++k) line = line.substr(0, line.rfind(','));
+      text += line + '\n';
+    }
+    const fs::path old = dir / ("old" + std::to_string(dropped) + ".csv");
+    {
+      std::ofstream f(old);
+      f << text;
+    }
+    const ResultFile legacy = read_results(old.string());
+    EXPECT_TRUE(legacy.legacy);
+    ASSERT_EQ(legacy.records.size(), 10u);
+    EXPECT_EQ(legacy.records[0].peak_rss_mb.has_value(), dropped == 1);
+    EXPECT_FALSE(legacy.records[0].energy_wh.has_value());
+    SweepOptions resume = o;
+    resume.out = old.string();
+    resume.resume = true;
+    const SweepCounts c = run_sweep(e, resume);
+    EXPECT_EQ(c.skipped, 10u);
+    const ResultFile now = read_results(old.string());
+    EXPECT_FALSE(now.legacy);
+    EXPECT_EQ(now.records.size(), c.total);
+    // The rewritten rows have no energy (their schema had none), the appended ones do: equal but for that.
+    auto want = stable_rows((dir / "new.csv").string()), got = stable_rows(old.string());
+    for (auto* rows : {&want, &got})
+      for (auto& [key, row] : *rows) row.erase("energy_wh");
+    EXPECT_EQ(difference(want, got), "");
+    EXPECT_TRUE(now.records.back().peak_rss_mb.has_value());
+    ASSERT_TRUE(now.records.back().energy_wh.has_value());
+    EXPECT_GT(*now.records.back().energy_wh, 0.0);
   }
-  const ResultFile legacy = read_results(old.string());
-  EXPECT_TRUE(legacy.legacy);
-  ASSERT_EQ(legacy.records.size(), 10u);
-  EXPECT_FALSE(legacy.records[0].peak_rss_mb.has_value());
-  o.out = old.string();
-  o.resume = true;
-  const SweepCounts c = run_sweep(e, o);
-  EXPECT_EQ(c.skipped, 10u);
-  const ResultFile now = read_results(old.string());
-  EXPECT_FALSE(now.legacy);
-  EXPECT_EQ(now.records.size(), c.total);
-  EXPECT_EQ(difference(stable_rows((dir / "new.csv").string()), stable_rows(old.string())), "");
-  EXPECT_TRUE(now.records.back().peak_rss_mb.has_value());
 }
 
 TEST(Sweep, ShardsRunDisjointTrialsThatMakeTheWhole) {

@@ -28,7 +28,7 @@ struct FlightTimeBoundOptions {
   /// whose bound reaches it are pruned. Infinite: nothing is pruned, the bound only rises with time.
   double upper_s = std::numeric_limits<double>::infinity();
   double floor_s = 0.0;       ///< a certified bound from elsewhere (the length bound's TTE): the result is at least it
-  double node_seconds = 1.0;  ///< each partial order's flight-time bound at the most
+  double node_seconds = 1.0;  ///< each partial order's flight-time bound at the most (a full order's again: 4x each time)
   int samples = 2;            ///< steps per leg of those bounds (order_time_bound.hpp)
   /// Their column generation's gap: looser than one order's own default (1e-3), since a node's bound need only
   /// rank it; at 3 % the search's bound rose fastest on paper22-2d (docs/bounds.md section 8).

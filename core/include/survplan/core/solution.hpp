@@ -28,6 +28,8 @@ struct Solution {
   Path path;
   double tte_s = 0.0;
   double length_m = 0.0;
+  /// The flight's battery energy by the default power model (energy.hpp), where it was computed.
+  std::optional<double> energy_wh;
   double cpu_time_s = 0.0;
 };
 

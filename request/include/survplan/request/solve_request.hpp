@@ -51,6 +51,8 @@ struct SolveOutcome {
   /// TTE (a team: the mission time) and length (a team: all vehicles') of what was found.
   double tte_s() const;
   double length_m() const;
+  /// The flight's battery energy (a team: all vehicles'), by the default power model (core/energy.hpp) [Wh].
+  double energy_wh() const;
 };
 
 /// Checks the request (check_request, then the instance against the team) and runs it: the method's solve flow,

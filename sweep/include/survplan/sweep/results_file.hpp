@@ -13,7 +13,7 @@ struct ResultFile {
   std::vector<std::size_t> lines;  ///< 1-based line of each record
   std::size_t complete_bytes = 0;  ///< bytes up to the end of the last complete line
   bool partial_tail = false;       ///< the file ends in a line without its newline (cut off mid-write)
-  bool legacy = false;             ///< the first schema's header (no peak_rss_mb): read, but not appended to
+  bool legacy = false;             ///< an earlier schema's header (no energy_wh): read, but not appended to
 };
 
 /// Reads a results file written by `survplan sweep`. Throws InputError naming the file and line when the header

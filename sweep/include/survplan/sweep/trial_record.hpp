@@ -27,12 +27,14 @@ struct TrialRecord {
   std::string solution_file;  ///< relative to the CSV's folder; empty when not kept
   std::string host, version, message;
   std::optional<double> peak_rss_mb;  ///< the trial process's peak resident memory [MB]
+  std::optional<double> energy_wh;    ///< the flight's battery energy (core/energy.hpp)
 };
 
 /// The columns, in file order.
 const std::vector<std::string>& result_columns();
-/// The columns of the first schema, without `peak_rss_mb`: such files are still read (results_file.hpp).
-const std::vector<std::string>& legacy_result_columns();
+/// The columns of the earlier schemas, oldest first: the first without `peak_rss_mb` and `energy_wh`, the second
+/// without `energy_wh`. Such files are still read (results_file.hpp).
+const std::vector<std::vector<std::string>>& earlier_result_columns();
 /// The columns that identify a trial: a resumed sweep skips a trial whose key is already in the file.
 const std::vector<std::string>& key_columns();
 /// The columns that depend on the machine and the moment (cpu_s, wall_s, host): two runs of one trial agree on
