@@ -1,8 +1,6 @@
 #include <fmt/format.h>
 
 #include <chrono>
-#include <cstdio>
-#include <fstream>
 
 #include "commands.hpp"
 #include "survplan/baselines/stop_and_go.hpp"
@@ -10,6 +8,7 @@
 #include "survplan/bounds/order_time_bound.hpp"
 #include "survplan/bounds/problem_bounds.hpp"
 #include "survplan/core/error.hpp"
+#include "survplan/core/files.hpp"
 #include "survplan/core/instance.hpp"
 #include "survplan/core/solution.hpp"
 #include "survplan/core/velocity_profile.hpp"
@@ -99,12 +98,10 @@ int flight_time(const Problem& problem, const ProblemBounds& bounds, const Fligh
              r.open, r.depth, problem.instance.size() - 1 - r.implied, r.proven ? "proven" : r.stopped_by,
              r.history.empty() ? 0.0 : r.history.back().elapsed_s);
   if (!request.history.empty()) {
-    std::ofstream f(request.history);
-    if (!f) throw InputError("--history " + request.history + ": cannot be written");
-    f << "elapsed_s,lower_s,upper_s,nodes,open\n";
+    std::string text = "elapsed_s,lower_s,upper_s,nodes,open\n";
     for (const FlightTimeProgress& p : r.history)
-      f << fmt::format("{:.3f},{:.6f},{:.6f},{},{}\n", p.elapsed_s, p.lower_s, p.upper_s, p.nodes, p.open);
-    if (!f) throw InputError("--history " + request.history + ": writing failed");
+      text += fmt::format("{:.3f},{:.6f},{:.6f},{},{}\n", p.elapsed_s, p.lower_s, p.upper_s, p.nodes, p.open);
+    write_file_atomically(request.history, text);  // as every file the program writes whole
   }
   if (!out.empty()) {
     write_solution(best, out);

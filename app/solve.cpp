@@ -30,16 +30,13 @@ struct SolveOptions {
   bool list_params = false;
 };
 
-// A flight's energy: the solver's, or computed from its path where it gave none.
-double energy_of(const Solution& s) { return s.energy_wh ? *s.energy_wh : path_energy_wh(s.path, s.limits); }
-
 // The battery check: the flight's energy against the battery less its reserve. Exit 1 when it does not fit.
 int check_battery(const std::vector<const Solution*>& flights, const SolveOptions& o) {
   if (!o.battery_wh) return kOk;
   const double usable = *o.battery_wh * (1.0 - o.reserve);
   int code = kOk;
   for (std::size_t k = 0; k < flights.size(); ++k) {
-    const double e = energy_of(*flights[k]);
+    const double e = solution_energy_wh(*flights[k]);
     const bool fits = e <= usable;
     fmt::print("battery{}: {:.2f} Wh of {:.2f} Wh usable ({:g} Wh less a {:g} % reserve): {}\n",
                flights.size() > 1 ? fmt::format(" of vehicle {}", k + 1) : "", e, usable, *o.battery_wh,
@@ -71,7 +68,7 @@ int report_team(const TeamResult& r, const SolveRequest& request, const SolveOpt
   for (const auto& v : r.solution.vehicles) each += fmt::format("{}{:.3f}", each.empty() ? "" : ", ", v.tte_s);
   double energy = 0.0;
   std::vector<const Solution*> flights;
-  for (const auto& v : r.solution.vehicles) energy += energy_of(v), flights.push_back(&v);
+  for (const auto& v : r.solution.vehicles) energy += solution_energy_wh(v), flights.push_back(&v);
   fmt::print("{} team of {} on {} (delta {} m, seed {}, {}): mission time {:.3f} s (vehicles {} s), total {:.3f} s, "
              "length {:.3f} m, {:.3f} s CPU, {:.3f} s wall, {}, energy {:.3f} Wh\n",
              o.solver, r.solution.depots.size(), o.instance, o.delta, request.options.seed,

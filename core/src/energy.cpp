@@ -68,4 +68,8 @@ double path_energy_wh(const Path& path, const VehicleLimits& limits, const Power
   return joules_to_wh(trajectory_energy_j(VelocityProfiler(limits).trajectory(path), model));
 }
 
+double solution_energy_wh(const Solution& s) {
+  return s.energy_wh ? *s.energy_wh : path_energy_wh(s.path, s.limits);
+}
+
 }  // namespace survplan

@@ -36,10 +36,9 @@ double SolveOutcome::tte_s() const { return single ? single->solution.tte_s : te
 double SolveOutcome::length_m() const { return single ? single->solution.length_m : team->solution.length_m(); }
 
 double SolveOutcome::energy_wh() const {
-  const auto of = [](const Solution& s) { return s.energy_wh ? *s.energy_wh : path_energy_wh(s.path, s.limits); };
-  if (single) return of(single->solution);
+  if (single) return solution_energy_wh(single->solution);
   double sum = 0.0;
-  for (const auto& v : team->solution.vehicles) sum += of(v);
+  for (const auto& v : team->solution.vehicles) sum += solution_energy_wh(v);
   return sum;
 }
 

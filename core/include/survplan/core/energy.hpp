@@ -10,6 +10,7 @@
 #include <string>
 
 #include "survplan/core/limits.hpp"
+#include "survplan/core/solution.hpp"
 #include "survplan/core/trajectory.hpp"
 
 namespace survplan {
@@ -44,5 +45,8 @@ inline double joules_to_wh(double j) { return j / 3600.0; }
 
 /// The energy of flying `path` as the common profile times it under `limits` [Wh].
 double path_energy_wh(const Path& path, const VehicleLimits& limits, const PowerModel& model = {});
+
+/// A solution's energy: the one it carries, else its path's under its limits [Wh].
+double solution_energy_wh(const Solution& solution);
 
 }  // namespace survplan
