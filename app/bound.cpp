@@ -13,7 +13,7 @@
 #include "survplan/core/solution.hpp"
 #include "survplan/core/velocity_profile.hpp"
 #include "survplan/core/verification.hpp"
-#include "survplan/registry/registry.hpp"
+#include "survplan/registry/order_search.hpp"
 
 namespace survplan::app {
 
@@ -53,16 +53,14 @@ struct FlightTimeRequest {
 // The fastest verified tour the flight-time search prunes with: the given solution, or order-search's (seed 1) in
 // a fifth of the time. Throws InputError when it is not a feasible tour of this problem.
 Solution known_tour(const Problem& problem, const std::string& file, std::optional<double> time_limit) {
-  Solution s;
-  if (!file.empty()) {
-    s = read_solution(file);
-  } else {
-    SolverOptions options;
-    if (time_limit) options.time_limit_s = 0.2 * *time_limit;
-    const SolverResult r = make_solver("order-search")->solve(problem, options);
-    if (!r.stats.feasible) throw InputError("--flight-time: order-search found no feasible tour to prune with: " + r.stats.message);
-    s = r.solution;
+  if (file.empty()) {
+    try {
+      return fastest_verified_tour(problem, time_limit ? std::optional<double>(0.2 * *time_limit) : std::nullopt);
+    } catch (const InputError& e) {
+      throw InputError(std::string("--flight-time: ") + e.what());
+    }
   }
+  Solution s = read_solution(file);
   s.tte_s = VelocityProfiler(problem.limits).travel_time(s.path);
   const VerificationReport report = verify(problem, s);
   if (!report.ok())

@@ -74,7 +74,8 @@ def read_results(path):
 
 def read_bounds(results_path):
     """The bounds file beside a results CSV (<stem>-bounds.csv, results/README.md) as {(instance, delta): row},
-    the largest bound where several rows hold one; {} when the sweep wrote none."""
+    the largest bound where several rows hold one; {} when the sweep wrote none. The flight-time columns are None
+    where they are empty (no flight-time bound asked for, or a file written before them)."""
     path = os.path.splitext(results_path)[0] + "-bounds.csv"
     if not os.path.exists(path):
         return {}
@@ -83,7 +84,7 @@ def read_bounds(results_path):
         for row in csv.DictReader(f):
             for key, value in row.items():
                 if key not in ("experiment", "instance", "proven", "version"):
-                    row[key] = float(value)
+                    row[key] = float(value) if value != "" else None
             key = (row["instance"], row["delta"])
             if key not in out or row["tte_lb_s"] > out[key]["tte_lb_s"]:
                 out[key] = row

@@ -18,12 +18,29 @@ $py "$plots/fig8_altitude.py" "$work/r.csv" "$work/figs" > /dev/null
 $py "$plots/fig9_best3d.py" "$work/r.csv" "$work/figs" > /dev/null
 $py "$plots/fig10_profiles.py" "$work/r.csv" "$work/figs" > /dev/null
 $py "$plots/field.py" "$work/field.geojson" "$work/figs/field.png"
+# The gap figure from a bounds file beside the CSV: below every trial, with the flight-time columns at one delta
+# and empty at the other (as a file written before them reads).
+$py - "$work/r.csv" "$work/r-bounds.csv" <<'PY'
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+head = ("experiment,instance,n,delta,time_limit_s,length_lb_m,length_ub_m,horizontal_lb_m,tte_lb_s,"
+        "tte_horizontal_lb_s,tte_vertical_lb_s,proven,nodes,seconds,version,flight_time_limit_s,flight_time_lb_s,"
+        "fastest_tour_s")
+with open(sys.argv[2], "w") as out:
+    out.write(head + "\n")
+    for (inst, d) in sorted({(r["instance"], r["delta"]) for r in rows}):
+        at = [r for r in rows if (r["instance"], r["delta"]) == (inst, d) and r["feasible"] == "true"]
+        t, m = min(float(r["tte_s"]) for r in at), min(float(r["length_m"]) for r in at)
+        flight = f"10,{0.9 * t},{t}" if d == "0" else ",,"
+        out.write(f"small,{inst},22,{d},5,{0.9 * m},{m},{0.9 * m},{0.8 * t},{0.8 * t},0,true,1,0.1,0.1.0,{flight}\n")
+PY
+$py "$plots/gap.py" "$work/r.csv" "$work/figs" > /dev/null
 [ -s "$work/figs/field.png" ] || { echo "FAIL: field.png not written" >&2; exit 1; }
-for f in fig5-rho fig6-delta fig7-best fig8-altitude fig9-best3d fig10-profiles; do
+for f in fig5-rho fig6-delta fig7-best fig8-altitude fig9-best3d fig10-profiles gap; do
   for ext in png pdf; do
     [ -s "$work/figs/$f.$ext" ] || { echo "FAIL: $f.$ext not written" >&2; exit 1; }
   done
 done
 # The figure scripts only read.
 [ "$(cat "$work"/r-solutions/*/*.json | md5sum)" = "$before" ] || { echo "FAIL: a kept solution changed" >&2; exit 1; }
-echo "ok: six figures as PNG and PDF, and a mission on its map"
+echo "ok: seven figures as PNG and PDF, and a mission on its map"

@@ -9,6 +9,7 @@
 #include "survplan/baselines/stop_and_go.hpp"
 #include "survplan/bounds/refine.hpp"
 #include "survplan/core/smooth_chain.hpp"
+#include "survplan/core/error.hpp"
 #include "survplan/core/velocity_profile.hpp"
 #include "survplan/registry/registry.hpp"
 
@@ -181,6 +182,14 @@ Plan OrderSearch::plan(const PlanContext& c) const {
   plan.iterations = passes;
   plan.timed_out = c.deadline.expired();
   return plan;
+}
+
+Solution fastest_verified_tour(const Problem& problem, std::optional<double> time_limit_s) {
+  SolverOptions options;
+  options.time_limit_s = time_limit_s;
+  const SolverResult r = OrderSearch().solve(problem, options);
+  if (!r.stats.feasible) throw InputError("order-search found no feasible tour to prune with: " + r.stats.message);
+  return r.solution;
 }
 
 }  // namespace survplan

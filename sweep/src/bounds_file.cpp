@@ -6,7 +6,9 @@
 #include <limits>
 #include <sstream>
 
+#include "survplan/bounds/flight_time_bound.hpp"
 #include "survplan/bounds/problem_bounds.hpp"
+#include "survplan/registry/order_search.hpp"
 #include "survplan/core/error.hpp"
 #include "survplan/core/files.hpp"
 #include "survplan/core/numbers.hpp"
@@ -23,7 +25,10 @@ namespace {
 constexpr const char* kHeader =
     "experiment,instance,n,delta,time_limit_s,length_lb_m,length_ub_m,horizontal_lb_m,tte_lb_s,tte_horizontal_lb_s,"
     "tte_vertical_lb_s,proven,nodes,seconds,version";
-constexpr std::size_t kColumns = 15;
+constexpr const char* kFlightTimeColumns = ",flight_time_limit_s,flight_time_lb_s,fastest_tour_s";
+constexpr std::size_t kLengthColumns = 15, kColumns = 18;
+
+std::string optional_number(const std::optional<double>& v) { return v ? format_number(*v) : ""; }
 
 }  // namespace
 
@@ -41,17 +46,20 @@ std::vector<BoundRecord> parse_bounds(const std::string& text, const std::string
   std::istringstream in(text);
   std::vector<BoundRecord> out;
   std::string line;
-  std::size_t number = 0;
+  std::size_t number = 0, columns = kColumns;
   while (std::getline(in, line)) {
     ++number;
     if (number == 1) {
-      if (line != kHeader) throw InputError(fmt::format("{}:1: expected the header {}", path, kHeader));
+      // Files written before the flight-time columns have only the first 15.
+      if (line == kHeader) columns = kLengthColumns;
+      else if (line == std::string(kHeader) + kFlightTimeColumns) columns = kColumns;
+      else throw InputError(fmt::format("{}:1: expected the header {}{}", path, kHeader, kFlightTimeColumns));
       continue;
     }
     if (line.empty()) continue;
     const auto f = split_csv_line(line);
     const std::string where = fmt::format("{}:{}", path, number);
-    if (f.size() != kColumns) throw InputError(fmt::format("{}: {} fields, expected {}", where, f.size(), kColumns));
+    if (f.size() != columns) throw InputError(fmt::format("{}: {} fields, expected {}", where, f.size(), columns));
     const auto num = [&](std::size_t i, const char* column) {
       return parse_number(f[i], fmt::format("{}: column {}", where, column));
     };
@@ -70,6 +78,19 @@ std::vector<BoundRecord> parse_bounds(const std::string& text, const std::string
     r.version = f[14];
     if (!(r.length_lb_m >= 0.0 && r.length_lb_m <= r.length_ub_m * (1.0 + 1e-9) && r.tte_lb_s >= 0.0))
       throw InputError(fmt::format("{}: the lower bound must lie in [0, length_ub_m]", where));
+    if (columns == kColumns) {
+      const bool any = !f[15].empty() || !f[16].empty() || !f[17].empty();
+      if (any) {
+        if (f[15].empty() || f[16].empty() || f[17].empty())
+          throw InputError(fmt::format("{}: flight_time_limit_s, flight_time_lb_s and fastest_tour_s are all empty "
+                                       "or all numbers", where));
+        r.flight_time_limit_s = num(15, "flight_time_limit_s");
+        r.flight_time_lb_s = num(16, "flight_time_lb_s");
+        r.fastest_tour_s = num(17, "fastest_tour_s");
+        if (!(*r.flight_time_lb_s >= 0.0 && *r.flight_time_lb_s <= *r.fastest_tour_s * (1.0 + 1e-9)))
+          throw InputError(fmt::format("{}: the flight-time bound must lie in [0, fastest_tour_s]", where));
+      }
+    }
     out.push_back(std::move(r));
   }
   if (number == 0) throw InputError(fmt::format("{}: empty bounds file", path));
@@ -77,13 +98,15 @@ std::vector<BoundRecord> parse_bounds(const std::string& text, const std::string
 }
 
 void write_bounds(const std::vector<BoundRecord>& records, const std::string& path) {
-  std::string text = std::string(kHeader) + '\n';
+  std::string text = std::string(kHeader) + kFlightTimeColumns + '\n';
   for (const auto& r : records)
-    text += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{:.3f},{}\n", r.experiment, r.instance, r.n,
+    text += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{:.3f},{},{},{},{}\n", r.experiment, r.instance, r.n,
                         format_number(r.delta), format_number(r.time_limit_s), format_number(r.length_lb_m),
                         format_number(r.length_ub_m), format_number(r.horizontal_lb_m), format_number(r.tte_lb_s),
                         format_number(r.tte_horizontal_lb_s), format_number(r.tte_vertical_lb_s),
-                        r.proven ? "true" : "false", r.nodes, r.seconds, r.version);
+                        r.proven ? "true" : "false", r.nodes, r.seconds, r.version,
+                        optional_number(r.flight_time_limit_s), optional_number(r.flight_time_lb_s),
+                        optional_number(r.fastest_tour_s));
   write_file_atomically(path, text);
 }
 
@@ -100,7 +123,24 @@ BoundRecord compute_bound(const Experiment& e, const ExperimentInstance& instanc
   r.nodes = b.tour.nodes + (b.horizontal ? b.horizontal->nodes : 0);
   r.seconds = b.seconds;
   r.version = SURVPLAN_VERSION;
+  if (e.bounds_flight_time_s) compute_flight_time_bound(e, instance, r);
   return r;
+}
+
+void compute_flight_time_bound(const Experiment& e, const ExperimentInstance& instance, BoundRecord& r) {
+  if (!e.bounds_flight_time_s) throw InputError(fmt::format("{}: the experiment asks for no flight-time bound", e.file));
+  const Problem problem{instance.instance, r.delta, e.limits};
+  const Deadline deadline = Deadline::after(*e.bounds_flight_time_s);
+  // As `survplan bound --flight-time`: order-search's tour in a fifth of the time prunes the search.
+  const Solution fastest = fastest_verified_tour(problem, 0.2 * *e.bounds_flight_time_s);
+  FlightTimeBoundOptions options;
+  options.upper_s = fastest.tte_s;
+  options.floor_s = r.tte_lb_s;
+  options.deadline = deadline;
+  const FlightTimeBoundResult b = flight_time_bound(problem, options);
+  r.flight_time_limit_s = *e.bounds_flight_time_s;
+  r.flight_time_lb_s = b.lower_s;
+  r.fastest_tour_s = fastest.tte_s;
 }
 
 }  // namespace survplan::sweep

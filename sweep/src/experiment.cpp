@@ -361,8 +361,10 @@ Experiment parse_experiment(const std::string& json_text, const std::string& sou
   if (j.contains("bounds")) {
     const json& b = j["bounds"];
     if (!b.is_object()) r.fail("bounds", "expected an object such as {\"time_limit_s\": 60}");
-    r.only_keys(b, "bounds", {"time_limit_s"});
+    r.only_keys(b, "bounds", {"time_limit_s", "flight_time_s"});
     e.bounds_time_limit_s = r.positive(r.field(b, "time_limit_s", "bounds"), "bounds.time_limit_s");
+    if (b.contains("flight_time_s"))
+      e.bounds_flight_time_s = r.positive(b["flight_time_s"], "bounds.flight_time_s");
     // The bounds are of one vehicle's tour; a team's mission time has none of them (docs/bounds.md).
     if (grid.contains(kVehiclesAxis)) r.fail("bounds", "and grid.vehicles: the bounds are for one vehicle");
     for (std::size_t i = 0; i < e.instances.size(); ++i)

@@ -86,18 +86,24 @@ std::vector<SettingSummary> summarise(const std::vector<TrialRecord>& records) {
 void attach_bounds(std::vector<SettingSummary>& settings, const std::vector<BoundRecord>& bounds) {
   for (auto& s : settings)
     for (const auto& b : bounds)
-      if (b.instance == s.instance && format_number(b.delta) == s.delta)
+      if (b.instance == s.instance && format_number(b.delta) == s.delta) {
         s.tte_lb_s = std::max(s.tte_lb_s.value_or(0.0), b.tte_lb_s);
+        if (b.flight_time_lb_s) s.flight_time_lb_s = std::max(s.flight_time_lb_s.value_or(0.0), *b.flight_time_lb_s);
+      }
 }
 
 std::string format_summary(const std::vector<SettingSummary>& settings) {
   const bool bounds = std::any_of(settings.begin(), settings.end(), [](const auto& s) { return s.tte_lb_s.has_value(); });
+  const bool flight = std::any_of(settings.begin(), settings.end(),
+                                  [](const auto& s) { return s.flight_time_lb_s.has_value(); });
   std::size_t width = 16;  // the configuration column fits the longest label
   for (const auto& s : settings) width = std::max(width, s.config.size());
   std::string out = fmt::format("{:<16} {:<{}} {:>5} {:>6} {:>9} {:>10} {:>10} {:>11} {:>10}", "instance", "solver",
                                 width, "rho", "delta", "feasible", "mean TTE", "best TTE", "mean length",
                                 "median CPU");
-  out += bounds ? fmt::format(" {:>10} {:>8}\n", "TTE bound", "gap") : "\n";
+  if (bounds) out += fmt::format(" {:>10} {:>8}", "TTE bound", "gap");
+  if (flight) out += fmt::format(" {:>11} {:>8}", "time bound", "gap");
+  out += "\n";
   for (const auto& s : settings) {
     const std::string feasible = fmt::format("{}/{}", s.feasible, s.trials);
     if (s.feasible == 0) {
@@ -108,7 +114,10 @@ std::string format_summary(const std::vector<SettingSummary>& settings) {
     out += fmt::format("{:<16} {:<{}} {:>5} {:>6} {:>9} {:>8.2f} s {:>8.2f} s {:>9.1f} m {:>8.3f} s", s.instance,
                        s.config, width, s.rho.empty() ? "-" : s.rho, s.delta, feasible, s.mean_tte_s, s.best_tte_s,
                        s.mean_length_m, s.median_cpu_s);
-    if (bounds && s.tte_lb_s) out += fmt::format(" {:>8.2f} s {:>7.1f} %", *s.tte_lb_s, 100.0 * s.gap());
+    if (bounds) out += s.tte_lb_s ? fmt::format(" {:>8.2f} s {:>7.1f} %", *s.tte_lb_s, 100.0 * s.gap())
+                                  : fmt::format(" {:>10} {:>8}", "-", "-");
+    if (flight && s.flight_time_lb_s)
+      out += fmt::format(" {:>9.2f} s {:>7.1f} %", *s.flight_time_lb_s, 100.0 * s.gap(s.flight_time_lb_s));
     out += "\n";
   }
   return out;

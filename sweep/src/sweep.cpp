@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <filesystem>
+#include <map>
 #include <set>
 
 #include <nlohmann/json.hpp>
@@ -54,7 +55,8 @@ bool read_done(const Experiment& e, const SweepOptions& o, std::set<std::string>
   return header;
 }
 
-// The bounds of every (instance, delta) of these trials that the bounds file lacks, each written as it is done.
+// The bounds of every (instance, delta) of these trials that the bounds file lacks, each written as it is done; a
+// row without the flight-time bound the experiment asks for gets it added.
 void update_bounds(const Experiment& e, const std::vector<const Trial*>& trials, const std::string& out,
                    bool progress) {
   const std::string path = bounds_file_of(out);
@@ -63,21 +65,31 @@ void update_bounds(const Experiment& e, const std::vector<const Trial*>& trials,
   const auto key = [](const std::string& instance, double delta, double limit) {
     return instance + '\x1f' + format_number(delta) + '\x1f' + format_number(limit);
   };
-  std::set<std::string> have;
-  for (const auto& r : rows) {
+  std::map<std::string, std::size_t> have;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const BoundRecord& r = rows[i];
     if (r.experiment != e.name)
       throw InputError(fmt::format("{}: holds bounds of experiment '{}', not '{}'", path, r.experiment, e.name));
-    have.insert(key(r.instance, r.delta, r.time_limit_s));
+    have.emplace(key(r.instance, r.delta, r.time_limit_s), i);
   }
+  const auto flight_time_missing = [&](const BoundRecord& b) {
+    return e.bounds_flight_time_s && b.flight_time_limit_s != e.bounds_flight_time_s;
+  };
   for (const Trial* t : trials) {
-    if (!have.insert(key(t->instance->name, t->delta, *e.bounds_time_limit_s)).second) continue;
-    rows.push_back(compute_bound(e, *t->instance, t->delta));
+    const auto [at, added] = have.emplace(key(t->instance->name, t->delta, *e.bounds_time_limit_s), rows.size());
+    if (added) rows.push_back(compute_bound(e, *t->instance, t->delta));
+    else if (flight_time_missing(rows[at->second])) compute_flight_time_bound(e, *t->instance, rows[at->second]);
+    else continue;
     write_bounds(rows, path);
-    const BoundRecord& b = rows.back();
-    if (progress)
-      fmt::print(stderr, "survplan sweep: bounds of {} at delta {}: length >= {:.3f} m (best {:.3f} m), TTE >= {:.3f} s, "
-                 "{} in {:.1f} s\n", b.instance, format_number(b.delta), b.length_lb_m, b.length_ub_m, b.tte_lb_s,
-                 b.proven ? "proven" : "not proven", b.seconds);
+    const BoundRecord& b = rows[at->second];
+    if (!progress) continue;
+    fmt::print(stderr, "survplan sweep: bounds of {} at delta {}: length >= {:.3f} m (best {:.3f} m), TTE >= {:.3f} s, "
+               "{} in {:.1f} s", b.instance, format_number(b.delta), b.length_lb_m, b.length_ub_m, b.tte_lb_s,
+               b.proven ? "proven" : "not proven", b.seconds);
+    if (b.flight_time_lb_s)
+      fmt::print(stderr, "; flight time >= {:.3f} s (fastest tour {:.3f} s) in {:g} s", *b.flight_time_lb_s,
+                 *b.fastest_tour_s, *b.flight_time_limit_s);
+    fmt::print(stderr, "\n");
   }
 }
 

@@ -562,6 +562,63 @@ TEST(Sweep, BoundsAreComputedOnceAndTheSummaryShowsTheGap) {
   EXPECT_NE(error_of(minimal(R"(, "bounds": {"time_limit_s": -1})")).find("bounds.time_limit_s"), std::string::npos);
 }
 
+// The flight-time bound (issue #23): asked for in `bounds`, it is added to the rows that lack it, lies between the
+// length-only TTE bound and every verified trial, and the summary shows the gap to it.
+TEST(Sweep, TheFlightTimeBoundIsAddedToTheBoundsFile) {
+  const fs::path dir = fresh_dir("flight-time");
+  std::ofstream(dir / "four.txt") << "0 0 5\n12 0 5\n12 9 5\n-3 8 5\n";
+  const auto experiment = [&](const std::string& bounds) {
+    return parse_experiment(R"({"name": "f", "trials": 2, "instances": [")" + (dir / "four.txt").string() +
+                                R"("], "grid": {"delta": [1]}, "solvers": ["stop-and-go", "som-bezier"], "bounds": )" +
+                                bounds + "}",
+                            "exp.json", kData);
+  };
+  SweepOptions o;
+  o.progress = false;
+  o.out = (dir / "f.csv").string();
+  run_sweep(experiment(R"({"time_limit_s": 5})"), o);
+  auto bounds = read_bounds(bounds_file_of(o.out));
+  ASSERT_EQ(bounds.size(), 1u);
+  EXPECT_FALSE(bounds[0].flight_time_lb_s);
+  const double length_only = bounds[0].tte_lb_s;
+  // Resumed with the flight-time bound: the row keeps its length bounds and gains the flight-time columns.
+  o.resume = true;
+  run_sweep(experiment(R"({"time_limit_s": 5, "flight_time_s": 2})"), o);
+  bounds = read_bounds(bounds_file_of(o.out));
+  ASSERT_EQ(bounds.size(), 1u);
+  ASSERT_TRUE(bounds[0].flight_time_lb_s && bounds[0].fastest_tour_s && bounds[0].flight_time_limit_s);
+  EXPECT_EQ(bounds[0].tte_lb_s, length_only);
+  EXPECT_EQ(*bounds[0].flight_time_limit_s, 2.0);
+  EXPECT_GT(*bounds[0].flight_time_lb_s, length_only) << "four turns cost time the length bound does not charge";
+  auto settings = summarise(read_results(o.out).records);
+  attach_bounds(settings, bounds);
+  ASSERT_EQ(settings.size(), 2u);
+  for (const auto& s : settings) {
+    ASSERT_TRUE(s.flight_time_lb_s);
+    EXPECT_LE(*s.flight_time_lb_s, s.best_tte_s) << s.config << ": a verified tour beat the certified bound";
+    EXPECT_LT(s.gap(s.flight_time_lb_s), s.gap());
+  }
+  EXPECT_NE(format_summary(settings).find("time bound"), std::string::npos);
+  // Written and read back, the columns survive; a file of the 15 columns before them still reads.
+  const std::string path = (dir / "copy-bounds.csv").string();
+  write_bounds(bounds, path);
+  const auto again = read_bounds(path);
+  EXPECT_EQ(again[0].flight_time_lb_s, bounds[0].flight_time_lb_s);
+  const std::string header =
+      "experiment,instance,n,delta,time_limit_s,length_lb_m,length_ub_m,horizontal_lb_m,tte_lb_s,tte_horizontal_lb_s,"
+      "tte_vertical_lb_s,proven,nodes,seconds,version";
+  const auto old = parse_bounds(header + "\ne,p,4,1,5,10,11,10,4,4,0,true,3,0.1,0.1.0\n", "old.csv");
+  EXPECT_FALSE(old[0].flight_time_lb_s);
+  const std::string row = "e,p,4,1,5,10,11,10,4,4,0,true,3,0.1,0.1.0,";
+  const std::string full = header + ",flight_time_limit_s,flight_time_lb_s,fastest_tour_s\n";
+  EXPECT_EQ(*parse_bounds(full + row + "5,6,7\n", "b.csv")[0].flight_time_lb_s, 6.0);
+  EXPECT_FALSE(parse_bounds(full + row + ",,\n", "b.csv")[0].flight_time_lb_s);
+  for (const std::string bad : {"5,,7", "5,8,7", "5,6"})
+    EXPECT_THROW(parse_bounds(full + row + bad + "\n", "b.csv"), InputError) << bad;
+  EXPECT_NE(error_of(minimal(R"(, "bounds": {"time_limit_s": 5, "flight_time_s": 0})")).find("bounds.flight_time_s"),
+            std::string::npos);
+}
+
 // Issue #24, finding 5: two names of one results file, a symbolic link and its target, share one lock.
 TEST(ResultsLock, ALinkAndItsTargetShareTheLock) {
   const fs::path dir = fresh_dir("lock");

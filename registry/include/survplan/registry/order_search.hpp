@@ -3,6 +3,8 @@
 // come from the length search (the shortest tour's order) and SOM-Bézier's tours; moves of the best order are
 // ranked by a quick flight-time estimate, and the best of them are flown by refine (bounds/refine.hpp). The best
 // verified flight is kept.
+#include <optional>
+
 #include "survplan/solvers/solver.hpp"
 
 namespace survplan {
@@ -15,5 +17,9 @@ public:
 protected:
   Plan plan(const PlanContext& context) const override;
 };
+
+/// order-search's tour (seed 1, default parameters) within `time_limit_s`, verified: what the flight-time bound
+/// prunes with when it is given no tour. Throws InputError when it found no feasible one.
+Solution fastest_verified_tour(const Problem& problem, std::optional<double> time_limit_s);
 
 }  // namespace survplan

@@ -22,6 +22,9 @@ struct BoundRecord {
   std::int64_t nodes = 0;
   double seconds = 0.0;
   std::string version;
+  /// With `bounds.flight_time_s`: the flight-time bound over all orders, its time limit and the fastest verified
+  /// tour it pruned with (order-search's, seed 1). Empty columns without, and in files written before them.
+  std::optional<double> flight_time_limit_s, flight_time_lb_s, fastest_tour_s;
 };
 
 /// `<folder>/<stem>-bounds.csv` of `<folder>/<stem>.csv`.
@@ -32,7 +35,10 @@ std::vector<BoundRecord> read_bounds(const std::string& path);
 std::vector<BoundRecord> parse_bounds(const std::string& text, const std::string& path);
 /// Replaces the file atomically (core/files.hpp).
 void write_bounds(const std::vector<BoundRecord>& records, const std::string& path);
-/// The bounds of one instance of the experiment at `delta`, within the experiment's bounds time limit.
+/// The bounds of one instance of the experiment at `delta`, within the experiment's bounds time limit, and the
+/// flight-time bound when the experiment asks for it.
 BoundRecord compute_bound(const Experiment& experiment, const ExperimentInstance& instance, double delta);
+/// Fills in the flight-time columns of `record` (of `instance`) within the experiment's `bounds.flight_time_s`.
+void compute_flight_time_bound(const Experiment& experiment, const ExperimentInstance& instance, BoundRecord& record);
 
 }  // namespace survplan::sweep

@@ -56,6 +56,9 @@ struct Experiment {
   /// `bounds`: compute the certified bounds of every (instance, delta) with this time limit each, into the results'
   /// bounds file (bounds_file.hpp)
   std::optional<double> bounds_time_limit_s;
+  /// `bounds.flight_time_s`: also the certified flight-time bound over all orders (docs/bounds.md section 8) with
+  /// this time limit each
+  std::optional<double> bounds_flight_time_s;
 };
 
 /// One run: everything that determines its result.

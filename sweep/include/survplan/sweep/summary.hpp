@@ -16,16 +16,21 @@ struct SettingSummary {
   std::size_t duplicates = 0;  ///< rows of a trial already counted (two sweeps wrote one file): not counted again
   double mean_tte_s = 0.0, best_tte_s = 0.0, mean_length_m = 0.0, median_cpu_s = 0.0;  ///< over feasible trials
   std::optional<double> tte_lb_s;  ///< the certified TTE bound of its instance and delta (bounds_file.hpp)
-  /// How far the mean TTE is above the bound, as a share of the bound.
-  double gap() const { return tte_lb_s && *tte_lb_s > 0.0 ? mean_tte_s / *tte_lb_s - 1.0 : 0.0; }
+  std::optional<double> flight_time_lb_s;  ///< the certified flight-time bound over all orders, where computed
+  /// How far the mean TTE is above a bound, as a share of the bound (the TTE bound by default).
+  double gap() const { return gap(tte_lb_s); }
+  double gap(const std::optional<double>& bound) const {
+    return bound && *bound > 0.0 ? mean_tte_s / *bound - 1.0 : 0.0;
+  }
 };
 
 /// Sorted by instance, delta and rho (as numbers), solver (registry order) and configuration label.
 std::vector<SettingSummary> summarise(const std::vector<TrialRecord>& records);
-/// Gives each setting the TTE bound of its instance and delta, the largest where several rows hold one (each is
-/// certified, so the largest is too).
+/// Gives each setting the TTE bound and the flight-time bound of its instance and delta, the largest where several
+/// rows hold one (each is certified, so the largest is too).
 void attach_bounds(std::vector<SettingSummary>& settings, const std::vector<BoundRecord>& bounds);
-/// The table; with a bound column and the mean TTE's gap to it when any setting has a bound.
+/// The table; with a bound column and the mean TTE's gap to it when any setting has a bound, and the same for the
+/// flight-time bound when any setting has one.
 std::string format_summary(const std::vector<SettingSummary>& settings);
 
 /// The thresholds file: instance,config,rho,delta,mean_tte_s (results/README.md).
