@@ -34,7 +34,9 @@ def main():
             axes[1].plot([k[1] for k in timed], [100 * (tte[k] / bounds[k]["flight_time_lb_s"] - 1) for k in timed],
                          marker=marker, color=colour, label=label)
     if flight:
-        axes[1].set_ylabel("mean TTE above the flight-time bound [%]")
+        limits = sorted({b["flight_time_limit_s"] for b in bounds.values() if b.get("flight_time_limit_s") is not None})
+        searched = f", {limits[0]:g} s each" if len(limits) == 1 else ""
+        axes[1].set_ylabel(f"mean TTE above the flight-time bound{searched} [%]")
     tte_ax.set_ylabel("mean TTE above the TTE bound [%]")
     len_ax.set_ylabel("mean length above the shortest tour [%]")
     for ax in axes:
