@@ -566,9 +566,11 @@ TEST(Sweep, BoundsAreComputedOnceAndTheSummaryShowsTheGap) {
 // length-only TTE bound and every verified trial, and the summary shows the gap to it.
 TEST(Sweep, TheFlightTimeBoundIsAddedToTheBoundsFile) {
   const fs::path dir = fresh_dir("flight-time");
-  std::ofstream(dir / "four.txt") << "0 0 5\n12 0 5\n12 9 5\n-3 8 5\n";
+  // Out to one location and back: the turn costs a stop, which the length-only bound (22 m at rest at both ends)
+  // does not charge; the search closes its gap in about 1.6 s (release), far within its 20 s.
+  std::ofstream(dir / "two.txt") << "0 0 5\n12 0 5\n";
   const auto experiment = [&](const std::string& bounds) {
-    return parse_experiment(R"({"name": "f", "trials": 2, "instances": [")" + (dir / "four.txt").string() +
+    return parse_experiment(R"({"name": "f", "trials": 2, "instances": [")" + (dir / "two.txt").string() +
                                 R"("], "grid": {"delta": [1]}, "solvers": ["stop-and-go", "som-bezier"], "bounds": )" +
                                 bounds + "}",
                             "exp.json", kData);
@@ -583,13 +585,13 @@ TEST(Sweep, TheFlightTimeBoundIsAddedToTheBoundsFile) {
   const double length_only = bounds[0].tte_lb_s;
   // Resumed with the flight-time bound: the row keeps its length bounds and gains the flight-time columns.
   o.resume = true;
-  run_sweep(experiment(R"({"time_limit_s": 5, "flight_time_s": 2})"), o);
+  run_sweep(experiment(R"({"time_limit_s": 5, "flight_time_s": 20})"), o);
   bounds = read_bounds(bounds_file_of(o.out));
   ASSERT_EQ(bounds.size(), 1u);
   ASSERT_TRUE(bounds[0].flight_time_lb_s && bounds[0].fastest_tour_s && bounds[0].flight_time_limit_s);
   EXPECT_EQ(bounds[0].tte_lb_s, length_only);
-  EXPECT_EQ(*bounds[0].flight_time_limit_s, 2.0);
-  EXPECT_GT(*bounds[0].flight_time_lb_s, length_only) << "four turns cost time the length bound does not charge";
+  EXPECT_EQ(*bounds[0].flight_time_limit_s, 20.0);
+  EXPECT_GT(*bounds[0].flight_time_lb_s, 1.2 * length_only) << "the turn's stop costs 9.36 s against 6.9 s";
   auto settings = summarise(read_results(o.out).records);
   attach_bounds(settings, bounds);
   ASSERT_EQ(settings.size(), 2u);
