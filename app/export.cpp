@@ -46,13 +46,65 @@ std::string output_of(const std::string& solution, const std::string& out, const
   return out.empty() ? std::filesystem::path(solution).replace_extension(extension).string() : out;
 }
 
-// One vehicle's solution; a team file is refused (`what`: "missions", "setpoints"), as nothing splits it yet.
-Solution vehicle_solution(const std::string& file, const char* what) {
-  if (solution_format(file) == kTeamSolutionFormat)
-    throw InputError(fmt::format("{}: a team solution; {} are exported for one vehicle only, so far (--format csv "
-                                 "writes the team's trajectories)",
-                                 file, what));
-  return read_solution(file);
+// What one vehicle flies, from a solution file: the file's own route, or one vehicle of a team's plan with its own
+// problem (team.hpp, vehicle_alone); and the file its export goes to.
+struct VehicleFlight {
+  std::string name;  // the solution file, and "vehicle k" for a team's
+  Solution solution;
+  std::optional<Problem> problem;  // a team vehicle's own; a single route's is read from its instance when needed
+  std::string out;
+};
+
+// The flights of a solution file: one for a single route, written to --out or the solution's name with
+// `extension`; one per moving vehicle of a team, written to that name with "-vehicle<k>" before the extension (a
+// vehicle that stays at its depot has nothing to fly). `instance` is --instance.
+std::vector<VehicleFlight> flights_of(const std::string& file, const std::string& out, const std::string& extension,
+                                      const std::string& instance) {
+  const std::string to = output_of(file, out, extension);
+  if (solution_format(file) != kTeamSolutionFormat) return {{file, read_solution(file), std::nullopt, to}};
+  const TeamSolution team = read_team_solution(file);
+  const TeamProblem problem = team_problem_of(team, read_instance(solution_instance(instance, file, team.instance)));
+  // The extension is the format's (".setpoints.csv" whole), or --out's last one.
+  const std::string ext = out.empty() ? extension : std::filesystem::path(to).extension().string();
+  const std::string stem = to.substr(0, to.size() - ext.size());
+  std::vector<VehicleFlight> flights;
+  for (std::size_t k = 0; k < team.vehicles.size(); ++k) {
+    if (team.vehicles[k].path.empty()) {
+      fmt::print("{}: vehicle {} stays at its depot: nothing to export\n", file, k);
+      continue;
+    }
+    auto [own, solution] = vehicle_alone(problem, team, k);
+    flights.push_back({fmt::format("{} vehicle {}", file, k), std::move(solution), std::move(own),
+                       fmt::format("{}-vehicle{}{}", stem, k, ext)});
+  }
+  return flights;
+}
+
+// Writes one vehicle's mission and prints what flying its waypoints costs against streaming the trajectory, both
+// timed by the common profile; a corner cut may pass a location outside its radius, which is said.
+void export_mission(const VehicleFlight& f, const Problem& problem, const GeoOrigin& origin, MissionFormat format,
+                    const std::string& format_name, const MissionOptions& options) {
+  const LocalFrame frame(origin);
+  VelocityProfiler profiler(f.solution.limits);
+  const Trajectory trajectory = profiler.trajectory(f.solution.path);
+  const MissionSource source{f.solution, problem, trajectory, frame};
+  const std::vector<MissionWaypoint> waypoints = mission_waypoints(source, options);
+  write_file_atomically(f.out, mission_file(format, source, waypoints, options));
+  fmt::print("{}: {} mission of {} waypoints in {} (TTE {:.3f} s", f.name, format_name,
+             waypoints.size(), f.out, trajectory.duration());
+  const Path passing = waypoint_flight(waypoints, options.acceptance_radius_m, false);
+  fmt::print("; its waypoints flown stop-and-go {:.3f} s, passing through {:.3f} s",
+             profiler.travel_time(waypoint_flight(waypoints, options.acceptance_radius_m, true)),
+             profiler.travel_time(passing));
+  std::size_t missed = 0;
+  double worst = 0.0;
+  for (std::size_t i = 1; i < problem.instance.size(); ++i) {
+    const Vec3& c = problem.instance.locations[i].position;
+    const double excess = (passing.closest_point(c).closest.point - c).norm() - problem.radius(i);
+    if (excess > 1e-6) ++missed, worst = std::max(worst, excess);
+  }
+  if (missed > 0) fmt::print(", which misses {} location(s) by up to {:.2f} m", missed, worst);
+  fmt::print(")\n");
 }
 
 }  // namespace
@@ -69,7 +121,9 @@ Action add_export(CLI::App& app) {
                  "csv (trajectory and path CSV beside each solution; the default), or a mission: plan "
                  "(QGroundControl), wpl (QGC WPL 110), geojson, kml; or setpoints (the trajectory at --rate in "
                  "--frame, for offboard control)");
-  app.add_option("--out", o->out, "The mission file (default: the solution's name with the format's extension)");
+  app.add_option("--out", o->out,
+                 "The mission or setpoints file (default: the solution's name with the format's extension); a team's "
+                 "plan writes one per vehicle, with -vehicle<k> before the extension");
   app.add_option("--instance", o->instance,
                  "Instance file (default: the solution's, as written in it or relative to the solution's folder)");
   app.add_option("--waypoints", o->waypoints, "visits (where each location is seen; the default) or samples (of the "
@@ -109,13 +163,13 @@ Action add_export(CLI::App& app) {
       const SetpointFrame frame = parse_setpoint_frame(o->frame);
       one_out("setpoints");
       for (const auto& file : o->files) {
-        const std::string out = output_of(file, o->out, ".setpoints.csv");
-        refuse_same_paths({{"SOLUTION", file}}, {{"--out", out}});
-        const Solution s = vehicle_solution(file, "setpoints");
-        const Trajectory trajectory = VelocityProfiler(s.limits).trajectory(s.path);
-        write_file_atomically(out, setpoint_csv(trajectory, o->rate, frame));
-        fmt::print("{}: setpoints at {} Hz in {} in {} (TTE {:.3f} s)\n", file, format_number(o->rate), o->frame, out,
-                   trajectory.duration());
+        for (const VehicleFlight& f : flights_of(file, o->out, ".setpoints.csv", o->instance)) {
+          refuse_same_paths({{"SOLUTION", file}, {"--instance", o->instance}}, {{"--out", f.out}});
+          const Trajectory trajectory = VelocityProfiler(f.solution.limits).trajectory(f.solution.path);
+          write_file_atomically(f.out, setpoint_csv(trajectory, o->rate, frame));
+          fmt::print("{}: setpoints at {} Hz in {} in {} (TTE {:.3f} s)\n", f.name, format_number(o->rate), o->frame,
+                     f.out, trajectory.duration());
+        }
       }
       return kOk;
     }
@@ -128,39 +182,20 @@ Action add_export(CLI::App& app) {
     options.ardupilot = o->firmware == "ardupilot";
     one_out("mission");
     for (const auto& file : o->files) {
-      const std::string out = output_of(file, o->out, default_extension(format));
-      refuse_same_paths({{"SOLUTION", file}, {"--instance", o->instance}}, {{"--out", out}});
-      const Solution s = vehicle_solution(file, "missions");
-      std::optional<GeoOrigin> origin = s.origin;
-      if (!o->origin.empty()) origin = parse_origin(o->origin);
-      if (!origin)
-        throw InputError(fmt::format("{}: no geodetic origin (its instance was not read from GeoJSON or a lat,lon "
-                                     "CSV); give --origin LAT,LON[,HEIGHT] of its depot",
-                                     file));
-      const Problem problem{read_instance(solution_instance(o->instance, file, s.instance)), s.delta, s.limits};
-      const LocalFrame frame(*origin);
-      VelocityProfiler profiler(s.limits);
-      const Trajectory trajectory = profiler.trajectory(s.path);
-      const MissionSource source{s, problem, trajectory, frame};
-      const std::vector<MissionWaypoint> waypoints = mission_waypoints(source, options);
-      write_file_atomically(out, mission_file(format, source, waypoints, options));
-      fmt::print("{}: {} mission of {} waypoints in {} (TTE {:.3f} s", file, o->format, waypoints.size(), out,
-                 trajectory.duration());
-      // What flying the waypoints costs against streaming the trajectory, both timed by the common profile; a
-      // corner cut may pass a location outside its radius, which is said.
-      const Path passing = waypoint_flight(waypoints, options.acceptance_radius_m, false);
-      fmt::print("; its waypoints flown stop-and-go {:.3f} s, passing through {:.3f} s",
-                 profiler.travel_time(waypoint_flight(waypoints, options.acceptance_radius_m, true)),
-                 profiler.travel_time(passing));
-      std::size_t missed = 0;
-      double worst = 0.0;
-      for (std::size_t i = 1; i < problem.instance.size(); ++i) {
-        const Vec3& c = problem.instance.locations[i].position;
-        const double excess = (passing.closest_point(c).closest.point - c).norm() - problem.radius(i);
-        if (excess > 1e-6) ++missed, worst = std::max(worst, excess);
+      for (const VehicleFlight& f : flights_of(file, o->out, default_extension(format), o->instance)) {
+        refuse_same_paths({{"SOLUTION", file}, {"--instance", o->instance}}, {{"--out", f.out}});
+        const Solution& s = f.solution;
+        std::optional<GeoOrigin> origin = s.origin;
+        if (!o->origin.empty()) origin = parse_origin(o->origin);
+        if (!origin)
+          throw InputError(fmt::format("{}: no geodetic origin (its instance was not read from GeoJSON or a lat,lon "
+                                       "CSV); give --origin LAT,LON[,HEIGHT] of its depot",
+                                       file));
+        const Problem problem = f.problem ? *f.problem
+                                          : Problem{read_instance(solution_instance(o->instance, file, s.instance)),
+                                                    s.delta, s.limits};
+        export_mission(f, problem, *origin, format, o->format, options);
       }
-      if (missed > 0) fmt::print(", which misses {} location(s) by up to {:.2f} m", missed, worst);
-      fmt::print(")\n");
     }
     return kOk;
   };

@@ -131,8 +131,19 @@ expect("team solve" 0 "team of 3 on .*mission time [0-9.]+ s .*feasible" solve
        ${INSTANCES}/paper22-2d-3depots.txt --depots 22,23,24 --delta 2.5 --out ${WORK}/team.json
        --trajectory ${WORK}/team.csv)
 expect("team verify" 0 "feasible \\(0 violations\\)" verify ${INSTANCES}/paper22-2d-3depots.txt ${WORK}/team.json)
-expect("a team's setpoints" 2 "a team solution; setpoints are exported for one vehicle only" export ${WORK}/team.json
-       --format setpoints --out ${WORK}/team.sp.csv)
+# A team exports one file per vehicle, each starting and ending at its own depot: vehicle 2's at (70, 1), which
+# is north 1, east 70 in NED.
+expect("a team's setpoints, a file per vehicle" 0 "team.json vehicle 2: setpoints at 50 Hz in ned in .*team.sp-vehicle2.csv"
+       export ${WORK}/team.json --format setpoints --out ${WORK}/team.sp.csv)
+file(STRINGS ${WORK}/team.sp-vehicle2.csv setpoints LIMIT_COUNT 2)
+list(GET setpoints 1 first)
+if(NOT EXISTS ${WORK}/team.sp-vehicle0.csv OR NOT EXISTS ${WORK}/team.sp-vehicle1.csv
+   OR NOT first MATCHES "^0(\\.0+)?,1(\\.0+)?,70(\\.0+)?,")
+  message(SEND_ERROR "a team's setpoints: not one file per vehicle from its own depot: ${first}")
+  math(EXPR failures "${failures} + 1")
+endif()
+expect("a team's missions, a file per vehicle" 0 "team.json vehicle 1: plan mission of [0-9]+ waypoints in .*team-vehicle1.plan"
+       export ${WORK}/team.json --format plan --origin 50.1,14.4)
 expect("team evaluate" 0 "mission time [0-9.]+ s, total [0-9.]+ s, .* 3 vehicles" evaluate ${WORK}/team.json
        --out ${WORK}/team-evaluated.json)
 expect("team verify against another delta" 1 "beyond its radius" verify ${INSTANCES}/paper22-2d-3depots.txt

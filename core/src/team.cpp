@@ -80,6 +80,21 @@ Solution vehicle_header(const TeamSolution& s) {
   return h;
 }
 
+std::pair<Problem, Solution> vehicle_alone(const TeamProblem& problem, const TeamSolution& team, std::size_t k) {
+  if (k >= team.vehicles.size() || k >= problem.depots.size())
+    throw InputError(fmt::format("vehicle {}: the plan has {} vehicles", k, team.vehicles.size()));
+  Solution s = team.vehicles[k];
+  if (s.sequence.empty() || s.sequence.front() != problem.depots[k])
+    throw InputError(fmt::format("vehicle {}: its sequence does not start at its depot, row {}", k, problem.depots[k]));
+  const std::vector<std::size_t> rows(s.sequence.begin() + 1, s.sequence.end());
+  for (const auto r : rows)
+    if (r >= problem.instance.size())
+      throw InputError(fmt::format("vehicle {}: row {} is beyond the instance's {} rows", k, r, problem.instance.size()));
+  for (std::size_t i = 0; i < s.sequence.size(); ++i) s.sequence[i] = i;
+  copy_header(team, s);
+  return {problem.vehicle_problem(k, rows), std::move(s)};
+}
+
 TeamProblem team_problem_of(const TeamSolution& s, Instance instance) {
   TeamProblem p;
   p.instance = std::move(instance);

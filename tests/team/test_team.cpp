@@ -10,6 +10,7 @@
 #include "survplan/core/team.hpp"
 #include "survplan/core/team_file.hpp"
 #include "survplan/core/team_verification.hpp"
+#include "survplan/core/verification.hpp"
 #include "survplan/registry/registry.hpp"
 #include "survplan/sweep/experiment.hpp"
 #include "survplan/team/team_solver.hpp"
@@ -120,6 +121,31 @@ TEST(TeamVerification, CatchesAnUnseenLocationAndAFalseMissionTime) {
   TeamSolution wrong = s;
   wrong.vehicles[0].sequence.front() = 23;
   EXPECT_NE(verify_team(p, wrong).violations.front().find("vehicle 0: sequence starts at row 23"), std::string::npos);
+}
+
+// What `export` flies per vehicle: each vehicle alone is a feasible single-vehicle solution of its own problem, from
+// its own depot, with the rows it sees.
+TEST(TeamSolution, EachVehicleAloneIsAFeasibleSolutionOfItsOwnProblem) {
+  const TeamProblem p = three_depots(2.5);
+  const TeamSolution s = solve_team(*require_solver("som-bezier", "test"), p, seed(1)).solution;
+  std::size_t seen = 0;
+  for (std::size_t k = 0; k < 3; ++k) {
+    const auto [own, alone] = vehicle_alone(p, s, k);
+    EXPECT_EQ(own.instance.depot(), p.instance.locations[p.depots[k]].position);
+    ASSERT_EQ(own.instance.size(), s.vehicles[k].sequence.size());
+    for (std::size_t i = 1; i < own.instance.size(); ++i)
+      EXPECT_EQ(own.instance.locations[i].position, p.instance.locations[s.vehicles[k].sequence[i]].position);
+    EXPECT_EQ(alone.sequence.front(), 0u);
+    EXPECT_EQ(alone.delta, 2.5);
+    const VerificationReport report = verify(own, alone);
+    EXPECT_TRUE(report.ok()) << "vehicle " << k << ": " << (report.ok() ? "" : report.violations.front());
+    seen += own.instance.size() - 1;
+  }
+  EXPECT_EQ(seen, p.locations().size());  // the partition gives every location to one vehicle
+  EXPECT_THROW(vehicle_alone(p, s, 3), InputError);
+  TeamSolution wrong = s;
+  wrong.vehicles[1].sequence.front() = 22;
+  EXPECT_THROW(vehicle_alone(p, wrong, 1), InputError);
 }
 
 TEST(TeamSolution, FilesRoundTripAndAVersionOneFileIsATeamOfOne) {

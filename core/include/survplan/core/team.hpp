@@ -3,6 +3,7 @@
 // its own depot, every location is seen by at least one of them, and the mission time is the longest vehicle's TTE
 // (min-max) or the sum of all (min-sum). Its file: team_file.hpp; its verification: team_verification.hpp.
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "survplan/core/instance.hpp"
@@ -78,5 +79,11 @@ void copy_header(const From& from, To& to) {
 
 /// The team problem a team solution was planned for: its depots, delta, limits and objective on `instance`.
 TeamProblem team_problem_of(const TeamSolution& solution, Instance instance);
+
+/// Vehicle k of a team's plan on its own, for what takes one vehicle (missions, setpoints): its problem (its depot,
+/// then the rows it sees in its order; TeamProblem::vehicle_problem) and its solution with the sequence renumbered
+/// to that problem's rows. Throws InputError when k is no vehicle of the plan or its sequence does not start at its
+/// depot.
+std::pair<Problem, Solution> vehicle_alone(const TeamProblem& problem, const TeamSolution& team, std::size_t k);
 
 }  // namespace survplan
