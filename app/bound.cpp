@@ -55,7 +55,7 @@ struct FlightTimeRequest {
 Solution known_tour(const Problem& problem, const std::string& file, std::optional<double> time_limit) {
   if (file.empty()) {
     try {
-      return fastest_verified_tour(problem, time_limit ? std::optional<double>(0.2 * *time_limit) : std::nullopt);
+      return fastest_verified_tour(problem, time_limit);
     } catch (const InputError& e) {
       throw InputError(std::string("--flight-time: ") + e.what());
     }

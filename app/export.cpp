@@ -181,12 +181,13 @@ Action add_export(CLI::App& app) {
       throw InputError(fmt::format("--firmware '{}': expected px4 or ardupilot", o->firmware));
     options.ardupilot = o->firmware == "ardupilot";
     one_out("mission");
+    const std::optional<GeoOrigin> given_origin =
+        o->origin.empty() ? std::nullopt : std::optional<GeoOrigin>(parse_origin(o->origin));
     for (const auto& file : o->files) {
       for (const VehicleFlight& f : flights_of(file, o->out, default_extension(format), o->instance)) {
         refuse_same_paths({{"SOLUTION", file}, {"--instance", o->instance}}, {{"--out", f.out}});
         const Solution& s = f.solution;
-        std::optional<GeoOrigin> origin = s.origin;
-        if (!o->origin.empty()) origin = parse_origin(o->origin);
+        const std::optional<GeoOrigin> origin = given_origin ? given_origin : s.origin;
         if (!origin)
           throw InputError(fmt::format("{}: no geodetic origin (its instance was not read from GeoJSON or a lat,lon "
                                        "CSV); give --origin LAT,LON[,HEIGHT] of its depot",

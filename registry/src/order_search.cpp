@@ -184,9 +184,9 @@ Plan OrderSearch::plan(const PlanContext& c) const {
   return plan;
 }
 
-Solution fastest_verified_tour(const Problem& problem, std::optional<double> time_limit_s) {
+Solution fastest_verified_tour(const Problem& problem, std::optional<double> bound_time_limit_s) {
   SolverOptions options;
-  options.time_limit_s = time_limit_s;
+  if (bound_time_limit_s) options.time_limit_s = 0.2 * *bound_time_limit_s;
   const SolverResult r = OrderSearch().solve(problem, options);
   if (!r.stats.feasible) throw InputError("order-search found no feasible tour to prune with: " + r.stats.message);
   return r.solution;

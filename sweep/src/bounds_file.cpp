@@ -131,8 +131,8 @@ void compute_flight_time_bound(const Experiment& e, const ExperimentInstance& in
   if (!e.bounds_flight_time_s) throw InputError(fmt::format("{}: the experiment asks for no flight-time bound", e.file));
   const Problem problem{instance.instance, r.delta, e.limits};
   const Deadline deadline = Deadline::after(*e.bounds_flight_time_s);
-  // As `survplan bound --flight-time`: order-search's tour in a fifth of the time prunes the search.
-  const Solution fastest = fastest_verified_tour(problem, 0.2 * *e.bounds_flight_time_s);
+  // As `survplan bound --flight-time`: order-search's tour prunes the search.
+  const Solution fastest = fastest_verified_tour(problem, e.bounds_flight_time_s);
   FlightTimeBoundOptions options;
   options.upper_s = fastest.tte_s;
   options.floor_s = r.tte_lb_s;
