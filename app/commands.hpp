@@ -44,5 +44,6 @@ Action add_merge(CLI::App& app);
 Action add_summary(CLI::App& app);
 Action add_bound(CLI::App& app);
 Action add_refine(CLI::App& app);
+Action add_replay(CLI::App& app);
 
 }  // namespace survplan::app

@@ -29,6 +29,8 @@ int main(int argc, char** argv) {
       add_bound);
   add("refine", "Keep a solution's visiting order and find the fastest point-mass trajectory through it (LP)",
       add_refine);
+  add("replay", "Fly a waypoint mission (.plan, .waypoints) by a model of PX4's or ArduPilot's mission logic, against "
+      "an instance", add_replay);
   add("generate", "Write a random instance, or new altitudes for an instance's locations", add_generate);
   add("chain", "Build a smooth Catmull-Rom Bezier tour through the locations and evaluate it", add_chain);
   add("sweep", "Run an experiment's trials in parallel into a tidy CSV (resumable, shardable)", add_sweep);

@@ -10,6 +10,9 @@ packages=(
   clang-14 libclang-rt-14-dev
   pybind11-dev python3-dev python3-pytest
   slurmctld slurmd slurm-client munge
+  # The outside oracles of the field tests (tests/field_oracles_test.sh) and the geoid of mean sea level
+  # (core/geoid.hpp: PROJ's EGM96 grid in proj-data)
+  gdal-bin geographiclib-tools libxml2-utils proj-bin proj-data
 )
 missing=()
 for p in "${packages[@]}"; do
@@ -23,4 +26,17 @@ if ((${#missing[@]})); then
   DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -q --no-install-recommends "${missing[@]}"
 else
   echo "setup: all ${#packages[@]} packages present"
+fi
+# Node.js and npm for the field oracles: the machine's own where it has them (this kind of machine ships Node.js 20
+# with its npm), else Debian's.
+if ! command -v npm > /dev/null; then
+  sudo=""
+  [ "$(id -u)" -eq 0 ] || sudo="sudo"
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -q --no-install-recommends nodejs npm
+fi
+# The npm packages of the field oracles, at the versions of their lock file (from the npm registry).
+oracles="$(cd "$(dirname "$0")/.." && pwd)/tests/oracles"
+if [ ! -d "$oracles/node_modules/@mapbox/geojsonhint" ] || [ ! -d "$oracles/node_modules/@placemarkio/check-geojson" ]; then
+  echo "setup: installing the npm packages of tests/oracles"
+  (cd "$oracles" && npm ci --no-audit --no-fund --loglevel=error)
 fi

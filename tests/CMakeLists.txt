@@ -8,6 +8,7 @@ add_executable(survplan_tests
   core/test_instance.cpp
   core/test_json_fields.cpp
   core/test_mission_export.cpp
+  core/test_mission_replay.cpp
   core/test_numbers.cpp
   core/test_sample_limits.cpp
   core/test_smooth_chain.cpp
@@ -84,6 +85,9 @@ add_test(NAME slurm COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm_test.sh $<TARGET_F
   ${CMAKE_CURRENT_SOURCE_DIR}/data/sweep-small.json ${CMAKE_CURRENT_BINARY_DIR}/slurm)
 set_tests_properties(slurm PROPERTIES SKIP_RETURN_CODE 77)
 # Nothing an external program starts outlives the harness, however it ends (app/guard.cpp).
+# Every mission export checked by programs survplan did not write, and replayed (issue #34; tests/README.md).
+add_test(NAME field_oracles COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/field_oracles_test.sh $<TARGET_FILE:survplan>
+  ${CMAKE_CURRENT_BINARY_DIR}/field-oracles)
 add_test(NAME orphans COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/orphans_test.sh $<TARGET_FILE:survplan>
   ${PROJECT_SOURCE_DIR}/instances/paper22-2d.txt ${CMAKE_CURRENT_BINARY_DIR}/orphans)
 add_test(NAME corpus_commands COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/corpus_commands_test.sh $<TARGET_FILE:survplan>

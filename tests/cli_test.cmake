@@ -35,14 +35,52 @@ expect("verify solve's output" 0 "feasible \\(0 violations\\)" verify ${INSTANCE
        ${WORK}/som.csv)
 expect("solve on a map" 0 "TTE [0-9.]+ s.*feasible" solve ${INSTANCES}/paper22-field.geojson --delta 2.5
        --param epochs=20 --out ${WORK}/field.json)
-expect("export a QGroundControl plan" 0 "plan mission of 23 waypoints .*TTE [0-9.]+ s; its waypoints flown stop-and-go [0-9.]+ s, passing through [0-9.]+ s" export ${WORK}/field.json --format plan
+expect("export a QGroundControl plan" 0 "plan mission of 23 waypoints .*TTE [0-9.]+ s; as px4 flies it, by survplan replay's model, [0-9.]+ s from take-off to landing" export ${WORK}/field.json --format plan
        --out ${WORK}/field.plan)
+expect("replay the exported plan" "[01]" "field.plan: flown as px4 flies a mission.*take-off 0.000 m from the depot \\(row 0\\), landing 0.000 m from it.*altitude above home 5.00 to 5.00 m"
+       replay ${WORK}/field.plan --instance ${INSTANCES}/paper22-field.geojson --delta 2.5)
 expect("export path samples as KML" 0 "kml mission of [0-9]+ waypoints" export ${WORK}/field.json --format kml
        --waypoints samples --step 2 --out ${WORK}/field.kml)
 expect("export without an origin" 2 "no geodetic origin .* give --origin" export ${WORK}/som.json --format wpl
        --out ${WORK}/som.waypoints)
+# Issue #34, finding 3: a planar tour (lat,lon points on the ground) needs a flight altitude.
+file(WRITE ${WORK}/flat.csv "lat,lon\n50.1,14.415\n50.1003,14.4155\n50.1006,14.4149\n")
+expect("solve a flat map" 0 "feasible" solve ${WORK}/flat.csv --delta 1 --param epochs=10 --out ${WORK}/flat.json)
+expect("a planar tour without a flight altitude" 2 "the tour is planar .* give --altitude H" export ${WORK}/flat.json
+       --format wpl --out ${WORK}/flat.waypoints)
+expect("a flight altitude too low" 2 "--altitude 1: a flight altitude lies within 2.5..1000 m" export ${WORK}/flat.json
+       --format wpl --altitude 1 --out ${WORK}/flat.waypoints)
+expect("a planar tour at a flight altitude" 0 "wpl mission" export ${WORK}/flat.json --format wpl --altitude 12
+       --out ${WORK}/flat.waypoints)
+expect("replay flies it at that altitude" "[01]" "altitude above home 12.00 to 12.00 m" replay ${WORK}/flat.waypoints
+       --instance ${WORK}/flat.csv --altitude 12 --delta 1)
+# Issue #34, finding 1: --origin places the depot, not the frame's (0, 0).
 expect("export with a given origin" 0 "wpl mission" export ${WORK}/som.json --format wpl --origin 50.1,14.415
        --out ${WORK}/som.waypoints)
+expect("replay takes off at the depot the origin names" "[01]" "take-off 0.000 m from the depot \\(row 0\\), landing 0.000 m from it.*altitude above home 5.00 to 5.00 m"
+       replay ${WORK}/som.waypoints --instance ${INSTANCES}/paper22-2d.txt --origin 50.1,14.415 --delta 2.5)
+expect("an origin below the Earth" 2 "--origin: height -1e[+]308 m above the WGS84 ellipsoid is outside" export ${WORK}/som.json
+       --format plan --origin 50,14,-1e308 --out ${WORK}/som.plan)
+expect("--altitude on a tour with altitudes" 2 "--altitude is for a planar tour" export ${WORK}/field.json --format plan
+       --altitude 10 --out ${WORK}/field2.plan)
+expect("--origin over a solution's own" 2 "differs from the solution's own origin" export ${WORK}/field.json
+       --format plan --origin 50.2,14.415 --out ${WORK}/field2.plan)
+expect("--instance naming another instance" 2 "fails verification against" export ${WORK}/som.json --format plan
+       --origin 50.1,14.415 --altitude 10 --instance ${INSTANCES}/paper22-3d.txt --out ${WORK}/som.plan)
+# Issue #34, finding 4 (and #35, finding 4): no output over an input or over another output, by the file's identity.
+file(COPY ${INSTANCES}/paper22-field.geojson DESTINATION ${WORK}/map)
+expect("solve the copied map" 0 "feasible" solve ${WORK}/map/paper22-field.geojson --delta 2.5 --param epochs=10
+       --out ${WORK}/map/paper22-field.json)
+expect("the default GeoJSON output is the input map" 2 "paper22-field.geojson: that is the instance of .* it reads"
+       export ${WORK}/map/paper22-field.json --format geojson)
+file(COPY ${WORK}/field.json DESTINATION ${WORK}/map)
+file(RENAME ${WORK}/map/field.json ${WORK}/map/other.plan)
+expect("an output over another solution of the same command" 2 "other.plan: that is the solution it reads"
+       export ${WORK}/map/paper22-field.json ${WORK}/map/other.plan --format plan)
+file(COPY ${WORK}/field.json DESTINATION ${WORK}/map)
+file(RENAME ${WORK}/map/field.json ${WORK}/map/paper22-field.sol)
+expect("two outputs of one command on one file" 2 "name the same file .*paper22-field.kml"
+       export ${WORK}/map/paper22-field.json ${WORK}/map/paper22-field.sol --format kml)
 expect("export setpoints" 0 "setpoints at 25 Hz in enu in .*field.sp.csv \\(TTE [0-9.]+ s\\)" export ${WORK}/field.json
        --format setpoints --rate 25 --frame enu --out ${WORK}/field.sp.csv)
 expect("setpoints in an unknown frame" 2 "unknown setpoint frame 'nwu'" export ${WORK}/field.json --format setpoints
@@ -144,6 +182,10 @@ if(NOT EXISTS ${WORK}/team.sp-vehicle0.csv OR NOT EXISTS ${WORK}/team.sp-vehicle
 endif()
 expect("a team's missions, a file per vehicle" 0 "team.json vehicle 1: plan mission of [0-9]+ waypoints in .*team-vehicle1.plan"
        export ${WORK}/team.json --format plan --origin 50.1,14.4)
+# Issue #34, finding 2: each vehicle's home is its own depot.
+expect("replay a team's missions" "[01]" "team-vehicle0.plan: .*take-off 0.000 m from the depot \\(row 22\\).*team-vehicle2.plan: .*take-off 0.000 m from the depot \\(row 24\\).*the team of 3"
+       replay ${WORK}/team-vehicle0.plan ${WORK}/team-vehicle1.plan ${WORK}/team-vehicle2.plan
+       --instance ${INSTANCES}/paper22-2d-3depots.txt --depots 22,23,24 --origin 50.1,14.4 --delta 2.5)
 expect("team evaluate" 0 "mission time [0-9.]+ s, total [0-9.]+ s, .* 3 vehicles" evaluate ${WORK}/team.json
        --out ${WORK}/team-evaluated.json)
 expect("team verify against another delta" 1 "beyond its radius" verify ${INSTANCES}/paper22-2d-3depots.txt

@@ -152,10 +152,12 @@ Instance parse_text(const std::string& text, const std::string& source) {
       const std::string comment = trim(line.substr(hash + 1));
       if (comment.rfind(kOriginComment, 0) == 0) {
         const auto v = numbers(comment.substr(std::string(kOriginComment).size()), where);
-        if (v.size() != 3) throw InputError(fmt::format("{}: expected '# {} LAT LON HEIGHT'", where, kOriginComment));
+        if (v.size() != 2 && v.size() != 3)
+          throw InputError(fmt::format("{}: expected '# {} LAT LON [HEIGHT]'", where, kOriginComment));
         check_geo_point(v[0], v[1], where);
+        if (v.size() == 3) check_height(v[2], where);
         if (instance.origin) throw InputError(fmt::format("{}: a second geodetic origin", where));
-        instance.origin = GeoOrigin{v[0], v[1], v[2]};
+        instance.origin = GeoOrigin{v[0], v[1], v.size() == 3 ? std::optional<double>(v[2]) : std::nullopt};
       }
     }
     const std::string t = trim(hash == std::string::npos ? line : line.substr(0, hash));
@@ -230,8 +232,8 @@ void write_instance(const Instance& instance, const std::string& path, const std
     while (std::getline(lines, line)) out += "# " + line + '\n';
   }
   if (instance.origin)
-    out += fmt::format("# {} {:.10f} {:.10f} {:.4f}\n", kOriginComment, instance.origin->latitude,
-                       instance.origin->longitude, instance.origin->height);
+    out += fmt::format("# {} {:.10f} {:.10f}{}\n", kOriginComment, instance.origin->latitude, instance.origin->longitude,
+                       instance.origin->height ? fmt::format(" {:.4f}", *instance.origin->height) : "");
   for (const auto& l : instance.locations) {
     out += fmt::format("{:.10g} {:.10g} {:.10g}", l.position.x(), l.position.y(), l.position.z());
     if (l.radius) out += fmt::format(" {:.10g}", *l.radius);

@@ -107,7 +107,7 @@ void write_header(const Solution& s, ordered_json& j) {
   j["delta"] = s.delta;
   j["seed"] = s.seed;
   if (s.origin)
-    j["origin"] = {{"latitude", s.origin->latitude}, {"longitude", s.origin->longitude}, {"height_m", s.origin->height}};
+    j["origin"] = {{"latitude", s.origin->latitude}, {"longitude", s.origin->longitude}, {"height_m", s.origin->height ? ordered_json(*s.origin->height) : ordered_json(nullptr)}};
 }
 
 void write_route(const Solution& s, ordered_json& j) {
@@ -173,9 +173,12 @@ void read_header(const JsonFields& r, const json& j, Solution& s) {
   }
   if (const auto it = j.find("origin"); it != j.end() && !it->is_null()) {
     const auto part = [&](const char* key) { return r.number(r.field(*it, key, "origin"), JsonFields::join("origin", key)); };
-    GeoOrigin o{part("latitude"), part("longitude"), part("height_m")};
+    GeoOrigin o{part("latitude"), part("longitude"), std::nullopt};
+    if (const auto h = it->find("height_m"); it->is_object() && h != it->end() && !h->is_null())
+      o.height = r.number(*h, "origin.height_m");
     try {
       check_geo_point(o.latitude, o.longitude, "origin");
+      if (o.height) check_height(*o.height, "origin.height_m");
     } catch (const InputError& e) {
       r.fail("origin", e.what());
     }

@@ -144,8 +144,11 @@ std::string setpoint_csv(const Trajectory& trajectory, double rate_hz, SetpointF
   const char* header = frame == SetpointFrame::enu
                            ? "t,east,north,up,v_east,v_north,v_up,a_east,a_north,a_up\n"
                            : "t,north,east,down,v_north,v_east,v_down,a_north,a_east,a_down\n";
-  return states_csv(trajectory.sample(1.0 / rate_hz), header, [&](const Vec3& v) { return in_frame(v, frame); },
-                    digits);
+  std::vector<TrajectoryState> states = trajectory.sample(1.0 / rate_hz);
+  // The last row holds the vehicle at rest at the depot: no velocity, and no braking acceleration left to command.
+  if (!states.empty()) states.back().velocity = states.back().acceleration = Vec3::Zero();
+  // + 0.0 turns a negative zero (a down axis at rest) into 0.
+  return states_csv(states, header, [&](const Vec3& v) { return Vec3(in_frame(v, frame) + Vec3::Zero()); }, digits);
 }
 
 std::vector<TrajectoryState> read_trajectory_csv(const std::string& file) {

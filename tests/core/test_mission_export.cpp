@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "survplan/core/error.hpp"
+#include "survplan/core/geoid.hpp"
 #include "survplan/core/geo_instance.hpp"
 #include "survplan/core/mission_export.hpp"
 #include "survplan/core/velocity_profile.hpp"
@@ -23,7 +24,7 @@ struct Exported {
   Problem problem;
   Solution solution;
   Trajectory trajectory;
-  LocalFrame frame;
+  MissionFrame frame;
 };
 
 // Five locations on a field near Prague, solved by SOM-Bezier at delta 2 m.
@@ -37,10 +38,10 @@ Exported solved() {
   EXPECT_TRUE(r.stats.feasible);
   r.solution.origin = inst.origin;
   const Trajectory t = VelocityProfiler(problem.limits).trajectory(r.solution.path);
-  return {problem, r.solution, t, LocalFrame(*inst.origin)};
+  return {problem, r.solution, t, mission_frame(*inst.origin, inst.locations.front().position, problem, std::nullopt)};
 }
 
-void expect_same_point(const LocalFrame& frame, double lat, double lon, double alt, const MissionWaypoint& w) {
+void expect_same_point(const MissionFrame& frame, double lat, double lon, double alt, const MissionWaypoint& w) {
   const Vec3 a = frame.to_local({lat, lon, alt}), b = frame.to_local(w.point);
   EXPECT_LT((a - b).norm(), 0.01) << lat << " " << lon;
 }
@@ -50,6 +51,8 @@ TEST(MissionExport, VisitWaypointsAreTheTourOwnVisitPointsInFlightOrder) {
   const MissionSource src{e.solution, e.problem, e.trajectory, e.frame};
   const std::vector<MissionWaypoint> w = mission_waypoints(src, {});
   ASSERT_EQ(w.size(), e.solution.waypoints.size() + 1);  // and back at the depot
+  EXPECT_LT((w.front().local - e.problem.instance.locations.front().position).norm(), 1e-12);  // home first and last
+  EXPECT_LT((w.back().local - e.problem.instance.locations.front().position).norm(), 1e-12);
   for (std::size_t k = 0; k < e.solution.waypoints.size(); ++k) {
     EXPECT_LT((e.frame.to_local(w[k].point) - e.solution.waypoints[k]).norm(), 1e-6);
     if (k > 0) {
@@ -69,7 +72,14 @@ TEST(MissionExport, VisitWaypointsAreTheTourOwnVisitPointsInFlightOrder) {
   MissionOptions samples;
   samples.waypoints = MissionWaypoints::samples, samples.sample_step_s = 0.5;
   const auto s = mission_waypoints(src, samples);
-  EXPECT_NEAR(static_cast<double>(s.size()), std::ceil(e.trajectory.duration() / 0.5) + 1, 1.0);
+  // Samples of the climb out and the descent home below the lowest flight altitude are the take-off's and the
+  // landing's; every other one is there.
+  std::size_t high = 0;
+  const auto all = e.trajectory.sample(0.5);
+  for (std::size_t i = 1; i + 1 < all.size(); ++i) high += e.frame.to_geo(all[i].position).altitude >= kMinFlightAltitude;
+  EXPECT_NEAR(static_cast<double>(s.size()), static_cast<double>(high + 2), 1.0);
+  EXPECT_LT(s.size(), all.size());
+  for (std::size_t k = 1; k + 1 < s.size(); ++k) EXPECT_GE(s[k].point.altitude, kMinFlightAltitude);
 }
 
 TEST(MissionExport, ThePlanFileHasQGroundControlsFieldsAndTheWaypoints) {
@@ -78,7 +88,7 @@ TEST(MissionExport, ThePlanFileHasQGroundControlsFieldsAndTheWaypoints) {
   const auto w = mission_waypoints(src, {});
   MissionOptions o;
   o.acceptance_radius_m = 1.5;
-  const json plan = json::parse(mission_file(MissionFormat::plan, src, w, o));
+  const json plan = json::parse(mission_file(MissionFormat::plan, src, make_mission(src, w, o), w, o));
   EXPECT_EQ(plan.at("fileType"), "Plan");
   EXPECT_EQ(plan.at("version"), 1);
   EXPECT_EQ(plan.at("groundStation"), "QGroundControl");
@@ -92,9 +102,9 @@ TEST(MissionExport, ThePlanFileHasQGroundControlsFieldsAndTheWaypoints) {
   EXPECT_DOUBLE_EQ(m.at("hoverSpeed").get<double>(), e.problem.limits.v_horiz);
   EXPECT_EQ(m.at("plannedHomePosition").size(), 3u);
   const json& items = m.at("items");
-  ASSERT_EQ(items.size(), 2 * (w.size() - 2) + 2);
+  ASSERT_EQ(items.size(), 2 * (w.size() - 2) + 3);
   EXPECT_EQ(items.front().at("command"), 22);  // take-off
-  EXPECT_EQ(items.back().at("command"), 20);   // return to launch
+  EXPECT_EQ(items.back().at("command"), 21);   // land at home
   std::size_t k = 1;
   for (std::size_t i = 0; i < items.size(); ++i) {
     const json& it = items[i];
@@ -107,6 +117,7 @@ TEST(MissionExport, ThePlanFileHasQGroundControlsFieldsAndTheWaypoints) {
       EXPECT_NEAR(it.at("params")[1].get<double>(), w[k].leg_speed_mps, 0.1);
     }
     if (it.at("command") == 16) {
+      EXPECT_TRUE(it.at("params")[3].is_null());  // yaw unset: the heading mode is kept
       EXPECT_EQ(it.at("frame"), 3);
       EXPECT_EQ(it.at("AltitudeMode"), 1);
       const json& p = it.at("params");
@@ -116,15 +127,15 @@ TEST(MissionExport, ThePlanFileHasQGroundControlsFieldsAndTheWaypoints) {
     }
   }
   EXPECT_EQ(k, w.size() - 1);
-  o.ardupilot = true;
-  EXPECT_EQ(json::parse(mission_file(MissionFormat::plan, src, w, o)).at("mission").at("firmwareType"), 3);
+  o.firmware = Firmware::ardupilot;
+  EXPECT_EQ(json::parse(mission_file(MissionFormat::plan, src, make_mission(src, w, o), w, o)).at("mission").at("firmwareType"), 3);
 }
 
 TEST(MissionExport, TheWplFileIsTabSeparatedMavlinkItems) {
   const Exported e = solved();
   const MissionSource src{e.solution, e.problem, e.trajectory, e.frame};
   const auto w = mission_waypoints(src, {});
-  std::istringstream in(mission_file(MissionFormat::wpl, src, w, {}));
+  std::istringstream in(mission_file(MissionFormat::wpl, src, make_mission(src, w, {}), w, {}));
   std::string line;
   std::getline(in, line);
   EXPECT_EQ(line, "QGC WPL 110");
@@ -143,6 +154,7 @@ TEST(MissionExport, TheWplFileIsTabSeparatedMavlinkItems) {
     }
     if (command == 16 && index > 0) {
       EXPECT_EQ(f[2], "3");
+      EXPECT_EQ(f[7], "nan");  // yaw unset, as the .plan's null
       expect_same_point(e.frame, std::stod(f[8]), std::stod(f[9]), std::stod(f[10]), w[k]);
       ++k;
     }
@@ -155,7 +167,8 @@ TEST(MissionExport, GeoJsonAndKmlCarryThePathTheWaypointsAndTheLocations) {
   const Exported e = solved();
   const MissionSource src{e.solution, e.problem, e.trajectory, e.frame};
   const auto w = mission_waypoints(src, {});
-  const json g = json::parse(mission_file(MissionFormat::geojson, src, w, {}));
+  const Mission m = make_mission(src, w, {});
+  const json g = json::parse(mission_file(MissionFormat::geojson, src, m, w, {}));
   EXPECT_EQ(g.at("type"), "FeatureCollection");
   std::size_t waypoints = 0, locations = 0;
   for (const json& f : g.at("features")) {
@@ -168,17 +181,22 @@ TEST(MissionExport, GeoJsonAndKmlCarryThePathTheWaypointsAndTheLocations) {
       ASSERT_EQ(times.size(), c.size());
       for (std::size_t i = 0; i < c.size(); i += 7) {
         const TrajectoryState s = e.trajectory.at_time(times[i].get<double>());
-        EXPECT_LT((e.frame.to_local({c[i][1], c[i][0], c[i][2]}) - s.position).norm(), 0.01);
+        ASSERT_EQ(c[i].size(), 2u);  // no height above the ellipsoid is known: RFC 7946 positions without it
+        const double alt = f.at("properties").at("altitudes_above_home_m")[i];
+        EXPECT_LT((e.frame.to_local({c[i][1], c[i][0], alt}) - s.position).norm(), 0.01);
         EXPECT_NEAR(speeds[i].get<double>(), s.velocity.norm(), 0.1);
       }
     } else if (kind == "waypoint") {
       const auto k = f.at("properties").at("index").get<std::size_t>();
-      expect_same_point(e.frame, c[1], c[0], c[2], w.at(k));
+      expect_same_point(e.frame, c[1], c[0], f.at("properties").at("altitude_above_home_m"), w.at(k));
       EXPECT_NEAR(f.at("properties").at("speed_mps").get<double>(), w[k].speed_mps, 0.1);
       ++waypoints;
     } else {
       const auto row = f.at("properties").at("row").get<std::size_t>();
-      EXPECT_LT((e.frame.to_local({c[1], c[0], c[2]}) - e.problem.instance.locations.at(row).position).norm(), 0.01);
+      EXPECT_LT((e.frame.to_local({c[1], c[0], f.at("properties").at("altitude_above_home_m")}) -
+                 e.problem.instance.locations.at(row).position)
+                    .norm(),
+                0.01);
       EXPECT_DOUBLE_EQ(f.at("properties").at("radius_m").get<double>(), e.problem.radius(row));
       ++locations;
     }
@@ -186,7 +204,7 @@ TEST(MissionExport, GeoJsonAndKmlCarryThePathTheWaypointsAndTheLocations) {
   EXPECT_EQ(waypoints, w.size());
   EXPECT_EQ(locations, e.problem.instance.size());
 
-  const std::string kml = mission_file(MissionFormat::kml, src, w, {});
+  const std::string kml = mission_file(MissionFormat::kml, src, m, w, {});
   EXPECT_NE(kml.find("<kml xmlns=\"http://www.opengis.net/kml/2.2\">"), std::string::npos);
   const std::regex point("<Point>\\s*<altitudeMode>relativeToGround</altitudeMode>\\s*<coordinates>([^<]+)</coordinates>");
   const std::regex speed("<Data name=\"speed_mps\"><value>([^<]+)</value>");
@@ -312,6 +330,147 @@ TEST(Setpoints, AreTheTrajectoryAtTheRateInTheChosenFrame) {
   EXPECT_THROW(setpoint_csv(e.trajectory, 0.0, SetpointFrame::ned), InputError);
   EXPECT_THROW(setpoint_csv(e.trajectory, 2000.0, SetpointFrame::ned), InputError);
   EXPECT_THROW(parse_setpoint_frame("nwu"), InputError);
+}
+
+}  // namespace
+}  // namespace survplan
+
+namespace survplan {
+namespace {
+
+// A metric instance (the text format) placed by --origin: the origin names its depot, wherever the depot's
+// coordinates are (issue #34, finding 1: the take-off item lay 54.4 m from plannedHomePosition on paper22-2d).
+struct Placed {
+  Problem problem;
+  Solution solution;
+  Trajectory trajectory;
+};
+
+Placed metric(const std::string& text, double delta = 1.0) {
+  Problem problem{parse_instance(text, "m.txt"), delta, {}};
+  SolverOptions options;
+  SolverResult r = make_solver("som-bezier")->solve(problem, options);
+  EXPECT_TRUE(r.stats.feasible);
+  const Trajectory t = VelocityProfiler(problem.limits).trajectory(r.solution.path);
+  return {problem, r.solution, t};
+}
+
+TEST(MissionFrame, TheOriginIsTheDepotAndHomeIsTheVehiclesOwnDepot) {
+  const Placed p = metric("27.5 47 0\n10 36.5 0\n51.5 41.5 0\n32 60 0\n");
+  const GeoOrigin origin{50.1, 14.415, std::nullopt};
+  const MissionFrame frame = mission_frame(origin, p.problem.instance.locations[0].position, p.problem, 10.0);
+  const GeoPoint home = frame.home_geo();
+  EXPECT_NEAR(geodesic_distance_m(home.latitude, home.longitude, 50.1, 14.415), 0.0, 1e-6);
+  const MissionSource src{p.solution, p.problem, p.trajectory, frame};
+  const auto w = mission_waypoints(src, {});
+  const Mission m = make_mission(src, w, {});
+  EXPECT_NEAR(m.home_latitude, 50.1, 1e-12);
+  EXPECT_NEAR(m.home_longitude, 14.415, 1e-12);
+  ASSERT_EQ(m.items.front().command, kNavTakeoff);
+  EXPECT_NEAR(geodesic_distance_m(m.items.front().params[4], m.items.front().params[5], 50.1, 14.415), 0.0, 1e-6);
+  ASSERT_EQ(m.items.back().command, kNavLand);
+  EXPECT_NEAR(geodesic_distance_m(m.items.back().params[4], m.items.back().params[5], 50.1, 14.415), 0.0, 1e-6);
+  // Location 3 is 13 m north and 4.5 m east of the depot: so it is on the map, whatever the frame's (0, 0).
+  const GeoPoint g = frame.to_geo(p.problem.instance.locations[3].position);
+  EXPECT_NEAR(geodesic_distance_m(50.1, 14.415, g.latitude, g.longitude), std::hypot(4.5, 13.0), 1e-3);
+  // A second vehicle's home is its own depot: 30 m east of the first here.
+  Problem second = p.problem;
+  std::swap(second.instance.locations[0], second.instance.locations[2]);
+  const MissionFrame other = mission_frame(origin, p.problem.instance.locations[0].position, second, 10.0);
+  const GeoPoint h2 = other.home_geo();
+  EXPECT_NEAR(geodesic_distance_m(h2.latitude, h2.longitude, 50.1, 14.415), std::hypot(24.0, 5.5), 1e-3);
+}
+
+// Issue #34, finding 3: a planar tour became a mission at 0 m above home. It needs a flight altitude, at least the
+// lowest take-off altitude; an instance with altitudes of its own refuses one.
+TEST(MissionFrame, APlanarTourNeedsAFlightAltitude) {
+  const Placed p = metric("0 0 0\n20 0 0\n20 20 0\n");
+  const GeoOrigin origin{50.1, 14.415, std::nullopt};
+  const Vec3 anchor = p.problem.instance.locations[0].position;
+  EXPECT_THROW(mission_frame(origin, anchor, p.problem, std::nullopt), InputError);
+  EXPECT_THROW(mission_frame(origin, anchor, p.problem, 1.0), InputError);
+  const MissionFrame f = mission_frame(origin, anchor, p.problem, 12.0);
+  const MissionSource src{p.solution, p.problem, p.trajectory, f};
+  const auto w = mission_waypoints(src, {});
+  const Mission m = make_mission(src, w, {});
+  EXPECT_DOUBLE_EQ(m.items.front().params[6], 12.0);  // the take-off's altitude
+  for (const MissionItem& it : m.items) {
+    if (it.command == kNavWaypoint) {
+      EXPECT_DOUBLE_EQ(it.params[6], 12.0);
+    }
+  }
+  const Placed air = metric("0 0 5\n20 0 10\n20 20 5\n");
+  EXPECT_THROW(mission_frame(origin, air.problem.instance.locations[0].position, air.problem, 12.0), InputError);
+  EXPECT_NO_THROW(mission_frame(origin, air.problem.instance.locations[0].position, air.problem, std::nullopt));
+}
+
+// Issue #34, finding 6: each speed item carried the leg's mean 3D speed, above the horizontal limit on a climbing
+// leg and 0 on a leg of no duration. Now each is the highest horizontal speed the tour reaches on that leg: never
+// above the limit, never below 1 m/s, and never below what the trajectory flies there.
+TEST(MissionExport, SpeedItemsAreHorizontalAndWithinTheLimit) {
+  const Placed p = metric("0 0 5\n30 0 15\n30 30 5\n0 30 15\n", 2.0);
+  const MissionFrame f = mission_frame({50.1, 14.415, std::nullopt}, p.problem.instance.locations[0].position,
+                                       p.problem, std::nullopt);
+  const MissionSource src{p.solution, p.problem, p.trajectory, f};
+  for (const MissionWaypoints kind : {MissionWaypoints::visits, MissionWaypoints::samples}) {
+    MissionOptions o;
+    o.waypoints = kind, o.sample_step_s = 0.5;
+    const auto w = mission_waypoints(src, o);
+    const Mission m = make_mission(src, w, o);
+    std::size_t speeds = 0;
+    for (const MissionItem& it : m.items)
+      if (it.command == kDoChangeSpeed) {
+        ++speeds;
+        EXPECT_EQ(it.params[0], 1.0);  // ground speed
+        EXPECT_LE(it.params[1], p.problem.limits.v_horiz);
+        EXPECT_GE(it.params[1], 1.0);
+      }
+    EXPECT_EQ(speeds, w.size() - 1);
+    const auto states = p.trajectory.sample(0.02);
+    for (std::size_t k = 1; k < w.size(); ++k)
+      for (const TrajectoryState& s : states) {
+        if (s.t > w[k - 1].time_s + 1e-9 && s.t < w[k].time_s - 1e-9) {
+          EXPECT_LE(std::hypot(s.velocity.x(), s.velocity.y()), w[k].leg_speed_mps + 1e-9);
+        }
+      }
+  }
+}
+
+// Issue #34, finding 7: a radius on the depot row moved the take-off off the depot (the trajectory may start inside
+// its disc); the take-off and the landing are at home whatever the tour's first point.
+TEST(MissionExport, TakeOffAndLandingAreAtHomeEvenWhenTheTourStartsInsideTheDepotsDisc) {
+  const Placed p = metric("0 0 5 2.5\n30 0 5\n30 30 5\n0 30 5\n", 1.0);
+  const MissionFrame f = mission_frame({50.1, 14.415, 300.0}, p.problem.instance.locations[0].position, p.problem,
+                                       std::nullopt);
+  const MissionSource src{p.solution, p.problem, p.trajectory, f};
+  const auto w = mission_waypoints(src, {});
+  EXPECT_LT((w.front().local - p.problem.instance.locations[0].position).norm(), 1e-12);
+  EXPECT_LT((w.back().local - p.problem.instance.locations[0].position).norm(), 1e-12);
+  const Mission m = make_mission(src, w, {});
+  EXPECT_NEAR(geodesic_distance_m(m.items.front().params[4], m.items.front().params[5], 50.1, 14.415), 0.0, 1e-6);
+  // Home's altitude above mean sea level through the geoid: 300 m above the ellipsoid is 254.93 m here (PROJ's
+  // cs2cs on EGM96 gives 254.9259 for 50.1 N 14.415 E at h = 300).
+  if (Geoid::installed()) {
+    ASSERT_TRUE(m.home_amsl_m);
+    EXPECT_NEAR(*m.home_amsl_m, 254.9259, 1e-3);
+  }
+}
+
+// RFC 7946 section 3.1.9: a path that crosses the antimeridian is cut there into a MultiLineString.
+TEST(MissionExport, GeoJsonCutsAPathAtTheAntimeridian) {
+  const Placed p = metric("0 0 5\n-300 100 5\n300 100 5\n", 1.0);
+  const MissionFrame f = mission_frame({-16.5, 179.999, std::nullopt}, p.problem.instance.locations[0].position,
+                                       p.problem, std::nullopt);
+  const MissionSource src{p.solution, p.problem, p.trajectory, f};
+  const auto w = mission_waypoints(src, {});
+  const json g = json::parse(mission_file(MissionFormat::geojson, src, make_mission(src, w, {}), w, {}));
+  const json& flight = g.at("features").at(0).at("geometry");
+  ASSERT_EQ(flight.at("type"), "MultiLineString");
+  for (const json& part : flight.at("coordinates"))
+    for (std::size_t i = 1; i < part.size(); ++i)
+      EXPECT_LT(std::abs(part[i][0].get<double>() - part[i - 1][0].get<double>()), 1.0);
+  for (const json& part : flight.at("coordinates"))
+    for (const json& c : part) EXPECT_LE(std::abs(c[0].get<double>()), 180.0);
 }
 
 }  // namespace
