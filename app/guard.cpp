@@ -6,17 +6,27 @@
 // and the guard, a subreaper (every orphan below it becomes its child), runs PROGRAM and ends when it ends, or
 // when it gets SIGTERM, SIGINT or SIGHUP, or when PARENT dies (its death signal). In every case it first kills
 // everything below it, also what left the group or the session (setsid), and waits until nothing is left. When
-// PARENT died it also removes FOLDER (the run's temporary folder; "-" for none), which PARENT can no longer do.
+// PARENT died it also removes FOLDER (the run's temporary folder; "-" for none), which PARENT can no longer do, but
+// only a folder PARENT marked as its own (kMarker holding PARENT's pid): nothing else, whatever the arguments say.
 // Its exit is the program's (the same code, or death by the same signal); 128 + the signal when a signal ended it.
 // The program's files are capped at kMaxFileBytes (a program that floods its log is killed by SIGXFSZ).
+//
+// Where the machine allows it (root, or a user namespace's), the program runs in a PID namespace of its own, below
+// a small init: the program cannot see the guard, so it can neither stop nor kill it (issue #35, findings 3 and 6),
+// and when the init dies, by the guard's SIGKILL or by its own parent-death signal, the kernel kills everything in
+// the namespace. Elsewhere the guard is the subreaper alone, and the harness kills it and its group at the deadline
+// if it does not end by itself (solvers/src/external.cpp).
 //
 // Single-threaded and small on purpose: it runs between fork and the program, where the harness (multi-threaded)
 // can do nothing but exec.
 #include <dirent.h>
+#include <sched.h>
 #include <sys/prctl.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
+
+#include <fcntl.h>
 
 #include <cerrno>
 #include <csignal>
@@ -31,6 +41,52 @@
 namespace {
 
 constexpr rlim_t kMaxFileBytes = rlim_t{256} << 20;
+constexpr const char* kMarker = ".survplan-guard";  // the harness's mark on the folders it made
+
+// Whether `folder` is one the harness with pid `parent` made for this run: its marker holds that pid.
+bool marked_by(const std::string& folder, pid_t parent) {
+  std::FILE* f = std::fopen((folder + "/" + kMarker).c_str(), "re");
+  if (f == nullptr) return false;
+  long pid = 0;
+  const bool ok = std::fscanf(f, "%ld", &pid) == 1 && pid == parent;
+  std::fclose(f);
+  return ok;
+}
+
+// Runs the program (never returns).
+[[noreturn]] void exec_program(char** argv, const sigset_t& before) {
+  ::sigprocmask(SIG_SETMASK, &before, nullptr);
+  const rlimit cap{kMaxFileBytes, kMaxFileBytes};
+  ::setrlimit(RLIMIT_FSIZE, &cap);
+  ::execvp(argv[0], argv);
+  std::fprintf(stderr, "survplan: cannot run the external program: %s\n", std::strerror(errno));
+  std::_Exit(127);
+}
+
+// The init of the program's PID namespace (pid 1 there): runs the program, reaps every orphan of the namespace,
+// and when the program ends kills what is left (kill(-1) reaches every process of the namespace but itself), then
+// reports the program's wait status through `report` and exits.
+[[noreturn]] void namespace_init(char** argv, const sigset_t& before, int report) {
+  ::prctl(PR_SET_PDEATHSIG, SIGKILL);  // the guard's death ends the namespace
+  const pid_t program = ::fork();
+  if (program < 0) std::_Exit(127);
+  if (program == 0) exec_program(argv, before);
+  int program_status = 0;
+  for (;;) {
+    int status = 0;
+    const pid_t reaped = ::waitpid(-1, &status, 0);
+    if (reaped == program) {
+      program_status = status;
+      break;
+    }
+    if (reaped < 0 && errno != EINTR) break;
+  }
+  ::kill(-1, SIGKILL);
+  while (::waitpid(-1, nullptr, 0) > 0 || errno == EINTR) {
+  }
+  (void)!::write(report, &program_status, sizeof program_status);
+  std::_Exit(0);
+}
 
 // The parent of process `pid` from /proc/PID/stat (its fourth field, after the name in parentheses, which may
 // hold anything); -1 if it is gone.
@@ -116,23 +172,24 @@ int main(int argc, char** argv) {
   int program_status = 0, ending_signal = 0;
   bool program_done = false;
   pid_t program = -1;
-  if (::getppid() != parent) {
-    ending_signal = SIGTERM;  // the parent died before the death signal was set
+  int report[2] = {-1, -1};  // the namespace's init reports the program's status here
+  const bool was_child = ::getppid() == parent;
+  if (!was_child) {
+    ending_signal = SIGTERM;  // the parent died before the death signal was set, or PARENT was never the parent
   } else {
+    const bool isolated = ::pipe2(report, O_CLOEXEC) == 0 && ::unshare(CLONE_NEWPID) == 0;
     program = ::fork();
     if (program < 0) {
       std::fprintf(stderr, "survplan-guard: fork: %s\n", std::strerror(errno));
       return 127;
     }
     if (program == 0) {
-      ::sigprocmask(SIG_SETMASK, &before, nullptr);
+      if (isolated) namespace_init(argv + 4, before, report[1]);
       ::prctl(PR_SET_PDEATHSIG, SIGKILL);  // should the guard itself be killed
-      const rlimit cap{kMaxFileBytes, kMaxFileBytes};
-      ::setrlimit(RLIMIT_FSIZE, &cap);
-      ::execvp(argv[4], argv + 4);
-      std::fprintf(stderr, "survplan: cannot run the external program: %s\n", std::strerror(errno));
-      std::_Exit(127);
+      exec_program(argv + 4, before);
     }
+    if (report[1] >= 0) ::close(report[1]);
+    if (!isolated && report[0] >= 0) ::close(report[0]), report[0] = -1;
   }
   while (!program_done && ending_signal == 0) {
     siginfo_t info{};
@@ -146,8 +203,20 @@ int main(int argc, char** argv) {
     while ((reaped = ::waitpid(-1, &status, WNOHANG)) > 0)
       if (reaped == program) program_status = status, program_done = true;
   }
+  if (report[0] >= 0) {
+    // The init's status is 0; the program's came through the pipe (none if the init was killed: the deadline).
+    if (!program_done && program > 0) ::kill(program, SIGKILL);
+    int status = 0;
+    while (::waitpid(program, &status, 0) < 0 && errno == EINTR) {
+    }
+    int reported = 0;
+    if (::read(report[0], &reported, sizeof reported) == static_cast<ssize_t>(sizeof reported)) program_status = reported;
+  }
   kill_everything(program, program_status, program_done);
-  if (::getppid() != parent && folder != "-") {
+  // The folder goes only when PARENT is gone (it cannot remove it any more: the guard was its child and is an
+  // orphan now, or no process has its pid) and marked it as its own.
+  const bool parent_gone = (was_child && ::getppid() != parent) || (::kill(parent, 0) != 0 && errno == ESRCH);
+  if (parent_gone && folder != "-" && marked_by(folder, parent)) {
     std::error_code ignored;
     std::filesystem::remove_all(folder, ignored);
   }

@@ -109,4 +109,42 @@ if "$survplan" solve "$instance" --solver external --command "yes" --out "$work/
   > "$work/out.txt" 2>&1; then fail "yes gave exit 0"; fi
 grep -q "File size limit exceeded" "$work/out.txt" || fail "the flood's message: $(cat "$work/out.txt")"
 none_left "yes" "the flood"
+# Issue #35, finding 3: a program that kills its guard, then lingers. Its sleeps must not outlive the solve.
+cat > "$work/k.sh" <<'EOF'
+#!/usr/bin/env bash
+tag=$1
+setsid sleep "9${tag}1" &
+sleep "9${tag}3" &
+sleep 0.3
+kill -KILL $PPID 2> /dev/null
+sleep "9${tag}2"
+EOF
+chmod +x "$work/k.sh"
+n=$((n + 1)); t="$tag$n"
+"$survplan" solve "$instance" --solver external --command "$work/k.sh $t" --out "$work/s.json" --time-limit 3 \
+  > "$work/out.txt" 2>&1 || true
+none_left "$t" "a program that sends SIGKILL to its guard"
+# Issue #35, finding 6: a program that stops its guard (SIGSTOP): the deadline of 2 s still holds, within 3.5 s.
+cat > "$work/p.sh" <<'EOF'
+#!/usr/bin/env bash
+tag=$1
+sleep "9${tag}1" &
+setsid sleep "9${tag}2" &
+kill -STOP $PPID 2> /dev/null
+sleep "9${tag}3"
+EOF
+chmod +x "$work/p.sh"
+n=$((n + 1)); t="$tag$n"
+start=$(date +%s%N)
+"$survplan" solve "$instance" --solver external --command "$work/p.sh $t" --out "$work/s.json" --time-limit 2 \
+  > "$work/out.txt" 2>&1 || true
+elapsed_ms=$((($(date +%s%N) - start) / 1000000))
+[ "$elapsed_ms" -lt 3500 ] || fail "a program that stops its guard held a 2-s solve for $elapsed_ms ms"
+none_left "$t" "a program that stops its guard"
+# Issue #35, finding 2: a guard whose PARENT is not its parent removes nothing, whatever FOLDER names.
+guard=$(dirname "$survplan")/survplan-guard
+mkdir -p "$work/keep" && echo precious > "$work/keep/file"
+"$guard" 1 "$work/keep" -- echo hello > /dev/null 2>&1 || true
+[ -f "$work/keep/file" ] || fail "survplan-guard 1 DIR removed DIR"
+n=$((n + 1))
 echo "orphans: $n ways to end, none left anything behind"

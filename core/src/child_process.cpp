@@ -94,12 +94,15 @@ void die_by(int signal) {
 }
 
 // With no guard to stop, the signal does what it did before the handler: it ends the process at once.
+// A stopped guard gets SIGCONT too, so that it can act on the SIGTERM; errno is the interrupted code's.
 extern "C" void on_termination(int signal) {
+  const int saved = errno;
   bool any = false;
   for (auto& g : guards)
-    if (const pid_t pid = g.load(); pid > 0) ::kill(pid, SIGTERM), any = true;
+    if (const pid_t pid = g.load(); pid > 0) ::kill(pid, SIGTERM), ::kill(pid, SIGCONT), any = true;
   if (!any) return die_by(signal);
   ending_signal.store(signal);
+  errno = saved;
 }
 
 }  // namespace

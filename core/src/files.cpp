@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -17,18 +18,59 @@
 
 namespace survplan {
 
+namespace {
+
+// Writes `text` into the file at `path` as it is, truncating it: for what a rename would replace (a device, a pipe,
+// the caller's redirected stdout).
+void write_in_place(const std::string& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  if (!(out << text) || !out.flush()) throw InputError(fmt::format("{}: write failed", path));
+}
+
+// The standard stream (1 or 2) behind the file `st`, or -1.
+int standard_stream(const struct stat& st) {
+  for (const int fd : {1, 2}) {
+    struct stat s {};
+    if (::fstat(fd, &s) == 0 && s.st_dev == st.st_dev && s.st_ino == st.st_ino) return fd;
+  }
+  return -1;
+}
+
+// Writes `text` through the stream itself, after what it holds already: what the command prints next follows it.
+void write_to_stream(int fd, const std::string& path, const std::string& text) {
+  std::fflush(nullptr);
+  std::size_t done = 0;
+  while (done < text.size()) {
+    const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) throw InputError(fmt::format("{}: write failed: {}", path, std::strerror(errno)));
+    done += static_cast<std::size_t>(n);
+  }
+}
+
+}  // namespace
+
 void write_file_atomically(const std::string& path, const std::string& text) {
   namespace fs = std::filesystem;
-  const fs::path target(path);
   std::error_code ec;
-  const auto status = fs::status(target, ec);
-  if (fs::is_directory(status)) throw InputError(fmt::format("{}: is a directory, not a file to write", path));
-  if (fs::exists(status) && !fs::is_regular_file(status)) {
-    // A device or a pipe (/dev/stdout, /dev/null): written in place; renaming over it would replace it.
-    std::ofstream out(path, std::ios::binary);
-    if (!(out << text) || !out.flush()) throw InputError(fmt::format("{}: write failed", path));
-    return;
+  // The output policy (docs/reliability.md): a symbolic link is followed and the file it names is replaced, never the
+  // link; a device, a pipe, anything under /dev or /proc, or the file behind the caller's own stdout or stderr
+  // (`--out /dev/stdout > mission.txt`) is written in place: renaming over /dev/stdout replaced the machine's link.
+  fs::path target(path);
+  struct stat link {};
+  if (::lstat(path.c_str(), &link) == 0 && S_ISLNK(link.st_mode)) {
+    const fs::path resolved = fs::weakly_canonical(target, ec);
+    if (ec) throw InputError(fmt::format("{}: cannot follow the link: {}", path, ec.message()));
+    target = resolved;
   }
+  const std::string where = target.string();
+  const auto status = fs::status(target, ec);
+  struct stat existing {};
+  if (::stat(target.c_str(), &existing) == 0)
+    if (const int fd = standard_stream(existing); fd >= 0) return write_to_stream(fd, path, text);
+  if (where.rfind("/dev/", 0) == 0 || where.rfind("/proc/", 0) == 0) return write_in_place(path, text);
+  if (fs::is_directory(status)) throw InputError(fmt::format("{}: is a directory, not a file to write", path));
+  if (fs::exists(status) && !fs::is_regular_file(status)) return write_in_place(path, text);
   const fs::path folder = target.parent_path().empty() ? fs::path(".") : target.parent_path();
   const std::string pattern = (folder / fmt::format(".{}.XXXXXX", target.filename().string())).string();
   std::vector<char> name(pattern.begin(), pattern.end());
@@ -50,7 +92,7 @@ void write_file_atomically(const std::string& path, const std::string& text) {
   }
   // Keep the permissions an existing file had; a new one gets the usual 0644 less the umask.
   struct stat st {};
-  if (::stat(path.c_str(), &st) == 0) {
+  if (::stat(target.c_str(), &st) == 0) {
     ::fchmod(fd, st.st_mode & 07777);
   } else {
     const mode_t mask = ::umask(0);
@@ -62,7 +104,7 @@ void write_file_atomically(const std::string& path, const std::string& text) {
     ::unlink(name.data());
     throw InputError(fmt::format("{}: close failed: {}", path, std::strerror(errno)));
   }
-  if (::rename(name.data(), path.c_str()) != 0) {
+  if (::rename(name.data(), target.c_str()) != 0) {
     const std::string reason = std::strerror(errno);
     ::unlink(name.data());
     throw InputError(fmt::format("{}: cannot replace: {}", path, reason));

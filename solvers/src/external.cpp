@@ -42,6 +42,8 @@ struct TemporaryFolder {
       throw InputError(fmt::format("external solver: cannot create a temporary folder in {}: {}", base.string(),
                                    std::strerror(errno)));
     path = pattern;
+    // The guard removes a folder only if it carries the mark of the harness that made it (app/guard.cpp).
+    write_file_atomically((path / ".survplan-guard").string(), std::to_string(::getpid()) + "\n");
   }
   ~TemporaryFolder() {
     std::error_code ignored;
@@ -148,6 +150,8 @@ struct ProgramRun {
 // Runs the program under survplan-guard (its parent and subreaper, which kills everything the program started
 // when it ends, when it gets SIGTERM, or when this process dies, and then removes the run's folder), its stdin the
 // request, its stdout and stderr the log.
+constexpr auto kGuardGrace = std::chrono::milliseconds(500);
+
 ProgramRun run_program(const std::vector<std::string>& program, const std::string& folder, const RunFiles& files,
                        const Deadline& deadline) {
   std::vector<std::string> arguments{guard_program(), std::to_string(::getpid()), files.log.parent_path().string(),
@@ -193,15 +197,33 @@ ProgramRun run_program(const std::vector<std::string>& program, const std::strin
   } unregister{pid};
   ProgramRun run;
   rusage usage{};
+  // Ends the guard: SIGTERM (it kills everything below it, then ends) with SIGCONT should the program have stopped
+  // it; if it has not ended within kGuardGrace, SIGKILL to it and its group (its PID namespace's init dies with it,
+  // and the kernel ends the namespace). The harness never waits on a process that can be stopped.
+  const auto end_guard = [&] {
+    ::kill(pid, SIGTERM);
+    ::kill(pid, SIGCONT);
+    const auto until = std::chrono::steady_clock::now() + kGuardGrace;
+    while (std::chrono::steady_clock::now() < until) {
+      if (::wait4(pid, &run.status, WNOHANG, &usage) == pid) return;
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    }
+    ::kill(-pid, SIGKILL);
+    ::kill(pid, SIGKILL);
+    while (::wait4(pid, &run.status, 0, &usage) < 0 && errno == EINTR) {
+    }
+  };
   auto pause = std::chrono::microseconds(500);
   for (;;) {
     const pid_t done = ::wait4(pid, &run.status, WNOHANG, &usage);
     if (done == pid) break;
     if (done < 0 && errno != EINTR) throw std::runtime_error(fmt::format("external solver: wait: {}", std::strerror(errno)));
+    if (termination_signal() != 0) {  // the handler sent the guard SIGTERM; a stopped one is killed
+      end_guard();
+      break;
+    }
     if (deadline.expired()) {
-      ::kill(pid, SIGTERM);  // the guard kills everything below it, then ends
-      while (::wait4(pid, &run.status, 0, &usage) < 0 && errno == EINTR) {
-      }
+      end_guard();
       run.killed = true;
       break;
     }

@@ -327,6 +327,11 @@ TEST(Setpoints, AreTheTrajectoryAtTheRateInTheChosenFrame) {
   }
   EXPECT_LE(fastest, e.problem.limits.v_horiz * (1.0 + 1e-4));  // the profile's sampling (docs/tte.md)
   EXPECT_LT(std::hypot(a.back()[4], a.back()[5]), 1e-6);  // at rest at the end
+  // Issue #34, finding 7: the last row held a braking acceleration (1.94 m/s^2) at rest; it commands none now.
+  for (int c = 4; c < 10; ++c) {
+    EXPECT_EQ(a.back()[c], 0.0) << "column " << c;
+    EXPECT_FALSE(std::signbit(b.back()[c])) << "column " << c;  // no "-0" in the NED columns
+  }
   EXPECT_THROW(setpoint_csv(e.trajectory, 0.0, SetpointFrame::ned), InputError);
   EXPECT_THROW(setpoint_csv(e.trajectory, 2000.0, SetpointFrame::ned), InputError);
   EXPECT_THROW(parse_setpoint_frame("nwu"), InputError);
