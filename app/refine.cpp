@@ -31,9 +31,10 @@ Action add_refine(CLI::App& app) {
   app.add_option("--rounds", o->rounds, "Re-timings of the visits (default 5)")->check(whole_within(1, 100));
   app.add_option("--time-limit", o->time_limit, "Wall-clock budget [s]")->check(positive());
   return [o] {
-    refuse_same_paths({{"SOLUTION", o->solution}, {"--instance", o->instance}}, {{"--out", o->out}});
     const Solution s = read_solution(o->solution);
     const std::string instance = solution_instance(o->instance, o->solution, s.instance);
+    // The instance it reads, named or not, is an input too (issue #35, finding 4).
+    refuse_same_paths({{"SOLUTION", o->solution}, {"instance", instance}}, {{"--out", o->out}});
     const Problem problem{read_instance(instance), o->delta.value_or(s.delta), s.limits};
     RefineOptions options{o->step, o->tolerance, o->rounds, {}};
     if (o->time_limit) options.deadline = Deadline::after(*o->time_limit);

@@ -46,7 +46,9 @@ Action add_verify(CLI::App& app) {
       if (o->delta) problem.delta = *o->delta;
       if (!o->limits.empty()) problem.limits = VehicleLimits::parse(o->limits);
       problem.validate();
-      const VerificationReport report = verify_team(problem, t, o->dt);
+      VerificationReport report = verify_team(problem, t, o->dt);
+      for (std::size_t k = 0; k < t.vehicles.size(); ++k)
+        verify_claims(t.vehicles[k], report, {}, fmt::format("vehicle {}: ", k));
       return print_report(o->solution, report);
     }
     const Solution s = read_solution(o->solution);
@@ -55,7 +57,9 @@ Action add_verify(CLI::App& app) {
     problem.validate();
     std::vector<TrajectoryState> states;
     if (!o->trajectory.empty()) states = read_trajectory_csv(o->trajectory);
-    return print_report(o->solution, verify(problem, s, o->trajectory.empty() ? nullptr : &states, o->dt));
+    VerificationReport report = verify(problem, s, o->trajectory.empty() ? nullptr : &states, o->dt);
+    verify_claims(s, report);
+    return print_report(o->solution, report);
   };
 }
 

@@ -33,6 +33,16 @@ expect("solve" 0 "som-bezier on .*: TTE [0-9.]+ s.*feasible" solve ${INSTANCES}/
        --seed 3 --param epochs=10 --out ${WORK}/som.json --trajectory ${WORK}/som.csv)
 expect("verify solve's output" 0 "feasible \\(0 violations\\)" verify ${INSTANCES}/paper22-2d.txt ${WORK}/som.json
        ${WORK}/som.csv)
+# Issue #35, finding 11: verify checks every number a solution claims, not only its path and trajectory.
+file(READ ${WORK}/som.json som_text)
+string(REGEX REPLACE "\"tte_s\": [0-9.e+-]+" "\"tte_s\": 0" liar_text "${som_text}")
+file(WRITE ${WORK}/liar.json "${liar_text}")
+expect("verify refuses a claimed TTE of 0 s" 1 "tte_s is 0 s but the path flies in [0-9.]+ s" verify
+       ${INSTANCES}/paper22-2d.txt ${WORK}/liar.json)
+string(REGEX REPLACE "\"length_m\": [0-9.e+-]+" "\"length_m\": 12.5" liar_text "${som_text}")
+file(WRITE ${WORK}/liar.json "${liar_text}")
+expect("verify refuses a claimed length" 1 "length_m is 12.5 m but the path is" verify ${INSTANCES}/paper22-2d.txt
+       ${WORK}/liar.json)
 expect("solve on a map" 0 "TTE [0-9.]+ s.*feasible" solve ${INSTANCES}/paper22-field.geojson --delta 2.5
        --param epochs=20 --out ${WORK}/field.json)
 expect("export a QGroundControl plan" 0 "plan mission of 23 waypoints .*TTE [0-9.]+ s; as px4 flies it, by survplan replay's model, [0-9.]+ s from take-off to landing" export ${WORK}/field.json --format plan

@@ -10,6 +10,7 @@
 
 #include <fmt/format.h>
 
+#include "survplan/core/energy.hpp"
 #include "survplan/core/error.hpp"
 #include "survplan/core/velocity_profile.hpp"
 #include "survplan/core/verification.hpp"
@@ -384,6 +385,7 @@ RefineResult refine(const Problem& problem, const Solution& input, const RefineO
   const Trajectory flown = profiler.trajectory(s.path);  // timed once: its duration and its verification
   s.tte_s = flown.duration();
   s.length_m = s.path.length();
+  s.energy_wh = joules_to_wh(trajectory_energy_j(flown));  // the input's was of another flight (verify_claims caught it)
   if (!(s.tte_s < result.input_tte_s)) {
     result.message = fmt::format("the refined flight takes {:.3f} s, not less than the input's {:.3f} s", s.tte_s,
                                  result.input_tte_s);

@@ -1,5 +1,7 @@
 #include "survplan/core/verification.hpp"
 
+#include "survplan/core/energy.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -212,6 +214,25 @@ void verify_trajectory(const Problem& problem, const Solution& solution, const s
       out.push_back(fmt::format("trajectory passes location {} at {} at {:.6g} m, beyond its radius {:.6g} m", i,
                                 xyz(s), d, r));
     }
+  }
+}
+
+void verify_claims(const Solution& solution, VerificationReport& report, const VerificationTolerances& tol,
+                   const std::string& name) {
+  if (solution.path.empty()) return;
+  auto& out = report.violations;
+  const double tte = VelocityProfiler(solution.limits).travel_time(solution.path);
+  if (!(std::abs(solution.tte_s - tte) <= tol.duration * tte))
+    out.push_back(fmt::format("{}tte_s is {:.6g} s but the path flies in {:.6g} s under the solution's limits", name,
+                              solution.tte_s, tte));
+  const double length = solution.path.length();
+  if (!(std::abs(solution.length_m - length) <= 1e-6 * std::max(1.0, length)))
+    out.push_back(fmt::format("{}length_m is {:.9g} m but the path is {:.9g} m long", name, solution.length_m, length));
+  if (solution.energy_wh) {
+    const double wh = path_energy_wh(solution.path, solution.limits);
+    if (!(std::abs(*solution.energy_wh - wh) <= 5e-3 * std::max(wh, 1e-9)))
+      out.push_back(fmt::format("{}energy_wh is {:.6g} Wh but the flight takes {:.6g} Wh (docs/energy.md's model)", name,
+                                *solution.energy_wh, wh));
   }
 }
 

@@ -41,6 +41,13 @@ void verify_trajectory(const Problem& problem, const Solution& solution, const s
 /// (every 0.2 s for a 10 000-s tour), so that verification costs at most about 0.05 s.
 inline constexpr std::size_t kMaxVerifySamples = 50'000;
 
+/// What a solution file claims about its path, against the project's own evaluation (issue #35, finding 11): its
+/// tte_s (the common profile's time, within `tol.duration`; a flight of a non-empty path claiming 0 s too), its
+/// length_m (the path's length within 1e-6 relative) and, where it carries one, its energy_wh (energy.hpp's model
+/// within 0.5 %). `name` prefixes each violation ("vehicle 2: ").
+void verify_claims(const Solution& solution, VerificationReport& report, const VerificationTolerances& tol = {},
+                   const std::string& name = "");
+
 /// The step at which verify() samples a trajectory of `duration` seconds: max(dt, duration / kMaxVerifySamples).
 double verification_dt(double duration, double dt = 0.01);
 
