@@ -26,13 +26,46 @@ void print_cetsp(const char* what, const CetspResult& r) {
              r.exact_tsp ? "exact Euclidean TSP" : r.stopped_by, r.nodes, r.implied);
 }
 
-// The flight-time bound of a solution's order, its TTE as the known flight time.
-int order_bound(const Problem& problem, const std::string& file, std::optional<double> time_limit, double gap) {
-  const Solution s = read_solution(file);
-  const double tte = VelocityProfiler(problem.limits).travel_time(s.path);
+// Throws InputError unless the path passes the waypoints in the sequence's order: each on a segment at or after the
+// previous one's (and after it on a shared segment).
+void check_flies_its_sequence(const Solution& s, const std::string& file) {
+  std::size_t segment = 0;
+  double u = 0.0;
+  for (std::size_t k = 0; k < s.waypoints.size(); ++k) {
+    bool found = false;
+    for (std::size_t j = segment; j < s.path.size() && !found; ++j) {
+      const ClosestPoint c = closest_point(s.path.segments[j], s.waypoints[k]);
+      if (c.distance <= 1e-6 && (j > segment || c.tau >= u - 1e-9)) segment = j, u = c.tau, found = true;
+    }
+    if (!found)
+      throw InputError(fmt::format("--order {}: its path does not pass waypoint {} after waypoint {}: the path does not "
+                                   "fly its sequence",
+                                   file, k, k == 0 ? 0 : k - 1));
+  }
+}
+
+// The flight-time bound of a solution's order, its TTE as the known flight time. The solution is checked, not
+// trusted (issue #35, finding 8): a feasible tour of this problem, its sequence every location once, its path
+// flying that sequence; else exit 2 with the reason.
+int order_bound(const Problem& problem, const std::string& file, std::optional<double> time_limit, double gap,
+                std::optional<int> samples) {
+  Solution s = read_solution(file);
+  s.tte_s = VelocityProfiler(problem.limits).travel_time(s.path);
+  s.limits = problem.limits;
+  if (s.sequence.empty()) throw InputError(fmt::format("--order {}: the solution has no sequence to bound", file));
+  const VerificationReport report = verify(problem, s);
+  if (!report.ok())
+    throw InputError(fmt::format("--order {}: not a feasible tour of this instance ({} violation(s), the first: {})",
+                                 file, report.violations.size(), report.violations.front()));
+  if (s.waypoints.size() != s.sequence.size())
+    throw InputError(fmt::format("--order {}: {} waypoints for a sequence of {}", file, s.waypoints.size(),
+                                 s.sequence.size()));
+  check_flies_its_sequence(s, file);
+  const double tte = s.tte_s;
   OrderTimeBoundOptions options;
   options.upper_s = tte;
   options.gap = std::max(gap, 1e-4);
+  if (samples) options.samples = *samples;
   options.deadline = time_limit ? Deadline::after(*time_limit) : Deadline::after(60.0);
   const auto start = std::chrono::steady_clock::now();
   const OrderTimeBound b = order_time_bound(problem, s.sequence, options);
@@ -50,14 +83,33 @@ struct FlightTimeRequest {
   double node_seconds = 1.0;
 };
 
+// The best tour of the length bound's search flown stop-and-go: a feasible tour found at once.
+Solution stop_and_go_tour(const Problem& problem, const CetspResult& tour) {
+  const Plan plan = polygon_plan(problem, NeighbourhoodPolygon{tour.order, tour.points, tour.upper_bound});
+  Solution s;
+  s.solver = "bound";
+  s.limits = problem.limits;
+  s.delta = problem.delta;
+  s.sequence = plan.sequence, s.waypoints = plan.waypoints, s.path = plan.path;
+  s.tte_s = VelocityProfiler(problem.limits).travel_time(s.path);
+  s.length_m = s.path.length();
+  return s;
+}
+
 // The fastest verified tour the flight-time search prunes with: the given solution, or order-search's (seed 1) in
-// a fifth of the time. Throws InputError when it is not a feasible tour of this problem.
-Solution known_tour(const Problem& problem, const std::string& file, std::optional<double> time_limit) {
+// a fifth of the time (300 s without --time-limit: the search's own default, issue #35, finding 8), or where that
+// finds none in its share, the length bound's best tour flown stop-and-go. Throws InputError when the given one is
+// not a feasible tour of this problem.
+Solution known_tour(const Problem& problem, const std::string& file, std::optional<double> time_limit,
+                    const CetspResult& length_tour) {
   if (file.empty()) {
     try {
-      return fastest_verified_tour(problem, time_limit);
-    } catch (const InputError& e) {
-      throw InputError(std::string("--flight-time: ") + e.what());
+      return fastest_verified_tour(problem, time_limit.value_or(300.0));
+    } catch (const InputError&) {
+      Solution s = stop_and_go_tour(problem, length_tour);
+      if (s.path.empty() || !verify(problem, s).ok())
+        throw InputError("--flight-time: no feasible tour to prune with, not even the length bound's flown stop-and-go");
+      return s;
     }
   }
   Solution s = read_solution(file);
@@ -72,9 +124,10 @@ Solution known_tour(const Problem& problem, const std::string& file, std::option
 int flight_time(const Problem& problem, const ProblemBounds& bounds, const FlightTimeRequest& request,
                 std::optional<double> time_limit, const std::chrono::steady_clock::time_point start,
                 const std::string& out) {
-  const Solution best = known_tour(problem, request.tour, time_limit);
+  const Solution best = known_tour(problem, request.tour, time_limit, bounds.tour);
   fmt::print("fastest verified tour: {} {:.6f} s ({})\n", best.solver, best.tte_s,
-             request.tour.empty() ? "order-search, seed 1" : request.tour);
+             !request.tour.empty() ? request.tour : best.solver == "bound" ? "the length bound's tour, stop-and-go"
+                                                                            : "order-search, seed 1");
   FlightTimeBoundOptions options;
   options.upper_s = best.tte_s;
   options.floor_s = bounds.tte.tte_s;
@@ -138,24 +191,35 @@ Action add_bound(CLI::App& app) {
   app.add_option("--tour", o->request.tour,
                  "With --flight-time: a solution whose verified TTE prunes the search (default: order-search's tour "
                  "in a fifth of the time limit)");
-  app.add_option("--samples", o->request.samples, "With --flight-time: steps per leg of each order's bound (default 2)")
-      ->check(whole_within(1, 64));
-  app.add_option("--node-time", o->request.node_seconds,
-                 "With --flight-time: seconds for each partial order's bound at the most (default 1)")
-      ->check(positive());
+  CLI::Option* samples =
+      app.add_option("--samples", o->request.samples, "With --flight-time (default 2) or --order (default 8): steps per leg of each order's bound")
+          ->check(whole_within(1, 64));
+  CLI::Option* node_time = app.add_option("--node-time", o->request.node_seconds,
+                                          "With --flight-time: seconds for each partial order's bound at the most "
+                                          "(default 1)")
+                               ->check(positive());
   app.add_option("--history", o->request.history,
                  "With --flight-time: write how the bound rose (CSV elapsed_s,lower_s,upper_s,nodes,open) here");
-  return [o] {
+  return [o, samples, node_time] {
     const auto start = std::chrono::steady_clock::now();
     refuse_same_paths({{"INSTANCE", o->instance}, {"--tour", o->request.tour}},
                       {{"--out", o->out}, {"--history", o->request.history}});
-    if (!o->flight_time && (!o->request.tour.empty() || !o->request.history.empty()))
-      throw InputError("--tour and --history belong to --flight-time");
+    if (!o->flight_time && (!o->request.tour.empty() || !o->request.history.empty() || node_time->count() > 0))
+      throw InputError("--tour, --history and --node-time belong to --flight-time");
+    if (!o->flight_time && o->order.empty() && samples->count() > 0)
+      throw InputError("--samples belongs to --flight-time or --order");
+    if (!o->order.empty() && (o->flight_time || !o->out.empty()))
+      throw InputError("--order bounds one solution's order: --flight-time and --out do not apply to it");
     Problem problem{read_instance(o->instance), o->delta,
                     o->limits.empty() ? VehicleLimits{} : VehicleLimits::parse(o->limits)};
     problem.validate();
-    if (!o->order.empty()) return order_bound(problem, o->order, o->time_limit, o->gap);
-    const ProblemBounds b = problem_bounds(problem, o->time_limit, o->gap);
+    if (!o->order.empty())
+      return order_bound(problem, o->order, o->time_limit, o->gap,
+                         samples->count() > 0 ? std::optional<int>(o->request.samples) : std::nullopt);
+    // With --flight-time the length bound gets half the time limit at most: the rest is the flight-time search's.
+    const std::optional<double> length_time =
+        o->time_limit && o->flight_time ? std::optional<double>(0.5 * *o->time_limit) : o->time_limit;
+    const ProblemBounds b = problem_bounds(problem, length_time, o->gap);
     print_cetsp(b.planar ? "close-enough TSP" : "close-enough TSP in 3D", b.tour);
     if (b.horizontal) print_cetsp("horizontal projection", *b.horizontal);
     fmt::print("TTE lower bound {:.6f} s (horizontal {:.6f} s, vertical {:.6f} s; limits {},{},{},{}), {:.3f} s\n",
@@ -168,16 +232,9 @@ Action add_bound(CLI::App& app) {
     }
     const CetspResult& tour = b.tour;
     if (!o->out.empty()) {
-      const Plan plan = polygon_plan(problem, NeighbourhoodPolygon{tour.order, tour.points, tour.upper_bound});
-      if (plan.path.empty()) throw InputError("--out: the best tour stays at the depot, there is no path to write");
-      Solution s;
-      s.solver = "bound";
+      Solution s = stop_and_go_tour(problem, tour);
+      if (s.path.empty()) throw InputError("--out: the best tour stays at the depot, there is no path to write");
       s.instance = o->instance;
-      s.limits = problem.limits;
-      s.delta = problem.delta;
-      s.sequence = plan.sequence, s.waypoints = plan.waypoints, s.path = plan.path;
-      s.tte_s = VelocityProfiler(problem.limits).travel_time(s.path);
-      s.length_m = s.path.length();
       const VerificationReport report = verify(problem, s);
       write_solution(s, o->out);
       fmt::print("best tour flown stop-and-go: TTE {:.3f} s, length {:.3f} m, {} -> {}\n", s.tte_s, s.length_m,

@@ -43,6 +43,17 @@ string(REGEX REPLACE "\"length_m\": [0-9.e+-]+" "\"length_m\": 12.5" liar_text "
 file(WRITE ${WORK}/liar.json "${liar_text}")
 expect("verify refuses a claimed length" 1 "length_m is 12.5 m but the path is" verify ${INSTANCES}/paper22-2d.txt
        ${WORK}/liar.json)
+# Issue #35, finding 8: bound --order checks the solution it bounds, and refuses flags that do not apply.
+string(REGEX REPLACE "\"sequence\": \\[[^]]*\\]" "\"sequence\": [0, 5, 9]" skip_text "${som_text}")
+file(WRITE ${WORK}/skip.json "${skip_text}")
+expect("bound --order refuses a sequence that skips locations" 2 "--order .*skip.json: not a feasible tour of this instance .*not a permutation"
+       bound ${INSTANCES}/paper22-2d.txt --delta 2.5 --order ${WORK}/skip.json --time-limit 1)
+expect("bound --order refuses another instance's tour" 2 "--order .*som.json: not a feasible tour of this instance"
+       bound ${INSTANCES}/random50-2d.txt --delta 2.5 --order ${WORK}/som.json --time-limit 1)
+expect("bound --order with --flight-time" 2 "--flight-time and --out do not apply" bound ${INSTANCES}/paper22-2d.txt
+       --delta 2.5 --order ${WORK}/som.json --flight-time)
+expect("bound --node-time without --flight-time" 2 "belong to --flight-time" bound ${INSTANCES}/paper22-2d.txt
+       --order ${WORK}/som.json --node-time 2)
 expect("solve on a map" 0 "TTE [0-9.]+ s.*feasible" solve ${INSTANCES}/paper22-field.geojson --delta 2.5
        --param epochs=20 --out ${WORK}/field.json)
 expect("export a QGroundControl plan" 0 "plan mission of 23 waypoints .*TTE [0-9.]+ s; as px4 flies it, by survplan replay's model, [0-9.]+ s from take-off to landing" export ${WORK}/field.json --format plan
@@ -216,7 +227,7 @@ expect("restarts for a team" 2 "for one vehicle only" solve ${INSTANCES}/paper22
 expect("bound of an order" 0 "flight-time lower bound of .*tour.json's order: [0-9.]+ s \\(its TTE [0-9.]+ s"
        bound ${INSTANCES}/paper22-2d.txt --order ${WORK}/tour.json --time-limit 1)
 file(WRITE ${WORK}/three.txt "0 0 5\n10 0 5\n10 10 5\n")
-expect("bound of an order names a bad sequence" 2 "beyond the instance" bound ${WORK}/three.txt
+expect("bound of an order names a bad sequence" 2 "not a feasible tour of this instance" bound ${WORK}/three.txt
        --order ${WORK}/tour.json --time-limit 1)
 expect("flight-time bound over all orders" 0 "flight-time lower bound [0-9.]+ s \\(fastest tour [0-9.]+ s.*nodes by flight time"
        bound ${WORK}/three.txt --flight-time --time-limit 4 --node-time 0.5 --history ${WORK}/rise.csv)
