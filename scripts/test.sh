@@ -17,7 +17,7 @@ scripts/build.sh sanitize
 # them compute (the order bound's and the flight-time bound's checks against flown tours, the team's monotonicity
 # sweep, order-search's comparison with SOM-Bezier), and the Slurm cluster test, which checks the cluster path, not
 # memory. The release run above has them all.
-heavy='^(slurm|OrderTimeBound\.(OutAndBack.*|NoVerifiedTourInItsOrderIsFaster|AWarmStartStaysABoundAndMapsItsLegs)|FlightTimeBound\.(OneLocation|ChargesTurns|NeverAboveAVerifiedTourOfAnyOrder).*|TeamSolver\.TheMissionTimeNeverGrowsWithTheTeam|OrderSearch\.IsVerifiedAndFasterThanSomBezier)$'
+heavy='^(slurm|OrderTimeBound\.(OutAndBack.*|NoVerifiedTourInItsOrderIsFaster|AWarmStartStaysABoundAndMapsItsLegs)|FlightTimeBound\.(OneLocation|ChargesTurns|NeverAboveAVerifiedTourOfAnyOrder).*|TeamSolver\.TheMissionTimeNeverGrowsWithTheTeam|OrderSearch\.IsVerifiedAndFasterThanSomBezier|BoundCertificates\..*)$'
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build/sanitize --output-on-failure -j "$jobs" -E "$heavy"
 FUZZ_BUILD=build/sanitize scripts/fuzz.sh 10

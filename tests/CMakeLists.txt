@@ -25,6 +25,7 @@ add_executable(survplan_tests
   baselines/test_sequencing.cpp
   bounds/test_bounds.cpp
   bounds/test_order_time_bound.cpp
+  bounds/test_bound_certificates.cpp
   bounds/test_flight_time_bound.cpp
   registry/test_refined_solver.cpp
   registry/test_order_search.cpp

@@ -80,9 +80,13 @@ TEST(FlightTimeBound, ChargesTurnsAndNeverBeatsTheFastestFlightOfAnyOrder) {
   EXPECT_LE(r.lower_s, fastest) << r.nodes << " nodes";
   EXPECT_GT(r.lower_s, 1.05 * by_length) << r.nodes << " nodes";
   EXPECT_GE(r.depth, 3u);  // every order was bounded in full
-  // With the fastest flight as the known tour, the search prunes with it and still stays below it.
-  o.upper_s = fastest;
-  EXPECT_LE(flight_time_bound(p, o).lower_s, fastest);
+  // With a known tour half as slow again as the fastest flight, the search prunes with it and still stays below the
+  // fastest (the known tour itself would hold by construction: the bound returns at most it); a fresh deadline.
+  o.upper_s = 1.5 * fastest;
+  o.deadline = Deadline::after(5.0);
+  const FlightTimeBoundResult pruned = flight_time_bound(p, o);
+  EXPECT_GT(pruned.nodes, 0);
+  EXPECT_LE(pruned.lower_s, fastest);
 }
 
 // Random 2D and 3D instances, two sets of limits, balls of 2 m: never above the brute force over every order, nor

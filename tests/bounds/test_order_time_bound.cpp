@@ -60,7 +60,8 @@ TEST(OrderTimeBound, OutAndBackAtTheSpeedLimit) {
 }
 
 // Never above a verified tour in its own order: every solver's, and refine's, on random 2D and 3D instances and
-// other limits.
+// other limits. The known flight time given to the bound is three times the tour's: the bound returns at most that
+// value, so the tour's own TTE would make `bound <= TTE` hold by construction (issue #35, finding 12).
 TEST(OrderTimeBound, NoVerifiedTourInItsOrderIsFaster) {
   int checked = 0;
   for (const std::uint64_t seed : {1u, 2u}) {
@@ -75,7 +76,7 @@ TEST(OrderTimeBound, NoVerifiedTourInItsOrderIsFaster) {
           const SolverResult r = make_solver(solver)->solve(p, options);
           if (!r.stats.feasible) continue;
           OrderTimeBoundOptions o;
-          o.upper_s = r.solution.tte_s;
+          o.upper_s = 3.0 * r.solution.tte_s;
           o.max_rounds = 8;
           o.samples = 2;
           o.deadline = Deadline::after(0.5);  // the bound holds whenever it stops
@@ -87,7 +88,10 @@ TEST(OrderTimeBound, NoVerifiedTourInItsOrderIsFaster) {
           const RefineResult refined = refine(p, r.solution, {0.3, 1e-3, 2, {}});
           if (!refined.improved) continue;
           o.upper_s = std::nullopt;
-          EXPECT_LE(order_time_bound(p, refined.solution.sequence, o).lower_s, refined.solution.tte_s) << seed;
+          o.deadline = Deadline::after(0.5);  // a fresh one: the first has expired
+          const OrderTimeBound again = order_time_bound(p, refined.solution.sequence, o);
+          EXPECT_GT(again.nodes, 0u);  // it ran: an expired deadline would certify nothing new
+          EXPECT_LE(again.lower_s, refined.solution.tte_s) << seed;
         }
       }
     }

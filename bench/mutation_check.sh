@@ -1,0 +1,74 @@
+#!/usr/bin/env bash
+# The mutation check of the certified cores (issue #35, finding 12; docs/bounds.md, "What the tests catch"): each
+# mutant below flips one inequality, envelope direction (min/max), side of a dual's row bound or sign of a bound's
+# term in bounds/src/{order_time_bound,flight_time_bound,tte_bound}.cpp, one at a time, in a worktree of HEAD; the
+# bound tests must fail for every one. Writes one line per mutant and a summary to results/mutation-check.txt.
+# Usage: bench/mutation_check.sh [OUT]   (about 2 minutes a mutant on 2 cores)
+set -uo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+out=${1:-$root/results/mutation-check.txt}
+tree=$(mktemp -d /tmp/survplan-mutants.XXXXXX)
+trap 'git -C "$root" worktree remove --force "$tree" > /dev/null 2>&1; rm -rf "$tree"' EXIT
+git -C "$root" worktree add --detach "$tree" HEAD > /dev/null
+build=$tree/build
+cmake -S "$tree" -B "$build" -DCMAKE_BUILD_TYPE=Release -DSURVPLAN_BUILD_BENCHMARKS=OFF -DSURVPLAN_PYTHON=OFF > /dev/null
+cmake --build "$build" -j "$(nproc)" --target survplan_tests > /dev/null || { echo "mutation check: the clean build fails"; exit 1; }
+tests='OrderTimeBound.*:FlightTimeBound.*:BoundCertificates.*:TteBound.*:CetspBound.*'
+"$build/tests/survplan_tests" --gtest_filter="$tests" > /dev/null 2>&1 || { echo "mutation check: the clean tests fail"; exit 1; }
+# FILE|FROM|TO|WHAT: FROM occurs once in FILE.
+mutants=(
+  "order_time_bound.cpp|const double b = yi > 0.0L ? r.lo : r.hi;|const double b = yi > 0.0L ? r.hi : r.lo;|a dual's row bound taken on the wrong side"
+  "order_time_bound.cpp|d[j] > 0.0L ? d[j] * lp.lo[j] : d[j] * lp.hi[j]|d[j] > 0.0L ? d[j] * lp.hi[j] : d[j] * lp.lo[j]|the columns' minimum of the reduced costs taken as their maximum"
+  "order_time_bound.cpp|bound = std::min(bound, tau + lagrangian_bound(at, y.data()));|bound = std::max(bound, tau + lagrangian_bound(at, y.data()));|a duration range's bound: the larger end instead of the smaller"
+  "order_time_bound.cpp|bound = std::min(bound, tau + lagrangian_bound(at, model.dualRowSolution()));|bound = std::max(bound, tau + lagrangian_bound(at, model.dualRowSolution()));|a grid range's bound: the larger end"
+  "order_time_bound.cpp|return std::min(best, open.top().bound);|return std::max(best, open.top().bound);|the certification: the larger of the open bound and the best value"
+  "order_time_bound.cpp|case Kind::accel: bound = limits_.a_horiz * h; break;|case Kind::accel: bound = 0.5 * limits_.a_horiz * h; break;|a step's velocity change bounded by a h / 2, tighter than the truth"
+  "order_time_bound.cpp|case Kind::step: bound = limits_.v_horiz * h; break;|case Kind::step: bound = 0.5 * limits_.v_horiz * h; break;|a step's length bounded by V h / 2"
+  "order_time_bound.cpp|case Kind::drift: bound = limits_.a_horiz * h * h / 4.0; break;|case Kind::drift: bound = limits_.a_horiz * h * h / 40.0; break;|a step's drift bounded by a h^2 / 40"
+  "order_time_bound.cpp|case Kind::speed: bound = limits_.v_horiz; break;|case Kind::speed: bound = 0.5 * limits_.v_horiz; break;|the speed bounded by V / 2"
+  "order_time_bound.cpp|const double h = std::max(0.0, std::hypot(a.x() - b.x(), a.y() - b.y()) - gap);|const double h = std::max(0.0, std::hypot(a.x() - b.x(), a.y() - b.y()) + gap);|a leg's shortest duration: the balls' radii added, not taken off"
+  "order_time_bound.cpp|if (length > bound * (1.0 + tolerance) + 1e-9) out.push_back|if (length < bound * (1.0 + tolerance) + 1e-9) out.push_back|a tangent cut added where the point is inside its norm, not outside"
+  "flight_time_bound.cpp|const double least = std::min({closed, open.empty() ? kInf : open.top().bound, upper});|const double least = std::max({closed, open.empty() ? kInf : open.top().bound, upper});|the bound over all orders: the largest of its parts"
+  "flight_time_bound.cpp|if (n.bound >= prune) closed = std::min(closed, n.bound);|if (n.bound >= prune) closed = std::max(closed, n.bound);|a pruned order's bound: kept as the largest"
+  "flight_time_bound.cpp|closed = std::min(closed, node.bound);|closed = std::max(closed, node.bound);|a complete order's bound: kept as the largest"
+  "tte_bound.cpp|return d >= v * v / a ? d / v + v / a : 2.0 * std::sqrt(d / a);|return d >= v * v / a ? d / v + 2.0 * v / a : 2.0 * std::sqrt(d / a);|rest to rest: twice the time to reach the speed limit"
+  "tte_bound.cpp|b.tte_s = std::max(b.horizontal_s, b.vertical_s);|b.tte_s = b.horizontal_s + b.vertical_s;|the TTE bound: the horizontal and vertical times added, not the larger"
+)
+mkdir -p "$(dirname "$out")"
+{
+  echo "# Mutation check of the certified cores, $(date -u +%Y-%m-%d), $(git -C "$root" rev-parse --short HEAD); tests: $tests"
+  echo "# caught | file | what the mutant does | first failing test or how it ended"
+} > "$out"
+caught=0 total=0
+for m in "${mutants[@]}"; do
+  IFS='|' read -r file from to what <<< "$m"
+  src=$tree/bounds/src/$file
+  cp "$src" "$src.orig"
+  count=$(grep -cF -- "$from" "$src")
+  if [ "$count" -ne 1 ]; then echo "MISSING | $file | $what | the line is not in the file once ($count)" >> "$out"; rm "$src.orig"; continue; fi
+  FROM=$from TO=$to /usr/bin/python3 -c "
+import os, sys
+p = sys.argv[1]; s = open(p).read(); open(p, 'w').write(s.replace(os.environ['FROM'], os.environ['TO'], 1))" "$src"
+  total=$((total + 1))
+  if ! cmake --build "$build" -j "$(nproc)" --target survplan_tests > "$tree/build.log" 2>&1; then
+    result="yes | $file | $what | does not compile"
+    caught=$((caught + 1))
+  else
+    log=$tree/test.log
+    timeout 600 "$build/tests/survplan_tests" --gtest_filter="$tests" > "$log" 2>&1
+    code=$?
+    first=$(grep -m1 -E '^\[  FAILED  \] [A-Za-z]' "$log" | sed 's/^\[  FAILED  \] //; s/ (.*//')
+    if [ $code -ne 0 ]; then
+      caught=$((caught + 1))
+      result="yes | $file | $what | ${first:-exit $code}"
+    else
+      result="NO | $file | $what | every test passed"
+    fi
+  fi
+  echo "$result" >> "$out"
+  echo "$result"
+  mv "$src.orig" "$src"
+done
+echo "# $caught of $total mutants caught" >> "$out"
+echo "mutation check: $caught of $total mutants caught ($out)"
+[ "$caught" -eq "$total" ]
