@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <set>
 #include <thread>
 
 #include "commands.hpp"
@@ -17,6 +18,7 @@
 #include "survplan/sweep/results_file.hpp"
 #include "survplan/sweep/summary.hpp"
 #include "survplan/sweep/sweep.hpp"
+#include "survplan/sweep/trial_runner.hpp"
 
 namespace survplan::app {
 using namespace survplan::sweep;
@@ -56,6 +58,13 @@ Action add_sweep(CLI::App& app) {
     if (!o->shard.empty()) options.shard = parse_shard(o->shard);
     if (o->list) {
       const auto trials = expand_trials(e);
+      if (options.shard) {  // issue #35, finding 10: the shard's own count, not the whole experiment's
+        std::size_t mine = 0;
+        for (const Trial& t : trials)
+          mine += static_cast<int>(t.index % static_cast<std::size_t>(options.shard->second)) == options.shard->first - 1;
+        fmt::print("{}: shard {}: {} of {} trials\n", e.name, o->shard, mine, trials.size());
+        return kOk;
+      }
       fmt::print("{}: {} trials, {} instances x {} delta x solvers [", e.name, trials.size(), e.instances.size(),
                  e.delta.size());
       for (std::size_t i = 0; i < e.solvers.size(); ++i) fmt::print("{}{}", i ? ", " : "", e.solvers[i].config);
@@ -85,18 +94,44 @@ Action add_sweep(CLI::App& app) {
   };
 }
 
+namespace {
+
+// Issue #35, finding 10: the experiment's trials that `rows` lack, said on stderr; whether none is missing.
+bool every_trial_there(const std::string& experiment, const std::vector<TrialRecord>& rows, const char* command) {
+  const Experiment e = read_experiment(experiment);
+  std::set<std::string> present;
+  for (const TrialRecord& r : rows) present.insert(trial_key(r));
+  std::size_t missing = 0, total = 0;
+  std::string first;
+  for (const Trial& t : expand_trials(e)) {
+    ++total;
+    const std::string key = trial_key(trial_record(e, t));
+    if (present.count(key)) continue;
+    if (missing++ == 0) first = fmt::format("{} {} delta={} trial {}", t.instance->name, t.config, t.delta, t.trial);
+  }
+  if (missing > 0)
+    fmt::print(stderr, "survplan {}: {} of the {} trials of {} are missing (the first: {})\n", command, missing, total,
+               experiment, first);
+  return missing == 0;
+}
+
+}  // namespace
+
 Action add_merge(CLI::App& app) {
   struct Options {
     std::vector<std::string> inputs;
-    std::string out, ompl_log;
+    std::string out, ompl_log, experiment;
   };
   auto o = std::make_shared<Options>();
   app.add_option("CSV", o->inputs, "Results files of the same schema, e.g. the shards of one sweep")->required();
+  app.add_option("--experiment", o->experiment,
+                 "The experiment the files are of: exit 1, naming the first, when any of its trials is missing");
   app.add_option("--out", o->out, "The merged file (replaced if it exists)")->required();
   app.add_option("--ompl-log", o->ompl_log, "Also write OMPL benchmark logs of the merged rows (replaced if they exist)");
   return [o] {
     std::vector<std::pair<std::string, std::string>> inputs;
     for (const auto& in : o->inputs) inputs.emplace_back("CSV", in);
+    inputs.emplace_back("--experiment", o->experiment);
     refuse_same_paths(inputs, {{"--out", o->out}, {"--ompl-log", o->ompl_log}});
     std::map<std::string, std::pair<std::string, TrialRecord>> seen;  // key -> (where, record)
     std::string text = csv_header();
@@ -127,6 +162,7 @@ Action add_merge(CLI::App& app) {
       report_logs(write_ompl_logs(merged, o->ompl_log, [&](const std::string& file) {
         refuse_same_paths(inputs, {{"--ompl-log", file}});
       }));
+    if (!o->experiment.empty() && !every_trial_there(o->experiment, merged, "merge")) return kInfeasible;
     return kOk;
   };
 }
@@ -134,23 +170,28 @@ Action add_merge(CLI::App& app) {
 Action add_summary(CLI::App& app) {
   struct Options {
     std::vector<std::string> inputs;
-    std::string thresholds, write_thresholds;
+    std::string thresholds, write_thresholds, experiment;
     double tolerance = 0.02;
   };
   auto o = std::make_shared<Options>();
   app.add_option("CSV", o->inputs, "Results files")->required();
+  app.add_option("--experiment", o->experiment,
+                 "The experiment the files are of: exit 1, naming the first, when any of its trials is missing");
   app.add_option("--thresholds", o->thresholds,
                  "Fail (exit 1) when a setting of this file is missing, not all feasible, or its mean TTE is worse "
                  "than the threshold by more than --tolerance");
   app.add_option("--tolerance", o->tolerance, "Relative slack of --thresholds (default 0.02)");
   app.add_option("--write-thresholds", o->write_thresholds, "Write the settings' mean TTE as a thresholds file (replaced if it exists)");
   return [o] {
-    std::vector<std::pair<std::string, std::string>> inputs{{"--thresholds", o->thresholds}};
+    std::vector<std::pair<std::string, std::string>> inputs{{"--thresholds", o->thresholds},
+                                                             {"--experiment", o->experiment}};
     for (const auto& in : o->inputs) inputs.emplace_back("CSV", in);
     refuse_same_paths(inputs, {{"--write-thresholds", o->write_thresholds}});
     if (!(std::isfinite(o->tolerance) && o->tolerance >= 0.0))
       throw InputError(fmt::format("--tolerance: expected a finite non-negative number, got {}", o->tolerance));
-    auto settings = summarise(read_all_results(o->inputs, "summary"));
+    const std::vector<TrialRecord> rows = read_all_results(o->inputs, "summary");
+    const bool complete = o->experiment.empty() || every_trial_there(o->experiment, rows, "summary");
+    auto settings = summarise(rows);
     std::vector<BoundRecord> bounds;  // the bounds file beside each results file, where the sweep wrote one
     for (const auto& in : o->inputs)
       if (const std::string b = bounds_file_of(in); std::filesystem::exists(b))
@@ -162,7 +203,7 @@ Action add_summary(CLI::App& app) {
         fmt::print(stderr, "survplan summary: warning: {} {} rho={} delta={}: {} trials appear more than once (counted "
                            "once; were two sweeps writing one file?)\n",
                    s.instance, s.config, s.rho.empty() ? "-" : s.rho, s.delta, s.duplicates);
-    bool ok = true;
+    bool ok = complete;
     for (const auto& s : settings)
       if (s.feasible < s.trials) ok = false;
     if (!o->write_thresholds.empty()) write_file_atomically(o->write_thresholds, format_thresholds(settings));

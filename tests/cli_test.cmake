@@ -169,6 +169,31 @@ expect("sweep: shard" 0 "2 trials in .* \\(shard 1/2\\): 2 run now" sweep ${WORK
        --shard 1/2 --quiet)
 expect("merge" 0 "m.csv: 4 rows from 2 files \\(2 duplicates dropped\\)" merge ${WORK}/s.csv ${WORK}/s1.csv
        --out ${WORK}/m.csv)
+# Issue #35, finding 10: merge and summary know the experiment's count; a shard's list is the shard's.
+expect("merge: every trial there" 0 "4 rows" merge ${WORK}/s.csv ${WORK}/s1.csv --out ${WORK}/m.csv
+       --experiment ${WORK}/exp.json)
+expect("merge: a shard alone is missing trials" 1 "2 of the 4 trials of .*exp.json are missing" merge ${WORK}/s1.csv
+       --out ${WORK}/m1.csv --experiment ${WORK}/exp.json)
+expect("summary: a shard alone is missing trials" 1 "2 of the 4 trials of .*exp.json are missing" summary
+       ${WORK}/s1.csv --experiment ${WORK}/exp.json)
+expect("sweep --list of a shard" 0 "shard 2/2: 2 of 4 trials" sweep ${WORK}/exp.json --list --shard 2/2)
+foreach(array "0;0;1;3;1" "4;0;2;3;3" "9;5;2;3;3" "3;1;1;3;3")
+  list(GET array 0 id)
+  list(GET array 1 min)
+  list(GET array 2 step)
+  list(GET array 3 count)
+  list(GET array 4 shard)
+  execute_process(COMMAND env SLURM_ARRAY_TASK_ID=${id} SLURM_ARRAY_TASK_MIN=${min} SLURM_ARRAY_TASK_STEP=${step}
+                          SLURM_ARRAY_TASK_COUNT=${count} SURVPLAN=echo
+                          bash ${CMAKE_CURRENT_LIST_DIR}/../scripts/slurm/sweep.sbatch e.json ${WORK}/slurm-out
+                  OUTPUT_VARIABLE sbatch_out RESULT_VARIABLE sbatch_rc)
+  if(NOT sbatch_rc EQUAL 0 OR NOT sbatch_out MATCHES "--shard ${shard}/${count} ")
+    message(SEND_ERROR "sweep.sbatch: array id ${id} (min ${min}, step ${step}) is not shard ${shard}/${count}: ${sbatch_out}")
+    math(EXPR failures "${failures} + 1")
+  else()
+    message(STATUS "ok: sweep.sbatch maps array id ${id} to shard ${shard}/${count}")
+  endif()
+endforeach()
 file(READ ${WORK}/s1.csv shard)
 string(REPLACE ",ok,true,1" ",ok,true,2" shard "${shard}")
 file(WRITE ${WORK}/s1-altered.csv "${shard}")
@@ -181,6 +206,9 @@ expect("summary: own thresholds" 0 "all met" summary ${WORK}/m.csv --thresholds 
 file(WRITE ${WORK}/t-strict.csv "instance,config,rho,delta,mean_tte_s\npaper22-2d,aa,5,0,100\n")
 expect("summary: regression" 1 "REGRESSION paper22-2d aa rho=5 delta=0: mean TTE [0-9.]+ s is \\+[0-9.]+ %" summary
        ${WORK}/m.csv --thresholds ${WORK}/t-strict.csv)
+file(WRITE ${WORK}/t-twice.csv "instance,config,rho,delta,mean_tte_s\npaper22-2d,aa,5,0,100\npaper22-2d,aa,5,0,50\n")
+expect("summary: a setting named twice in the thresholds" 2 "t-twice.csv:3: paper22-2d aa rho=5 delta=0 is named again \\(first on line 2\\)"
+       summary ${WORK}/m.csv --thresholds ${WORK}/t-twice.csv)
 file(WRITE ${WORK}/t-bad.csv "instance,config,rho,delta,mean_tte_s\npaper22-2d,aa,5,0,fast\n")
 expect("summary: bad thresholds" 2 "t-bad.csv:2: expected 5 fields ending in a positive mean_tte_s" summary
        ${WORK}/m.csv --thresholds ${WORK}/t-bad.csv)

@@ -52,7 +52,7 @@ file(WRITE ${WORK}/collinear.txt "0 0 5\n1 0 5\n2 0 5\n1 0 5\n")
 # (2 s each at 2 m/s^2). It once came out 2.92 s and infeasible: the cusp was located only to 1e-10 in u.
 expect("chain of a 180-degree turn" 0 "TTE 4\\.[0-9]+ s.*feasible" chain ${WORK}/collinear.txt)
 file(WRITE ${WORK}/same.txt "0 0\n0 0\n0 0\n")
-expect("all at the depot" 1 "every waypoint is at the depot" solve ${WORK}/same.txt --solver lio)
+expect("all at the depot" 1 "every location is within its radius of the depot: there is no tour to fly" solve ${WORK}/same.txt --solver lio)
 expect("seed -1" 2 "--seed: expected a whole number in \\[0, 18446744073709551615\\], got '-1'" solve ${paper} --seed -1)
 expect("a directory as instance" 2 "is a directory; expected the instance file" solve ${WORK})
 expect("--rho and --param rho" 2 "give the turning radius once" solve ${paper} --solver aa --rho 5 --param rho=6)

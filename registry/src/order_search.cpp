@@ -11,6 +11,7 @@
 #include "survplan/core/smooth_chain.hpp"
 #include "survplan/core/error.hpp"
 #include "survplan/core/velocity_profile.hpp"
+#include "survplan/core/verification.hpp"
 #include "survplan/registry/registry.hpp"
 
 namespace survplan {
@@ -92,10 +93,12 @@ public:
     options_.deadline = c.deadline;
   }
 
-  // Flies `start` by refine and keeps it if it is the fastest yet.
+  // Flies `start` by refine and keeps it if it is the fastest yet: refine's flight (verified), or where refine kept
+  // the input, the input only if the verifier passes it (a Catmull-Rom sketch may not: issue #35, finding 9).
   void fly(const Solution& start) {
     if (!flown_.insert(start.sequence).second || c_.deadline.expired()) return;
     const RefineResult r = refine(c_.problem, start, options_);
+    if (!r.improved && !verify(c_.problem, start).ok()) return;
     const Solution& s = r.improved ? r.solution : start;
     if (!best_ || s.tte_s < best_->tte_s) best_ = s;
   }
@@ -136,6 +139,10 @@ public:
   }
 
   const std::optional<Solution>& best() const { return best_; }
+  // Keeps a flight the verifier passes if it is the fastest yet.
+  void consider(const Solution& s) {
+    if (verify(c_.problem, s).ok() && (!best_ || s.tte_s < best_->tte_s)) best_ = s;
+  }
 
 private:
   const PlanContext& c_;
@@ -157,6 +164,14 @@ Plan OrderSearch::plan(const PlanContext& c) const {
     return plan;
   }
   search.fly(shortest.sequence);
+  // The shortest polygon flown stop-and-go: always flyable (straight legs, at rest at every turn), so that an
+  // instance whose sketch is no tour (all locations straight above the depot) still gets a verified flight.
+  Solution stopping;
+  stopping.limits = c.problem.limits, stopping.delta = c.problem.delta;
+  stopping.sequence = shortest.sequence, stopping.waypoints = shortest.waypoints, stopping.path = shortest.path;
+  stopping.tte_s = VelocityProfiler(c.problem.limits).travel_time(stopping.path);
+  stopping.length_m = stopping.path.length();
+  search.consider(stopping);
   const auto som = make_solver("som-bezier");
   for (long long k = 0; k < c.params.integer("starts") && !c.deadline.expired(); ++k) {
     SolverOptions options;

@@ -214,6 +214,20 @@ SolverResult Solver::solve(const Problem& problem, const SolverOptions& options)
 
   SolverResult result;
   SolverStats& stats = result.stats;
+  // One answer from every solver for an instance the depot covers alone (issue #35, finding 9): every location
+  // within its radius of the depot leaves no tour to fly (SOM-Bezier looped 7.7 s on it, others said it their way).
+  const Vec3& depot = problem.instance.locations.front().position;
+  bool covered = true;
+  for (std::size_t i = 1; i < problem.instance.size() && covered; ++i)
+    covered = (problem.instance.locations[i].position - depot).norm() <= problem.radius(i);
+  if (covered) {
+    result.solution.solver = name();
+    result.solution.limits = problem.limits, result.solution.delta = problem.delta, result.solution.seed = options.seed;
+    stats.message = "every location is within its radius of the depot: there is no tour to fly";
+    stats.cpu_s = result.solution.cpu_time_s = clock.cpu_s(0.0);
+    stats.wall_s = clock.wall_s();
+    return result;
+  }
   Plan plan = this->plan(PlanContext{problem, params, options.seed, deadline, stats.tte_evaluations});
   stats.epochs = plan.iterations;
   stats.timed_out = plan.timed_out;

@@ -141,6 +141,7 @@ std::vector<std::string> check_thresholds(const std::vector<SettingSummary>& set
   std::map<std::string, const SettingSummary*> by_key;
   for (const auto& s : settings) by_key[setting_key(s.instance, s.config, s.rho, s.delta)] = &s;
   std::vector<std::string> regressions;
+  std::map<std::string, std::size_t> named;  // setting -> its line
   std::string line;
   std::size_t number = 0, settings_named = 0;
   while (std::getline(in, line)) {
@@ -165,7 +166,12 @@ std::vector<std::string> check_thresholds(const std::vector<SettingSummary>& set
     }
     const std::string what = fmt::format("{} {} rho={} delta={}", fields[0], fields[1],
                                          fields[2].empty() ? "-" : fields[2], fields[3]);
-    const auto it = by_key.find(setting_key(fields[0], fields[1], fields[2], fields[3]));
+    // A setting named twice is refused: which of its thresholds would hold? (issue #35, finding 10)
+    const std::string key = setting_key(fields[0], fields[1], fields[2], fields[3]);
+    if (const auto [where, added] = named.emplace(key, number); !added)
+      throw InputError(fmt::format("{}:{}: {} is named again (first on line {})", thresholds_file, number, what,
+                                   where->second));
+    const auto it = by_key.find(key);
     if (it == by_key.end()) {
       regressions.push_back(what + ": not in the results");
       continue;

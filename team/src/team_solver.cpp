@@ -173,7 +173,7 @@ void improve(const TeamProblem& p, Partition& part, const Deadline& deadline, st
 struct Candidate {
   TeamSolution solution;
   SolverStats stats;
-  bool complete = false;  // every vehicle with locations got a tour
+  bool complete = false;  // every vehicle with locations got a tour its solver verified (feasible)
 };
 
 Deadline deadline_in(double seconds) { return std::isfinite(seconds) ? Deadline::after(seconds) : Deadline{}; }
@@ -212,9 +212,10 @@ Candidate plan_with(const Solver& method, const TeamProblem& p, std::size_t m, c
       c.stats.timed_out = c.stats.timed_out || r.stats.timed_out;
       if (!r.stats.feasible && c.stats.message.empty())
         c.stats.message = fmt::format("vehicle {}: {}", k, r.stats.message);
-      if (r.solution.path.empty()) {
-        c.complete = false;
-      } else {
+      // A vehicle's tour counts only where its solver found it feasible (its verifier's verdict): a faster plan with
+      // an infeasible vehicle must not beat a feasible one (issue #35, finding 9).
+      if (r.solution.path.empty() || !r.stats.feasible) c.complete = false;
+      if (!r.solution.path.empty()) {
         v = std::move(r.solution);
         for (auto& i : v.sequence) i = i == 0 ? p.depots[k] : rows[i - 1];
       }

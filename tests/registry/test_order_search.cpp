@@ -4,6 +4,7 @@
 #include <string>
 
 #include "survplan/baselines/stop_and_go.hpp"
+#include "survplan/bounds/tte_bound.hpp"
 #include "survplan/core/error.hpp"
 #include "survplan/core/instance.hpp"
 #include "survplan/core/verification.hpp"
@@ -43,6 +44,35 @@ TEST(OrderSearch, IsVerifiedAndFasterThanSomBezier) {
   EXPECT_LT(r.solution.tte_s, som.solution.tte_s);
   // The same seed gives the same tour.
   EXPECT_EQ(require_solver("order-search", "test")->solve(p, options).solution.tte_s, r.solution.tte_s);
+}
+
+// Issue #35, finding 9: a location straight above the depot made order-search exit 1 ("not G1 ... tangents differ
+// by 0 rad": its Catmull-Rom sketch of an out-and-back is no tour), while every other solver flew it.
+TEST(OrderSearch, FliesALocationStraightAboveTheDepot) {
+  Instance inst;
+  inst.locations = {{Vec3(0, 0, 0), std::nullopt}, {Vec3(0, 0, 50), std::nullopt}};
+  const Problem p{inst, 2.5, {}};
+  SolverOptions options;
+  const SolverResult r = require_solver("order-search", "test")->solve(p, options);
+  ASSERT_TRUE(r.stats.feasible) << r.stats.message;
+  EXPECT_TRUE(verify(p, r.solution).ok());
+  EXPECT_GE(r.solution.tte_s, 2.0 * rest_to_rest_time(47.5, p.limits.v_vert, p.limits.a_vert) - 1e-6);
+}
+
+// Issue #35, finding 9: an instance the depot covers alone got "nothing to fly" from some solvers, a 7.7-s loop from
+// SOM-Bezier. Every solver gives the same answer now, at once.
+TEST(Solvers, AnInstanceTheDepotCoversGetsOneAnswerFromEverySolver) {
+  Instance inst;
+  inst.locations = {{Vec3(0, 0, 5), std::nullopt}, {Vec3(0.5, 0, 5), std::nullopt}, {Vec3(0, 1, 5), 3.0}};
+  const Problem p{inst, 2.0, {}};
+  for (const std::string& name : solver_names()) {
+    if (name == "external") continue;  // it needs a program
+    SolverOptions options;
+    const SolverResult r = require_solver(name, "test")->solve(p, options);
+    EXPECT_FALSE(r.stats.feasible) << name;
+    EXPECT_EQ(r.stats.message, "every location is within its radius of the depot: there is no tour to fly") << name;
+    EXPECT_LT(r.stats.wall_s, 0.5) << name;
+  }
 }
 
 TEST(OrderSearch, ItsParametersAreTyped) {
