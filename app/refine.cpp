@@ -42,7 +42,8 @@ Action add_refine(CLI::App& app) {
     const RefineResult r = refine(problem, s, options);
     write_solution(r.solution, o->out);
     fmt::print("refine {}: TTE {:.3f} s -> {:.3f} s ({:+.2f} %), length {:.3f} m, {} simplex runs, {:.3f} s CPU{}\n",
-               o->solution, r.input_tte_s, r.solution.tte_s, 100.0 * (r.solution.tte_s / r.input_tte_s - 1.0),
+               o->solution, r.input_tte_s, r.solution.tte_s,
+               r.input_tte_s > 0.0 ? 100.0 * (r.solution.tte_s / r.input_tte_s - 1.0) : 0.0,
                r.solution.length_m, r.linear_programs, thread_cpu_seconds() - cpu,
                r.improved ? "" : "; kept the input: " + r.message);
     return kOk;

@@ -124,10 +124,12 @@ Action add_solve(CLI::App& app) {
   app.add_option("--param", o->params, "Solver parameter key=value (repeatable); --list-params shows them");
   app.add_flag("--list-params", o->list_params, "List the solver's parameters and exit");
   app.add_option("--battery", o->battery_wh,
-                 "Battery capacity [Wh]: exit 1 unless the flight's energy (docs/energy.md) fits, less the reserve")
-      ->check(positive());
-  app.add_option("--reserve", o->reserve, "With --battery: the share kept in reserve, 0 to 0.9 (default 0.2)")
-      ->check(within(0.0, 0.9));
+                 "Battery capacity [Wh], up to 1e6: exit 1 unless the flight's energy (docs/energy.md) fits, less the "
+                 "reserve")
+      ->check(within(1e-6, 1e6));
+  CLI::Option* reserve = app.add_option("--reserve", o->reserve,
+                                        "With --battery: the share kept in reserve, 0 to 0.9 (default 0.2)")
+                             ->check(within(0.0, 0.9));
   app.add_option("--vehicles", o->vehicles, "A team of M vehicles, all starting at row 0 (docs/team.md)");
   app.add_option("--depots", o->depots,
                  "A team, one vehicle per listed row i,j,...: those rows are depots, not locations (docs/team.md)");
@@ -142,7 +144,9 @@ Action add_solve(CLI::App& app) {
   app.add_option("--team-method", o->team_method,
                  "A team: partition (any solver, default) or rings (SOM-Bezier with one ring per vehicle)");
   app.add_option("--balance", o->balance, "A team with rings: the balance of the vehicles' shares, 0 to 1000 (default 0.05)");
-  return [o] {
+  return [o, reserve] {
+    if (reserve->count() > 0 && !o->battery_wh)
+      throw InputError("--reserve goes with --battery: the share of the battery kept in reserve");
     SolveRequest request;
     request.solver = o->solver;
     request.command = ExternalCommand{split_command(o->command), ""};

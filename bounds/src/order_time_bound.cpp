@@ -602,6 +602,10 @@ OrderTimeBound order_time_bound(const Problem& problem, const std::vector<std::s
   check_sequence(problem, sequence);
   if (options.samples < 1 || options.samples > 64)
     throw InputError(fmt::format("the flight-time bound's samples per leg must lie in 1..64, not {}", options.samples));
+  if (options.upper_s && !(std::isfinite(*options.upper_s) && *options.upper_s > 0.0))
+    throw InputError(fmt::format("the flight-time bound's known flight time must be a positive finite number of "
+                                 "seconds, not {}",
+                                 *options.upper_s));
   const int samples = options.samples;
   std::vector<std::size_t> visits = sequence;
   visits.push_back(sequence.front());

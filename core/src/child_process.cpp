@@ -83,7 +83,7 @@ namespace {
 
 // The guards of a run of the command line, and the signal that ended it; touched by the handler, so lock-free
 // atomics only.
-constexpr int kMaxGuards = 64;
+constexpr int kMaxGuards = 10'000;  // --threads allows 10 000 solves at once, each with its guard
 std::atomic<pid_t> guards[kMaxGuards];
 std::atomic<int> ending_signal{0};
 

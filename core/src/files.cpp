@@ -50,7 +50,14 @@ void write_to_stream(int fd, const std::string& path, const std::string& text) {
 
 }  // namespace
 
+// A path with a NUL byte names its prefix to the system: refused, not shortened (issue #35, from Python).
+void refuse_nul(const std::string& path) {
+  if (path.find('\0') != std::string::npos)
+    throw InputError(fmt::format("'{}': a path with a NUL byte in it", path.substr(0, path.find('\0'))));
+}
+
 void write_file_atomically(const std::string& path, const std::string& text) {
+  refuse_nul(path);
   namespace fs = std::filesystem;
   std::error_code ec;
   // The output policy (docs/reliability.md): a symbolic link is followed and the file it names is replaced, never the
@@ -112,6 +119,7 @@ void write_file_atomically(const std::string& path, const std::string& text) {
 }
 
 std::string read_text_file(const std::string& path, const std::string& what, std::size_t max_bytes) {
+  refuse_nul(path);
   namespace fs = std::filesystem;
   std::error_code ec;
   const auto status = fs::status(path, ec);

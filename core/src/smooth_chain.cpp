@@ -9,6 +9,9 @@
 namespace survplan {
 
 Path catmull_rom_tour(const std::vector<Vec3>& points, double scale) {
+  if (points.size() > kMaxLocations)
+    throw InputError(fmt::format("a Catmull-Rom tour of {} points: at most {} (the most locations an instance has)",
+                                 points.size(), kMaxLocations));
   // Refused here, where the chain is born: a NaN or huge scale or coordinate made control points that every later
   // step (the profile, the length, the verifier) either refused or spun on.
   if (!(scale >= kMinTangentScale && scale <= kMaxTangentScale))

@@ -244,6 +244,8 @@ Solution read_solution(const std::string& file) {
 }
 
 void write_solution(const Solution& solution, const std::string& file) {
+  // What read_solution refuses is never written (issue #35: Solution(Path()) from Python wrote such a file).
+  if (solution.path.empty()) throw InputError(fmt::format("{}: a solution without a path is not written", file));
   write_file_atomically(file, to_json(solution).dump(2) + "\n");
 }
 

@@ -78,13 +78,30 @@ std::string substitute(const std::string& text, const std::map<std::string, std:
   return out + text.substr(std::min(i, text.size()));
 }
 
+// `text` as valid UTF-8: each byte of an invalid sequence (or a control character) becomes "?", so that the
+// program's words reach a results row, a JSON file and Python intact (issue #35: invalid UTF-8 lost its cause).
+std::string printable_utf8(const std::string& text) {
+  std::string out;
+  for (std::size_t i = 0; i < text.size();) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    const std::size_t n = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xE ? 3 : (c >> 3) == 0x1E ? 4 : 0;
+    bool valid = n > 0 && i + n <= text.size() && !(n == 1 && c < 0x20 && c != '\t');
+    for (std::size_t k = 1; valid && k < n; ++k) valid = (static_cast<unsigned char>(text[i + k]) >> 6) == 0x2;
+    if (valid && n == 2) valid = c >= 0xC2;  // no overlong forms
+    if (valid) out.append(text, i, n), i += n;
+    else out += '?', ++i;
+  }
+  return out;
+}
+
 std::string last_line(const fs::path& log) {
   std::ifstream in(log);
   std::string line, last;
   while (std::getline(in, line))
     if (line.find_first_not_of(" \t\r") != std::string::npos) last = line;
+  if (!last.empty() && last.back() == '\r') last.pop_back();
   if (last.size() > 300) last = last.substr(0, 300) + "...";
-  return last;
+  return printable_utf8(last);
 }
 
 double seconds(const timeval& t) { return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec); }

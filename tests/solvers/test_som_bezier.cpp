@@ -108,8 +108,6 @@ TEST(SomBezier, HardCornersGiveVerifiedTours) {
       {"coincident locations", "0 0 5\n10 0 5\n10 0 5\n20 0 5\n30 0 5\n", 0.0},
       {"coincident with the depot", "0 0 5\n0 0 5\n10 5 5\n", 0.0},
       {"collinear", "0 0 5\n1 1 5\n2 2 5\n3 3 5\n4 4 5\n", 0.0},
-      {"all inside the depot's neighbourhood", "0 0 5\n1 0 5\n0 1 5\n-1 -1 5\n", 3.0},
-      {"delta larger than the distances", "0 0 5\n4 0 5\n8 0 5\n4 4 5\n", 10.0},
       {"vertical stack", "0 0 5\n0 0 10\n0 0 15\n0.5 0 20\n", 0.0},
       {"own radii, depot too", "0 0 5 0.5\n10 0 5 2\n10 10 5 0\n0 10 5 1\n", 0.0},
   };
@@ -117,6 +115,13 @@ TEST(SomBezier, HardCornersGiveVerifiedTours) {
     SCOPED_TRACE(c.name);
     const Problem p = problem_from(c.text, c.delta);
     expect_verified(p, solve(p, 3));
+  }
+  // Where the depot's neighbourhood holds every location there is no tour: the one answer every solver gives
+  // (issue #35, finding 9; Solvers.AnInstanceTheDepotCoversGetsOneAnswerFromEverySolver).
+  for (const auto& [text, delta] : {std::pair{"0 0 5\n1 0 5\n0 1 5\n-1 -1 5\n", 3.0}, std::pair{"0 0 5\n4 0 5\n8 0 5\n4 4 5\n", 10.0}}) {
+    const SolverResult r = solve(problem_from(text, delta), 3);
+    EXPECT_FALSE(r.stats.feasible);
+    EXPECT_NE(r.stats.message.find("no tour to fly"), std::string::npos) << r.stats.message;
   }
 }
 
