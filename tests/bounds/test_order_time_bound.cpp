@@ -41,6 +41,23 @@ TEST(OrderTimeBound, OutAndBackToOneLocationIsTheRestToRestTime) {
   EXPECT_GE(c.lower_s, 0.99 * climb) << c.nodes << " LPs";
 }
 
+// The same at distances whose best durations fall between the certification's grid points: the relaxation is exact
+// there, so a search over the durations that takes a range's bound from the wrong end (or stops at a grid value)
+// lands above the truth somewhere (issue #35, finding 12: the mutation check's survivor).
+TEST(OrderTimeBound, OutAndBackAtManyDistancesNeverPassesTheTruth) {
+  OrderTimeBoundOptions o;
+  o.samples = 4;
+  for (const double d : {0.37, 1.3, 2.7, 4.9, 6.1, 9.5}) {
+    const Problem p{points({Vec3(0, 0, 5), Vec3(d, 0, 5)}), 0.0, {}};
+    const double exact = 4.0 * std::sqrt(d / p.limits.a_horiz);  // the speed limit never binds below 12.5 m
+    o.upper_s = 3.0 * exact;
+    o.deadline = Deadline::after(10.0);
+    const OrderTimeBound b = order_time_bound(p, {0, 1}, o);
+    EXPECT_LE(b.lower_s, exact * (1.0 + 1e-9)) << "d = " << d;
+    EXPECT_GE(b.lower_s, 0.95 * exact) << "d = " << d;
+  }
+}
+
 // Where the speed limit binds, the truth is accelerate, cruise and brake each way. Vertically the order's length
 // bound gives it exactly; horizontally the relaxation sees the speed limit at its samples only, so it lies below
 // the truth, but above the time without the speed limit and above the length bound.
