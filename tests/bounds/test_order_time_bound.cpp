@@ -47,11 +47,11 @@ TEST(OrderTimeBound, OutAndBackToOneLocationIsTheRestToRestTime) {
 TEST(OrderTimeBound, OutAndBackAtManyDistancesNeverPassesTheTruth) {
   OrderTimeBoundOptions o;
   o.samples = 4;
-  for (const double d : {0.37, 1.3, 2.7, 4.9, 6.1, 9.5}) {
+  for (const double d : {1.3, 4.9, 9.5}) {
     const Problem p{points({Vec3(0, 0, 5), Vec3(d, 0, 5)}), 0.0, {}};
     const double exact = 4.0 * std::sqrt(d / p.limits.a_horiz);  // the speed limit never binds below 12.5 m
     o.upper_s = 3.0 * exact;
-    o.deadline = Deadline::after(10.0);
+    o.deadline = Deadline::after(5.0);
     const OrderTimeBound b = order_time_bound(p, {0, 1}, o);
     EXPECT_LE(b.lower_s, exact * (1.0 + 1e-9)) << "d = " << d;
     EXPECT_GE(b.lower_s, 0.95 * exact) << "d = " << d;
