@@ -68,6 +68,7 @@ p = sys.argv[1]; s = open(p).read(); open(p, 'w').write(s.replace(os.environ['FR
   echo "$result" >> "$out"
   echo "$result"
   mv "$src.orig" "$src"
+  touch "$src"  # newer than the mutant's object, so that the next build compiles the original again
 done
 echo "# $caught of $total mutants caught" >> "$out"
 echo "mutation check: $caught of $total mutants caught ($out)"

@@ -183,14 +183,16 @@ std::vector<std::size_t> tour_of(glp_prob* lp, const Edges& edges) {
 }  // namespace
 
 DistanceMatrix euclidean_distances(const std::vector<Vec3>& p) {
-  DistanceMatrix m{p.size(), std::vector<double>(p.size() * p.size())};
+  if (p.size() > kDenseDistances) return DistanceMatrix{p.size(), {}, p, false};
+  DistanceMatrix m{p.size(), std::vector<double>(p.size() * p.size()), {}, false};
   for (std::size_t i = 0; i < p.size(); ++i)
     for (std::size_t j = 0; j < p.size(); ++j) m.d[i * m.n + j] = (p[i] - p[j]).norm();
   return m;
 }
 
 DistanceMatrix tsplib_distances(const std::vector<Vec3>& p) {
-  DistanceMatrix m{p.size(), std::vector<double>(p.size() * p.size())};
+  if (p.size() > kDenseDistances) return DistanceMatrix{p.size(), {}, p, true};
+  DistanceMatrix m{p.size(), std::vector<double>(p.size() * p.size()), {}, true};
   for (std::size_t i = 0; i < p.size(); ++i)
     for (std::size_t j = 0; j < p.size(); ++j)
       m.d[i * m.n + j] = std::floor(std::hypot(p[i].x() - p[j].x(), p[i].y() - p[j].y()) + 0.5);

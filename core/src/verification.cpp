@@ -115,10 +115,11 @@ void verify_path(const Problem& problem, const Solution& solution, VerificationR
     }
   }
   const auto n = problem.instance.size();
+  const PathIndex index(path);  // n queries near the path: a few segments each, not all of them
   for (std::size_t i = 0; i < n; ++i) {
     const Vec3& s = problem.instance.locations[i].position;
     const double r = problem.radius(i);
-    const PathPoint p = path.closest_point(s);
+    const PathPoint p = index.closest_within(s, r + tol.position_m);
     if (p.closest.distance > r + tol.position_m) {
       out.push_back(fmt::format("location {} at {} is {:.6g} m from the path, beyond its radius {:.6g} m by {:.6g} m",
                                 i, xyz(s), p.closest.distance, r, p.closest.distance - r));
@@ -143,7 +144,7 @@ void verify_path(const Problem& problem, const Solution& solution, VerificationR
             out.push_back(fmt::format("waypoints[{}] {} is {:.6g} m from location {}, beyond its radius {:.6g} m", k,
                                       xyz(w), to_location, seq[k], r));
           }
-          const double off_path = path.closest_point(w).closest.distance;
+          const double off_path = index.closest_within(w, tol.position_m).closest.distance;
           if (off_path > tol.position_m) {
             out.push_back(fmt::format("waypoints[{}] {} is {:.6g} m off the path", k, xyz(w), off_path));
           }
@@ -228,8 +229,10 @@ void verify_claims(const Solution& solution, VerificationReport& report, const V
   const double length = solution.path.length();
   if (!(std::abs(solution.length_m - length) <= 1e-6 * std::max(1.0, length)))
     out.push_back(fmt::format("{}length_m is {:.9g} m but the path is {:.9g} m long", name, solution.length_m, length));
-  if (solution.energy_wh) {
-    const double wh = path_energy_wh(solution.path, solution.limits);
+  if (solution.energy_wh && std::isfinite(tte)) {
+    // At most 2·10^5 steps (a 10^6-s flight is checked in a fraction of a second; within 1e-5 on a straight one).
+    const double wh = joules_to_wh(trajectory_energy_j(VelocityProfiler(solution.limits).trajectory(solution.path), {},
+                                                       std::max(0.05, tte / 2e5)));
     if (!(std::abs(*solution.energy_wh - wh) <= 5e-3 * std::max(wh, 1e-9)))
       out.push_back(fmt::format("{}energy_wh is {:.6g} Wh but the flight takes {:.6g} Wh (docs/energy.md's model)", name,
                                 *solution.energy_wh, wh));

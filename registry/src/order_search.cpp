@@ -98,7 +98,7 @@ public:
   void fly(const Solution& start) {
     if (!flown_.insert(start.sequence).second || c_.deadline.expired()) return;
     const RefineResult r = refine(c_.problem, start, options_);
-    if (!r.improved && !verify(c_.problem, start).ok()) return;
+    if (!r.improved && (c_.deadline.expired() || !verify(c_.problem, start).ok())) return;  // no verify past the deadline
     const Solution& s = r.improved ? r.solution : start;
     if (!best_ || s.tte_s < best_->tte_s) best_ = s;
   }

@@ -1,6 +1,7 @@
 #pragma once
 // The exact (symmetric) traveling salesman problem for sequencing: Held-Karp dynamic programming for small n, a
 // branch-and-cut on GLPK with subtour elimination beyond.
+#include <cmath>
 #include <vector>
 
 #include "survplan/core/deadline.hpp"
@@ -9,11 +10,20 @@
 namespace survplan {
 
 /// A symmetric distance matrix, row-major n x n.
+/// The distances between n points: a dense table up to kDenseDistances points, beyond that computed from the points
+/// when asked (issue #35, finding 7: the table of 20 000 points took 3.2 GB, of 10^5 points 80 GB).
 struct DistanceMatrix {
   std::size_t n = 0;
-  std::vector<double> d;
-  double operator()(std::size_t i, std::size_t j) const { return d[i * n + j]; }
+  std::vector<double> d;     ///< n * n, or empty: computed from `points`
+  std::vector<Vec3> points;  ///< the points, where d is empty
+  bool tsplib = false;       ///< TSPLIB's rounded planar distance instead of the straight line
+  double operator()(std::size_t i, std::size_t j) const {
+    if (!d.empty()) return d[i * n + j];
+    const Vec3 u = points[i] - points[j];
+    return tsplib ? std::floor(std::hypot(u.x(), u.y()) + 0.5) : u.norm();
+  }
 };
+inline constexpr std::size_t kDenseDistances = 4000;  ///< 128 MB of table
 
 /// Straight-line distances between the points (3D).
 DistanceMatrix euclidean_distances(const std::vector<Vec3>& points);
