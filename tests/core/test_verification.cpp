@@ -1,5 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <random>
+
 #include "random_cases.hpp"
 #include "survplan/core/smooth_chain.hpp"
 #include "survplan/core/velocity_profile.hpp"
@@ -118,6 +121,50 @@ TEST(Verification, WaypointsMustBeOnThePathAndInsideTheirRadius) {
   const VerificationReport r = verify(c.problem, c.solution);
   EXPECT_TRUE(mentions(r, "waypoints[2]"));
   EXPECT_TRUE(mentions(r, "off the path"));
+}
+
+}  // namespace
+}  // namespace survplan
+
+namespace survplan {
+namespace {
+
+// core/src/path.cpp's PathIndex against the brute force it stands in for (Path::closest_point): on random chains of
+// lines, Bézier curves and arcs, every query's distance is the same whenever one lies within the reach, and the
+// fallback is the brute force's otherwise.
+TEST(PathIndex, FindsWhatTheWholePathsClosestPointFinds) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int c = 0; c < 20; ++c) {
+    Path path;
+    Vec3 at(0, 0, 5);
+    for (int k = 0; k < 200; ++k) {
+      const Vec3 next = at + Vec3(8 * u(rng), 8 * u(rng), 0.5 * u(rng));
+      if (k % 3 == 0) {
+        path.segments.emplace_back(LineSegment{at, next});
+      } else if (k % 3 == 1) {
+        path.segments.emplace_back(CubicBezier{{at, at + Vec3(3 * u(rng), 3 * u(rng), 0), next + Vec3(3 * u(rng), 3 * u(rng), 0), next}});
+      } else {
+        ArcSegment a;
+        a.center = Vec2(at.x() + 2.0, at.y()), a.radius = 2.0, a.start_angle = M_PI, a.sweep = 2.0 * u(rng);
+        a.z0 = a.z1 = at.z();
+        path.segments.emplace_back(a);
+        at = a.end();
+        continue;
+      }
+      at = next;
+    }
+    const PathIndex index(path);
+    for (int q = 0; q < 100; ++q) {
+      const Vec3 p = start_point(path.segments[static_cast<std::size_t>(q) % path.size()]) +
+                     Vec3(6 * u(rng), 6 * u(rng), 2 * u(rng));
+      const double truth = path.closest_point(p).closest.distance;
+      for (const double reach : {0.5, 2.0, 10.0, 1e9}) {
+        const double found = index.closest_within(p, reach).closest.distance;
+        EXPECT_NEAR(found, truth, 1e-12) << "case " << c << " query " << q << " reach " << reach;
+      }
+    }
+  }
 }
 
 }  // namespace
