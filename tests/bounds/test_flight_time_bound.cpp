@@ -87,6 +87,13 @@ TEST(FlightTimeBound, ChargesTurnsAndNeverBeatsTheFastestFlightOfAnyOrder) {
   const FlightTimeBoundResult pruned = flight_time_bound(p, o);
   EXPECT_GT(pruned.nodes, 0);
   EXPECT_LE(pruned.lower_s, fastest);
+  // A known tour just above the fastest flight prunes partial orders whose bound passes it; their bounds must not
+  // lift the result above the fastest flight (the mutation check's survivor kept the largest of them).
+  o.upper_s = 1.02 * fastest;
+  o.deadline = Deadline::after(5.0);
+  const FlightTimeBoundResult tight = flight_time_bound(p, o);
+  EXPECT_GT(tight.nodes, 0);
+  EXPECT_LE(tight.lower_s, fastest);
 }
 
 // Random 2D and 3D instances, two sets of limits, balls of 2 m: never above the brute force over every order, nor
