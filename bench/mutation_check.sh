@@ -36,7 +36,7 @@ mutants=(
 )
 mkdir -p "$(dirname "$out")"
 {
-  echo "# Mutation check of the certified cores, $(date -u +%Y-%m-%d), $(git -C "$root" rev-parse --short HEAD); tests: $tests"
+  echo "# Mutation check of the certified cores, $(date -u +%Y-%m-%d), $(git -C "$tree" rev-parse --short HEAD); tests: $tests"
   echo "# caught | file | what the mutant does | first failing test or how it ended"
 } > "$out"
 caught=0 total=0
