@@ -50,10 +50,11 @@ void check_flies_its_sequence(const Solution& s, const std::string& file) {
 int order_bound(const Problem& problem, const std::string& file, std::optional<double> time_limit, double gap,
                 std::optional<int> samples) {
   Solution s = read_solution(file);
-  s.tte_s = VelocityProfiler(problem.limits).travel_time(s.path);
   s.limits = problem.limits;
   if (s.sequence.empty()) throw InputError(fmt::format("--order {}: the solution has no sequence to bound", file));
-  const VerificationReport report = verify(problem, s);
+  const Trajectory flown = VelocityProfiler(problem.limits).trajectory(s.path);  // its TTE and its verification
+  s.tte_s = flown.duration();
+  const VerificationReport report = verify(problem, s, flown);
   if (!report.ok())
     throw InputError(fmt::format("--order {}: not a feasible tour of this instance ({} violation(s), the first: {})",
                                  file, report.violations.size(), report.violations.front()));

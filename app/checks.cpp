@@ -3,6 +3,7 @@
 
 #include "commands.hpp"
 #include "survplan/core/error.hpp"
+#include "survplan/core/geodesy.hpp"
 #include "survplan/core/numbers.hpp"
 
 namespace survplan::app {
@@ -42,6 +43,35 @@ CLI::Validator whole_within(long long lo, long long hi) {
     return v == static_cast<double>(static_cast<long long>(v)) && v >= static_cast<double>(lo) &&
            v <= static_cast<double>(hi);
   });
+}
+
+std::vector<std::size_t> parse_rows(const std::string& text, const std::string& what) {
+  std::vector<std::size_t> rows;
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    const auto comma = text.find(',', start);
+    const std::string item = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    rows.push_back(static_cast<std::size_t>(parse_unsigned(item, what)));
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return rows;
+}
+
+// "LAT,LON" or "LAT,LON,HEIGHT": the depot's position, HEIGHT its height above the WGS84 ellipsoid.
+GeoOrigin parse_origin(const std::string& text) {
+  std::vector<double> v;
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    const std::size_t comma = text.find(',', start);
+    v.push_back(parse_number(text.substr(start, comma - start), "--origin"));
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  if (v.size() != 2 && v.size() != 3) throw InputError(fmt::format("--origin '{}': expected LAT,LON[,HEIGHT]", text));
+  check_geo_point(v[0], v[1], "--origin");
+  if (v.size() == 3) check_height(v[2], "--origin");
+  return {v[0], v[1], v.size() == 3 ? std::optional<double>(v[2]) : std::nullopt};
 }
 
 }  // namespace survplan::app

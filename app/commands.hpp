@@ -7,6 +7,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "survplan/core/geodesy.hpp"
+
 namespace survplan::app {
 
 // Exit codes of every subcommand (docs/reliability.md).
@@ -26,6 +28,14 @@ CLI::Validator non_negative();
 CLI::Validator positive();
 CLI::Validator within(double lo, double hi);
 CLI::Validator whole_within(long long lo, long long hi);
+
+/// `--origin` "LAT,LON" or "LAT,LON,HEIGHT": where the depot (row 0) lies, HEIGHT its height above the WGS84
+/// ellipsoid; each value range-checked (InputError naming --origin).
+GeoOrigin parse_origin(const std::string& text);
+
+/// Instance rows "i,j,...", each a whole number >= 0 (InputError naming `what` otherwise); the caller checks them
+/// against its instance.
+std::vector<std::size_t> parse_rows(const std::string& text, const std::string& what);
 
 /// The instance a solution file was solved on: `given` when not empty, else the path written in the solution, as
 /// it is or relative to the solution's folder. Throws InputError when the solution names none.

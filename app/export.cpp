@@ -18,22 +18,6 @@
 namespace survplan::app {
 namespace {
 
-// "LAT,LON" or "LAT,LON,HEIGHT": the depot's position, HEIGHT its height above the WGS84 ellipsoid.
-GeoOrigin parse_origin(const std::string& text) {
-  std::vector<double> v;
-  std::size_t start = 0;
-  while (start <= text.size()) {
-    const std::size_t comma = text.find(',', start);
-    v.push_back(parse_number(text.substr(start, comma - start), "--origin"));
-    if (comma == std::string::npos) break;
-    start = comma + 1;
-  }
-  if (v.size() != 2 && v.size() != 3) throw InputError(fmt::format("--origin '{}': expected LAT,LON[,HEIGHT]", text));
-  check_geo_point(v[0], v[1], "--origin");
-  if (v.size() == 3) check_height(v[2], "--origin");
-  return {v[0], v[1], v.size() == 3 ? std::optional<double>(v[2]) : std::nullopt};
-}
-
 std::string default_extension(MissionFormat f) {
   switch (f) {
     case MissionFormat::plan: return ".plan";
@@ -115,14 +99,13 @@ void refuse_collisions(const std::vector<std::string>& solutions, const std::vec
 void export_mission(const VehicleFlight& f, const GeoOrigin& origin, std::optional<double> altitude,
                     MissionFormat format, const std::string& format_name, const MissionOptions& options) {
   const Problem& problem = *f.problem;
-  const VerificationReport report = verify(problem, f.solution);
+  const Trajectory trajectory = VelocityProfiler(f.solution.limits).trajectory(f.solution.path);  // verified and flown
+  const VerificationReport report = verify(problem, f.solution, trajectory);
   if (!report.ok())
     throw InputError(fmt::format("{}: fails verification against {} ({} violation(s), the first: {}); export writes "
                                  "missions of verified tours only (`survplan verify` lists them)",
                                  f.name, f.instance, report.violations.size(), report.violations.front()));
   const MissionFrame frame = mission_frame(origin, f.anchor, problem, altitude);
-  VelocityProfiler profiler(f.solution.limits);
-  const Trajectory trajectory = profiler.trajectory(f.solution.path);
   const MissionSource source{f.solution, problem, trajectory, frame};
   const std::vector<MissionWaypoint> waypoints = mission_waypoints(source, options);
   const Mission mission = make_mission(source, waypoints, options);
@@ -135,8 +118,7 @@ void export_mission(const VehicleFlight& f, const GeoOrigin& origin, std::option
   std::size_t missed = 0;
   double worst = 0.0;
   for (std::size_t i = 1; i < problem.instance.size(); ++i) {
-    const GeoPoint g = frame.to_geo(problem.instance.locations[i].position);
-    const double excess = closest_approach(flown, home_frame_point(mission, g)) - problem.radius(i);
+    const double excess = miss_m(flown, mission, frame, problem.instance.locations[i].position, problem.radius(i));
     if (excess > 1e-6) ++missed, worst = std::max(worst, excess);
   }
   if (missed > 0) fmt::print(", which misses {} location(s) by up to {:.2f} m", missed, worst);
@@ -194,14 +176,16 @@ Action add_export(CLI::App& app) {
     if (o->format == "csv") {
       if (!o->out.empty() || !o->origin.empty()) throw InputError("--out and --origin go with a mission --format");
       std::vector<std::pair<std::string, std::string>> inputs, outputs;
-      for (const auto& file : o->files) inputs.emplace_back("SOLUTION", file);
+      std::vector<sweep::KeptFiles> kept_of;
       for (const auto& file : o->files) {
-        const sweep::KeptFiles kept = sweep::kept_files(file);
-        outputs.emplace_back("trajectory", kept.trajectory), outputs.emplace_back("path", kept.path);
+        inputs.emplace_back("SOLUTION", file);
+        kept_of.push_back(sweep::kept_files(file));
+        outputs.emplace_back("trajectory", kept_of.back().trajectory), outputs.emplace_back("path", kept_of.back().path);
       }
       refuse_same_paths(inputs, outputs);
-      for (const auto& file : o->files) {
-        const sweep::KeptFiles kept = sweep::kept_files(file);
+      for (std::size_t k = 0; k < o->files.size(); ++k) {
+        const std::string& file = o->files[k];
+        const sweep::KeptFiles& kept = kept_of[k];
         if (solution_format(file) == kTeamSolutionFormat)
           sweep::write_kept_files(read_team_solution(file), kept);
         else

@@ -16,24 +16,6 @@
 
 namespace survplan::app {
 
-namespace {
-
-std::vector<std::size_t> parse_rows(const std::string& text, std::size_t size) {
-  std::vector<std::size_t> rows;
-  std::size_t start = 0;
-  while (start <= text.size()) {
-    const std::size_t comma = text.find(',', start);
-    const auto row = parse_integer(text.substr(start, comma - start), "--depots", 0,
-                                   static_cast<std::int64_t>(size) - 1);
-    rows.push_back(static_cast<std::size_t>(row));
-    if (comma == std::string::npos) break;
-    start = comma + 1;
-  }
-  return rows;
-}
-
-}  // namespace
-
 Action add_replay(CLI::App& app) {
   struct Options {
     std::vector<std::string> missions;
@@ -54,7 +36,10 @@ Action add_replay(CLI::App& app) {
   app.add_option("--limits", o->limits, "Vehicle limits vh,ah,vv,av (default 5,2,1,1)");
   return [o] {
     const Instance instance = read_instance(o->instance);
-    const std::vector<std::size_t> depots = parse_rows(o->depots, instance.size());
+    const std::vector<std::size_t> depots = parse_rows(o->depots, "--depots");
+    for (const std::size_t row : depots)
+      if (row >= instance.size())
+        throw InputError(fmt::format("--depots: row {} is beyond the instance's rows 0..{}", row, instance.size() - 1));
     const bool team = depots.size() > 1;
     if (team && depots.size() != o->missions.size())
       throw InputError(fmt::format("--depots names {} rows for {} missions: one per mission (a team), or one for all",
@@ -62,11 +47,8 @@ Action add_replay(CLI::App& app) {
     GeoOrigin origin;
     if (!o->origin.empty()) {
       if (instance.origin) throw InputError(fmt::format("--origin: {} is placed on the map already", o->instance));
-      const auto comma = o->origin.find(',');
-      if (comma == std::string::npos) throw InputError(fmt::format("--origin '{}': expected LAT,LON", o->origin));
-      origin = {parse_number(o->origin.substr(0, comma), "--origin"),
-                parse_number(o->origin.substr(comma + 1), "--origin"), std::nullopt};
-      check_geo_point(origin.latitude, origin.longitude, "--origin");
+      origin = parse_origin(o->origin);
+      if (origin.height) throw InputError(fmt::format("--origin '{}': expected LAT,LON", o->origin));
     } else if (instance.origin) {
       origin = *instance.origin;
     } else {
@@ -116,10 +98,8 @@ Action add_replay(CLI::App& app) {
                  flown.duration_s, flown.lowest_altitude_m, flown.highest_altitude_m, flown.energy_wh);
       std::vector<double> excess(locations.size());
       for (std::size_t k = 0; k < locations.size(); ++k) {
-        const Vec3& p = instance.locations[locations[k]].position;
-        const GeoPoint g = frame.to_geo(p);
-        excess[k] = closest_approach(flown, home_frame_point(mission, g, fmt::format("row {}", locations[k]))) -
-                    problem.radius(locations[k]);
+        excess[k] = miss_m(flown, mission, frame, instance.locations[locations[k]].position,
+                           problem.radius(locations[k]), fmt::format("row {}", locations[k]));
         best[k] = std::min(best[k], excess[k]);
       }
       const bool seen_all = team || report_seen(excess);

@@ -46,19 +46,6 @@ int check_battery(const std::vector<const Solution*>& flights, const SolveOption
   return code;
 }
 
-std::vector<std::size_t> parse_rows(const std::string& text, const std::string& what) {
-  std::vector<std::size_t> rows;
-  std::size_t start = 0;
-  while (start <= text.size()) {
-    const auto comma = text.find(',', start);
-    const std::string item = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
-    rows.push_back(static_cast<std::size_t>(parse_unsigned(item, what)));
-    if (comma == std::string::npos) break;
-    start = comma + 1;
-  }
-  return rows;
-}
-
 int report_team(const TeamResult& r, const SolveRequest& request, const SolveOptions& o) {
   const bool any = std::any_of(r.solution.vehicles.begin(), r.solution.vehicles.end(),
                                [](const Solution& v) { return !v.path.empty(); });

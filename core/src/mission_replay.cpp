@@ -452,4 +452,9 @@ double closest_approach(const ReplayedFlight& flight, const Vec3& p) {
   return best;
 }
 
+double miss_m(const ReplayedFlight& flight, const Mission& mission, const MissionFrame& frame, const Vec3& location,
+              double radius, const std::string& where) {
+  return closest_approach(flight, home_frame_point(mission, frame.to_geo(location), where)) - radius;
+}
+
 }  // namespace survplan

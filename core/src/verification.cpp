@@ -222,7 +222,8 @@ void verify_claims(const Solution& solution, VerificationReport& report, const V
                    const std::string& name) {
   if (solution.path.empty()) return;
   auto& out = report.violations;
-  const double tte = VelocityProfiler(solution.limits).travel_time(solution.path);
+  const Trajectory flown = VelocityProfiler(solution.limits).trajectory(solution.path);  // one profile for both claims
+  const double tte = flown.duration();
   if (!(std::abs(solution.tte_s - tte) <= tol.duration * tte))
     out.push_back(fmt::format("{}tte_s is {:.6g} s but the path flies in {:.6g} s under the solution's limits", name,
                               solution.tte_s, tte));
@@ -231,8 +232,7 @@ void verify_claims(const Solution& solution, VerificationReport& report, const V
     out.push_back(fmt::format("{}length_m is {:.9g} m but the path is {:.9g} m long", name, solution.length_m, length));
   if (solution.energy_wh && std::isfinite(tte)) {
     // At most 2·10^5 steps (a 10^6-s flight is checked in a fraction of a second; within 1e-5 on a straight one).
-    const double wh = joules_to_wh(trajectory_energy_j(VelocityProfiler(solution.limits).trajectory(solution.path), {},
-                                                       std::max(0.05, tte / 2e5)));
+    const double wh = joules_to_wh(trajectory_energy_j(flown, {}, std::max(0.05, tte / 2e5)));
     if (!(std::abs(*solution.energy_wh - wh) <= 5e-3 * std::max(wh, 1e-9)))
       out.push_back(fmt::format("{}energy_wh is {:.6g} Wh but the flight takes {:.6g} Wh (docs/energy.md's model)", name,
                                 *solution.energy_wh, wh));

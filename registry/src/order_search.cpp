@@ -139,9 +139,9 @@ public:
   }
 
   const std::optional<Solution>& best() const { return best_; }
-  // Keeps a flight the verifier passes if it is the fastest yet.
-  void consider(const Solution& s) {
-    if (verify(c_.problem, s).ok() && (!best_ || s.tte_s < best_->tte_s)) best_ = s;
+  // Keeps a flight the verifier passes (its profile `flown`) if it is the fastest yet.
+  void consider(const Solution& s, const Trajectory& flown) {
+    if ((!best_ || s.tte_s < best_->tte_s) && verify(c_.problem, s, flown).ok()) best_ = s;
   }
 
 private:
@@ -169,9 +169,10 @@ Plan OrderSearch::plan(const PlanContext& c) const {
   Solution stopping;
   stopping.limits = c.problem.limits, stopping.delta = c.problem.delta;
   stopping.sequence = shortest.sequence, stopping.waypoints = shortest.waypoints, stopping.path = shortest.path;
-  stopping.tte_s = VelocityProfiler(c.problem.limits).travel_time(stopping.path);
+  const Trajectory stopping_flight = VelocityProfiler(c.problem.limits).trajectory(stopping.path);
+  stopping.tte_s = stopping_flight.duration();
   stopping.length_m = stopping.path.length();
-  search.consider(stopping);
+  search.consider(stopping, stopping_flight);
   const auto som = make_solver("som-bezier");
   for (long long k = 0; k < c.params.integer("starts") && !c.deadline.expired(); ++k) {
     SolverOptions options;

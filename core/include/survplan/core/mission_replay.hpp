@@ -59,4 +59,9 @@ Vec3 home_frame_point(const Mission& mission, const GeoPoint& p, const std::stri
 /// The closest the flight comes to a point [m], along the polyline of its states.
 double closest_approach(const ReplayedFlight& flight, const Vec3& point);
 
+/// How far outside `radius` the flight of `mission` passes `location`, a point of the solution's frame that
+/// `frame` places on the Earth [m]; at most 0 where the flight sees it. `where` names the location in errors.
+double miss_m(const ReplayedFlight& flight, const Mission& mission, const MissionFrame& frame, const Vec3& location,
+              double radius, const std::string& where = "a location");
+
 }  // namespace survplan
