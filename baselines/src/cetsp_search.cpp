@@ -8,27 +8,55 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <optional>
 #include <random>
 
+#include "survplan/baselines/sequencing.hpp"
 #include "survplan/core/error.hpp"
+#include "survplan/core/path.hpp"
 
 namespace survplan {
 
 CetspBalls kept_balls(const Problem& problem) {
   const auto& locations = problem.instance.locations;
+  const std::size_t n = locations.size();
   std::vector<Ball> all;
-  for (std::size_t i = 0; i < locations.size(); ++i) all.push_back(Ball{locations[i].position, problem.radius(i)});
+  for (std::size_t i = 0; i < n; ++i) all.push_back(Ball{locations[i].position, problem.radius(i)});
+  // The centres in a plane grid of about one per cell, so that the balls inside ball j are looked for among the
+  // centres within its radius, not among all n (issue #35, finding 7: O(n^2), 10^10 pairs at 10^5 locations). The
+  // same balls are kept as by looking at every pair.
+  double x0 = all[0].centre.x(), x1 = x0, y0 = all[0].centre.y(), y1 = y0;
+  for (const Ball& b : all)
+    x0 = std::min(x0, b.centre.x()), x1 = std::max(x1, b.centre.x()), y0 = std::min(y0, b.centre.y()),
+    y1 = std::max(y1, b.centre.y());
+  const double cell = std::max({std::sqrt((x1 - x0) * (y1 - y0) / static_cast<double>(n)), (x1 - x0) / 4096.0,
+                                (y1 - y0) / 4096.0, 1e-9});
+  const auto nx = static_cast<std::size_t>((x1 - x0) / cell) + 1, ny = static_cast<std::size_t>((y1 - y0) / cell) + 1;
+  std::vector<std::size_t> start(nx * ny + 1, 0), members(n);
+  const auto cell_x = [&](double x) { return std::min(nx - 1, static_cast<std::size_t>(std::max(0.0, (x - x0) / cell))); };
+  const auto cell_y = [&](double y) { return std::min(ny - 1, static_cast<std::size_t>(std::max(0.0, (y - y0) / cell))); };
+  for (const Ball& b : all) ++start[cell_y(b.centre.y()) * nx + cell_x(b.centre.x()) + 1];
+  for (std::size_t c = 0; c < nx * ny; ++c) start[c + 1] += start[c];
+  std::vector<std::size_t> fill(start.begin(), start.end() - 1);
+  for (std::size_t i = 0; i < n; ++i) members[fill[cell_y(all[i].centre.y()) * nx + cell_x(all[i].centre.x())]++] = i;
+
   CetspBalls kept;
   kept.ball.push_back(all[0]), kept.row.push_back(0);
-  for (std::size_t j = 1; j < all.size(); ++j) {
+  for (std::size_t j = 1; j < n; ++j) {
+    const Ball& bj = all[j];
+    // Ball i inside ball j (with a margin for rounding); of two equal balls the lower row stays.
+    const auto inside = [&](std::size_t i) {
+      if (i == j) return false;
+      const double d = (all[i].centre - bj.centre).norm();
+      const bool equal = d == 0.0 && all[i].radius == bj.radius;
+      return equal ? i < j : d + all[i].radius <= bj.radius * (1.0 - 1e-12);
+    };
     bool is_implied = false;
-    for (std::size_t i = 0; i < all.size() && !is_implied; ++i) {
-      if (i == j) continue;
-      // Ball i inside ball j (with a margin for rounding); of two equal balls the lower row stays.
-      const double d = (all[i].centre - all[j].centre).norm();
-      const bool equal = d == 0.0 && all[i].radius == all[j].radius;
-      is_implied = equal ? i < j : d + all[i].radius <= all[j].radius * (1.0 - 1e-12);
-    }
+    const std::size_t cx0 = cell_x(bj.centre.x() - bj.radius), cx1 = cell_x(bj.centre.x() + bj.radius);
+    const std::size_t cy0 = cell_y(bj.centre.y() - bj.radius), cy1 = cell_y(bj.centre.y() + bj.radius);
+    for (std::size_t y = cy0; y <= cy1 && !is_implied; ++y)
+      for (std::size_t x = cx0; x <= cx1 && !is_implied; ++x)
+        for (std::size_t k = start[y * nx + x]; k < start[y * nx + x + 1] && !is_implied; ++k) is_implied = inside(members[k]);
     if (is_implied) ++kept.implied;
     else kept.ball.push_back(all[j]), kept.row.push_back(j);
   }
@@ -38,6 +66,11 @@ CetspBalls kept_balls(const Problem& problem) {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+// Tours of more legs than this are met through a grid (exact_tour), and built from a Euclidean tour of the
+// centres instead of by insertion (Search::first_tour): both were O(n^2), 25 s at 2·10^4 locations (issue #35,
+// finding 7). The published instances (up to 1 000 disks) stay below it, so their tours are unchanged.
+constexpr std::size_t kIndexedLegs = 2000;
 
 // The point of `ball` on the shortest path from a to b through it, and that path's length.
 struct Detour {
@@ -114,19 +147,34 @@ struct Exact {
   OrderedTour tour;
 };
 
-Exact exact_tour(const std::vector<Ball>& balls, std::vector<std::uint32_t> order) {
+Exact exact_tour(const std::vector<Ball>& balls, std::vector<std::uint32_t> order, const Deadline& deadline = {}) {
   for (;;) {  // each round puts at least one ball on the order, so it ends
     std::vector<Ball> in_order;
     for (const std::uint32_t b : order) in_order.push_back(balls[b]);
-    OrderedTour exact = shortest_ordered_tour(in_order);
+    OrderedTourOptions options;
+    options.deadline = deadline;  // stopped early, the points are still in their balls: a longer tour, no wrong one
+    OrderedTour exact = shortest_ordered_tour(in_order, options);
     const std::size_t m = order.size();
     const auto point = [&](std::size_t k) -> const Vec3& { return exact.points[k]; };
     std::vector<char> on(balls.size(), 0);
     for (const std::uint32_t b : order) on[b] = 1;
+    // Beyond kIndexedLegs legs the balls off the order are met through a grid over the legs (PathIndex).
+    Path legs;
+    if (m > kIndexedLegs)
+      for (std::size_t k = 0; k < m; ++k) legs.segments.push_back(LineSegment{point(k), point((k + 1) % m)});
+    const std::optional<PathIndex> index = m > kIndexedLegs ? std::optional<PathIndex>(std::in_place, legs) : std::nullopt;
     // Each missed ball goes after the vertex whose outgoing leg passes nearest: (that vertex, the ball).
     std::vector<std::pair<std::size_t, std::uint32_t>> missed;
     for (std::uint32_t j = 1; j < balls.size(); ++j) {
-      if (on[j] || polygon_meets(balls[j], m, point)) continue;
+      if (on[j]) continue;
+      if (index) {
+        const double reach = balls[j].radius * (1.0 + 1e-9) + 1e-9;
+        const PathPoint c = index->closest_within(balls[j].centre, reach);
+        if (!(c.closest.distance > reach)) continue;
+        missed.push_back({c.segment, j});
+        continue;
+      }
+      if (polygon_meets(balls[j], m, point)) continue;
       std::size_t best = 0;
       double nearest = std::numeric_limits<double>::infinity();
       for (std::size_t k = 0; k < m; ++k) {
@@ -146,6 +194,21 @@ class Search {
 public:
   Search(const std::vector<Ball>& balls, std::uint64_t seed, const Deadline& deadline)
       : ball_(balls), rng_(seed), deadline_(deadline) {}
+
+  // The first tour: by random insertion, or beyond kIndexedLegs balls the Euclidean tour of their centres with
+  // every point at its centre (every ball met), its points then relaxed.
+  Tour first_tour() {
+    if (ball_.size() <= kIndexedLegs) return random_insertion();
+    std::vector<Vec3> centres;
+    for (const Ball& b : ball_) centres.push_back(b.centre);
+    Tour t;
+    t.point = centres;
+    for (const std::size_t k : local_search_tour(centres, deadline_.share(0.3)))
+      t.order.push_back(static_cast<std::uint32_t>(k));
+    relax(t);
+    t.length = tour_length(t);
+    return t;
+  }
 
   // A tour through the balls inserted in random order, each where it costs least.
   Tour random_insertion() {
@@ -253,7 +316,7 @@ private:
 
   // The exact shortest polygon of the order, every ball met, as the tour.
   void polish(Tour& t) const {
-    Exact exact = exact_tour(ball_, t.order);
+    Exact exact = exact_tour(ball_, t.order, deadline_);
     t.order = std::move(exact.order);
     for (std::size_t k = 0; k < t.order.size(); ++k) t.point[t.order[k]] = exact.tour.points[k];
     t.length = exact.tour.length;
@@ -273,8 +336,20 @@ private:
     std::vector<char> on(ball_.size(), 0);
     for (const std::uint32_t b : t.order) on[b] = 1;
     std::vector<std::uint32_t> missed;
-    for (std::uint32_t j = 1; j < ball_.size(); ++j)
-      if (!on[j] && !met(t, j)) missed.push_back(j);
+    const std::size_t m = t.order.size();
+    if (m > kIndexedLegs) {  // through a grid over the legs, as in exact_tour
+      Path legs;
+      for (std::size_t k = 0; k < m; ++k)
+        legs.segments.push_back(LineSegment{t.point[t.order[k]], t.point[t.order[(k + 1) % m]]});
+      const PathIndex index(legs);
+      for (std::uint32_t j = 1; j < ball_.size(); ++j) {
+        const double reach = ball_[j].radius * (1.0 + 1e-9) + 1e-9;
+        if (!on[j] && index.closest_within(ball_[j].centre, reach).closest.distance > reach) missed.push_back(j);
+      }
+    } else {
+      for (std::uint32_t j = 1; j < ball_.size(); ++j)
+        if (!on[j] && !met(t, j)) missed.push_back(j);
+    }
     std::shuffle(missed.begin(), missed.end(), rng_);
     for (const std::uint32_t j : missed) insert_if_missed(t, j);
   }
@@ -331,8 +406,9 @@ private:
     const std::size_t m = t.order.size();
     if (m < 2) return;
     double previous = std::numeric_limits<double>::infinity();
-    for (int sweep = 0; sweep < 40; ++sweep) {
-      for (std::size_t k = 1; k < m; ++k) move_to_best(t, k);
+    for (int sweep = 0; sweep < 40 && !deadline_.expired(); ++sweep) {
+      // Stopped inside a sweep, every point is still in its ball (repair meets the balls off the order again).
+      for (std::size_t k = 1; k < m && (k % 1024 != 0 || !deadline_.expired()); ++k) move_to_best(t, k);
       const double now = tour_length(t);
       if (now > previous - 1e-8 * now) break;
       previous = now;
@@ -346,6 +422,7 @@ private:
     for (int sweep = 0; sweep < 50; ++sweep) {
       bool improved = false;
       for (std::size_t i = 0; i + 2 < m; ++i) {
+        if (i % 64 == 63 && deadline_.expired()) return;
         const Vec3& a = t.point[t.order[i]];
         const Vec3& b = t.point[t.order[i + 1]];
         const double ab = (a - b).norm();
@@ -413,6 +490,7 @@ private:
   // shortens the tour.
   void relocate(Tour& t) {
     for (std::size_t k = 1; k < t.order.size();) {
+      if (k % 64 == 0 && deadline_.expired()) return;  // every ball is met between two balls' moves
       const std::size_t m = t.order.size();
       const std::uint32_t j = t.order[k];
       const Vec3& p = t.point[t.order[k - 1]];
@@ -456,7 +534,7 @@ CetspSearchResult cetsp_search(const Problem& problem, const CetspSearchOptions&
   CetspSearchResult result;
   result.implied = kept.implied;
   Search search(kept.ball, options.seed, options.deadline);
-  Tour current = search.random_insertion();
+  Tour current = search.first_tour();
   search.local_search(current);
   Tour best = current;
   result.history.push_back({elapsed(), best.length});
@@ -484,13 +562,13 @@ CetspSearchResult cetsp_search(const Problem& problem, const CetspSearchOptions&
     // A search that has not improved the best for `stall` perturbations starts again from a new random tour: the
     // structure of a tour (where it crosses between rings of balls, say) is more than ruin and recreate changes.
     if (options.stall > 0 && ++since_best >= options.stall) {
-      current = search.random_insertion();
+      current = search.first_tour();
       search.local_search(current);
       since_best = 0;
       ++result.restarts;
     }
   }
-  const Exact exact = exact_tour(kept.ball, best.order);
+  const Exact exact = exact_tour(kept.ball, best.order, options.deadline);
   result.polygon.length = exact.tour.length;
   result.polygon.points = exact.tour.points;
   for (const std::uint32_t b : exact.order) result.polygon.rows.push_back(kept.row[b]);

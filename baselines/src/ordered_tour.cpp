@@ -79,7 +79,7 @@ public:
     const double barriers = static_cast<double>(2 * k + 2 * free_);  // the cones' barrier parameters
     double t = barriers / length0;
     int steps = 0;
-    while (steps < options_.max_newton_steps) {
+    while (steps < options_.max_newton_steps && !options_.deadline.expired()) {
       steps += centre(t, options_.max_newton_steps - steps);
       for (std::size_t i = 0; i < k; ++i) {
         const V d = leg(i);
@@ -173,7 +173,7 @@ private:
     Eigen::VectorXd g(n), step(n);
     std::vector<V> trial(k);
     int steps = 0;
-    while (steps < budget) {
+    while (steps < budget && !options_.deadline.expired()) {
       g.setZero();
       for (auto& b : diag_) b.setZero();
       for (auto& b : off_) b.setZero();

@@ -28,11 +28,14 @@ Closest closest_on_polygon(const std::vector<Vec3>& p, const Vec3& q) {
 }
 
 // The polygon through the balls of `rows` in order, and whether it meets every other location's ball.
-NeighbourhoodPolygon solve_order(const Problem& problem, const std::vector<std::size_t>& rows, bool& meets_all) {
+NeighbourhoodPolygon solve_order(const Problem& problem, const std::vector<std::size_t>& rows, bool& meets_all,
+                                 const Deadline& deadline) {
   std::vector<Ball> balls;
   std::vector<bool> vertex(problem.instance.size(), false);
   for (const auto r : rows) balls.push_back({problem.instance.locations[r].position, problem.radius(r)}), vertex[r] = true;
-  NeighbourhoodPolygon polygon{rows, shortest_ordered_tour(balls).points, 0.0};
+  OrderedTourOptions options;
+  options.deadline = deadline;  // stopped early, the points are still in their balls
+  NeighbourhoodPolygon polygon{rows, shortest_ordered_tour(balls, options).points, 0.0};
   polygon.length = closed_polygon_length(polygon.points);
   meets_all = true;
   for (std::size_t i = 0; i < problem.instance.size() && meets_all; ++i)
@@ -77,9 +80,9 @@ bool drop_vertices(const Problem& problem, NeighbourhoodPolygon& polygon, const 
 }
 
 // The shortest polygon in the order of `polygon`'s vertices, when it still meets every ball and is shorter.
-bool resolve(const Problem& problem, NeighbourhoodPolygon& polygon) {
+bool resolve(const Problem& problem, NeighbourhoodPolygon& polygon, const Deadline& deadline) {
   bool meets_all = false;
-  NeighbourhoodPolygon solved = solve_order(problem, polygon.rows, meets_all);
+  NeighbourhoodPolygon solved = solve_order(problem, polygon.rows, meets_all, deadline);
   if (!meets_all || !(solved.length < polygon.length)) return false;
   polygon = std::move(solved);
   return true;
@@ -89,10 +92,10 @@ bool resolve(const Problem& problem, NeighbourhoodPolygon& polygon) {
 
 NeighbourhoodPolygon neighbourhood_polygon(const Problem& problem, const Deadline& deadline) {
   bool meets_all = true;
-  NeighbourhoodPolygon best = solve_order(problem, etsp_order(problem, deadline.share(0.3)), meets_all);
+  NeighbourhoodPolygon best = solve_order(problem, etsp_order(problem, deadline.share(0.3)), meets_all, deadline);
   for (int round = 0; round < 100 && !deadline.expired(); ++round) {
     const bool dropped = drop_vertices(problem, best, deadline);
-    if (!(dropped && resolve(problem, best))) break;
+    if (!(dropped && resolve(problem, best, deadline))) break;
   }
   // New orders: the Euclidean tour of the polygon's own vertices (they sit where the balls are met, not at the
   // centres), solved and thinned again; kept while shorter.
@@ -100,9 +103,9 @@ NeighbourhoodPolygon neighbourhood_polygon(const Problem& problem, const Deadlin
     NeighbourhoodPolygon candidate;
     for (const auto k : local_search_tour(best.points, deadline))
       candidate.rows.push_back(best.rows[k]), candidate.points.push_back(best.points[k]);
-    candidate = solve_order(problem, candidate.rows, meets_all);
+    candidate = solve_order(problem, candidate.rows, meets_all, deadline);
     if (!meets_all) break;
-    for (int thin = 0; thin < 100 && drop_vertices(problem, candidate, deadline) && resolve(problem, candidate); ++thin) {
+    for (int thin = 0; thin < 100 && drop_vertices(problem, candidate, deadline) && resolve(problem, candidate, deadline); ++thin) {
     }
     if (!(candidate.length < best.length * (1.0 - 1e-9))) break;
     best = std::move(candidate);

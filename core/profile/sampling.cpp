@@ -221,12 +221,13 @@ void sample_bezier(ProfileWorkspace& work, const VehicleLimits& limits, const Pr
   guard_cusps(curve, dips, k, limits, s.speed.data() + first, s.cap.data() + first);
 }
 
-void sample_segment(ProfileWorkspace& work, const VehicleLimits& limits, const ProfileOptions& options,
-                    const Segment& segment, std::size_t first) {
-  const std::size_t k = static_cast<std::size_t>(options.samples_per_segment);
+void sample_segment(ProfileWorkspace& work, const VehicleLimits& limits, const Segment& segment, std::size_t first,
+                    std::size_t count) {
   const std::vector<double>& tau = work.weights.tau;
-  for (std::size_t j = 0; j <= k; ++j) {
-    store(work.samples, first + j, sample_limits(derivative(segment, tau[j]), derivative2(segment, tau[j]), limits));
+  const bool uniform = tau.size() == count + 1;  // the usual count: the profiler's own weights
+  for (std::size_t j = 0; j <= count; ++j) {
+    const double u = uniform ? tau[j] : static_cast<double>(j) / static_cast<double>(count);
+    store(work.samples, first + j, sample_limits(derivative(segment, u), derivative2(segment, u), limits));
   }
 }
 

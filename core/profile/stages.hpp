@@ -19,9 +19,9 @@ std::size_t intervals_for(const CubicBezier& curve, CuspDips& dips, const Profil
 /// The k + 1 samples of a cubic from sample `first` on, with the cusp guard; planar: the constant-altitude kernel.
 void sample_bezier(ProfileWorkspace& work, const VehicleLimits& limits, const ProfileOptions& options,
                    const CubicBezier& curve, const CuspDips& dips, std::size_t first, std::size_t k, bool planar);
-/// The samples of any other segment (lines, arcs) at the uniform parameters.
-void sample_segment(ProfileWorkspace& work, const VehicleLimits& limits, const ProfileOptions& options,
-                    const Segment& segment, std::size_t first);
+/// The count + 1 samples of any other segment (lines, arcs) at the uniform parameters j / count.
+void sample_segment(ProfileWorkspace& work, const VehicleLimits& limits, const Segment& segment, std::size_t first,
+                    std::size_t count);
 /// The intervals of one segment's samples first..first+count: arc length by the trapezoid rule on |dX/du| and the
 /// coefficients of the limits at both ends (docs/tte.md, "Both ends").
 void set_intervals(ProfileWorkspace& work, const VehicleLimits& limits, std::size_t first, std::size_t count,

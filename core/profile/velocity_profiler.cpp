@@ -88,8 +88,22 @@ double VelocityProfiler::run(std::size_t m, SegmentAt&& segment_at, BoundarySpee
     while (most > 1 && total(most) > kMaxProfileSamples) most /= 2;
     for (std::size_t s = 0; s < m; ++s) {
       if (intervals[s] > k * most) intervals[s] = k * most, sampled[s].valid = false;
-      first[s + 1] = first[s] + intervals[s] + 1;
     }
+    // Still too long (10^4 or more segments): the lines and arcs, whose limits are the same all along, share what
+    // the curves leave, down to kFewestStraight intervals each. On them fewer samples only place the switch from
+    // accelerating to cruising less finely, which is pessimistic, never optimistic (issue #35, finding 7: a
+    // 10^5-location tour held 2·10^7 samples, 3.5 GB).
+    if constexpr (!kCurves) {
+      std::size_t curved = m, straight = 0;
+      for (std::size_t s = 0; s < m; ++s) bezier_of(s) ? curved += intervals[s] : ++straight;
+      if (straight > 0 && curved + straight * k > kMaxProfileSamples) {
+        const std::size_t left = kMaxProfileSamples > curved ? kMaxProfileSamples - curved : 0;
+        const std::size_t each = std::clamp<std::size_t>(left / straight, kFewestStraight, k);
+        for (std::size_t s = 0; s < m; ++s)
+          if (!bezier_of(s)) intervals[s] = each;
+      }
+    }
+    for (std::size_t s = 0; s < m; ++s) first[s + 1] = first[s] + intervals[s] + 1;
   }
   work.resize(first[m], m);
   // Constant altitude throughout: the horizontal-only kernels apply (docs/tte.md, "The planar case").
@@ -121,7 +135,7 @@ double VelocityProfiler::run(std::size_t m, SegmentAt&& segment_at, BoundarySpee
       record = {*c, at, count, planar, true, cap[at], cap[at + count]};
     } else {
       if constexpr (!kCurves) {
-        detail::sample_segment(work, limits_, options_, segment_at(s), at);
+        detail::sample_segment(work, limits_, segment_at(s), at, count);
         tangent[2 * s] = derivative(segment_at(s), 0.0);
         tangent[2 * s + 1] = derivative(segment_at(s), 1.0);
       }

@@ -58,9 +58,10 @@ double trajectory_energy_j(const Trajectory& trajectory, const PowerModel& model
   // far denser than the step (10^6 of them on a cusp-ridden 500-location tour), so the step does not follow them.
   const double duration = trajectory.duration();
   if (!(duration > 0.0)) return 0.0;
-  if (!std::isfinite(duration) || duration / step_s > 1e9)  // the step count below must be a whole number
+  if (!std::isfinite(duration))  // the step count below must be a whole number
     throw InputError(fmt::format("energy: a flight of {} s at steps of {} s is beyond what is integrated", duration,
                                  step_s));
+  step_s = std::max(step_s, duration / kMaxEnergySteps);
   const auto steps = static_cast<std::size_t>(std::ceil(duration / step_s));
   const std::size_t n = 2 * std::max<std::size_t>(1, (steps + 1) / 2);
   const double h = duration / static_cast<double>(n);

@@ -103,6 +103,7 @@ public:
     if (!best_ || s.tte_s < best_->tte_s) best_ = s;
   }
   void fly(const Order& order) {
+    if (c_.deadline.expired()) return;
     if (auto s = sketch(c_.problem, order, profiler_)) fly(*s);
   }
 
@@ -162,6 +163,12 @@ Plan OrderSearch::plan(const PlanContext& c) const {
   if (shortest.path.empty()) {
     plan.message = "every location is at the depot: there is nothing to fly";
     return plan;
+  }
+  // Out of time already (10^4 locations and more): the shortest polygon flown stop-and-go, which the solve verifies.
+  if (c.deadline.expired()) {
+    Plan stop_and_go = shortest;
+    stop_and_go.timed_out = true;
+    return stop_and_go;
   }
   search.fly(shortest.sequence);
   // The shortest polygon flown stop-and-go: always flyable (straight legs, at rest at every turn), so that an

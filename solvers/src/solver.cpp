@@ -187,6 +187,18 @@ Deadline SolveClock::deadline(std::optional<double> time_limit_s, std::size_t lo
   return Deadline::after(wall_start_, *time_limit_s - epilogue_reserve_s(*time_limit_s, locations));
 }
 
+double time_limit_grace_s(double time_limit_s) { return std::max(0.05 * time_limit_s, 0.2); }
+
+Deadline SolveClock::hard_deadline(std::optional<double> time_limit_s, std::size_t segments,
+                                   std::size_t locations) const {
+  if (!time_limit_s) return {};
+  // Writing the solution file, measured here: 10^5 locations and 10^5 lines in 0.26-0.35 s, with 2·10^5 Dubins
+  // segments (56 MB) in 0.8 s.
+  constexpr double kWritePerSegment = 2.5e-6, kWritePerLocation = 1.5e-6;
+  const double writing = kWritePerSegment * static_cast<double>(segments) + kWritePerLocation * static_cast<double>(locations);
+  return Deadline::after(wall_start_, *time_limit_s + 0.5 * time_limit_grace_s(*time_limit_s) - writing);
+}
+
 double SolveClock::cpu_s(double child_cpu_s) const { return thread_cpu_seconds() - cpu_start_ + child_cpu_s; }
 
 double SolveClock::wall_s() const {
@@ -241,15 +253,31 @@ SolverResult Solver::solve(const Problem& problem, const SolverOptions& options)
   s.sequence = std::move(plan.sequence);
   s.waypoints = std::move(plan.waypoints);
   s.path = std::move(plan.path);
+  // The tour is evaluated and verified by the limit and half its grace (docs/reliability.md, "Time limits"); a
+  // tour whose evaluation cannot end by then is not returned: at 10^5 locations that is what the limit allows.
+  const Deadline hard = clock.hard_deadline(limit, s.path.size(), problem.instance.size());
+  const auto too_late = [&] {
+    if (!hard.expired()) return false;
+    stats.message = fmt::format("no feasible tour within {} s: the tour found by then ({} segments) could not be "
+                                "evaluated and verified in time",
+                                format_number(*limit), s.path.size());
+    s.path = {}, s.sequence.clear(), s.waypoints.clear(), s.tte_s = 0.0, s.length_m = 0.0, s.energy_wh.reset();
+    stats.cpu_s = s.cpu_time_s = clock.cpu_s(plan.child_cpu_s);
+    stats.wall_s = clock.wall_s();
+    return true;
+  };
   std::optional<Trajectory> trajectory;  // one profile: its duration is the TTE, its samples are verified
   if (!s.path.empty()) {
+    if (too_late()) return result;
     trajectory = VelocityProfiler(problem.limits).trajectory(s.path);
     s.tte_s = trajectory->duration();
     s.length_m = s.path.length();
     ++stats.tte_evaluations;
+    if (too_late()) return result;
   }
   stats.cpu_s = s.cpu_time_s = clock.cpu_s(plan.child_cpu_s);
   if (trajectory && std::isfinite(s.tte_s)) s.energy_wh = joules_to_wh(trajectory_energy_j(*trajectory));
+  if (!s.path.empty() && too_late()) return result;
   if (!s.path.empty() && !(std::isfinite(s.tte_s) && std::isfinite(s.length_m))) {
     stats.message = fmt::format("the tour's TTE ({} s) or length ({} m) is not finite", s.tte_s, s.length_m);
   } else if (s.path.empty()) {
@@ -258,6 +286,7 @@ SolverResult Solver::solve(const Problem& problem, const SolverOptions& options)
                                         : "no tour found";
   } else {
     const VerificationReport report = verify(problem, s, *trajectory);
+    if (too_late()) return result;
     stats.feasible = report.ok();
     stats.message = violation_message(report);
   }

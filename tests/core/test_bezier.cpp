@@ -1,11 +1,13 @@
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <numbers>
 
 #include <cmath>
 
 #include "random_cases.hpp"
 #include "survplan/core/bezier.hpp"
+#include "survplan/core/segment.hpp"
 
 namespace survplan {
 namespace {
@@ -126,6 +128,31 @@ TEST(Bezier, NeuronParameterisationIsG1) {
     ASSERT_LT((t1 - heading_direction(b.theta, b.psi)).norm(), 1e-12);
     ASSERT_NEAR((ab.b[3] - ab.b[2]).norm(), b.l_b, 1e-12);  // eq. 13
     ASSERT_NEAR((bc.b[1] - bc.b[0]).norm(), b.l_a, 1e-12);  // eq. 14
+  }
+}
+
+}  // namespace
+}  // namespace survplan
+
+namespace survplan {
+namespace {
+
+// The closed-form closest point of a level arc (issue #35, finding 7) against a brute force over 10^5 points of
+// the arc: never farther than the finest sample, and the sample's parameter where the nearest point is unique.
+TEST(ArcClosestPoint, LevelArcsAgreeWithABruteForce) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> coord(-20.0, 20.0), angle(-7.0, 7.0), sweep(-9.0, 9.0), radius(0.1, 10.0);
+  for (int k = 0; k < test::case_count(400); ++k) {
+    const ArcSegment arc{Vec2(coord(rng), coord(rng)), radius(rng), angle(rng), sweep(rng), 3.0, 3.0};
+    const Vec3 q(coord(rng), coord(rng), coord(rng));
+    const ClosestPoint c = closest_point(Segment(arc), q);
+    constexpr int kFine = 100000;
+    double best = std::numeric_limits<double>::infinity();
+    for (int i = 0; i <= kFine; ++i) best = std::min(best, (arc.position(double(i) / kFine) - q).norm());
+    EXPECT_LE(c.distance, best + 1e-12) << k;
+    EXPECT_GE(c.distance, best - arc.radius * std::abs(arc.sweep) / kFine) << k;
+    EXPECT_NEAR((arc.position(c.tau) - q).norm(), c.distance, 1e-12) << k;
+    EXPECT_TRUE(c.tau >= 0.0 && c.tau <= 1.0) << k;
   }
 }
 

@@ -4,6 +4,7 @@
 // certificate, a lower bound of every tour in that order that holds however inexact the solve was.
 #include <vector>
 
+#include "survplan/core/deadline.hpp"
 #include "survplan/core/vec.hpp"
 
 namespace survplan {
@@ -23,6 +24,8 @@ struct OrderedTour {
 struct OrderedTourOptions {
   double relative_gap = 1e-7;  ///< stop once length - lower_bound <= this share of length
   int max_newton_steps = 400;  ///< the bound stays valid when this stops the solve early, only weaker
+  /// Stops the solve early too (between Newton steps): the points are still inside their balls, the bound valid.
+  Deadline deadline;
 };
 
 /// The shortest closed polygon with one vertex in each ball, in order (ball 0 to 1, ..., the last back to 0).

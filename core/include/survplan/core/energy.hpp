@@ -39,7 +39,10 @@ struct PowerModel {
 };
 
 /// The energy of flying `trajectory` [J]: P(|v_xy|) plus W max(0, v_z), integrated by composite Simpson's rule over
-/// steps of at most `step_s` (within 1e-5 relative of a 10x finer step on a straight flight: the speed's kinks).
+/// steps of at most `step_s` (within 1e-5 relative of a 10x finer step on a straight flight: the speed's kinks), and
+/// of at most kMaxEnergySteps steps: a flight longer than 10^4 s gets longer steps (issue #35, finding 7: a 10^5-s
+/// tour took 2.5·10^6 evaluations, 0.3 s).
+inline constexpr double kMaxEnergySteps = 2e5;
 double trajectory_energy_j(const Trajectory& trajectory, const PowerModel& model = {}, double step_s = 0.05);
 
 /// The same from states sampled in time (a trajectory CSV, a flight log): the trapezoidal rule over the rows [J].

@@ -29,6 +29,8 @@ CuspDips find_dips(const CubicBezier& curve);
 /// The most samples one profile holds (about 140 bytes each): beyond, near-cusp refinement is reduced (halved
 /// until the path fits), which only makes the TTE more pessimistic.
 inline constexpr std::size_t kMaxProfileSamples = std::size_t{1} << 20;
+/// Beyond kMaxProfileSamples, lines and arcs keep at least this many intervals each (docs/tte.md, "Near-cusps").
+inline constexpr std::size_t kFewestStraight = 8;
 
 struct ProfileOptions {
   int samples_per_segment = 200;  ///< uniform intervals of u per segment (the paper's 200 per Bézier curve)

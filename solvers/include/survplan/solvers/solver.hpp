@@ -169,12 +169,19 @@ double thread_cpu_seconds();
 
 /// The clocks of one solve and the deadline its method runs to: what Solver::solve and solve_team share. Started
 /// when made.
+/// What a time limit of T promises beyond T: the command returns by T + max(5 % of T, 0.2 s).
+double time_limit_grace_s(double time_limit_s);
+
 class SolveClock {
 public:
   SolveClock();
   /// The deadline of a solve with this time limit (none: unlimited): the limit less epilogue_reserve_s, from the
   /// clock's start.
   Deadline deadline(std::optional<double> time_limit_s, std::size_t locations) const;
+  /// The limit plus half its grace (time_limit_grace_s), less the time writing a solution of this many path
+  /// segments and locations takes: the last moment the tour's evaluation and verification may end, so that the
+  /// command returns within the limit and its grace.
+  Deadline hard_deadline(std::optional<double> time_limit_s, std::size_t segments, std::size_t locations) const;
   /// This thread's CPU time since the start plus `child_cpu_s` (what the method's programs used) [s].
   double cpu_s(double child_cpu_s = 0.0) const;
   /// Wall time since the start [s].

@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# The time-limit promise at the sizes the readers accept (issue #35, finding 7; docs/reliability.md, "Time limits"):
+# every solver, and the bounds, under --time-limit 2 on random instances of 2·10^4 and 10^5 locations, one run each,
+# with the command's wall time and peak memory (GNU time). Writes results/deadlines-at-scale.txt.
+# Usage: bench/deadlines_at_scale.sh [BUILD] [OUT]   (about 2 minutes on an idle 2-core machine)
+set -uo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+build=${1:-$root/build/release}
+out=${2:-$root/results/deadlines-at-scale.txt}
+bin=$build/app/survplan
+work=$(mktemp -d /tmp/survplan-scale.XXXXXX)
+trap 'rm -rf "$work"' EXIT
+"$bin" generate -n 20000 --area 3000x3000 --altitude 5,5 --seed 1 --out "$work/r20000.txt" > /dev/null
+"$bin" generate -n 100000 --area 7000x7000 --altitude 5,5 --seed 1 --out "$work/r100000.txt" > /dev/null
+limit=2
+promise=$(awk -v t=$limit 'BEGIN { g = 0.05 * t; if (g < 0.2) g = 0.2; print t + g }')
+{
+  echo "# bench/deadlines_at_scale.sh at $(git -C "$root" rev-parse --short HEAD), $(date -u +%F), $(nproc) cores"
+  echo "# --time-limit $limit (the promise: return by $promise s), --delta 1; wall and peak memory of the whole command"
+  printf '%-8s %-26s %4s %8s %9s  %s\n' n command exit wall_s peak_MB outcome
+} > "$out"
+broken=0
+run() {  # N LABEL COMMAND...
+  local n=$1 label=$2
+  shift 2
+  /usr/bin/time -f '%e %M' -o "$work/time" timeout 300 "$@" > "$work/log" 2>&1
+  local code=$?
+  read -r wall kb < <(tail -1 "$work/time")
+  local outcome
+  outcome=$(grep -E 'feasible|reason|bound|error' "$work/log" | tail -1 | cut -c1-110)
+  printf '%-8s %-26s %4s %8s %9.0f  %s\n' "$n" "$label" "$code" "$wall" "$((kb / 1024))" "$outcome" >> "$out"
+  awk -v w="$wall" -v p="$promise" 'BEGIN { exit !(w > p) }' && broken=$((broken + 1))
+}
+for n in 20000 100000; do
+  for s in stop-and-go som-bezier aa lio som-dubins memetic cetsp refine order-search; do
+    run $n "solve $s" "$bin" solve "$work/r$n.txt" --solver $s --time-limit $limit --delta 1 --out "$work/$s.json"
+  done
+  run $n "bound" "$bin" bound "$work/r$n.txt" --time-limit $limit --delta 1
+  run $n "bound --flight-time" "$bin" bound "$work/r$n.txt" --flight-time --time-limit $limit --delta 1
+done
+echo "# $broken of the runs above returned after $promise s" >> "$out"
+cat "$out"
