@@ -68,6 +68,8 @@ int order_bound(const Problem& problem, const std::string& file, std::optional<d
   options.gap = std::max(gap, 1e-4);
   if (samples) options.samples = *samples;
   options.deadline = time_limit ? Deadline::after(*time_limit) : Deadline::after(60.0);
+  // The command's promise (docs/reliability.md, "Time limits"): nothing solved past the limit and half its grace.
+  if (time_limit) options.hard_deadline = Deadline::after(*time_limit + 0.5 * std::max(0.05 * *time_limit, 0.2));
   const auto start = std::chrono::steady_clock::now();
   const OrderTimeBound b = order_time_bound(problem, s.sequence, options);
   fmt::print("flight-time lower bound of {}'s order: {:.6f} s (its TTE {:.6f} s, gap {:.2f} %), {} rounds, {} LPs, "
@@ -75,6 +77,7 @@ int order_bound(const Problem& problem, const std::string& file, std::optional<d
              file, b.lower_s, tte, 100.0 * (tte - b.lower_s) / tte, b.rounds, b.nodes,
              b.converged ? "converged" : "stopped",
              std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  if (!b.cut_short.empty()) fmt::print("the relaxation was cut short: {}\n", b.cut_short);
   return kOk;
 }
 

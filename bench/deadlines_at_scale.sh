@@ -2,7 +2,7 @@
 # The time-limit promise at the sizes the readers accept (issue #35, finding 7; docs/reliability.md, "Time limits"):
 # every solver, and the bounds, under --time-limit 2 on random instances of 2·10^4 and 10^5 locations, one run each,
 # with the command's wall time and peak memory (GNU time). Writes results/deadlines-at-scale.txt.
-# Usage: bench/deadlines_at_scale.sh [BUILD] [OUT]   (about 2 minutes on an idle 2-core machine)
+# Usage: bench/deadlines_at_scale.sh [BUILD] [OUT]   (about 3 minutes on an idle 2-core machine)
 set -uo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-$root/build/release}
@@ -27,7 +27,7 @@ run() {  # N LABEL COMMAND...
   local code=$?
   read -r wall kb < <(tail -1 "$work/time")
   local outcome
-  outcome=$(grep -E 'feasible|reason|bound|error' "$work/log" | tail -1 | cut -c1-110)
+  outcome=$(grep -E 'feasible|reason|bound|error|cut short' "$work/log" | tr '\n' ' ' | cut -c1-160)
   printf '%-8s %-26s %4s %8s %9.0f  %s\n' "$n" "$label" "$code" "$wall" "$((kb / 1024))" "$outcome" >> "$out"
   awk -v w="$wall" -v p="$promise" 'BEGIN { exit !(w > p) }' && broken=$((broken + 1))
 }
@@ -37,6 +37,12 @@ for n in 20000 100000; do
   done
   run $n "bound" "$bin" bound "$work/r$n.txt" --time-limit $limit --delta 1
   run $n "bound --flight-time" "$bin" bound "$work/r$n.txt" --flight-time --time-limit $limit --delta 1
+done
+# The bound of one order (bound --order) of a stop-and-go tour, at the sizes where it ran over.
+for n in 100 500 2000; do
+  "$bin" generate -n $n --area 600x600 --altitude 5,5 --seed 2 --out "$work/o$n.txt" > /dev/null
+  "$bin" solve "$work/o$n.txt" --solver stop-and-go --delta 1 --time-limit 2 --out "$work/o$n.json" > /dev/null 2>&1
+  run $n "bound --order" "$bin" bound "$work/o$n.txt" --order "$work/o$n.json" --time-limit $limit --delta 1
 done
 echo "# $broken of the runs above returned after $promise s" >> "$out"
 cat "$out"

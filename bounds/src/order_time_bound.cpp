@@ -35,6 +35,7 @@ constexpr double kShortestStep = 0.05; // [s] between the pricing grid's duratio
 constexpr double kGridRatio = 1.3;      // and their ratio, at the least
 constexpr int kRefinements = 1;            // grid refinements about each round's best point
 constexpr std::size_t kMostGridPoints = 28;  // per leg
+constexpr std::size_t kMostGridLps = 12000;  // the grids' LPs of one order at the most (measured: ~170 KB each)
 constexpr double kFinestGrid = 2e-3;       // [relative] spacing below which the grid is not refined    // and their ratio, at the least
 constexpr double kPenalty = 1e4;        // [s per m, s per m/s] of the certification's slack
 constexpr double kMaxSlack = 1e4;       // [m, m/s]
@@ -310,11 +311,18 @@ struct Priced {
 class LegPricer {
 public:
   LegPricer(Leg leg, double lo, double hi) : leg_(std::move(leg)) {
-    for (double t = lo;; t = std::max(t + kShortestStep, t * kGridRatio)) {
+    for (double t = lo;; t = next_grid_point(t)) {
       const double tau = std::min(t, hi);
       grid_.push_back(make(tau, tau, 0.0, leg_.first_cuts()));
       if (tau >= hi) break;
     }
+  }
+  static double next_grid_point(double t) { return std::max(t + kShortestStep, t * kGridRatio); }
+  // The grid's size for durations [lo, hi], before any refinement.
+  static std::size_t grid_points(double lo, double hi) {
+    std::size_t count = 1;
+    for (double t = lo; std::min(t, hi) < hi; t = next_grid_point(t)) ++count;
+    return count;
   }
   struct Range {
     double ta, tb;
@@ -627,10 +635,28 @@ OrderTimeBound order_time_bound(const Problem& problem, const std::vector<std::s
     out.lower_s = upper, out.converged = true;
     return out;
   }
+  // Where the relaxation cannot run (out of time, or more LPs than memory holds), the bound of zero multipliers:
+  // every leg at its shortest duration, or the length bound (issue #35, finding 7: 2 000 legs took 8.7 GB and over
+  // 120 s of a 2-s limit).
+  const auto cut_short = [&](std::string why) {
+    out.lower_s = std::min(std::max(shortest, by_length), upper);
+    out.relaxation_s = shortest, out.estimate_s = shortest, out.converged = false;
+    out.cut_short = std::move(why);
+    return out;
+  };
   // A trajectory with a leg longer than upper - (the other legs' shortest) takes at least `upper`: the ranges
   // below cover every faster one, so the bound is min(upper, the decomposition's) whether or not upper is flown.
+  std::size_t grid_lps = 0;
+  for (std::size_t k = 0; k < legs; ++k) {
+    const double lo = raw[k].shortest();
+    grid_lps += LegPricer::grid_points(lo, std::max(lo, upper - (shortest - lo)));
+  }
+  if (grid_lps > kMostGridLps)
+    return cut_short(fmt::format("its relaxation would hold {} LPs, more than the {} that fit in about 2 GB", grid_lps,
+                                 kMostGridLps));
   std::vector<LegPricer> pricers;
   for (std::size_t k = 0; k < legs; ++k) {
+    if (options.hard_deadline.expired()) return cut_short("the time limit passed while its LPs were built");
     const double lo = raw[k].shortest();
     pricers.emplace_back(raw[k], lo, std::max(lo, upper - (shortest - lo)));
   }
@@ -651,11 +677,13 @@ OrderTimeBound order_time_bound(const Problem& problem, const std::vector<std::s
     for (int round = 0; round < options.max_rounds && !generation.expired(); ++round) {
       double estimate = 0.0;  // the Lagrangian value of y on the grid (not certified: an estimate)
       std::vector<Priced> priced(legs);
-      for (std::size_t k = 0; k < legs; ++k) {
+      bool whole = true;  // a round the deadline cut is not used
+      for (std::size_t k = 0; k < legs && (whole = !options.hard_deadline.expired()); ++k) {
         pricers[k].objective(y[k], y[k + 1]);
         priced[k] = pricers[k].price(out.nodes);
         estimate += priced[k].value;
       }
+      if (!whole) break;
       if (estimate > best_estimate) best_estimate = estimate, best_y = y;
       for (std::size_t k = 0; k < legs; ++k)
         if (std::isfinite(priced[k].value)) master.add(k, priced[k]), columns[k].push_back(column(priced[k]));
@@ -678,6 +706,8 @@ OrderTimeBound order_time_bound(const Problem& problem, const std::vector<std::s
   const double tolerance = std::max(1e-4, options.gap * 0.5 * (best_estimate > 0 ? best_estimate : upper) /
                                               static_cast<double>(legs));
   for (std::size_t k = 0; k < legs; ++k) {
+    // Every leg's term must be certified for these multipliers; a deadline before the last leaves zero multipliers.
+    if (options.hard_deadline.expired()) return cut_short("the time limit passed before every leg was certified");
     pricers[k].objective(best_y[k], best_y[k + 1]);
     lower += certify(pricers[k], tolerance, options.deadline.share(1.0 / static_cast<double>(legs - k)), out.nodes);
   }

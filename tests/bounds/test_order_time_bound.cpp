@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numeric>
 #include <random>
 #include <string>
 
@@ -147,6 +148,36 @@ TEST(OrderTimeBound, AWarmStartStaysABoundAndMapsItsLegs) {
   EXPECT_LE(warm.lower_s, 40.0);
   EXPECT_NEAR(warm.lower_s, cold.lower_s, 0.02 * cold.lower_s);
   EXPECT_GE(warm.lower_s, three.lower_s * (1.0 - o.gap));  // one more ball: no faster (within the gap)
+}
+
+// Past its hard deadline, or beyond the LPs memory holds, nothing is solved and the bound is the legs' shortest
+// durations or the length bound, and says so (issue #35, finding 7: 2 000 legs took 8.7 GB and over 120 s).
+TEST(OrderTimeBound, CutShortItIsTheZeroMultipliersBoundAndSaysWhy) {
+  const Problem p{random_instance(8, 60.0, 40.0, 5.0, 5.0, 3), 1.0, {}};
+  const SolverResult r = make_solver("stop-and-go")->solve(p, {});
+  ASSERT_TRUE(r.stats.feasible);
+  OrderTimeBoundOptions o;
+  o.upper_s = r.solution.tte_s;
+  o.samples = 2;
+  const OrderTimeBound full = order_time_bound(p, r.solution.sequence, o);
+  EXPECT_TRUE(full.cut_short.empty());
+  o.hard_deadline = Deadline::after(0.0);
+  const OrderTimeBound cut = order_time_bound(p, r.solution.sequence, o);
+  EXPECT_NE(cut.cut_short.find("time limit"), std::string::npos) << cut.cut_short;
+  EXPECT_EQ(cut.nodes, 0u);
+  EXPECT_FALSE(cut.converged);
+  EXPECT_GT(cut.lower_s, 0.0);
+  EXPECT_LE(cut.lower_s, full.lower_s + 1e-9);  // weaker, and still below the flight
+  // 500 legs under a loose known time: more grid LPs than fit; refused at once, whatever the time allows.
+  const Problem big{random_instance(500, 600.0, 600.0, 5.0, 5.0, 2), 1.0, {}};
+  std::vector<std::size_t> order(big.instance.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  OrderTimeBoundOptions loose;
+  loose.upper_s = 1e5;
+  const OrderTimeBound refused = order_time_bound(big, order, loose);
+  EXPECT_NE(refused.cut_short.find("LPs"), std::string::npos) << refused.cut_short;
+  EXPECT_EQ(refused.nodes, 0u);
+  EXPECT_GT(refused.lower_s, 0.0);
 }
 
 TEST(OrderTimeBound, ABadSequenceIsRefused) {

@@ -441,3 +441,57 @@ TEST(VelocityProfile, OnePathTimesAreTheSameBitsOnEveryInstructionSet) {
 
 }  // namespace
 }  // namespace survplan
+
+namespace survplan {
+namespace {
+
+// A tour of 2·10^5 straight legs (a stop-and-go tour of 10^5 locations): the lines share the profile's 2^20
+// samples, down to kFewestStraight intervals each, instead of taking 201 each (4·10^7 samples, 7 GB; issue #35,
+// finding 7), and the time stays the exact rest-to-rest time or above it (fewer samples only place the switch to
+// cruising less finely).
+TEST(VelocityProfile, ALongTourOfLinesSharesTheSamplesAndStaysPessimistic) {
+  const VehicleLimits limits{};  // 5 m/s, 2 m/s^2 horizontally
+  // Every joint of these tours is a corner, passed at rest, so each leg is flown rest to rest.
+  const auto rest_to_rest = [&](const Path& path) {
+    double sum = 0.0;
+    for (const Segment& s : path.segments) {
+      const double l = length(s), v = limits.v_horiz, a = limits.a_horiz;
+      sum += l >= v * v / a ? l / v + v / a : 2.0 * std::sqrt(l / a);
+    }
+    return sum;
+  };
+  // A zig-zag of `legs` legs of 0.5-40 m, closed by a diagonal.
+  const auto zig_zag = [](int legs) {
+    std::mt19937_64 rng(5);
+    std::uniform_real_distribution<double> step(0.5, 40.0);
+    Path path;
+    Vec3 at(0, 0, 5);
+    for (int k = 0; k < legs; ++k) {
+      const double l = step(rng);
+      const Vec3 next = at + (k % 2 == 0 ? Vec3(l, 0, 0) : Vec3(0, l, 0));
+      path.segments.push_back(LineSegment{at, next});
+      at = next;
+    }
+    path.segments.push_back(LineSegment{at, Vec3(0, 0, 5)});
+    return path;
+  };
+  VelocityProfiler profiler(limits);
+  const Path path = zig_zag(200000);
+  const Trajectory t = profiler.trajectory(path);
+  EXPECT_EQ(t.knots().size(), (kFewestStraight + 1) * path.size());  // 2^20 / 200 001 is below 8 a line
+  EXPECT_GE(t.duration(), rest_to_rest(path) * (1.0 - 1e-9));
+  EXPECT_LE(t.duration(), rest_to_rest(path) * 1.09);  // 8.0 % above it
+  EXPECT_EQ(profiler.travel_time(path), t.duration());
+  // 10^4 legs share the 2^20 samples, 103 intervals each, and lose less than 1 %.
+  const Path mid = zig_zag(9999);
+  const Trajectory m = profiler.trajectory(mid);
+  const std::size_t each = (kMaxProfileSamples - mid.size()) / mid.size();
+  EXPECT_EQ(m.knots().size(), (each + 1) * mid.size());
+  EXPECT_GE(m.duration(), rest_to_rest(mid) * (1.0 - 1e-9));
+  EXPECT_LE(m.duration(), rest_to_rest(mid) * 1.01);
+  // A short one keeps 200 intervals a line (the paper's), so its times are those of the committed runs.
+  EXPECT_EQ(profiler.trajectory(zig_zag(99)).knots().size(), 100u * 201u);
+}
+
+}  // namespace
+}  // namespace survplan

@@ -51,6 +51,42 @@ std::string test_name(const testing::TestParamInfo<std::string>& solver) {
 
 INSTANTIATE_TEST_SUITE_P(EverySolver, TimeLimit, testing::ValuesIn(solver_names()), test_name);
 
+// At 2·10^4 locations (issue #35, finding 7: stop-and-go took 25.3 s, cetsp 32.7 s, aa 32.6 s, order-search 16.7 s
+// of a 2-s limit): the solvers that have a tour by then return it verified, or say that it could not be verified
+// in time; never later. bench/deadlines_at_scale.sh runs every solver and the bounds at 2·10^4 and 10^5.
+class TimeLimitAtScale : public TimeLimit {};
+
+TEST_P(TimeLimitAtScale, ReturnsWithinTheLimitOn20000Locations) {
+  static const Problem p{random_instance(20000, 3000.0, 3000.0, 5.0, 5.0, 1), 1.0, {}};
+  SolverOptions o;
+  o.time_limit_s = 2.0;
+  const auto start = std::chrono::steady_clock::now();
+  const SolverResult r = make_solver(GetParam())->solve(p, o);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_LE(wall, 2.0 + kSlack) << GetParam();
+  if (r.stats.feasible) {
+    EXPECT_EQ(r.solution.sequence.size(), p.instance.size());
+  } else {
+    EXPECT_EQ(r.stats.message.rfind("no feasible tour within 2 s", 0), 0u) << r.stats.message;
+    EXPECT_TRUE(r.solution.path.empty());
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(FastSolvers, TimeLimitAtScale, testing::Values("stop-and-go", "cetsp", "order-search", "aa"),
+                         test_name);
+
+TEST(TimeLimit, TheEvaluationEndsInTimeForTheFileToBeWritten) {
+  // The last moment of the evaluation: the limit and half its grace, less the writing of what the tour holds.
+  const SolveClock clock;
+  EXPECT_FALSE(clock.hard_deadline(2.0, 100, 100).expired());
+  EXPECT_GT(clock.hard_deadline(2.0, 100, 100).remaining_s(), 2.0);
+  EXPECT_LT(clock.hard_deadline(2.0, 200000, 100000).remaining_s(), 1.5);
+  EXPECT_TRUE(clock.hard_deadline(2.0, 2'000'000, 100000).expired());
+  EXPECT_FALSE(clock.hard_deadline(std::nullopt, 2'000'000, 100000).limited());
+  EXPECT_DOUBLE_EQ(time_limit_grace_s(2.0), 0.2);
+  EXPECT_DOUBLE_EQ(time_limit_grace_s(60.0), 3.0);
+}
+
 TEST(TimeLimit, ABadLimitIsRefused) {
   const Problem p{random_instance(5, 50.0, 50.0, 5.0, 5.0, 1), 0.0, {}};
   SolverOptions o;

@@ -10,6 +10,7 @@
 #include <array>
 #include <cstddef>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "survplan/core/deadline.hpp"
@@ -45,6 +46,9 @@ struct OrderTimeBoundOptions {
   int max_rounds = 400;  ///< column-generation rounds at the most
   int samples = 8;       ///< steps per leg (1..64): more is tighter and slower
   Deadline deadline;     ///< ends the column generation; the certification of its best multipliers follows
+  /// Past it nothing more is solved: the bound is then the legs' shortest durations or the length bound
+  /// (OrderTimeBound::cut_short). `bound --order` sets it to its time limit; unset, the bound always finishes.
+  Deadline hard_deadline;
   const OrderTimeWarmStart* warm = nullptr;  ///< a start of this sequence's shape (ignored when it is not)
 };
 
@@ -57,6 +61,9 @@ struct OrderTimeBound {
   bool converged = false;     ///< the column generation met its gap and the certified value is within the gap of
                               ///< its estimate (or of upper_s)
   OrderTimeWarmStart warm;    ///< the best multipliers and every column: a start for a neighbouring order
+  /// Why the relaxation did not run to the end, when it did not (the bound is then the legs' shortest durations
+  /// or the length bound): out of time or beyond the LPs memory holds.
+  std::string cut_short;
 };
 
 /// The bound for `sequence` (instance rows, the depot first, each location once, as a solution's sequence).
