@@ -49,6 +49,7 @@ void check_flies_its_sequence(const Solution& s, const std::string& file) {
 // flying that sequence; else exit 2 with the reason.
 int order_bound(const Problem& problem, const std::string& file, std::optional<double> time_limit, double gap,
                 std::optional<int> samples) {
+  const auto begun = std::chrono::steady_clock::now();  // the limit counts the solution's reading and verification
   Solution s = read_solution(file);
   s.limits = problem.limits;
   if (s.sequence.empty()) throw InputError(fmt::format("--order {}: the solution has no sequence to bound", file));
@@ -67,9 +68,10 @@ int order_bound(const Problem& problem, const std::string& file, std::optional<d
   options.upper_s = tte;
   options.gap = std::max(gap, 1e-4);
   if (samples) options.samples = *samples;
-  options.deadline = time_limit ? Deadline::after(*time_limit) : Deadline::after(60.0);
-  // The command's promise (docs/reliability.md, "Time limits"): nothing solved past the limit and half its grace.
-  if (time_limit) options.hard_deadline = Deadline::after(*time_limit + 0.5 * std::max(0.05 * *time_limit, 0.2));
+  options.deadline = Deadline::after(begun, time_limit.value_or(60.0));
+  // The command's promise (docs/reliability.md, "Time limits"): nothing solved past the limit and a quarter of its
+  // grace (one leg's certification may still be running then).
+  if (time_limit) options.hard_deadline = Deadline::after(begun, *time_limit + 0.25 * time_limit_grace_s(*time_limit));
   const auto start = std::chrono::steady_clock::now();
   const OrderTimeBound b = order_time_bound(problem, s.sequence, options);
   fmt::print("flight-time lower bound of {}'s order: {:.6f} s (its TTE {:.6f} s, gap {:.2f} %), {} rounds, {} LPs, "
