@@ -18,7 +18,7 @@ scripts/build.sh sanitize
 # sweep, order-search's comparison with SOM-Bezier), the time limit at 2·10^4 locations and the profile of 2·10^5
 # lines (sizes, not new code paths), and the Slurm cluster test, which checks the cluster path, not memory. The
 # release run above has them all.
-heavy='^(slurm|OrderTimeBound\.(OutAndBack.*|NoVerifiedTourInItsOrderIsFaster|AWarmStartStaysABoundAndMapsItsLegs)|FlightTimeBound\.(OneLocation|ChargesTurns|NeverAboveAVerifiedTourOfAnyOrder).*|TeamSolver\.TheMissionTimeNeverGrowsWithTheTeam|OrderSearch\.IsVerifiedAndFasterThanSomBezier|BoundCertificates\..*|FastSolvers/TimeLimitAtScale\..*|VelocityProfile\.ALongTourOfLinesSharesTheSamplesAndStaysPessimistic)$'
+heavy='^(slurm|OrderTimeBound\.(OutAndBack.*|NoVerifiedTourInItsOrderIsFaster|AWarmStartStaysABoundAndMapsItsLegs)|FlightTimeBound\.(OneLocation|ChargesTurns|NeverAboveAVerifiedTourOfAnyOrder|AKnownTimeAboveTheOptimum).*|TeamSolver\.TheMissionTimeNeverGrowsWithTheTeam|OrderSearch\.IsVerifiedAndFasterThanSomBezier|BoundCertificates\..*|FastSolvers/TimeLimitAtScale\..*|VelocityProfile\.ALongTourOfLinesSharesTheSamplesAndStaysPessimistic)$'
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build/sanitize --output-on-failure -j "$jobs" -E "$heavy"
 FUZZ_BUILD=build/sanitize scripts/fuzz.sh 10

@@ -128,6 +128,30 @@ TEST(FlightTimeBound, NeverAboveAVerifiedTourOfAnyOrder) {
   EXPECT_GE(checked, 4);
 }
 
+// A known time a few per cent above the optimum, and no gap: the orders slower than it are pruned after others have
+// closed, and the bound stays at the closed ones' least value, never the pruned ones' (the mutant of the closed
+// nodes' minimum that bench/mutation_check.sh left alive: issue #35, finding 12).
+TEST(FlightTimeBound, AKnownTimeAboveTheOptimumIsNeverTheAnswer) {
+  int checked = 0;
+  for (const std::uint64_t seed : {4u}) {  // seed 4 at 1.03: 21.54 s against 20.91 s with the mutant
+    const Problem p{random_instance(4, 40.0, 30.0, 5.0, 5.0, seed), 2.0, {}};
+    const double fastest = fastest_over_every_order(p);
+    for (const double above : {1.03, 1.3}) {
+      FlightTimeBoundOptions o;
+      o.upper_s = above * fastest;
+      o.gap = 0.0;
+      o.samples = 2;
+      o.node_seconds = 0.2;
+      o.deadline = Deadline::after(20.0);
+      const FlightTimeBoundResult r = flight_time_bound(p, o);
+      EXPECT_LE(r.lower_s, fastest) << "seed " << seed << " known " << above << " x the fastest";
+      EXPECT_GT(r.children, 0);
+      ++checked;
+    }
+  }
+  EXPECT_EQ(checked, 2);
+}
+
 TEST(FlightTimeBound, ReportsItsProgressAndRefusesBadOptions) {
   const Problem p{random_instance(6, 40.0, 30.0, 5.0, 5.0, 1), 2.0, {}};
   FlightTimeBoundOptions o;
