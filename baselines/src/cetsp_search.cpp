@@ -130,15 +130,40 @@ double tour_length(const Tour& t) {
   return sum;
 }
 
-// Whether the closed polygon of m points (point(k) the k-th) meets the ball, within a relative 1e-9 (a polygon of
-// one point is that point).
+// How near a polygon must pass a ball to meet it: its radius, within a relative 1e-9.
+double meeting_reach(const Ball& b) { return b.radius * (1.0 + 1e-9) + 1e-9; }
+
+// Whether the closed polygon of m points (point(k) the k-th) meets the ball (a polygon of one point is that point).
 template <class PointAt>
 bool polygon_meets(const Ball& b, std::size_t m, const PointAt& point) {
-  const double reach = b.radius * (1.0 + 1e-9) + 1e-9;
+  const double reach = meeting_reach(b);
   for (std::size_t k = 0; k < m; ++k)
     if (closest_on_segment(b.centre, point(k), point((k + 1) % m)).distance <= reach) return true;
   return false;
 }
+
+// Beyond kIndexedLegs legs, the closed polygon's legs in a grid (PathIndex): a ball is met where a leg passes
+// within its meeting reach, found among the few legs near it.
+class PolygonLegs {
+public:
+  template <class PointAt>
+  PolygonLegs(std::size_t m, const PointAt& point) : path_(legs(m, point)), index_(path_) {}
+  // The leg that meets the ball, or where none does, the leg that passes nearest; and whether it meets it.
+  std::pair<std::size_t, bool> nearest(const Ball& b) const {
+    const PathPoint c = index_.closest_within(b.centre, meeting_reach(b));
+    return {c.segment, !(c.closest.distance > meeting_reach(b))};
+  }
+
+private:
+  template <class PointAt>
+  static Path legs(std::size_t m, const PointAt& point) {
+    Path p;
+    for (std::size_t k = 0; k < m; ++k) p.segments.push_back(LineSegment{point(k), point((k + 1) % m)});
+    return p;
+  }
+  Path path_;
+  PathIndex index_;
+};
 
 // The exact shortest polygon of the order, made to meet every ball (a ball the exact points miss goes on where
 // it costs least, and the order is solved again).
@@ -158,20 +183,14 @@ Exact exact_tour(const std::vector<Ball>& balls, std::vector<std::uint32_t> orde
     const auto point = [&](std::size_t k) -> const Vec3& { return exact.points[k]; };
     std::vector<char> on(balls.size(), 0);
     for (const std::uint32_t b : order) on[b] = 1;
-    // Beyond kIndexedLegs legs the balls off the order are met through a grid over the legs (PathIndex).
-    Path legs;
-    if (m > kIndexedLegs)
-      for (std::size_t k = 0; k < m; ++k) legs.segments.push_back(LineSegment{point(k), point((k + 1) % m)});
-    const std::optional<PathIndex> index = m > kIndexedLegs ? std::optional<PathIndex>(std::in_place, legs) : std::nullopt;
+    const std::optional<PolygonLegs> legs =
+        m > kIndexedLegs ? std::optional<PolygonLegs>(std::in_place, m, point) : std::nullopt;
     // Each missed ball goes after the vertex whose outgoing leg passes nearest: (that vertex, the ball).
     std::vector<std::pair<std::size_t, std::uint32_t>> missed;
     for (std::uint32_t j = 1; j < balls.size(); ++j) {
       if (on[j]) continue;
-      if (index) {
-        const double reach = balls[j].radius * (1.0 + 1e-9) + 1e-9;
-        const PathPoint c = index->closest_within(balls[j].centre, reach);
-        if (!(c.closest.distance > reach)) continue;
-        missed.push_back({c.segment, j});
+      if (legs) {
+        if (const auto [leg, meets] = legs->nearest(balls[j]); !meets) missed.push_back({leg, j});
         continue;
       }
       if (polygon_meets(balls[j], m, point)) continue;
@@ -337,15 +356,10 @@ private:
     for (const std::uint32_t b : t.order) on[b] = 1;
     std::vector<std::uint32_t> missed;
     const std::size_t m = t.order.size();
-    if (m > kIndexedLegs) {  // through a grid over the legs, as in exact_tour
-      Path legs;
-      for (std::size_t k = 0; k < m; ++k)
-        legs.segments.push_back(LineSegment{t.point[t.order[k]], t.point[t.order[(k + 1) % m]]});
-      const PathIndex index(legs);
-      for (std::uint32_t j = 1; j < ball_.size(); ++j) {
-        const double reach = ball_[j].radius * (1.0 + 1e-9) + 1e-9;
-        if (!on[j] && index.closest_within(ball_[j].centre, reach).closest.distance > reach) missed.push_back(j);
-      }
+    if (m > kIndexedLegs) {  // through the legs' grid, as in exact_tour
+      const PolygonLegs legs(m, [&](std::size_t k) -> const Vec3& { return t.point[t.order[k]]; });
+      for (std::uint32_t j = 1; j < ball_.size(); ++j)
+        if (!on[j] && !legs.nearest(ball_[j]).second) missed.push_back(j);
     } else {
       for (std::uint32_t j = 1; j < ball_.size(); ++j)
         if (!on[j] && !met(t, j)) missed.push_back(j);

@@ -646,10 +646,11 @@ OrderTimeBound order_time_bound(const Problem& problem, const std::vector<std::s
   };
   // A trajectory with a leg longer than upper - (the other legs' shortest) takes at least `upper`: the ranges
   // below cover every faster one, so the bound is min(upper, the decomposition's) whether or not upper is flown.
+  std::vector<double> longest(legs);
   std::size_t grid_lps = 0;
   for (std::size_t k = 0; k < legs; ++k) {
-    const double lo = raw[k].shortest();
-    grid_lps += LegPricer::grid_points(lo, std::max(lo, upper - (shortest - lo)));
+    longest[k] = std::max(raw[k].shortest(), upper - (shortest - raw[k].shortest()));
+    grid_lps += LegPricer::grid_points(raw[k].shortest(), longest[k]);
   }
   if (grid_lps > kMostGridLps)
     return cut_short(fmt::format("its relaxation would hold {} LPs, more than the {} that fit in about 2 GB", grid_lps,
@@ -657,8 +658,7 @@ OrderTimeBound order_time_bound(const Problem& problem, const std::vector<std::s
   std::vector<LegPricer> pricers;
   for (std::size_t k = 0; k < legs; ++k) {
     if (options.hard_deadline.expired()) return cut_short("the time limit passed while its LPs were built");
-    const double lo = raw[k].shortest();
-    pricers.emplace_back(raw[k], lo, std::max(lo, upper - (shortest - lo)));
+    pricers.emplace_back(raw[k], raw[k].shortest(), longest[k]);
   }
   const int state = raw.front().state_size();
   const bool warm = options.warm && options.warm->multipliers.size() == legs + 1 && options.warm->columns.size() == legs;

@@ -223,10 +223,8 @@ void sample_bezier(ProfileWorkspace& work, const VehicleLimits& limits, const Pr
 
 void sample_segment(ProfileWorkspace& work, const VehicleLimits& limits, const Segment& segment, std::size_t first,
                     std::size_t count) {
-  const std::vector<double>& tau = work.weights.tau;
-  const bool uniform = tau.size() == count + 1;  // the usual count: the profiler's own weights
   for (std::size_t j = 0; j <= count; ++j) {
-    const double u = uniform ? tau[j] : static_cast<double>(j) / static_cast<double>(count);
+    const double u = static_cast<double>(j) / static_cast<double>(count);  // at the usual count, the weights' tau bits
     store(work.samples, first + j, sample_limits(derivative(segment, u), derivative2(segment, u), limits));
   }
 }

@@ -94,10 +94,10 @@ double VelocityProfiler::run(std::size_t m, SegmentAt&& segment_at, BoundarySpee
     // accelerating to cruising less finely, which is pessimistic, never optimistic (issue #35, finding 7: a
     // 10^5-location tour held 2·10^7 samples, 3.5 GB).
     if constexpr (!kCurves) {
-      std::size_t curved = m, straight = 0;
-      for (std::size_t s = 0; s < m; ++s) bezier_of(s) ? curved += intervals[s] : ++straight;
-      if (straight > 0 && curved + straight * k > kMaxProfileSamples) {
-        const std::size_t left = kMaxProfileSamples > curved ? kMaxProfileSamples - curved : 0;
+      std::size_t kept = m, straight = 0;  // the samples that stay: every segment's first, the curves' intervals
+      for (std::size_t s = 0; s < m; ++s) bezier_of(s) ? kept += intervals[s] : ++straight;
+      if (straight > 0 && kept + straight * k > kMaxProfileSamples) {
+        const std::size_t left = kMaxProfileSamples > kept ? kMaxProfileSamples - kept : 0;
         const std::size_t each = std::clamp<std::size_t>(left / straight, kFewestStraight, k);
         for (std::size_t s = 0; s < m; ++s)
           if (!bezier_of(s)) intervals[s] = each;

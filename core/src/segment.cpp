@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace survplan {
 
@@ -66,8 +67,8 @@ ClosestPoint closest_on_arc(const ArcSegment& arc, const Vec3& q) {
     double ahead = 0.0;  // from the start angle to q's bearing, in the sweep's direction, in [0, 2 pi)
     if (r.squaredNorm() > 0.0) {
       const double bearing = std::atan2(r.y(), r.x());
-      ahead = std::remainder((arc.sweep > 0.0 ? bearing - arc.start_angle : arc.start_angle - bearing), 2.0 * M_PI);
-      if (ahead < 0.0) ahead += 2.0 * M_PI;
+      ahead = std::remainder((arc.sweep > 0.0 ? bearing - arc.start_angle : arc.start_angle - bearing), 2.0 * std::numbers::pi);
+      if (ahead < 0.0) ahead += 2.0 * std::numbers::pi;
     }
     double u = 0.0;
     if (ahead <= span) {

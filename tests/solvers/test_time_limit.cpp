@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include "survplan/core/error.hpp"
 #include "survplan/core/instance_generator.hpp"
@@ -23,14 +24,19 @@ constexpr double kSlack = 0.2;  // max(5 % of 2 s, 0.2 s)
 
 class TimeLimit : public testing::TestWithParam<std::string> {};
 
-TEST_P(TimeLimit, ReturnsWithinTheLimitOn500Locations) {
-  // 22 locations per 100 m x 60 m, as the paper's instance: 476 m x 286 m for 500.
-  const Problem p{random_instance(500, 476.0, 286.0, 5.0, 5.0, 1), 2.5, {}};
+// The solver's result under a 2-s limit, and the wall time the call took.
+std::pair<SolverResult, double> solve_in_two_seconds(const std::string& solver, const Problem& p) {
   SolverOptions o;
   o.time_limit_s = 2.0;
   const auto start = std::chrono::steady_clock::now();
-  const SolverResult r = make_solver(GetParam())->solve(p, o);
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  SolverResult r = make_solver(solver)->solve(p, o);
+  return {std::move(r), std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()};
+}
+
+TEST_P(TimeLimit, ReturnsWithinTheLimitOn500Locations) {
+  // 22 locations per 100 m x 60 m, as the paper's instance: 476 m x 286 m for 500.
+  const Problem p{random_instance(500, 476.0, 286.0, 5.0, 5.0, 1), 2.5, {}};
+  const auto [r, wall] = solve_in_two_seconds(GetParam(), p);
   EXPECT_LE(wall, 2.0 + kSlack) << GetParam();
   EXPECT_NEAR(r.stats.wall_s, wall, 0.05);
   if (r.stats.feasible) {
@@ -58,11 +64,7 @@ class TimeLimitAtScale : public TimeLimit {};
 
 TEST_P(TimeLimitAtScale, ReturnsWithinTheLimitOn20000Locations) {
   static const Problem p{random_instance(20000, 3000.0, 3000.0, 5.0, 5.0, 1), 1.0, {}};
-  SolverOptions o;
-  o.time_limit_s = 2.0;
-  const auto start = std::chrono::steady_clock::now();
-  const SolverResult r = make_solver(GetParam())->solve(p, o);
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const auto [r, wall] = solve_in_two_seconds(GetParam(), p);
   EXPECT_LE(wall, 2.0 + kSlack) << GetParam();
   if (r.stats.feasible) {
     EXPECT_EQ(r.solution.sequence.size(), p.instance.size());
