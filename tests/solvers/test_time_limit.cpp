@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <limits>
+#include <string>
 #include <utility>
 
 #include "survplan/core/error.hpp"
@@ -33,6 +34,16 @@ std::pair<SolverResult, double> solve_in_two_seconds(const std::string& solver, 
   return {std::move(r), std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()};
 }
 
+// One of the two answers of a 2-s solve without a tour: none found, or one found whose evaluation and
+// verification could not end in time (under the sanitizers at 500 locations, at 2·10^4 in any build).
+bool says_no_tour_within_two_seconds(const std::string& message) {
+  if (message == "no feasible tour within 2 s") return true;
+  const std::string found = "no feasible tour within 2 s: the tour found by then (";
+  const std::string late = " segments) could not be evaluated and verified in time";
+  return message.rfind(found, 0) == 0 && message.size() > found.size() + late.size() &&
+         message.compare(message.size() - late.size(), late.size(), late) == 0;
+}
+
 TEST_P(TimeLimit, ReturnsWithinTheLimitOn500Locations) {
   // 22 locations per 100 m x 60 m, as the paper's instance: 476 m x 286 m for 500.
   const Problem p{random_instance(500, 476.0, 286.0, 5.0, 5.0, 1), 2.5, {}};
@@ -43,7 +54,7 @@ TEST_P(TimeLimit, ReturnsWithinTheLimitOn500Locations) {
     EXPECT_TRUE(verify(p, r.solution).ok());
     EXPECT_EQ(r.solution.sequence.size(), p.instance.size());
   } else {
-    EXPECT_EQ(r.stats.message, "no feasible tour within 2 s") << GetParam();
+    EXPECT_TRUE(says_no_tour_within_two_seconds(r.stats.message)) << GetParam() << ": " << r.stats.message;
     EXPECT_TRUE(r.solution.path.empty());
   }
 }
@@ -69,7 +80,7 @@ TEST_P(TimeLimitAtScale, ReturnsWithinTheLimitOn20000Locations) {
   if (r.stats.feasible) {
     EXPECT_EQ(r.solution.sequence.size(), p.instance.size());
   } else {
-    EXPECT_EQ(r.stats.message.rfind("no feasible tour within 2 s", 0), 0u) << r.stats.message;
+    EXPECT_TRUE(says_no_tour_within_two_seconds(r.stats.message)) << GetParam() << ": " << r.stats.message;
     EXPECT_TRUE(r.solution.path.empty());
   }
 }
