@@ -128,7 +128,9 @@ TEST(SomBezier, HardCornersGiveVerifiedTours) {
 TEST(SomBezier, TimeLimitStopsEarlyWithAFeasibleTour) {
   const Problem p = paper("paper22-2d.txt", 2.5);
   SolverOptions o;
-  o.time_limit_s = kSanitized ? 0.15 : 0.02;  // a fifth of a whole run here (under the sanitizers, 0.9 s)
+  // A fifth of a whole run here. Under the sanitizers a whole run takes 0.9 s and the final profile and
+  // verification alone 0.1 s of CPU, twice that on a loaded machine: 0.15 s left too little of the half grace.
+  o.time_limit_s = kSanitized ? 0.4 : 0.02;
   const auto r = make_solver("som-bezier")->solve(p, o);
   const auto whole = make_solver("som-bezier")->solve(p, SolverOptions{});
   EXPECT_TRUE(r.stats.timed_out);
