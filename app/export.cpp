@@ -117,8 +117,9 @@ void export_mission(const VehicleFlight& f, const GeoOrigin& origin, std::option
              flown.duration_s);
   std::size_t missed = 0;
   double worst = 0.0;
+  const PolylineIndex flown_path(flown.states);
   for (std::size_t i = 1; i < problem.instance.size(); ++i) {
-    const double excess = miss_m(flown, mission, frame, problem.instance.locations[i].position, problem.radius(i));
+    const double excess = miss_m(flown_path, mission, frame, problem.instance.locations[i].position, problem.radius(i));
     if (excess > 1e-6) ++missed, worst = std::max(worst, excess);
   }
   if (missed > 0) fmt::print(", which misses {} location(s) by up to {:.2f} m", missed, worst);

@@ -97,8 +97,9 @@ Action add_replay(CLI::App& app) {
                  "{:.3f} Wh\n",
                  flown.duration_s, flown.lowest_altitude_m, flown.highest_altitude_m, flown.energy_wh);
       std::vector<double> excess(locations.size());
+      const PolylineIndex flown_path(flown.states);
       for (std::size_t k = 0; k < locations.size(); ++k) {
-        excess[k] = miss_m(flown, mission, frame, instance.locations[locations[k]].position,
+        excess[k] = miss_m(flown_path, mission, frame, instance.locations[locations[k]].position,
                            problem.radius(locations[k]), fmt::format("row {}", locations[k]));
         best[k] = std::min(best[k], excess[k]);
       }

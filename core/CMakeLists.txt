@@ -1,7 +1,7 @@
 # The model every method shares; core/profile/ is the velocity profile, a file per stage (docs/architecture.md).
 survplan_library(core
   SOURCES src/bezier.cpp src/child_process.cpp src/energy.cpp src/files.cpp src/geo_instance.cpp src/geodesy.cpp src/geoid.cpp src/instance.cpp src/mission_export.cpp src/mission_replay.cpp src/instance_generator.cpp
-          src/json_fields.cpp src/limits.cpp src/numbers.cpp src/path.cpp src/segment.cpp src/smooth_chain.cpp
+          src/json_fields.cpp src/limits.cpp src/numbers.cpp src/path.cpp src/polyline_index.cpp src/segment.cpp src/smooth_chain.cpp
           src/solution.cpp src/team.cpp src/team_file.cpp src/team_verification.cpp src/trajectory.cpp
           src/verification.cpp
           profile/instruction_sets.cpp profile/passes.cpp profile/sampling.cpp profile/velocity_profiler.cpp

@@ -10,6 +10,7 @@ add_executable(survplan_tests
   core/test_mission_export.cpp
   core/test_mission_replay.cpp
   core/test_numbers.cpp
+  core/test_polyline_index.cpp
   core/test_sample_limits.cpp
   core/test_smooth_chain.cpp
   core/test_solution.cpp

@@ -439,22 +439,13 @@ ReplayedFlight replay(const Mission& m, const ReplayOptions& o) {
   return out;
 }
 
-double closest_approach(const ReplayedFlight& flight, const Vec3& p) {
-  double best = std::numeric_limits<double>::infinity();
-  const auto& s = flight.states;
-  for (std::size_t i = 0; i + 1 < s.size(); ++i) {
-    const Vec3 a = s[i].position, d = s[i + 1].position - a;
-    const double len2 = d.squaredNorm();
-    const double u = len2 > 0 ? std::clamp((p - a).dot(d) / len2, 0.0, 1.0) : 0.0;
-    best = std::min(best, (a + u * d - p).norm());
-  }
-  if (s.size() == 1) best = (s.front().position - p).norm();
-  return best;
-}
+double closest_approach(const ReplayedFlight& flight, const Vec3& p) { return PolylineIndex(flight.states).distance(p); }
 
-double miss_m(const ReplayedFlight& flight, const Mission& mission, const MissionFrame& frame, const Vec3& location,
+double miss_m(const PolylineIndex& flight, const Mission& mission, const MissionFrame& frame, const Vec3& location,
               double radius, const std::string& where) {
-  return closest_approach(flight, home_frame_point(mission, frame.to_geo(location), where)) - radius;
+  // The cells within the radius and a metre beyond are looked at first: 12 000 locations along a 300-km flight
+  // scanned its 3·10^6 states each, over 60 s (issue #35, finding 7).
+  return flight.distance_within(home_frame_point(mission, frame.to_geo(location), where), radius + 1.0) - radius;
 }
 
 }  // namespace survplan

@@ -1,6 +1,7 @@
 #include "survplan/core/verification.hpp"
 
 #include "survplan/core/energy.hpp"
+#include "survplan/core/polyline_index.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -34,109 +35,6 @@ struct LimitWatch {
                               name, limit, unit, 100.0 * (worst / limit - 1.0), 100.0 * tolerance, worst, unit,
                               worst_t, count));
   }
-};
-
-// The sampled trajectory as a polyline in chunks of consecutive samples, each with its bounding box, so that a
-// distance query skips every chunk whose box is farther than the best so far: O(chunks) instead of O(samples).
-class Polyline {
-public:
-  explicit Polyline(const std::vector<TrajectoryState>& states) : states_(states) {
-    for (std::size_t first = 0; first + 1 < states.size(); first += kChunk) {
-      const std::size_t last = std::min(first + kChunk, states.size() - 1);
-      Vec3 lo = states[first].position, hi = lo;
-      for (std::size_t k = first; k <= last; ++k) lo = lo.cwiseMin(states[k].position), hi = hi.cwiseMax(states[k].position);
-      chunks_.push_back({first, last, lo, hi});
-    }
-    index();
-  }
-  // The distance from q to the polyline where it is at most `reach`; otherwise (or the same) the exact distance.
-  // Only the chunks in the plane cells within reach of q are looked at first (10^5 locations looked at every
-  // chunk's box; issue #35, finding 7).
-  double distance_within(const Vec3& q, double reach) const {
-    if (cells_.empty() || !(reach >= 0.0) || !(reach / cell_ < 64.0)) return distance(q);
-    const auto cx = [&](double x) { return std::min(nx_ - 1, static_cast<std::size_t>(std::max(0.0, (x - x0_) / cell_))); };
-    const auto cy = [&](double y) { return std::min(ny_ - 1, static_cast<std::size_t>(std::max(0.0, (y - y0_) / cell_))); };
-    ++stamp_;
-    double best = std::numeric_limits<double>::infinity();
-    const auto look = [&](std::size_t c) {
-      if (seen_[c] == stamp_) return;
-      seen_[c] = stamp_;
-      const Chunk& chunk = chunks_[c];
-      if ((chunk.lo - q).cwiseMax(q - chunk.hi).cwiseMax(Vec3::Zero()).norm() < best) scan(chunk, q, best);
-    };
-    for (const std::size_t c : everywhere_) look(c);
-    for (std::size_t y = cy(q.y() - reach); y <= cy(q.y() + reach); ++y)
-      for (std::size_t x = cx(q.x() - reach); x <= cx(q.x() + reach); ++x)
-        for (const std::size_t c : cells_[y * nx_ + x]) look(c);
-    return best <= reach ? best : distance(q);
-  }
-  // The chunk whose box is nearest first: its distance prunes nearly every other chunk (20 000 queries on 50 000
-  // samples scanned most chunks in path order; issue #35, finding 7).
-  double distance(const Vec3& q) const {
-    box_.resize(chunks_.size());
-    std::size_t nearest = 0;
-    for (std::size_t c = 0; c < chunks_.size(); ++c) {
-      box_[c] = (chunks_[c].lo - q).cwiseMax(q - chunks_[c].hi).cwiseMax(Vec3::Zero()).squaredNorm();
-      if (box_[c] < box_[nearest]) nearest = c;
-    }
-    double best = std::numeric_limits<double>::infinity();
-    if (chunks_.empty()) return best;
-    scan(chunks_[nearest], q, best);
-    for (std::size_t c = 0; c < chunks_.size(); ++c)
-      if (c != nearest && box_[c] < best * best) scan(chunks_[c], q, best);
-    return best;
-  }
-
-private:
-  static constexpr std::size_t kChunk = 64;
-  struct Chunk {
-    std::size_t first, last;  // samples first..last, last shared with the next chunk
-    Vec3 lo, hi;
-  };
-  void scan(const Chunk& c, const Vec3& q, double& best) const {
-    for (std::size_t k = c.first; k < c.last; ++k) {
-      const Vec3& a = states_[k].position;
-      const Vec3 d = states_[k + 1].position - a;
-      const double len2 = d.squaredNorm();
-      const double u = len2 > 0.0 ? std::clamp((q - a).dot(d) / len2, 0.0, 1.0) : 0.0;
-      best = std::min(best, (a + u * d - q).norm());
-    }
-  }
-  mutable std::vector<double> box_;  // per chunk: the squared distance of q to its box
-
-  // About one plane cell per chunk over the polyline's box; a chunk goes into every cell its box covers, or where
-  // that is more than kMaxCellsPerChunk, into `everywhere_`.
-  void index() {
-    if (chunks_.size() < 64) return;  // a short polyline: every box is looked at
-    constexpr std::size_t kMaxCellsPerChunk = 64;
-    double x1 = chunks_[0].hi.x(), y1 = chunks_[0].hi.y();
-    x0_ = chunks_[0].lo.x(), y0_ = chunks_[0].lo.y();
-    for (const Chunk& c : chunks_)
-      x0_ = std::min(x0_, c.lo.x()), y0_ = std::min(y0_, c.lo.y()), x1 = std::max(x1, c.hi.x()), y1 = std::max(y1, c.hi.y());
-    const double w = std::max(x1 - x0_, 1e-9), h = std::max(y1 - y0_, 1e-9);
-    cell_ = std::max({std::sqrt(w * h / static_cast<double>(chunks_.size())), w / 1024.0, h / 1024.0, 1e-9});
-    nx_ = static_cast<std::size_t>(w / cell_) + 1, ny_ = static_cast<std::size_t>(h / cell_) + 1;
-    cells_.assign(nx_ * ny_, {});
-    seen_.assign(chunks_.size(), 0);
-    for (std::size_t i = 0; i < chunks_.size(); ++i) {
-      const auto a = static_cast<std::size_t>((chunks_[i].lo.x() - x0_) / cell_), b = static_cast<std::size_t>((chunks_[i].hi.x() - x0_) / cell_);
-      const auto c = static_cast<std::size_t>((chunks_[i].lo.y() - y0_) / cell_), d = static_cast<std::size_t>((chunks_[i].hi.y() - y0_) / cell_);
-      if ((b - a + 1) * (d - c + 1) > kMaxCellsPerChunk) {
-        everywhere_.push_back(i);
-        continue;
-      }
-      for (std::size_t y = c; y <= std::min(d, ny_ - 1); ++y)
-        for (std::size_t x = a; x <= std::min(b, nx_ - 1); ++x) cells_[y * nx_ + x].push_back(i);
-    }
-  }
-  double x0_ = 0.0, y0_ = 0.0, cell_ = 1.0;
-  std::size_t nx_ = 0, ny_ = 0;
-  std::vector<std::vector<std::size_t>> cells_;
-  std::vector<std::size_t> everywhere_;
-  mutable std::vector<std::size_t> seen_;
-  mutable std::size_t stamp_ = 0;
-  const std::vector<TrajectoryState>& states_;
-  std::vector<Chunk> chunks_;
 };
 
 }  // namespace
@@ -272,7 +170,7 @@ void verify_trajectory(const Problem& problem, const Solution& solution, const s
   for (std::size_t k = 0; k + 1 < states.size(); ++k) dt_max = std::max(dt_max, states[k + 1].t - states[k].t);
   const double a_max = std::hypot(lim.a_horiz, lim.a_vert) * (1.0 + tol.acceleration);
   const double reach = std::max(tol.trajectory_reach_m, a_max * dt_max * dt_max / 8.0);
-  const Polyline polyline(states);
+  const PolylineIndex polyline(states);
   for (std::size_t i = 0; i < problem.instance.size(); ++i) {
     const Vec3& s = problem.instance.locations[i].position;
     const double r = problem.radius(i);

@@ -9,6 +9,7 @@
 
 #include "survplan/core/limits.hpp"
 #include "survplan/core/mission_export.hpp"
+#include "survplan/core/polyline_index.hpp"
 #include "survplan/core/trajectory.hpp"
 
 namespace survplan {
@@ -60,8 +61,9 @@ Vec3 home_frame_point(const Mission& mission, const GeoPoint& p, const std::stri
 double closest_approach(const ReplayedFlight& flight, const Vec3& point);
 
 /// How far outside `radius` the flight of `mission` passes `location`, a point of the solution's frame that
-/// `frame` places on the Earth [m]; at most 0 where the flight sees it. `where` names the location in errors.
-double miss_m(const ReplayedFlight& flight, const Mission& mission, const MissionFrame& frame, const Vec3& location,
+/// `frame` places on the Earth [m]; at most 0 where the flight sees it. `flight` indexes the states of
+/// `replay(mission)`, built once for every location. `where` names the location in errors.
+double miss_m(const PolylineIndex& flight, const Mission& mission, const MissionFrame& frame, const Vec3& location,
               double radius, const std::string& where = "a location");
 
 }  // namespace survplan
