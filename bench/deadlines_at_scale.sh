@@ -66,6 +66,6 @@ echo "# $broken of the runs above returned after $promise s" >> "$out"
 "$bin" generate -n 12000 --area 3000x3000 --altitude 5,5 --seed 1 --out "$work/e.txt" > /dev/null
 "$bin" solve "$work/e.txt" --solver stop-and-go --delta 1 --time-limit 10 --out "$work/e.json" > /dev/null 2>&1
 measure 12000 "export --format plan" "$bin" export "$work/e.json" --format plan --origin 50,14 --out "$work/e.plan"
-measure 12000 "export ... --waypoints samples" "$bin" export "$work/e.json" --format plan --waypoints samples --origin 50,14 \
+measure 12000 "export --waypoints samples" "$bin" export "$work/e.json" --format plan --waypoints samples --origin 50,14 \
   --out "$work/s.plan"
 cat "$out"
