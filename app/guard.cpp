@@ -9,7 +9,10 @@
 // PARENT died it also removes FOLDER (the run's temporary folder; "-" for none), which PARENT can no longer do, but
 // only a folder PARENT marked as its own (kMarker holding PARENT's pid): nothing else, whatever the arguments say.
 // Its exit is the program's (the same code, or death by the same signal); 128 + the signal when a signal ended it.
-// The program's files are capped at kMaxFileBytes (a program that floods its log is killed by SIGXFSZ).
+// The program's files are capped at kMaxFileBytes each (a program that floods its log is killed by SIGXFSZ), and
+// what the program and everything below it write, anywhere, at kMaxFileBytes together: the guard counts the bytes
+// of their write calls (wchar of /proc/PID/io; a reaped process's count goes to its reaper's, the guard's at last)
+// every kWriteCheckNs, and past the cap ends the program and exits kWrittenTooMuchExit.
 //
 // Where the machine allows it (root, or a user namespace's), the program runs in a PID namespace of its own, below
 // a small init: the program cannot see the guard, so it can neither stop nor kill it (issue #35, findings 3 and 6),
@@ -42,6 +45,8 @@ namespace {
 
 constexpr rlim_t kMaxFileBytes = rlim_t{256} << 20;
 constexpr const char* kMarker = ".survplan-guard";  // the harness's mark on the folders it made
+constexpr int kWrittenTooMuchExit = 125;
+constexpr long kWriteCheckNs = 50'000'000;  // at 2 GB/s a program passes the cap by 100 MB at most
 
 // Whether `folder` is one the harness with pid `parent` made for this run: its marker holds that pid.
 bool marked_by(const std::string& folder, pid_t parent) {
@@ -125,6 +130,26 @@ std::vector<pid_t> descendants(pid_t root) {
   return out;
 }
 
+// The bytes written by the guard's process tree: the guard's count (its own and every process it or a descendant
+// reaped) and each living descendant's. A process reaped between the two reads may count twice: never less.
+unsigned long long written_bytes(pid_t guard) {
+  const auto wchar = [](pid_t pid) -> unsigned long long {
+    char path[64];
+    std::snprintf(path, sizeof path, "/proc/%d/io", static_cast<int>(pid));
+    std::FILE* f = std::fopen(path, "re");
+    if (f == nullptr) return 0;
+    char line[128];
+    unsigned long long bytes = 0;
+    while (std::fgets(line, sizeof line, f) != nullptr)
+      if (std::sscanf(line, "wchar: %llu", &bytes) == 1) break;
+    std::fclose(f);
+    return bytes;
+  };
+  unsigned long long total = 0;
+  for (const pid_t p : descendants(guard)) total += wchar(p);
+  return total + wchar(guard);
+}
+
 // Kills all below the guard until it has no child left (an orphan of a killed process becomes the guard's child,
 // and is found in the next round); `program`'s status is kept if it is reaped here.
 void kill_everything(pid_t program, int& program_status, bool& program_done) {
@@ -191,9 +216,18 @@ int main(int argc, char** argv) {
     if (report[1] >= 0) ::close(report[1]);
     if (!isolated && report[0] >= 0) ::close(report[0]), report[0] = -1;
   }
+  bool wrote_too_much = false;
+  const timespec check{0, kWriteCheckNs};
+  const unsigned long long written_before = written_bytes(::getpid());
   while (!program_done && ending_signal == 0) {
     siginfo_t info{};
-    if (::sigwaitinfo(&watched, &info) < 0) continue;
+    if (::sigtimedwait(&watched, &info, &check) < 0) {
+      if (errno == EAGAIN && written_bytes(::getpid()) - written_before > kMaxFileBytes) {
+        wrote_too_much = true;
+        break;
+      }
+      continue;
+    }
     if (info.si_signo != SIGCHLD) {
       ending_signal = info.si_signo;
       break;
@@ -219,6 +253,11 @@ int main(int argc, char** argv) {
   if (parent_gone && folder != "-" && marked_by(folder, parent)) {
     std::error_code ignored;
     std::filesystem::remove_all(folder, ignored);
+  }
+  if (wrote_too_much) {
+    std::fprintf(stderr, "survplan-guard: the program and its children wrote more than %llu MiB; they were killed\n",
+                 static_cast<unsigned long long>(kMaxFileBytes >> 20));
+    std::_Exit(kWrittenTooMuchExit);
   }
   if (ending_signal != 0) std::_Exit(128 + ending_signal);
   exit_as(program_status);

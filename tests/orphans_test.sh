@@ -2,7 +2,8 @@
 # Nothing an external program starts outlives the harness, and no temporary folder is left (issue #24, finding 4):
 # the program leaves a child in its group, one in a session of its own (setsid) and one orphaned early, and the
 # harness ends by the program's end, its deadline, SIGTERM / SIGINT / SIGHUP, SIGKILL; a sweep by its trial timeout,
-# SIGTERM and SIGKILL. A program that floods its output is stopped at the file-size cap.
+# SIGTERM and SIGKILL. A program that floods its output is stopped at the file-size cap, one that writes many files
+# at the cap of what it writes in all.
 # Usage: orphans_test.sh SURVPLAN INSTANCE WORKDIR
 set -euo pipefail
 survplan=$(realpath "$1") instance=$(realpath "$2") work=$3
@@ -109,6 +110,23 @@ if "$survplan" solve "$instance" --solver external --command "yes" --out "$work/
   > "$work/out.txt" 2>&1; then fail "yes gave exit 0"; fi
 grep -q "File size limit exceeded" "$work/out.txt" || fail "the flood's message: $(cat "$work/out.txt")"
 none_left "yes" "the flood"
+# Four files of 100 MB each, in the caller's folder, stay under the cap of one file; the cap of 256 MiB on all the
+# program writes stops it (issue #35: they wrote 801 MB).
+cat > "$work/f.sh" <<'EOF'
+#!/usr/bin/env bash
+for k in 1 2 3 4; do head -c 100000000 /dev/zero > "part$k" || exit 9; done
+sleep 30
+EOF
+chmod +x "$work/f.sh"
+start=$(date +%s%N)
+if (cd "$work" && exec "$survplan" solve "$instance" --solver external --command "$work/f.sh" --out "$work/s.json" \
+  --time-limit 60 > "$work/out.txt" 2>&1); then fail "the four files gave exit 0"; fi
+took=$((($(date +%s%N) - start) / 1000000))
+grep -q "wrote more than 256 MiB; they were killed" "$work/out.txt" || fail "the write cap: $(cat "$work/out.txt")"
+[ "$took" -lt 20000 ] || fail "the write cap took $took ms to stop the program"
+[ ! -e "$work/part4" ] || fail "the write cap let the program write its fourth file"
+rm -f "$work"/part[1-4]
+none_left "yes" "the four files"
 # Issue #35, finding 3: a program that kills its guard, then lingers. Its sleeps must not outlive the solve.
 cat > "$work/k.sh" <<'EOF'
 #!/usr/bin/env bash

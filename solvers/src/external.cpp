@@ -94,8 +94,12 @@ std::string printable_utf8(const std::string& text) {
   return out;
 }
 
+// The last line of the log that is not blank, from its last 64 KiB only (a flooded log holds 256 MiB).
 std::string last_line(const fs::path& log) {
-  std::ifstream in(log);
+  constexpr std::streamoff kTail = 64 * 1024;
+  std::ifstream in(log, std::ios::binary | std::ios::ate);
+  const std::streamoff size = in ? static_cast<std::streamoff>(in.tellg()) : 0;
+  in.seekg(std::max<std::streamoff>(0, size - kTail));
   std::string line, last;
   while (std::getline(in, line))
     if (line.find_first_not_of(" \t\r") != std::string::npos) last = line;
