@@ -199,7 +199,10 @@ std::vector<Segment> DubinsGeometry::segments(const Pose2& a, const Pose2& b, do
   // The path ends exactly on the goal: one part absorbs the error - a line by moving its end, an arc by fitting its
   // circle - and the parts after it move along rigidly. The longest part goes first; an arc that cannot take the
   // error within its bounds (a short arc asked to move sideways) leaves it to the next.
-  if (out.empty()) return out;  // a == b
+  if (out.empty()) {  // a == b in the plane: straight up or down, or nothing to fly (issue #35, finding 9)
+    if (z0 != z1) out.emplace_back(LineSegment{Vec3(a.x, a.y, z0), Vec3(b.x, b.y, z1)});
+    return out;
+  }
   std::vector<std::size_t> parts(out.size());
   for (std::size_t k = 0; k < parts.size(); ++k) parts[k] = k;
   std::sort(parts.begin(), parts.end(), [&](std::size_t x, std::size_t y) {

@@ -47,16 +47,22 @@ TEST(OrderSearch, IsVerifiedAndFasterThanSomBezier) {
 }
 
 // Issue #35, finding 9: a location straight above the depot made order-search exit 1 ("not G1 ... tangents differ
-// by 0 rad": its Catmull-Rom sketch of an out-and-back is no tour), while every other solver flew it.
-TEST(OrderSearch, FliesALocationStraightAboveTheDepot) {
+// by 0 rad": its Catmull-Rom sketch of an out-and-back is no tour), and AA, LIO and the memetic algorithm exit 1
+// with "every waypoint is at the depot" (a Dubins path between two poses at one point had no climb). Every solver
+// flies it now, no faster than climbing and descending at rest to rest.
+TEST(Solvers, EverySolverFliesALocationStraightAboveTheDepot) {
   Instance inst;
   inst.locations = {{Vec3(0, 0, 0), std::nullopt}, {Vec3(0, 0, 50), std::nullopt}};
   const Problem p{inst, 2.5, {}};
-  SolverOptions options;
-  const SolverResult r = require_solver("order-search", "test")->solve(p, options);
-  ASSERT_TRUE(r.stats.feasible) << r.stats.message;
-  EXPECT_TRUE(verify(p, r.solution).ok());
-  EXPECT_GE(r.solution.tte_s, 2.0 * rest_to_rest_time(47.5, p.limits.v_vert, p.limits.a_vert) - 1e-6);
+  for (const std::string& name : solver_names()) {
+    if (name == "external") continue;  // it needs a program
+    SolverOptions options;
+    options.time_limit_s = 2.0;  // the memetic algorithm uses what it is given
+    const SolverResult r = require_solver(name, "test")->solve(p, options);
+    ASSERT_TRUE(r.stats.feasible) << name << ": " << r.stats.message;
+    EXPECT_TRUE(verify(p, r.solution).ok()) << name;
+    EXPECT_GE(r.solution.tte_s, 2.0 * rest_to_rest_time(47.5, p.limits.v_vert, p.limits.a_vert) - 1e-6) << name;
+  }
 }
 
 // Issue #35, finding 9: an instance the depot covers alone got "nothing to fly" from some solvers, a 7.7-s loop from
