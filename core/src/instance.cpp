@@ -209,7 +209,11 @@ void check_instance(const Instance& instance, const std::string& source) {
   }
 }
 
-Instance parse_instance(const std::string& text, const std::string& source) {
+Instance parse_instance(const std::string& file_text, const std::string& source) {
+  // A UTF-8 byte order mark (what some Windows editors put first) is no part of any format: "got '\xEF\xBB\xBF0'".
+  const bool bom = file_text.starts_with("\xEF\xBB\xBF");
+  const std::string stripped = bom ? file_text.substr(3) : std::string();
+  const std::string& text = bom ? stripped : file_text;
   // GeoJSON first: a JSON object never is one of the text formats, but its strings may hold their keywords.
   Instance instance = is_geojson(text)   ? parse_geojson(text, source)
                       : is_tsplib(text)  ? parse_tsplib(text, source)

@@ -44,6 +44,20 @@ TEST(Instance, CommentsAndBlankLinesAreSkipped) {
   EXPECT_EQ(i.locations[1].position, Vec3(4, 5, 6));
 }
 
+// A Windows editor's file (a byte order mark first, CRLF line ends) is the same instance; the mark was read as
+// part of the first number ("expected a finite number, got '\xEF\xBB\xBF0'").
+TEST(Instance, AByteOrderMarkAndCrlfLineEndsAreTheSameInstance) {
+  const Instance plain = parse_instance("0 0 5\n10 0 5 2\n", "plain");
+  for (const std::string text : {"\xEF\xBB\xBF" "0 0 5\n10 0 5 2\n", "\xEF\xBB\xBF" "0 0 5\r\n10 0 5 2\r\n"}) {
+    const Instance marked = parse_instance(text, "marked");
+    ASSERT_EQ(marked.size(), plain.size());
+    for (std::size_t i = 0; i < plain.size(); ++i) {
+      EXPECT_EQ(marked.locations[i].position, plain.locations[i].position);
+      EXPECT_EQ(marked.locations[i].radius, plain.locations[i].radius);
+    }
+  }
+}
+
 TEST(Instance, ATsplibDimensionBeyondTheRangeIsRefused) {
   // Found by fuzz_instance: a DIMENSION of 1e300 was cast to an integer (undefined behaviour).
   try {
