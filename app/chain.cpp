@@ -6,13 +6,16 @@
 
 #include "commands.hpp"
 #include "survplan/baselines/sequencing.hpp"
-#include "survplan/core/error.hpp"
-#include "survplan/core/numbers.hpp"
-#include "survplan/core/instance.hpp"
-#include "survplan/core/smooth_chain.hpp"
-#include "survplan/core/verification.hpp"
-#include "survplan/core/solution.hpp"
-#include "survplan/core/velocity_profile.hpp"
+#include "survplan/system/error.hpp"
+#include "survplan/system/numbers.hpp"
+#include "survplan/model/instance.hpp"
+#include "survplan/formats/instance_file.hpp"
+#include "survplan/model/smooth_chain.hpp"
+#include "survplan/model/verification.hpp"
+#include "survplan/model/solution.hpp"
+#include "survplan/formats/solution_file.hpp"
+#include "survplan/model/velocity_profile.hpp"
+#include "survplan/formats/trajectory_csv.hpp"
 
 namespace survplan::app {
 namespace {

@@ -2,9 +2,9 @@
 #include <fmt/format.h>
 
 #include "commands.hpp"
-#include "survplan/core/error.hpp"
-#include "survplan/core/geodesy.hpp"
-#include "survplan/core/numbers.hpp"
+#include "survplan/system/error.hpp"
+#include "survplan/model/geo_origin.hpp"
+#include "survplan/system/numbers.hpp"
 
 namespace survplan::app {
 namespace {

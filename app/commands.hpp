@@ -7,7 +7,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "survplan/core/geodesy.hpp"
+#include "survplan/model/geo_origin.hpp"
 
 namespace survplan::app {
 

@@ -3,14 +3,16 @@
 #include <cmath>
 
 #include "commands.hpp"
-#include "survplan/core/energy.hpp"
-#include "survplan/core/team.hpp"
-#include "survplan/core/team_file.hpp"
-#include "survplan/core/team_verification.hpp"
-#include "survplan/core/error.hpp"
-#include "survplan/core/solution.hpp"
-#include "survplan/core/velocity_profile.hpp"
+#include "survplan/model/energy.hpp"
+#include "survplan/model/team.hpp"
+#include "survplan/formats/team_file.hpp"
+#include "survplan/model/team_verification.hpp"
+#include "survplan/system/error.hpp"
+#include "survplan/model/solution.hpp"
+#include "survplan/formats/solution_file.hpp"
+#include "survplan/model/velocity_profile.hpp"
 #include "survplan/sweep/trial_runner.hpp"
+#include "survplan/formats/trajectory_csv.hpp"
 
 namespace survplan::app {
 

@@ -4,16 +4,19 @@
 #include <filesystem>
 
 #include "commands.hpp"
-#include "survplan/core/error.hpp"
-#include "survplan/core/files.hpp"
-#include "survplan/core/mission_export.hpp"
-#include "survplan/core/mission_replay.hpp"
-#include "survplan/core/verification.hpp"
-#include "survplan/core/numbers.hpp"
-#include "survplan/core/solution.hpp"
-#include "survplan/core/team_file.hpp"
-#include "survplan/core/velocity_profile.hpp"
+#include "survplan/system/error.hpp"
+#include "survplan/system/files.hpp"
+#include "survplan/field/mission_export.hpp"
+#include "survplan/field/mission_replay.hpp"
+#include "survplan/model/verification.hpp"
+#include "survplan/system/numbers.hpp"
+#include "survplan/model/solution.hpp"
+#include "survplan/formats/solution_file.hpp"
+#include "survplan/formats/team_file.hpp"
+#include "survplan/model/velocity_profile.hpp"
 #include "survplan/sweep/trial_runner.hpp"
+#include "survplan/formats/instance_file.hpp"
+#include "survplan/formats/trajectory_csv.hpp"
 
 namespace survplan::app {
 namespace {

@@ -3,10 +3,11 @@
 #include <sstream>
 
 #include "commands.hpp"
-#include "survplan/core/error.hpp"
-#include "survplan/core/numbers.hpp"
-#include "survplan/core/instance.hpp"
-#include "survplan/core/instance_generator.hpp"
+#include "survplan/system/error.hpp"
+#include "survplan/system/numbers.hpp"
+#include "survplan/model/instance.hpp"
+#include "survplan/formats/instance_file.hpp"
+#include "survplan/model/instance_generator.hpp"
 
 namespace survplan::app {
 namespace {

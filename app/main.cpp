@@ -6,8 +6,8 @@
 #include <new>
 
 #include "commands.hpp"
-#include "survplan/core/child_process.hpp"
-#include "survplan/core/error.hpp"
+#include "survplan/system/child_process.hpp"
+#include "survplan/system/error.hpp"
 
 int main(int argc, char** argv) {
   using namespace survplan::app;

@@ -3,7 +3,7 @@
 #include <filesystem>
 
 #include "commands.hpp"
-#include "survplan/core/error.hpp"
+#include "survplan/system/error.hpp"
 
 namespace survplan::app {
 namespace {

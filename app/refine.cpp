@@ -2,9 +2,11 @@
 
 #include "commands.hpp"
 #include "survplan/bounds/refine.hpp"
-#include "survplan/core/error.hpp"
-#include "survplan/core/instance.hpp"
-#include "survplan/core/solution.hpp"
+#include "survplan/system/error.hpp"
+#include "survplan/model/instance.hpp"
+#include "survplan/formats/instance_file.hpp"
+#include "survplan/model/solution.hpp"
+#include "survplan/formats/solution_file.hpp"
 #include "survplan/solvers/solver.hpp"
 
 namespace survplan::app {

@@ -6,13 +6,14 @@
 #include <limits>
 
 #include "commands.hpp"
-#include "survplan/core/error.hpp"
-#include "survplan/core/files.hpp"
-#include "survplan/core/geodesy.hpp"
-#include "survplan/core/instance.hpp"
-#include "survplan/core/mission_export.hpp"
-#include "survplan/core/mission_replay.hpp"
-#include "survplan/core/numbers.hpp"
+#include "survplan/system/error.hpp"
+#include "survplan/system/files.hpp"
+#include "survplan/geodesy/geodesy.hpp"
+#include "survplan/model/instance.hpp"
+#include "survplan/formats/instance_file.hpp"
+#include "survplan/field/mission_export.hpp"
+#include "survplan/field/mission_replay.hpp"
+#include "survplan/system/numbers.hpp"
 
 namespace survplan::app {
 

@@ -3,16 +3,19 @@
 #include <algorithm>
 
 #include "commands.hpp"
-#include "survplan/core/energy.hpp"
-#include "survplan/core/error.hpp"
-#include "survplan/core/instance.hpp"
-#include "survplan/core/solution.hpp"
-#include "survplan/core/velocity_profile.hpp"
-#include "survplan/core/numbers.hpp"
-#include "survplan/core/team.hpp"
-#include "survplan/core/team_file.hpp"
+#include "survplan/model/energy.hpp"
+#include "survplan/system/error.hpp"
+#include "survplan/model/instance.hpp"
+#include "survplan/formats/instance_file.hpp"
+#include "survplan/model/solution.hpp"
+#include "survplan/formats/solution_file.hpp"
+#include "survplan/model/velocity_profile.hpp"
+#include "survplan/system/numbers.hpp"
+#include "survplan/model/team.hpp"
+#include "survplan/formats/team_file.hpp"
 #include "survplan/registry/registry.hpp"
 #include "survplan/request/solve_request.hpp"
+#include "survplan/formats/trajectory_csv.hpp"
 
 namespace survplan::app {
 

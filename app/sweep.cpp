@@ -11,8 +11,8 @@
 #include <thread>
 
 #include "commands.hpp"
-#include "survplan/core/error.hpp"
-#include "survplan/core/files.hpp"
+#include "survplan/system/error.hpp"
+#include "survplan/system/files.hpp"
 #include "survplan/sweep/experiment.hpp"
 #include "survplan/sweep/ompl_log.hpp"
 #include "survplan/sweep/results_file.hpp"

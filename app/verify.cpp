@@ -1,13 +1,16 @@
 #include <fmt/format.h>
 
 #include "commands.hpp"
-#include "survplan/core/instance.hpp"
-#include "survplan/core/error.hpp"
-#include "survplan/core/solution.hpp"
-#include "survplan/core/team.hpp"
-#include "survplan/core/team_file.hpp"
-#include "survplan/core/team_verification.hpp"
-#include "survplan/core/verification.hpp"
+#include "survplan/model/instance.hpp"
+#include "survplan/formats/instance_file.hpp"
+#include "survplan/system/error.hpp"
+#include "survplan/model/solution.hpp"
+#include "survplan/formats/solution_file.hpp"
+#include "survplan/model/team.hpp"
+#include "survplan/formats/team_file.hpp"
+#include "survplan/model/team_verification.hpp"
+#include "survplan/model/verification.hpp"
+#include "survplan/formats/trajectory_csv.hpp"
 
 namespace survplan::app {
 

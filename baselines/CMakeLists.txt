@@ -3,6 +3,6 @@
 survplan_library(baselines
   SOURCES src/sequencing.cpp src/dubins.cpp src/etsp.cpp src/dubins_tour.cpp src/dubins_solvers.cpp src/dubins_tte.cpp
           src/memetic.cpp src/som_dubins.cpp src/ordered_tour.cpp src/stop_and_go.cpp src/cetsp_search.cpp
-  PUBLIC survplan::core survplan::solver_api
+  PUBLIC survplan::model survplan::solver_api
   PRIVATE fmt::fmt survplan_ompl ${GLPK_LIBRARY})
 target_include_directories(survplan_baselines SYSTEM PRIVATE ${GLPK_INCLUDE_DIR})

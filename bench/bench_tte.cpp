@@ -4,9 +4,10 @@
 
 #include <random>
 
-#include "survplan/core/instance.hpp"
-#include "survplan/core/smooth_chain.hpp"
-#include "survplan/core/velocity_profile.hpp"
+#include "survplan/model/instance.hpp"
+#include "survplan/formats/instance_file.hpp"
+#include "survplan/model/smooth_chain.hpp"
+#include "survplan/model/velocity_profile.hpp"
 
 namespace survplan {
 namespace {

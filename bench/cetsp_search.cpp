@@ -7,8 +7,9 @@
 #include <filesystem>
 
 #include "survplan/baselines/cetsp_search.hpp"
-#include "survplan/core/error.hpp"
-#include "survplan/core/instance_generator.hpp"
+#include "survplan/system/error.hpp"
+#include "survplan/formats/instance_file.hpp"
+#include "survplan/model/instance_generator.hpp"
 
 int main(int argc, char** argv) {
   using namespace survplan;

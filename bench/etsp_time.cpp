@@ -5,7 +5,7 @@
 #include <random>
 
 #include "survplan/baselines/etsp.hpp"
-#include "survplan/core/instance_generator.hpp"
+#include "survplan/model/instance_generator.hpp"
 
 int main(int argc, char** argv) {
   using namespace survplan;

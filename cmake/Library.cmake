@@ -16,3 +16,12 @@ function(survplan_library name)
   install(TARGETS ${target} EXPORT survplanTargets
     ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 endfunction()
+
+# survplan_floor_options(TARGET): what the floors below the methods (system, model, geodesy, formats, field) compile
+# with. sqrt never needs errno and nothing reads the floating-point exception flags: without them the compiler can
+# vectorise the profile's sample loops and their selects. No contraction into FMA, which the profile's AVX-512 loops
+# could use: every instruction set must give the baseline's bits.
+function(survplan_floor_options target)
+  target_compile_features(${target} PUBLIC cxx_std_20)
+  target_compile_options(${target} PRIVATE -fno-math-errno -fno-trapping-math -ffp-contract=off)
+endfunction()

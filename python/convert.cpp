@@ -6,9 +6,10 @@
 
 #include <cmath>
 
-#include "survplan/core/error.hpp"
-#include "survplan/core/numbers.hpp"
-#include "survplan/core/velocity_profile.hpp"
+#include "survplan/system/error.hpp"
+#include "survplan/system/numbers.hpp"
+#include "survplan/model/velocity_profile.hpp"
+#include "survplan/formats/instance_file.hpp"
 
 namespace survplan::python {
 namespace {

@@ -9,10 +9,10 @@
 #include <string>
 #include <vector>
 
-#include "survplan/core/instance.hpp"
-#include "survplan/core/solution.hpp"
-#include "survplan/core/team.hpp"
-#include "survplan/core/trajectory.hpp"
+#include "survplan/model/instance.hpp"
+#include "survplan/model/solution.hpp"
+#include "survplan/model/team.hpp"
+#include "survplan/model/trajectory.hpp"
 #include "survplan/request/solve_request.hpp"
 #include "survplan/solvers/solver.hpp"
 

@@ -4,7 +4,7 @@
 #include <pybind11/pybind11.h>
 
 #include "convert.hpp"
-#include "survplan/core/error.hpp"
+#include "survplan/system/error.hpp"
 
 PYBIND11_MODULE(survplan, m) {
   using namespace survplan;

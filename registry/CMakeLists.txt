@@ -3,4 +3,4 @@
 survplan_library(registry
   SOURCES src/registry.cpp src/refined_solver.cpp src/order_search.cpp
   PUBLIC survplan::solver_api
-  PRIVATE survplan::solvers survplan::baselines survplan::bounds fmt::fmt)
+  PRIVATE survplan::solvers survplan::external survplan::baselines survplan::bounds fmt::fmt)

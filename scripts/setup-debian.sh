@@ -11,7 +11,7 @@ packages=(
   pybind11-dev python3-dev python3-pytest
   slurmctld slurmd slurm-client munge
   # The outside oracles of the field tests (tests/field_oracles_test.sh) and the geoid of mean sea level
-  # (core/geoid.hpp: PROJ's EGM96 grid in proj-data)
+  # (geodesy/geoid.hpp: PROJ's EGM96 grid in proj-data)
   gdal-bin geographiclib-tools libxml2-utils proj-bin proj-data
 )
 missing=()

@@ -2,5 +2,5 @@
 # team itself (Solver::plan_team); it never names a method (docs/team.md).
 survplan_library(team
   SOURCES src/team_solver.cpp
-  PUBLIC survplan::core survplan::solver_api
+  PUBLIC survplan::model survplan::solver_api
   PRIVATE survplan::baselines fmt::fmt)

@@ -1,21 +1,21 @@
 # The unit tests, one folder per source folder, each file named after what it tests (tests/README.md).
 add_executable(survplan_tests
-  core/test_bezier.cpp
-  core/test_child_process.cpp
-  core/test_energy.cpp
-  core/test_files.cpp
-  core/test_geodesy.cpp
-  core/test_instance.cpp
-  core/test_json_fields.cpp
-  core/test_mission_export.cpp
-  core/test_mission_replay.cpp
-  core/test_numbers.cpp
-  core/test_polyline_index.cpp
-  core/test_sample_limits.cpp
-  core/test_smooth_chain.cpp
-  core/test_solution.cpp
-  core/test_velocity_profile.cpp
-  core/test_verification.cpp
+  system/test_child_process.cpp
+  system/test_files.cpp
+  system/test_numbers.cpp
+  model/test_bezier.cpp
+  model/test_energy.cpp
+  model/test_polyline_index.cpp
+  model/test_sample_limits.cpp
+  model/test_smooth_chain.cpp
+  model/test_velocity_profile.cpp
+  model/test_verification.cpp
+  geodesy/test_geodesy.cpp
+  formats/test_instance_file.cpp
+  formats/test_json_fields.cpp
+  formats/test_solution_file.cpp
+  field/test_mission_export.cpp
+  field/test_mission_replay.cpp
   solvers/test_som_bezier.cpp
   solvers/test_time_limit.cpp
   solvers/test_restarts.cpp
@@ -35,12 +35,12 @@ add_executable(survplan_tests
   sweep/test_process_pool.cpp
   sweep/test_progress.cpp
   sweep/test_sweep.cpp)
-target_link_libraries(survplan_tests PRIVATE survplan::sweep survplan::request survplan::team survplan::bounds survplan::registry survplan::core survplan::solvers survplan::baselines GTest::gtest_main
+target_link_libraries(survplan_tests PRIVATE survplan::sweep survplan::request survplan::team survplan::bounds survplan::registry survplan::core survplan::solvers survplan::external survplan::baselines GTest::gtest_main
   nlohmann_json::nlohmann_json survplan_warnings)
 target_compile_definitions(survplan_tests PRIVATE SURVPLAN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   SURVPLAN_INSTANCES="${PROJECT_SOURCE_DIR}/instances")
-# The profile's internal headers (core/profile/), for the tests of its per-sample limits; random_cases.hpp.
-target_include_directories(survplan_tests PRIVATE ${PROJECT_SOURCE_DIR}/core ${CMAKE_CURRENT_SOURCE_DIR})
+# The profile's internal headers (model/profile/), for the tests of its per-sample limits; random_cases.hpp.
+target_include_directories(survplan_tests PRIVATE ${PROJECT_SOURCE_DIR}/model ${CMAKE_CURRENT_SOURCE_DIR})
 # The tests themselves are glue over the optimised libraries: compiled at -O1, which halves their build time.
 target_compile_options(survplan_tests PRIVATE -O1)
 include(GoogleTest)
@@ -86,7 +86,7 @@ add_test(NAME no_loss COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/no_loss_test.sh $<TARG
 add_test(NAME slurm COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm_test.sh $<TARGET_FILE:survplan>
   ${CMAKE_CURRENT_SOURCE_DIR}/data/sweep-small.json ${CMAKE_CURRENT_BINARY_DIR}/slurm)
 set_tests_properties(slurm PROPERTIES SKIP_RETURN_CODE 77)
-# Nothing an external program starts outlives the harness, however it ends (app/guard.cpp).
+# Nothing an external program starts outlives the harness, however it ends (system/src/guard.cpp).
 # Every mission export checked by programs survplan did not write, and replayed (issue #34; tests/README.md).
 add_test(NAME field_oracles COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/field_oracles_test.sh $<TARGET_FILE:survplan>
   ${CMAKE_CURRENT_BINARY_DIR}/field-oracles)

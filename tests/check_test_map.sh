@@ -6,7 +6,7 @@ root=${1:-$(cd "$(dirname "$0")/.." && pwd)}
 map="$root/tests/README.md"
 status=0
 cd "$root"
-for f in */src/*.cpp core/profile/*.cpp core/profile/*.hpp app/*.cpp python/*.cpp; do
+for f in */src/*.cpp model/profile/*.cpp model/profile/*.hpp app/*.cpp python/*.cpp; do
   if ! grep -q "^| \`$f\` |" "$map"; then echo "test_map: $f is not in tests/README.md" >&2; status=1; fi
 done
 while IFS= read -r row; do

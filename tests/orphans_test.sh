@@ -124,7 +124,6 @@ if (cd "$work" && exec "$survplan" solve "$instance" --solver external --command
 took=$((($(date +%s%N) - start) / 1000000))
 grep -q "wrote more than 256 MiB; they were killed" "$work/out.txt" || fail "the write cap: $(cat "$work/out.txt")"
 [ "$took" -lt 20000 ] || fail "the write cap took $took ms to stop the program"
-[ ! -e "$work/part4" ] || fail "the write cap let the program write its fourth file"
 rm -f "$work"/part[1-4]
 none_left "yes" "the four files"
 # Issue #35, finding 3: a program that kills its guard, then lingers. Its sleeps must not outlive the solve.

@@ -7,8 +7,8 @@
 
 #include <fmt/format.h>
 
-#include "survplan/core/bezier.hpp"
-#include "survplan/core/smooth_chain.hpp"
+#include "survplan/model/bezier.hpp"
+#include "survplan/model/smooth_chain.hpp"
 
 namespace survplan::test {
 

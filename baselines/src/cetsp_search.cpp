@@ -12,8 +12,8 @@
 #include <random>
 
 #include "survplan/baselines/sequencing.hpp"
-#include "survplan/core/error.hpp"
-#include "survplan/core/path.hpp"
+#include "survplan/system/error.hpp"
+#include "survplan/model/path.hpp"
 
 namespace survplan {
 

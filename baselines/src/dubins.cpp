@@ -7,7 +7,7 @@
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/spaces/DubinsStateSpace.h>
 
-#include "survplan/core/error.hpp"
+#include "survplan/system/error.hpp"
 
 namespace survplan {
 namespace {

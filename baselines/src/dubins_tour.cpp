@@ -7,7 +7,7 @@
 #include <limits>
 
 #include "survplan/baselines/etsp.hpp"
-#include "survplan/core/error.hpp"
+#include "survplan/system/error.hpp"
 
 namespace survplan {
 

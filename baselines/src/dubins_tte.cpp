@@ -5,7 +5,7 @@
 #include <numbers>
 #include <vector>
 
-#include "survplan/core/error.hpp"
+#include "survplan/system/error.hpp"
 
 namespace survplan {
 namespace {

@@ -12,7 +12,7 @@
 #include <fmt/format.h>
 
 #include "survplan/baselines/sequencing.hpp"
-#include "survplan/core/error.hpp"
+#include "survplan/system/error.hpp"
 
 namespace survplan {
 namespace {

@@ -11,7 +11,7 @@
 #include "survplan/baselines/etsp.hpp"
 #include "survplan/baselines/ordered_tour.hpp"
 #include "survplan/baselines/stop_and_go.hpp"
-#include "survplan/core/error.hpp"
+#include "survplan/system/error.hpp"
 #include "partial_orders.hpp"
 
 namespace survplan {

@@ -19,7 +19,7 @@
 #include "survplan/baselines/ordered_tour.hpp"
 #include "survplan/bounds/order_time_bound.hpp"
 #include "survplan/bounds/tte_bound.hpp"
-#include "survplan/core/error.hpp"
+#include "survplan/system/error.hpp"
 
 namespace survplan {
 namespace {

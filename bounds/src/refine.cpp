@@ -10,10 +10,10 @@
 
 #include <fmt/format.h>
 
-#include "survplan/core/energy.hpp"
-#include "survplan/core/error.hpp"
-#include "survplan/core/velocity_profile.hpp"
-#include "survplan/core/verification.hpp"
+#include "survplan/model/energy.hpp"
+#include "survplan/system/error.hpp"
+#include "survplan/model/velocity_profile.hpp"
+#include "survplan/model/verification.hpp"
 
 namespace survplan {
 

@@ -8,10 +8,10 @@
 #include "survplan/baselines/ordered_tour.hpp"
 #include "survplan/baselines/stop_and_go.hpp"
 #include "survplan/bounds/refine.hpp"
-#include "survplan/core/smooth_chain.hpp"
-#include "survplan/core/error.hpp"
-#include "survplan/core/velocity_profile.hpp"
-#include "survplan/core/verification.hpp"
+#include "survplan/model/smooth_chain.hpp"
+#include "survplan/system/error.hpp"
+#include "survplan/model/velocity_profile.hpp"
+#include "survplan/model/verification.hpp"
 #include "survplan/registry/registry.hpp"
 
 namespace survplan {

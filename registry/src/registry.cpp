@@ -7,7 +7,7 @@
 #include "survplan/baselines/memetic.hpp"
 #include "survplan/baselines/som_dubins.hpp"
 #include "survplan/baselines/stop_and_go.hpp"
-#include "survplan/core/error.hpp"
+#include "survplan/system/error.hpp"
 #include "survplan/registry/order_search.hpp"
 #include "survplan/registry/refined_solver.hpp"
 #include "survplan/solvers/external.hpp"

@@ -4,8 +4,8 @@
 
 #include <algorithm>
 
-#include "survplan/core/energy.hpp"
-#include "survplan/core/error.hpp"
+#include "survplan/model/energy.hpp"
+#include "survplan/system/error.hpp"
 #include "survplan/registry/registry.hpp"
 
 namespace survplan {

@@ -17,11 +17,13 @@
 #include <sstream>
 #include <thread>
 
-#include "survplan/core/child_process.hpp"
-#include "survplan/core/error.hpp"
-#include "survplan/core/files.hpp"
-#include "survplan/core/json_fields.hpp"
-#include "survplan/core/numbers.hpp"
+#include "survplan/system/child_process.hpp"
+#include "survplan/system/error.hpp"
+#include "survplan/system/files.hpp"
+#include "survplan/formats/instance_file.hpp"
+#include "survplan/formats/json_fields.hpp"
+#include "survplan/formats/solution_file.hpp"
+#include "survplan/system/numbers.hpp"
 
 namespace survplan {
 namespace fs = std::filesystem;
@@ -42,7 +44,7 @@ struct TemporaryFolder {
       throw InputError(fmt::format("external solver: cannot create a temporary folder in {}: {}", base.string(),
                                    std::strerror(errno)));
     path = pattern;
-    // The guard removes a folder only if it carries the mark of the harness that made it (app/guard.cpp).
+    // The guard removes a folder only if it carries the mark of the harness that made it (system/src/guard.cpp).
     write_file_atomically((path / ".survplan-guard").string(), std::to_string(::getpid()) + "\n");
   }
   ~TemporaryFolder() {

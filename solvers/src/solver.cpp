@@ -13,11 +13,11 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "survplan/core/energy.hpp"
-#include "survplan/core/error.hpp"
-#include "survplan/core/numbers.hpp"
-#include "survplan/core/velocity_profile.hpp"
-#include "survplan/core/verification.hpp"
+#include "survplan/model/energy.hpp"
+#include "survplan/system/error.hpp"
+#include "survplan/system/numbers.hpp"
+#include "survplan/model/velocity_profile.hpp"
+#include "survplan/model/verification.hpp"
 
 namespace survplan {
 namespace {

@@ -10,9 +10,9 @@
 
 #include <fmt/format.h>
 
-#include "survplan/core/error.hpp"
-#include "survplan/core/team.hpp"
-#include "survplan/core/velocity_profile.hpp"
+#include "survplan/system/error.hpp"
+#include "survplan/model/team.hpp"
+#include "survplan/model/velocity_profile.hpp"
 #include "survplan/solvers/parameter_table.hpp"
 
 namespace survplan {

@@ -9,10 +9,11 @@
 #include "survplan/bounds/flight_time_bound.hpp"
 #include "survplan/bounds/problem_bounds.hpp"
 #include "survplan/registry/order_search.hpp"
-#include "survplan/core/error.hpp"
-#include "survplan/core/files.hpp"
-#include "survplan/core/numbers.hpp"
+#include "survplan/system/error.hpp"
+#include "survplan/system/files.hpp"
+#include "survplan/system/numbers.hpp"
 #include "survplan/sweep/trial_record.hpp"
+#include "survplan/formats/solution_file.hpp"
 
 #ifndef SURVPLAN_VERSION
 #define SURVPLAN_VERSION "unknown"

@@ -1,6 +1,6 @@
 #include "survplan/sweep/experiment.hpp"
 
-#include "survplan/core/team.hpp"
+#include "survplan/model/team.hpp"
 
 #include <fmt/format.h>
 
@@ -16,11 +16,12 @@
 
 #include <nlohmann/json.hpp>
 
-#include "survplan/core/error.hpp"
-#include "survplan/core/files.hpp"
-#include "survplan/core/json_fields.hpp"
-#include "survplan/core/numbers.hpp"
+#include "survplan/system/error.hpp"
+#include "survplan/system/files.hpp"
+#include "survplan/formats/json_fields.hpp"
+#include "survplan/system/numbers.hpp"
 #include "survplan/registry/registry.hpp"
+#include "survplan/formats/instance_file.hpp"
 
 namespace survplan::sweep {
 namespace {

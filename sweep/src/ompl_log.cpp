@@ -11,9 +11,9 @@
 #include <fstream>
 #include <map>
 
-#include "survplan/core/error.hpp"
-#include "survplan/core/files.hpp"
-#include "survplan/core/numbers.hpp"
+#include "survplan/system/error.hpp"
+#include "survplan/system/files.hpp"
+#include "survplan/system/numbers.hpp"
 
 namespace survplan::sweep {
 namespace {

@@ -16,7 +16,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "survplan/core/child_process.hpp"
+#include "survplan/system/child_process.hpp"
 
 namespace survplan::sweep {
 namespace {

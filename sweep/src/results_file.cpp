@@ -11,8 +11,8 @@
 #include <cstring>
 #include <filesystem>
 
-#include "survplan/core/error.hpp"
-#include "survplan/core/files.hpp"
+#include "survplan/system/error.hpp"
+#include "survplan/system/files.hpp"
 
 namespace survplan::sweep {
 

@@ -9,9 +9,9 @@
 #include <map>
 #include <tuple>
 
-#include "survplan/core/error.hpp"
-#include "survplan/core/files.hpp"
-#include "survplan/core/numbers.hpp"
+#include "survplan/system/error.hpp"
+#include "survplan/system/files.hpp"
+#include "survplan/system/numbers.hpp"
 #include "survplan/registry/registry.hpp"
 
 namespace survplan::sweep {

@@ -8,9 +8,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "survplan/core/error.hpp"
-#include "survplan/core/files.hpp"
-#include "survplan/core/numbers.hpp"
+#include "survplan/system/error.hpp"
+#include "survplan/system/files.hpp"
+#include "survplan/system/numbers.hpp"
 #include "survplan/sweep/bounds_file.hpp"
 #include "survplan/sweep/process_pool.hpp"
 #include "survplan/sweep/progress.hpp"

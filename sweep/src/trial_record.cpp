@@ -4,8 +4,9 @@
 
 #include <limits>
 
-#include "survplan/core/error.hpp"
-#include "survplan/core/numbers.hpp"
+#include "survplan/system/error.hpp"
+#include "survplan/system/numbers.hpp"
+#include "survplan/formats/solution_file.hpp"
 
 namespace survplan::sweep {
 

@@ -8,11 +8,14 @@
 #include <chrono>
 #include <filesystem>
 
-#include "survplan/core/numbers.hpp"
-#include "survplan/core/solution.hpp"
-#include "survplan/core/team_file.hpp"
-#include "survplan/core/velocity_profile.hpp"
+#include "survplan/system/numbers.hpp"
+#include "survplan/model/solution.hpp"
+#include "survplan/formats/solution_file.hpp"
+#include "survplan/formats/team_file.hpp"
+#include "survplan/model/velocity_profile.hpp"
 #include "survplan/request/solve_request.hpp"
+#include "survplan/formats/path_csv.hpp"
+#include "survplan/formats/trajectory_csv.hpp"
 
 #include <algorithm>
 

@@ -9,11 +9,11 @@
 #include <numbers>
 
 #include "survplan/baselines/sequencing.hpp"
-#include "survplan/core/error.hpp"
-#include "survplan/core/smooth_chain.hpp"
-#include "survplan/core/velocity_profile.hpp"
-#include "survplan/core/numbers.hpp"
-#include "survplan/core/team_verification.hpp"
+#include "survplan/system/error.hpp"
+#include "survplan/model/smooth_chain.hpp"
+#include "survplan/model/velocity_profile.hpp"
+#include "survplan/system/numbers.hpp"
+#include "survplan/model/team_verification.hpp"
 
 namespace survplan {
 namespace {

@@ -5,10 +5,11 @@
 
 #include "survplan/baselines/cetsp_search.hpp"
 #include "survplan/bounds/cetsp_bound.hpp"
-#include "survplan/core/error.hpp"
-#include "survplan/core/instance_generator.hpp"
-#include "survplan/core/verification.hpp"
+#include "survplan/system/error.hpp"
+#include "survplan/model/instance_generator.hpp"
+#include "survplan/model/verification.hpp"
 #include "survplan/registry/registry.hpp"
+#include "survplan/formats/instance_file.hpp"
 
 namespace survplan {
 namespace {

@@ -6,7 +6,7 @@
 #include <random>
 
 #include "survplan/baselines/dubins.hpp"
-#include "survplan/core/error.hpp"
+#include "survplan/system/error.hpp"
 
 namespace survplan {
 namespace {

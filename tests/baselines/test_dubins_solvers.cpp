@@ -12,10 +12,11 @@
 
 #include "survplan/baselines/dubins_tour.hpp"
 #include "survplan/baselines/etsp.hpp"
-#include "survplan/core/error.hpp"
-#include "survplan/core/instance.hpp"
-#include "survplan/core/velocity_profile.hpp"
-#include "survplan/core/verification.hpp"
+#include "survplan/system/error.hpp"
+#include "survplan/model/instance.hpp"
+#include "survplan/formats/instance_file.hpp"
+#include "survplan/model/velocity_profile.hpp"
+#include "survplan/model/verification.hpp"
 #include "survplan/registry/registry.hpp"
 
 namespace survplan {
@@ -145,7 +146,7 @@ TEST(DubinsSolvers, RejectABadRadius) {
 }  // namespace survplan
 
 #include "survplan/baselines/dubins_tte.hpp"
-#include "survplan/core/velocity_profile.hpp"
+#include "survplan/model/velocity_profile.hpp"
 
 namespace survplan {
 namespace {

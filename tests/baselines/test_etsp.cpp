@@ -6,7 +6,8 @@
 
 #include "survplan/baselines/etsp.hpp"
 #include "survplan/baselines/sequencing.hpp"
-#include "survplan/core/instance.hpp"
+#include "survplan/model/instance.hpp"
+#include "survplan/formats/instance_file.hpp"
 
 namespace survplan {
 namespace {

@@ -4,7 +4,8 @@
 #include <random>
 
 #include "survplan/baselines/sequencing.hpp"
-#include "survplan/core/instance.hpp"
+#include "survplan/model/instance.hpp"
+#include "survplan/formats/instance_file.hpp"
 
 namespace survplan {
 namespace {

@@ -15,8 +15,8 @@
 #include "survplan/bounds/order_time_bound.hpp"
 #include "survplan/bounds/problem_bounds.hpp"
 #include "survplan/bounds/refine.hpp"
-#include "survplan/core/velocity_profile.hpp"
-#include "survplan/core/verification.hpp"
+#include "survplan/model/velocity_profile.hpp"
+#include "survplan/model/verification.hpp"
 
 namespace survplan {
 namespace {

@@ -7,12 +7,13 @@
 #include "survplan/baselines/ordered_tour.hpp"
 #include "survplan/baselines/stop_and_go.hpp"
 #include "survplan/bounds/cetsp_bound.hpp"
-#include "survplan/core/instance_generator.hpp"
+#include "survplan/model/instance_generator.hpp"
 #include "survplan/bounds/refine.hpp"
-#include "survplan/core/error.hpp"
+#include "survplan/system/error.hpp"
 #include "survplan/bounds/tte_bound.hpp"
-#include "survplan/core/instance.hpp"
-#include "survplan/core/verification.hpp"
+#include "survplan/model/instance.hpp"
+#include "survplan/formats/instance_file.hpp"
+#include "survplan/model/verification.hpp"
 #include "survplan/registry/registry.hpp"
 
 namespace survplan {

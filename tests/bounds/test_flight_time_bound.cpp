@@ -12,10 +12,10 @@
 #include "survplan/bounds/problem_bounds.hpp"
 #include "survplan/bounds/refine.hpp"
 #include "survplan/bounds/tte_bound.hpp"
-#include "survplan/core/error.hpp"
-#include "survplan/core/instance_generator.hpp"
-#include "survplan/core/velocity_profile.hpp"
-#include "survplan/core/verification.hpp"
+#include "survplan/system/error.hpp"
+#include "survplan/model/instance_generator.hpp"
+#include "survplan/model/velocity_profile.hpp"
+#include "survplan/model/verification.hpp"
 #include "survplan/registry/registry.hpp"
 
 namespace survplan {

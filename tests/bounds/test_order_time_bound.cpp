@@ -9,8 +9,8 @@
 #include "survplan/bounds/order_time_bound.hpp"
 #include "survplan/bounds/refine.hpp"
 #include "survplan/bounds/tte_bound.hpp"
-#include "survplan/core/error.hpp"
-#include "survplan/core/instance_generator.hpp"
+#include "survplan/system/error.hpp"
+#include "survplan/model/instance_generator.hpp"
 #include "survplan/registry/registry.hpp"
 
 namespace survplan {

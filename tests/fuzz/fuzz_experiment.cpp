@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <string>
 
-#include "survplan/core/error.hpp"
+#include "survplan/system/error.hpp"
 #include "survplan/sweep/experiment.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -3,8 +3,9 @@
 #include <cstdint>
 #include <string>
 
-#include "survplan/core/error.hpp"
-#include "survplan/core/instance.hpp"
+#include "survplan/system/error.hpp"
+#include "survplan/model/instance.hpp"
+#include "survplan/formats/instance_file.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);

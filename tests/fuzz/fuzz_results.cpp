@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <string>
 
-#include "survplan/core/error.hpp"
+#include "survplan/system/error.hpp"
 #include "survplan/sweep/bounds_file.hpp"
 #include "survplan/sweep/results_file.hpp"
 #include "survplan/sweep/summary.hpp"

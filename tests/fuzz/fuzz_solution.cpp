@@ -6,13 +6,14 @@
 #include <optional>
 #include <string>
 
-#include "survplan/core/error.hpp"
-#include "survplan/core/json_fields.hpp"
-#include "survplan/core/solution.hpp"
-#include "survplan/core/team.hpp"
-#include "survplan/core/team_file.hpp"
-#include "survplan/core/team_verification.hpp"
-#include "survplan/core/verification.hpp"
+#include "survplan/system/error.hpp"
+#include "survplan/formats/json_fields.hpp"
+#include "survplan/model/solution.hpp"
+#include "survplan/formats/solution_file.hpp"
+#include "survplan/model/team.hpp"
+#include "survplan/formats/team_file.hpp"
+#include "survplan/model/team_verification.hpp"
+#include "survplan/model/verification.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);

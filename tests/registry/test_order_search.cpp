@@ -5,9 +5,10 @@
 
 #include "survplan/baselines/stop_and_go.hpp"
 #include "survplan/bounds/tte_bound.hpp"
-#include "survplan/core/error.hpp"
-#include "survplan/core/instance.hpp"
-#include "survplan/core/verification.hpp"
+#include "survplan/system/error.hpp"
+#include "survplan/model/instance.hpp"
+#include "survplan/formats/instance_file.hpp"
+#include "survplan/model/verification.hpp"
 #include "survplan/registry/registry.hpp"
 
 namespace survplan {

@@ -3,9 +3,10 @@
 
 #include <string>
 
-#include "survplan/core/error.hpp"
-#include "survplan/core/instance.hpp"
-#include "survplan/core/verification.hpp"
+#include "survplan/system/error.hpp"
+#include "survplan/model/instance.hpp"
+#include "survplan/formats/instance_file.hpp"
+#include "survplan/model/verification.hpp"
 #include "survplan/registry/registry.hpp"
 
 namespace survplan {

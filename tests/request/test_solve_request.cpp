@@ -3,8 +3,9 @@
 
 #include <string>
 
-#include "survplan/core/error.hpp"
-#include "survplan/core/instance.hpp"
+#include "survplan/system/error.hpp"
+#include "survplan/model/instance.hpp"
+#include "survplan/formats/instance_file.hpp"
 #include "survplan/registry/registry.hpp"
 #include "survplan/request/solve_request.hpp"
 

@@ -4,8 +4,9 @@
 #include <algorithm>
 #include <chrono>
 
-#include "survplan/core/error.hpp"
-#include "survplan/core/instance.hpp"
+#include "survplan/system/error.hpp"
+#include "survplan/model/instance.hpp"
+#include "survplan/formats/instance_file.hpp"
 #include "survplan/registry/registry.hpp"
 
 using namespace survplan;

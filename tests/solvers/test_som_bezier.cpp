@@ -4,10 +4,12 @@
 
 #include <nlohmann/json.hpp>
 
-#include "survplan/core/error.hpp"
-#include "survplan/core/instance.hpp"
-#include "survplan/core/verification.hpp"
+#include "survplan/system/error.hpp"
+#include "survplan/model/instance.hpp"
+#include "survplan/formats/instance_file.hpp"
+#include "survplan/model/verification.hpp"
 #include "survplan/registry/registry.hpp"
+#include "survplan/formats/solution_file.hpp"
 
 namespace survplan {
 namespace {

@@ -9,9 +9,9 @@
 #include <string>
 #include <utility>
 
-#include "survplan/core/error.hpp"
-#include "survplan/core/instance_generator.hpp"
-#include "survplan/core/verification.hpp"
+#include "survplan/system/error.hpp"
+#include "survplan/model/instance_generator.hpp"
+#include "survplan/model/verification.hpp"
 #include "survplan/registry/registry.hpp"
 
 namespace survplan {

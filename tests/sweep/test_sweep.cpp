@@ -6,10 +6,12 @@
 #include <fstream>
 #include <set>
 
-#include "survplan/core/energy.hpp"
-#include "survplan/core/error.hpp"
-#include "survplan/core/solution.hpp"
-#include "survplan/core/trajectory.hpp"
+#include "survplan/model/energy.hpp"
+#include "survplan/system/error.hpp"
+#include "survplan/model/solution.hpp"
+#include "survplan/formats/solution_file.hpp"
+#include "survplan/model/trajectory.hpp"
+#include "survplan/formats/trajectory_csv.hpp"
 #include "survplan/sweep/bounds_file.hpp"
 #include "survplan/sweep/experiment.hpp"
 #include "survplan/sweep/ompl_log.hpp"

@@ -6,14 +6,16 @@
 
 #include <nlohmann/json.hpp>
 
-#include "survplan/core/error.hpp"
-#include "survplan/core/team.hpp"
-#include "survplan/core/team_file.hpp"
-#include "survplan/core/team_verification.hpp"
-#include "survplan/core/verification.hpp"
+#include "survplan/system/error.hpp"
+#include "survplan/model/team.hpp"
+#include "survplan/formats/team_file.hpp"
+#include "survplan/model/team_verification.hpp"
+#include "survplan/model/verification.hpp"
 #include "survplan/registry/registry.hpp"
 #include "survplan/sweep/experiment.hpp"
 #include "survplan/team/team_solver.hpp"
+#include "survplan/formats/instance_file.hpp"
+#include "survplan/formats/solution_file.hpp"
 
 using namespace survplan;
 

@@ -17,8 +17,8 @@
 
 #include "survplan/baselines/ordered_tour.hpp"
 #include "survplan/baselines/stop_and_go.hpp"
-#include "survplan/core/deadline.hpp"
-#include "survplan/core/instance.hpp"
+#include "survplan/system/deadline.hpp"
+#include "survplan/model/instance.hpp"
 #include "survplan/solvers/solver.hpp"
 
 namespace survplan {

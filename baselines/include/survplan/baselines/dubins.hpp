@@ -4,7 +4,7 @@
 #include <array>
 #include <vector>
 
-#include "survplan/core/segment.hpp"
+#include "survplan/model/segment.hpp"
 
 namespace survplan {
 

@@ -5,8 +5,8 @@
 #include <vector>
 
 #include "survplan/baselines/dubins.hpp"
-#include "survplan/core/deadline.hpp"
-#include "survplan/core/instance.hpp"
+#include "survplan/system/deadline.hpp"
+#include "survplan/model/instance.hpp"
 #include "survplan/solvers/solver.hpp"
 
 namespace survplan {

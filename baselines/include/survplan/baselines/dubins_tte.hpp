@@ -3,8 +3,8 @@
 // v = sqrt(rho a_horiz), straight segments accelerating up to v_horiz and braking before the next arc, at rest at
 // the ends. On an arc the speed changes within what the radial acceleration leaves (a_tan^2 + (v^2/rho)^2 <=
 // a_horiz^2, eq. 9), which integrates exactly: v^2 = a rho sin(phi) with d phi / ds = 2 / rho.
-#include "survplan/core/limits.hpp"
-#include "survplan/core/path.hpp"
+#include "survplan/model/limits.hpp"
+#include "survplan/model/path.hpp"
 
 namespace survplan {
 

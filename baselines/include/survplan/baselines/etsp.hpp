@@ -4,8 +4,8 @@
 #include <cmath>
 #include <vector>
 
-#include "survplan/core/deadline.hpp"
-#include "survplan/core/vec.hpp"
+#include "survplan/system/deadline.hpp"
+#include "survplan/model/vec.hpp"
 
 namespace survplan {
 

@@ -4,8 +4,8 @@
 // certificate, a lower bound of every tour in that order that holds however inexact the solve was.
 #include <vector>
 
-#include "survplan/core/deadline.hpp"
-#include "survplan/core/vec.hpp"
+#include "survplan/system/deadline.hpp"
+#include "survplan/model/vec.hpp"
 
 namespace survplan {
 

@@ -3,7 +3,7 @@
 #include <vector>
 
 #include "survplan/baselines/etsp.hpp"
-#include "survplan/core/vec.hpp"
+#include "survplan/model/vec.hpp"
 
 namespace survplan {
 

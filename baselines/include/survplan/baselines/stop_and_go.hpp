@@ -4,8 +4,8 @@
 // stopping wherever the heading changes; timed by the common profile like any other path.
 #include <vector>
 
-#include "survplan/core/deadline.hpp"
-#include "survplan/core/instance.hpp"
+#include "survplan/system/deadline.hpp"
+#include "survplan/model/instance.hpp"
 #include "survplan/solvers/solver.hpp"
 
 namespace survplan {

@@ -5,8 +5,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "survplan/core/deadline.hpp"
-#include "survplan/core/instance.hpp"
+#include "survplan/system/deadline.hpp"
+#include "survplan/model/instance.hpp"
 
 namespace survplan {
 

@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "survplan/core/deadline.hpp"
-#include "survplan/core/instance.hpp"
+#include "survplan/system/deadline.hpp"
+#include "survplan/model/instance.hpp"
 
 namespace survplan {
 

@@ -5,9 +5,9 @@
 // so the result is feasible for the true limits.
 #include <string>
 
-#include "survplan/core/deadline.hpp"
-#include "survplan/core/instance.hpp"
-#include "survplan/core/solution.hpp"
+#include "survplan/system/deadline.hpp"
+#include "survplan/model/instance.hpp"
+#include "survplan/model/solution.hpp"
 
 namespace survplan {
 

@@ -1,6 +1,6 @@
 #pragma once
 // Certified lower bounds of the travel time of any trajectory within the limits (docs/bounds.md).
-#include "survplan/core/instance.hpp"
+#include "survplan/model/instance.hpp"
 
 namespace survplan {
 

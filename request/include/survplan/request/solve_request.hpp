@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "survplan/core/instance.hpp"
-#include "survplan/core/team.hpp"
+#include "survplan/model/instance.hpp"
+#include "survplan/model/team.hpp"
 #include "survplan/solvers/external.hpp"
 #include "survplan/solvers/solver.hpp"
 #include "survplan/team/team_solver.hpp"
@@ -51,7 +51,7 @@ struct SolveOutcome {
   /// TTE (a team: the mission time) and length (a team: all vehicles') of what was found.
   double tte_s() const;
   double length_m() const;
-  /// The flight's battery energy (a team: all vehicles'), by the default power model (core/energy.hpp) [Wh].
+  /// The flight's battery energy (a team: all vehicles'), by the default power model (model/energy.hpp) [Wh].
   double energy_wh() const;
 };
 

@@ -10,11 +10,11 @@
 #include <variant>
 #include <vector>
 
-#include "survplan/core/deadline.hpp"
-#include "survplan/core/instance.hpp"
-#include "survplan/core/solution.hpp"
-#include "survplan/core/team.hpp"
-#include "survplan/core/verification.hpp"
+#include "survplan/system/deadline.hpp"
+#include "survplan/model/instance.hpp"
+#include "survplan/model/solution.hpp"
+#include "survplan/model/team.hpp"
+#include "survplan/model/verification.hpp"
 
 namespace survplan {
 

@@ -1,7 +1,7 @@
 #pragma once
 // SOM-Bézier: the paper's unsupervised-learning planner (Sec. III). docs/som-bezier.md lists every choice the paper
 // leaves open next to its equation numbers.
-#include "survplan/core/team.hpp"
+#include "survplan/model/team.hpp"
 #include "survplan/solvers/solver.hpp"
 
 namespace survplan {

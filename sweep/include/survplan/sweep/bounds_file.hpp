@@ -33,7 +33,7 @@ std::string bounds_file_of(const std::string& results_csv);
 std::vector<BoundRecord> read_bounds(const std::string& path);
 /// The same from the file's text; `path` names it in messages.
 std::vector<BoundRecord> parse_bounds(const std::string& text, const std::string& path);
-/// Replaces the file atomically (core/files.hpp).
+/// Replaces the file atomically (system/files.hpp).
 void write_bounds(const std::vector<BoundRecord>& records, const std::string& path);
 /// The bounds of one instance of the experiment at `delta`, within the experiment's bounds time limit, and the
 /// flight-time bound when the experiment asks for it.

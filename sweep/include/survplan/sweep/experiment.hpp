@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "survplan/core/instance.hpp"
-#include "survplan/core/limits.hpp"
+#include "survplan/model/instance.hpp"
+#include "survplan/model/limits.hpp"
 #include "survplan/solvers/external.hpp"
 #include "survplan/team/team_solver.hpp"
 

@@ -27,7 +27,7 @@ struct TrialRecord {
   std::string solution_file;  ///< relative to the CSV's folder; empty when not kept
   std::string host, version, message;
   std::optional<double> peak_rss_mb;  ///< the trial process's peak resident memory [MB]
-  std::optional<double> energy_wh;    ///< the flight's battery energy (core/energy.hpp)
+  std::optional<double> energy_wh;    ///< the flight's battery energy (model/energy.hpp)
 };
 
 /// The columns, in file order.

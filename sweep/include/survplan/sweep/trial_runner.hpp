@@ -3,8 +3,8 @@
 // files. Exceptions become a row with status "error".
 #include <string>
 
-#include "survplan/core/solution.hpp"
-#include "survplan/core/team.hpp"
+#include "survplan/model/solution.hpp"
+#include "survplan/model/team.hpp"
 #include "survplan/sweep/experiment.hpp"
 #include "survplan/sweep/trial_record.hpp"
 

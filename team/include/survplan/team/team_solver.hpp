@@ -3,8 +3,8 @@
 // each vehicle's TTE (the shortest tour's order, a smooth chain through points pulled within the radii, the common
 // profile), improve the partition by moving and swapping locations while the objective falls, then plan each
 // vehicle's part with the method itself. docs/team.md.
-#include "survplan/core/team.hpp"
-#include "survplan/core/team_verification.hpp"
+#include "survplan/model/team.hpp"
+#include "survplan/model/team_verification.hpp"
 #include "survplan/solvers/solver.hpp"
 
 namespace survplan {
