@@ -1,7 +1,7 @@
 #include <fmt/format.h>
 
 #include "commands.hpp"
-#include "survplan/bounds/refine.hpp"
+#include "survplan/flight/refine.hpp"
 #include "survplan/system/error.hpp"
 #include "survplan/model/instance.hpp"
 #include "survplan/formats/instance_file.hpp"

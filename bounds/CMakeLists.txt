@@ -1,7 +1,7 @@
-# Certified lower bounds (the close-enough TSP by branch-and-bound, the travel time bound) and the time-optimal
-# reference for a given order (refine): docs/bounds.md.
+# Certified lower bounds: the close-enough TSP by branch-and-bound, the travel time bound, the flight time of an
+# order and over all orders (docs/bounds.md).
 survplan_library(bounds
-  SOURCES src/cetsp_bound.cpp src/tte_bound.cpp src/problem_bounds.cpp src/refine.cpp src/order_time_bound.cpp src/partial_orders.cpp src/flight_time_bound.cpp
+  SOURCES src/cetsp_bound.cpp src/tte_bound.cpp src/problem_bounds.cpp src/order_time_bound.cpp src/partial_orders.cpp src/flight_time_bound.cpp
   PUBLIC survplan::model
   PRIVATE survplan::baselines fmt::fmt ${GLPK_LIBRARY} ${CLP_LIBRARY} ${COINUTILS_LIBRARY})
 target_include_directories(survplan_bounds SYSTEM PRIVATE ${GLPK_INCLUDE_DIR} ${CLP_INCLUDE_DIR})

@@ -13,7 +13,7 @@ pybind11_add_module(survplan_python MODULE module.cpp convert.cpp bind_geometry.
 set_target_properties(survplan_python PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 4)
 set_target_properties(survplan_python PROPERTIES OUTPUT_NAME survplan
   LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
-target_link_libraries(survplan_python PRIVATE survplan::request survplan::registry survplan::team survplan::bounds survplan::baselines survplan::solvers survplan::external survplan::core
+target_link_libraries(survplan_python PRIVATE survplan::request survplan::registry survplan::team survplan::bounds survplan::flight survplan::baselines survplan::solvers survplan::external survplan::core
   fmt::fmt)
 execute_process(COMMAND ${Python_EXECUTABLE} -c "import sysconfig; print(sysconfig.get_path('platlib'))"
   OUTPUT_VARIABLE SURVPLAN_PYTHON_SITE OUTPUT_STRIP_TRAILING_WHITESPACE)

@@ -13,7 +13,7 @@
 #include "convert.hpp"
 #include "survplan/baselines/etsp.hpp"
 #include "survplan/bounds/problem_bounds.hpp"
-#include "survplan/bounds/refine.hpp"
+#include "survplan/flight/refine.hpp"
 #include "survplan/system/error.hpp"
 #include "survplan/model/input_limits.hpp"
 #include "survplan/model/instance.hpp"

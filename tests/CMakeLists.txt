@@ -35,7 +35,7 @@ add_executable(survplan_tests
   sweep/test_process_pool.cpp
   sweep/test_progress.cpp
   sweep/test_sweep.cpp)
-target_link_libraries(survplan_tests PRIVATE survplan::sweep survplan::request survplan::team survplan::bounds survplan::registry survplan::core survplan::solvers survplan::external survplan::baselines GTest::gtest_main
+target_link_libraries(survplan_tests PRIVATE survplan::sweep survplan::request survplan::team survplan::bounds survplan::flight survplan::registry survplan::core survplan::solvers survplan::external survplan::baselines GTest::gtest_main
   nlohmann_json::nlohmann_json survplan_warnings)
 target_compile_definitions(survplan_tests PRIVATE SURVPLAN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   SURVPLAN_INSTANCES="${PROJECT_SOURCE_DIR}/instances")

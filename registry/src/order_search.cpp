@@ -7,7 +7,7 @@
 
 #include "survplan/baselines/ordered_tour.hpp"
 #include "survplan/baselines/stop_and_go.hpp"
-#include "survplan/bounds/refine.hpp"
+#include "survplan/flight/refine.hpp"
 #include "survplan/model/smooth_chain.hpp"
 #include "survplan/system/error.hpp"
 #include "survplan/model/velocity_profile.hpp"

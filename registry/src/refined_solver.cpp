@@ -2,7 +2,7 @@
 
 #include <fmt/format.h>
 
-#include "survplan/bounds/refine.hpp"
+#include "survplan/flight/refine.hpp"
 #include "survplan/registry/registry.hpp"
 
 namespace survplan {

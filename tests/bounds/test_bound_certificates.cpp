@@ -14,7 +14,7 @@
 #include "survplan/bounds/flight_time_bound.hpp"
 #include "survplan/bounds/order_time_bound.hpp"
 #include "survplan/bounds/problem_bounds.hpp"
-#include "survplan/bounds/refine.hpp"
+#include "survplan/flight/refine.hpp"
 #include "survplan/model/velocity_profile.hpp"
 #include "survplan/model/verification.hpp"
 

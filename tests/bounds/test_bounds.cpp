@@ -8,7 +8,7 @@
 #include "survplan/baselines/stop_and_go.hpp"
 #include "survplan/bounds/cetsp_bound.hpp"
 #include "survplan/model/instance_generator.hpp"
-#include "survplan/bounds/refine.hpp"
+#include "survplan/flight/refine.hpp"
 #include "survplan/system/error.hpp"
 #include "survplan/bounds/tte_bound.hpp"
 #include "survplan/model/instance.hpp"

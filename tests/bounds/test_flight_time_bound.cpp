@@ -10,7 +10,7 @@
 #include "survplan/baselines/stop_and_go.hpp"
 #include "survplan/bounds/flight_time_bound.hpp"
 #include "survplan/bounds/problem_bounds.hpp"
-#include "survplan/bounds/refine.hpp"
+#include "survplan/flight/refine.hpp"
 #include "survplan/bounds/tte_bound.hpp"
 #include "survplan/system/error.hpp"
 #include "survplan/model/instance_generator.hpp"

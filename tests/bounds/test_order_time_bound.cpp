@@ -7,7 +7,7 @@
 #include <string>
 
 #include "survplan/bounds/order_time_bound.hpp"
-#include "survplan/bounds/refine.hpp"
+#include "survplan/flight/refine.hpp"
 #include "survplan/bounds/tte_bound.hpp"
 #include "survplan/system/error.hpp"
 #include "survplan/model/instance_generator.hpp"

@@ -1,4 +1,4 @@
-// registry/src/refined_solver.cpp: the solver `refine`, a base method's tour flown by bounds/refine.
+// registry/src/refined_solver.cpp: the solver `refine`, a base method's tour flown by flight/refine.
 #include <gtest/gtest.h>
 
 #include <string>

@@ -1,7 +1,7 @@
 #pragma once
 // `order-search`: the planner that searches visiting orders for flight time (docs/bounds.md, section 7). Its orders
 // come from the length search (the shortest tour's order) and SOM-Bézier's tours; moves of the best order are
-// ranked by a quick flight-time estimate, and the best of them are flown by refine (bounds/refine.hpp). The best
+// ranked by a quick flight-time estimate, and the best of them are flown by refine (flight/refine.hpp). The best
 // verified flight is kept.
 #include <optional>
 

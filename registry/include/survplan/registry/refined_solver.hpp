@@ -1,6 +1,6 @@
 #pragma once
 // `refine`: a method of the registry followed by the time-optimal reference for its visiting order
-// (bounds/refine.hpp): what lets a sweep show how much a given order still allows.
+// (flight/refine.hpp): what lets a sweep show how much a given order still allows.
 #include "survplan/solvers/solver.hpp"
 
 namespace survplan {

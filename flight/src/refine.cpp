@@ -1,4 +1,4 @@
-#include "survplan/bounds/refine.hpp"
+#include "survplan/flight/refine.hpp"
 
 #include <ClpSimplex.hpp>
 
