@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The mutation check of the certified cores (issue #35, finding 12; docs/bounds.md, "What the tests catch"): each
 # mutant below flips one inequality, envelope direction (min/max), side of a dual's row bound or sign of a bound's
-# term in bounds/src/{order_time_bound,flight_time_bound,tte_bound}.cpp, one at a time, in a worktree of HEAD; the
+# term in bounds/src/{order_time_bound,flight_time_bound,tte_bound}.cpp and the ball reduction of
+# model/src/kept_balls.cpp, one at a time, in a worktree of HEAD; the
 # bound tests must fail for every one. Writes one line per mutant and a summary to results/mutation-check.txt.
 # Usage: bench/mutation_check.sh [OUT]   (about 2 minutes a mutant on 2 cores)
 set -uo pipefail
@@ -13,7 +14,7 @@ git -C "$root" worktree add --detach "$tree" HEAD > /dev/null
 build=$tree/build
 cmake -S "$tree" -B "$build" -DCMAKE_BUILD_TYPE=Release -DSURVPLAN_BUILD_BENCHMARKS=OFF -DSURVPLAN_PYTHON=OFF > /dev/null
 cmake --build "$build" -j "$(nproc)" --target survplan_tests > /dev/null || { echo "mutation check: the clean build fails"; exit 1; }
-tests='OrderTimeBound.*:FlightTimeBound.*:BoundCertificates.*:TteBound.*:CetspBound.*'
+tests='OrderTimeBound.*:FlightTimeBound.*:BoundCertificates.*:TteBound.*:CetspBound.*:KeptBalls.*'
 "$build/tests/survplan_tests" --gtest_filter="$tests" > /dev/null 2>&1 || { echo "mutation check: the clean tests fail"; exit 1; }
 # FILE|FROM|TO|WHAT: FROM occurs once in FILE.
 mutants=(
@@ -33,6 +34,8 @@ mutants=(
   "flight_time_bound.cpp|closed = std::min(closed, node.bound);|closed = std::max(closed, node.bound);|a complete order's bound: kept as the largest"
   "tte_bound.cpp|return d >= v * v / a ? d / v + v / a : 2.0 * std::sqrt(d / a);|return d >= v * v / a ? d / v + 2.0 * v / a : 2.0 * std::sqrt(d / a);|rest to rest: twice the time to reach the speed limit"
   "tte_bound.cpp|b.tte_s = std::max(b.horizontal_s, b.vertical_s);|b.tte_s = b.horizontal_s + b.vertical_s;|the TTE bound: the horizontal and vertical times added, not the larger"
+  "model/src/kept_balls.cpp|const double r = bj.radius;|const double r = 0.5 * bj.radius;|the balls inside a ball looked for within half its radius"
+  "model/src/kept_balls.cpp|return equal ? i < j :|return equal ? i > j :|of two equal balls, the higher row kept"
 )
 mkdir -p "$(dirname "$out")"
 {
@@ -42,7 +45,7 @@ mkdir -p "$(dirname "$out")"
 caught=0 total=0
 for m in "${mutants[@]}"; do
   IFS='|' read -r file from to what <<< "$m"
-  src=$tree/bounds/src/$file
+  case $file in */*) src=$tree/$file ;; *) src=$tree/bounds/src/$file ;; esac
   cp "$src" "$src.orig"
   count=$(grep -cF -- "$from" "$src")
   if [ "$count" -ne 1 ]; then echo "MISSING | $file | $what | the line is not in the file once ($count)" >> "$out"; rm "$src.orig"; continue; fi

@@ -17,52 +17,6 @@
 
 namespace survplan {
 
-CetspBalls kept_balls(const Problem& problem) {
-  const auto& locations = problem.instance.locations;
-  const std::size_t n = locations.size();
-  std::vector<Ball> all;
-  for (std::size_t i = 0; i < n; ++i) all.push_back(Ball{locations[i].position, problem.radius(i)});
-  // The centres in a plane grid of about one per cell, so that the balls inside ball j are looked for among the
-  // centres within its radius, not among all n (issue #35, finding 7: O(n^2), 10^10 pairs at 10^5 locations). The
-  // same balls are kept as by looking at every pair.
-  double x0 = all[0].centre.x(), x1 = x0, y0 = all[0].centre.y(), y1 = y0;
-  for (const Ball& b : all)
-    x0 = std::min(x0, b.centre.x()), x1 = std::max(x1, b.centre.x()), y0 = std::min(y0, b.centre.y()),
-    y1 = std::max(y1, b.centre.y());
-  const double cell = std::max({std::sqrt((x1 - x0) * (y1 - y0) / static_cast<double>(n)), (x1 - x0) / 4096.0,
-                                (y1 - y0) / 4096.0, 1e-9});
-  const auto nx = static_cast<std::size_t>((x1 - x0) / cell) + 1, ny = static_cast<std::size_t>((y1 - y0) / cell) + 1;
-  std::vector<std::size_t> start(nx * ny + 1, 0), members(n);
-  const auto cell_x = [&](double x) { return std::min(nx - 1, static_cast<std::size_t>(std::max(0.0, (x - x0) / cell))); };
-  const auto cell_y = [&](double y) { return std::min(ny - 1, static_cast<std::size_t>(std::max(0.0, (y - y0) / cell))); };
-  for (const Ball& b : all) ++start[cell_y(b.centre.y()) * nx + cell_x(b.centre.x()) + 1];
-  for (std::size_t c = 0; c < nx * ny; ++c) start[c + 1] += start[c];
-  std::vector<std::size_t> fill(start.begin(), start.end() - 1);
-  for (std::size_t i = 0; i < n; ++i) members[fill[cell_y(all[i].centre.y()) * nx + cell_x(all[i].centre.x())]++] = i;
-
-  CetspBalls kept;
-  kept.ball.push_back(all[0]), kept.row.push_back(0);
-  for (std::size_t j = 1; j < n; ++j) {
-    const Ball& bj = all[j];
-    // Ball i inside ball j (with a margin for rounding); of two equal balls the lower row stays.
-    const auto inside = [&](std::size_t i) {
-      if (i == j) return false;
-      const double d = (all[i].centre - bj.centre).norm();
-      const bool equal = d == 0.0 && all[i].radius == bj.radius;
-      return equal ? i < j : d + all[i].radius <= bj.radius * (1.0 - 1e-12);
-    };
-    bool is_implied = false;
-    const std::size_t cx0 = cell_x(bj.centre.x() - bj.radius), cx1 = cell_x(bj.centre.x() + bj.radius);
-    const std::size_t cy0 = cell_y(bj.centre.y() - bj.radius), cy1 = cell_y(bj.centre.y() + bj.radius);
-    for (std::size_t y = cy0; y <= cy1 && !is_implied; ++y)
-      for (std::size_t x = cx0; x <= cx1 && !is_implied; ++x)
-        for (std::size_t k = start[y * nx + x]; k < start[y * nx + x + 1] && !is_implied; ++k) is_implied = inside(members[k]);
-    if (is_implied) ++kept.implied;
-    else kept.ball.push_back(all[j]), kept.row.push_back(j);
-  }
-  return kept;
-}
-
 namespace {
 
 using Clock = std::chrono::steady_clock;

@@ -6,13 +6,13 @@
 #include <utility>
 #include <vector>
 
-#include "survplan/baselines/cetsp_search.hpp"
 #include "survplan/baselines/ordered_tour.hpp"
+#include "survplan/model/kept_balls.hpp"
 
 namespace survplan::detail {
 
-// The balls of a search, index 0 the depot, `row` mapping each back to the instance: kept_balls of
-// cetsp_search.hpp, which also counts the locations left out.
+// The balls of a search, index 0 the depot, `row` mapping each back to the instance: kept_balls
+// (model/kept_balls.hpp), which also counts the locations left out.
 using Balls = CetspBalls;
 
 // The root of a search over partial orders: the depot, the ball farthest from it, and (where its out-and-back

@@ -21,7 +21,10 @@ PolylineIndex::PolylineIndex(const std::vector<TrajectoryState>& states) : state
     for (std::size_t k = first; k <= last; ++k) lo = lo.cwiseMin(states[k].position), hi = hi.cwiseMax(states[k].position);
     chunks_.push_back({first, last, lo, hi});
   }
-  index();
+  if (chunks_.size() < 64) return;  // a short polyline: every box is looked at
+  std::vector<PlaneBox> boxes;
+  for (const Chunk& c : chunks_) boxes.push_back({c.lo.x(), c.lo.y(), c.hi.x(), c.hi.y()});
+  grid_ = PlaneGrid(boxes, kMaxCellsPerChunk);
 }
 
 void PolylineIndex::scan(const Chunk& c, const Vec3& q, double& best) const {
@@ -34,47 +37,13 @@ void PolylineIndex::scan(const Chunk& c, const Vec3& q, double& best) const {
   }
 }
 
-// About one plane cell per chunk over the polyline's box; a chunk goes into every cell its box covers, or where
-// that is more than kMaxCellsPerChunk, into `everywhere_`.
-void PolylineIndex::index() {
-  if (chunks_.size() < 64) return;  // a short polyline: every box is looked at
-  double x1 = chunks_[0].hi.x(), y1 = chunks_[0].hi.y();
-  x0_ = chunks_[0].lo.x(), y0_ = chunks_[0].lo.y();
-  for (const Chunk& c : chunks_)
-    x0_ = std::min(x0_, c.lo.x()), y0_ = std::min(y0_, c.lo.y()), x1 = std::max(x1, c.hi.x()), y1 = std::max(y1, c.hi.y());
-  const double w = std::max(x1 - x0_, 1e-9), h = std::max(y1 - y0_, 1e-9);
-  cell_ = std::max({std::sqrt(w * h / static_cast<double>(chunks_.size())), w / 1024.0, h / 1024.0, 1e-9});
-  nx_ = static_cast<std::size_t>(w / cell_) + 1, ny_ = static_cast<std::size_t>(h / cell_) + 1;
-  cells_.assign(nx_ * ny_, {});
-  seen_.assign(chunks_.size(), 0);
-  for (std::size_t i = 0; i < chunks_.size(); ++i) {
-    const auto a = static_cast<std::size_t>((chunks_[i].lo.x() - x0_) / cell_), b = static_cast<std::size_t>((chunks_[i].hi.x() - x0_) / cell_);
-    const auto c = static_cast<std::size_t>((chunks_[i].lo.y() - y0_) / cell_), d = static_cast<std::size_t>((chunks_[i].hi.y() - y0_) / cell_);
-    if ((b - a + 1) * (d - c + 1) > kMaxCellsPerChunk) {
-      everywhere_.push_back(i);
-      continue;
-    }
-    for (std::size_t y = c; y <= std::min(d, ny_ - 1); ++y)
-      for (std::size_t x = a; x <= std::min(b, nx_ - 1); ++x) cells_[y * nx_ + x].push_back(i);
-  }
-}
-
 double PolylineIndex::distance_within(const Vec3& q, double reach) const {
-  if (cells_.empty() || !(reach >= 0.0) || !(reach / cell_ < 64.0)) return distance(q);
-  const auto cx = [&](double x) { return std::min(nx_ - 1, static_cast<std::size_t>(std::max(0.0, (x - x0_) / cell_))); };
-  const auto cy = [&](double y) { return std::min(ny_ - 1, static_cast<std::size_t>(std::max(0.0, (y - y0_) / cell_))); };
-  ++stamp_;
+  if (grid_.empty() || !(reach >= 0.0) || !(reach / grid_.cell_size() < 64.0)) return distance(q);
   double best = std::numeric_limits<double>::infinity();
-  const auto look = [&](std::size_t c) {
-    if (seen_[c] == stamp_) return;
-    seen_[c] = stamp_;
+  grid_.visit({q.x() - reach, q.y() - reach, q.x() + reach, q.y() + reach}, [&](std::size_t c) {
     const Chunk& chunk = chunks_[c];
     if (std::sqrt(box_distance2(chunk.lo, chunk.hi, q)) < best) scan(chunk, q, best);
-  };
-  for (const std::size_t c : everywhere_) look(c);
-  for (std::size_t y = cy(q.y() - reach); y <= cy(q.y() + reach); ++y)
-    for (std::size_t x = cx(q.x() - reach); x <= cx(q.x() + reach); ++x)
-      for (const std::size_t c : cells_[y * nx_ + x]) look(c);
+  });
   return best <= reach ? best : distance(q);
 }
 

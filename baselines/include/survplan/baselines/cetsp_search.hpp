@@ -23,16 +23,6 @@
 
 namespace survplan {
 
-/// The balls a close-enough tour must meet, index 0 the depot; `row` maps each back to the instance. A tour meeting
-/// ball i meets every ball that contains it, and a tour from a depot of radius 0 every ball around the depot: those
-/// are left out, and `implied` counts them.
-struct CetspBalls {
-  std::vector<Ball> ball;
-  std::vector<std::size_t> row;
-  std::size_t implied = 0;
-};
-CetspBalls kept_balls(const Problem& problem);
-
 struct CetspSearchOptions {
   std::uint64_t seed = 1;
   Deadline deadline;              ///< the search returns its best tour when it expires

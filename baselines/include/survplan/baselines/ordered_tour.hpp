@@ -5,14 +5,10 @@
 #include <vector>
 
 #include "survplan/system/deadline.hpp"
+#include "survplan/model/kept_balls.hpp"
 #include "survplan/model/vec.hpp"
 
 namespace survplan {
-
-struct Ball {
-  Vec3 centre = Vec3::Zero();
-  double radius = 0.0;
-};
 
 struct OrderedTour {
   std::vector<Vec3> points;  ///< one per ball, in order, inside its ball (at the centre of a ball of radius 0)

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "survplan/model/plane_grid.hpp"
 #include "survplan/model/segment.hpp"
 
 namespace survplan {
@@ -38,12 +39,7 @@ public:
 
 private:
   const Path& path_;
-  double x0_ = 0.0, y0_ = 0.0, cell_ = 1.0;
-  std::size_t nx_ = 0, ny_ = 0;
-  std::vector<std::vector<std::size_t>> cells_;  // segment indices per cell, row-major
-  std::vector<std::size_t> everywhere_;           // segments too large for the grid: always looked at
-  mutable std::vector<std::size_t> seen_;         // query stamp per segment
-  mutable std::size_t stamp_ = 0;
+  PlaneGrid grid_;  // the segments' boxes
 };
 
 }  // namespace survplan

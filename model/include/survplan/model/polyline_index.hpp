@@ -4,6 +4,7 @@
 #include <cstddef>
 #include <vector>
 
+#include "survplan/model/plane_grid.hpp"
 #include "survplan/model/trajectory.hpp"
 #include "survplan/model/vec.hpp"
 
@@ -30,16 +31,10 @@ private:
     Vec3 lo, hi;
   };
   void scan(const Chunk& c, const Vec3& q, double& best) const;
-  void index();
 
   const std::vector<TrajectoryState>& states_;
   std::vector<Chunk> chunks_;
-  double x0_ = 0.0, y0_ = 0.0, cell_ = 1.0;
-  std::size_t nx_ = 0, ny_ = 0;
-  std::vector<std::vector<std::size_t>> cells_;  // chunk indices per cell, row-major
-  std::vector<std::size_t> everywhere_;           // chunks too large for the grid: always looked at
-  mutable std::vector<std::size_t> seen_;         // query stamp per chunk
-  mutable std::size_t stamp_ = 0;
+  PlaneGrid grid_;  // the chunks' boxes, for a polyline of 64 chunks or more
   mutable std::vector<double> box_;  // per chunk: the squared distance of the query to its box
 };
 
