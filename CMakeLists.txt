@@ -27,6 +27,7 @@ include(cmake/Layering.cmake)
 add_subdirectory(system)
 add_subdirectory(model)
 add_subdirectory(geodesy)
+add_subdirectory(lp)
 add_subdirectory(formats)
 add_subdirectory(field)
 # survplan::core, for another project: every floor below the methods at once (docs/architecture.md).

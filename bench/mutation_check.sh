@@ -21,7 +21,7 @@ mutants=(
   "order_time_bound.cpp|const double b = yi > 0.0L ? r.lo : r.hi;|const double b = yi > 0.0L ? r.hi : r.lo;|a dual's row bound taken on the wrong side"
   "order_time_bound.cpp|d[j] > 0.0L ? d[j] * lp.lo[j] : d[j] * lp.hi[j]|d[j] > 0.0L ? d[j] * lp.hi[j] : d[j] * lp.lo[j]|the columns' minimum of the reduced costs taken as their maximum"
   "order_time_bound.cpp|bound = std::min(bound, tau + lagrangian_bound(at, y.data()));|bound = std::max(bound, tau + lagrangian_bound(at, y.data()));|a duration range's bound: the larger end instead of the smaller"
-  "order_time_bound.cpp|bound = std::min(bound, tau + lagrangian_bound(at, model.dualRowSolution()));|bound = std::max(bound, tau + lagrangian_bound(at, model.dualRowSolution()));|a grid range's bound: the larger end"
+  "order_time_bound.cpp|bound = std::min(bound, tau + lagrangian_bound(at, model.duals()));|bound = std::max(bound, tau + lagrangian_bound(at, model.duals()));|a grid range's bound: the larger end"
   "order_time_bound.cpp|return std::min(best, open.top().bound);|return std::max(best, open.top().bound);|the certification: the larger of the open bound and the best value"
   "order_time_bound.cpp|case Kind::accel: bound = limits_.a_horiz * h; break;|case Kind::accel: bound = 0.5 * limits_.a_horiz * h; break;|a step's velocity change bounded by a h / 2, tighter than the truth"
   "order_time_bound.cpp|case Kind::step: bound = limits_.v_horiz * h; break;|case Kind::step: bound = 0.5 * limits_.v_horiz * h; break;|a step's length bounded by V h / 2"

@@ -3,5 +3,5 @@
 survplan_library(bounds
   SOURCES src/cetsp_bound.cpp src/tte_bound.cpp src/problem_bounds.cpp src/order_time_bound.cpp src/partial_orders.cpp src/flight_time_bound.cpp
   PUBLIC survplan::model
-  PRIVATE survplan::baselines fmt::fmt ${GLPK_LIBRARY} ${CLP_LIBRARY} ${COINUTILS_LIBRARY})
-target_include_directories(survplan_bounds SYSTEM PRIVATE ${GLPK_INCLUDE_DIR} ${CLP_INCLUDE_DIR})
+  PRIVATE survplan::baselines survplan::lp fmt::fmt)
+

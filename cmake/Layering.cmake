@@ -1,7 +1,7 @@
 # The floors of docs/architecture.md, checked when the project is configured: a target links only targets of its
 # own folder or of a lower floor. The compiler holds the include graph to the same rule, since a target sees only
 # the headers of what it links (each folder's include/).
-set(survplan_floors system=1 model=2 geodesy=3 formats=4 field=5 solvers=6 baselines=7 flight=7 bounds=8 registry=9 team=9
+set(survplan_floors system=1 model=2 geodesy=3 lp=3 formats=4 field=5 solvers=6 baselines=7 flight=7 bounds=8 registry=9 team=9
   request=10 sweep=11 app=12 python=12)
 set(survplan_folder_of_survplan_system system)
 set(survplan_folder_of_survplan_processes system)
@@ -11,7 +11,7 @@ set(survplan_folder_of_survplan_solvers solvers)
 set(survplan_folder_of_survplan_external solvers)
 set(survplan_folder_of_survplan app)
 set(survplan_folder_of_survplan_python python)
-foreach(folder model geodesy formats field baselines flight bounds registry team request sweep)
+foreach(folder model geodesy lp formats field baselines flight bounds registry team request sweep)
   set(survplan_folder_of_survplan_${folder} ${folder})
 endforeach()
 
@@ -29,7 +29,7 @@ function(survplan_floor_of folder out)
 endfunction()
 
 function(survplan_check_layering)
-  set(targets survplan_system survplan_processes survplan-guard survplan_model survplan_geodesy survplan_formats
+  set(targets survplan_system survplan_processes survplan-guard survplan_model survplan_geodesy survplan_lp survplan_formats
     survplan_field survplan_solver_api survplan_solvers survplan_external survplan_baselines survplan_flight survplan_bounds
     survplan_registry survplan_team survplan_request survplan_sweep survplan)
   if(TARGET survplan_python)

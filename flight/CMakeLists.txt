@@ -3,5 +3,4 @@
 survplan_library(flight
   SOURCES src/refine.cpp
   PUBLIC survplan::model
-  PRIVATE fmt::fmt ${CLP_LIBRARY} ${COINUTILS_LIBRARY})
-target_include_directories(survplan_flight SYSTEM PRIVATE ${CLP_INCLUDE_DIR})
+  PRIVATE survplan::lp fmt::fmt)

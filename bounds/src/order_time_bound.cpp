@@ -9,7 +9,6 @@
 // one-dimensional branch-and-bound over each leg's duration, with Lagrangian bounds of LP duals.
 #include "survplan/bounds/order_time_bound.hpp"
 
-#include <ClpSimplex.hpp>
 
 #include <fmt/format.h>
 
@@ -23,6 +22,7 @@
 
 #include "survplan/baselines/ordered_tour.hpp"
 #include "survplan/bounds/tte_bound.hpp"
+#include "survplan/lp/linear_program.hpp"
 #include "survplan/system/error.hpp"
 
 namespace survplan {
@@ -51,7 +51,6 @@ constexpr int kCertifyCutRounds = 30;
 constexpr double kFinestInterval = 1e-4;  // [s] the certification splits no duration range further
 constexpr std::size_t kWarmColumns = 48;  // per leg, passed on in a warm start
 
-using Terms = std::vector<std::pair<int, double>>;
 
 // A linear program with boxed columns: min cost.x, rows lo <= a.x <= hi (one side may be infinite).
 struct Lp {
@@ -86,24 +85,17 @@ double lagrangian_bound(const Lp& lp, const double* y) {
   return static_cast<double>(value - 1e-12L * magnitude);
 }
 
-void load(ClpSimplex& model, const Lp& lp) {
-  model.setLogLevel(0);
-  model.scaling(0);
+// The program of `lp` for CLP, unscaled (cuts are added to it later).
+LinearProgram program_of(const Lp& lp) {
   const int n = static_cast<int>(lp.lo.size());
-  model.resize(0, n);
+  LinearProgram program(0, n, false);
   for (int j = 0; j < n; ++j) {
     const auto k = static_cast<std::size_t>(j);
-    model.setColumnBounds(j, lp.lo[k], lp.hi[k]);
-    model.setObjectiveCoefficient(j, lp.cost[k]);
+    program.set_column(j, lp.lo[k], lp.hi[k]);
+    program.set_cost(j, lp.cost[k]);
   }
-  std::vector<double> lo, hi, elements;
-  std::vector<int> starts{0}, columns;
-  for (const Lp::Row& r : lp.rows) {
-    for (const auto& [c, a] : r.a) columns.push_back(c), elements.push_back(a);
-    starts.push_back(static_cast<int>(columns.size()));
-    lo.push_back(std::isfinite(r.lo) ? r.lo : -COIN_DBL_MAX), hi.push_back(std::isfinite(r.hi) ? r.hi : COIN_DBL_MAX);
-  }
-  model.addRows(static_cast<int>(lo.size()), lo.data(), hi.data(), starts.data(), columns.data(), elements.data());
+  for (const Lp::Row& r : lp.rows) program.add_row(r.a, r.lo, r.hi);
+  return program;
 }
 
 // What both ends of a leg share with the neighbouring legs: position and velocity, 2 * dims numbers.
@@ -298,7 +290,7 @@ private:
 struct LegLp {
   double tau = 0.0;
   std::vector<Leg::Cut> cuts;
-  std::unique_ptr<ClpSimplex> model;
+  LinearProgram model;
   bool solved = false;
 };
 
@@ -370,8 +362,8 @@ public:
     const double mid = 0.5 * (ta + tb);
     LegLp middle = make(mid, tb, kMaxSlack, nearest(mid).cuts);
     const Priced p = solve(middle, lps, kCertifyTolerance, kCertifyCutRounds);
-    std::vector<double> y(static_cast<std::size_t>(middle.model->numberRows()), 0.0);  // zero duals bound too
-    if (std::isfinite(p.value)) std::copy(middle.model->dualRowSolution(), middle.model->dualRowSolution() + y.size(), y.begin());
+    std::vector<double> y(static_cast<std::size_t>(middle.model.rows()), 0.0);  // zero duals bound too
+    if (std::isfinite(p.value)) std::copy(middle.model.duals(), middle.model.duals() + y.size(), y.begin());
     double bound = kInf;
     for (const double tau : {ta, tb}) {
       Lp at = leg_.build(tau, tb, kMaxSlack, middle.cuts);
@@ -388,13 +380,13 @@ public:
     const double ta = grid_[a].tau, tb = grid_[b].tau;
     double best = -kInf;
     for (const std::size_t g : {a, b}) {
-      const ClpSimplex& model = *grid_[g].model;
-      if (!grid_[g].solved || !model.isProvenOptimal()) continue;
+      const LinearProgram& model = grid_[g].model;
+      if (!grid_[g].solved || !model.optimal()) continue;
       double bound = kInf;
       for (const double tau : {ta, tb}) {
         Lp at = leg_.build(tau, tb, kMaxSlack, grid_[g].cuts);
         set_costs(at);
-        bound = std::min(bound, tau + lagrangian_bound(at, model.dualRowSolution()));
+        bound = std::min(bound, tau + lagrangian_bound(at, model.duals()));
       }
       best = std::max(best, bound);
     }
@@ -403,9 +395,7 @@ public:
 
 private:
   LegLp make(double tau, double box_tau, double slack_max, const std::vector<Leg::Cut>& cuts) const {
-    LegLp g{tau, cuts, std::make_unique<ClpSimplex>(), false};
-    load(*g.model, leg_.build(tau, box_tau, slack_max, cuts));
-    return g;
+    return LegLp{tau, cuts, program_of(leg_.build(tau, box_tau, slack_max, cuts)), false};
   }
   const LegLp& nearest(double tau) const {
     const auto it = std::lower_bound(grid_.begin(), grid_.end(), tau, [](const LegLp& g, double t) { return g.tau < t; });
@@ -422,36 +412,28 @@ private:
   // Solves g for the current objective: the primal simplex from its last basis, then the dual after each round of
   // cuts, until no norm is exceeded by more than tolerance or after `rounds` of them.
   Priced solve(LegLp& g, std::size_t& lps, double tolerance, int rounds) const {
-    ClpSimplex& model = *g.model;
+    LinearProgram& model = g.model;
     for (int c = 0; c < leg_.state_size(); ++c) {
-      model.setObjectiveCoefficient(leg_.state_column(0, c), in_[static_cast<std::size_t>(c)]);
-      model.setObjectiveCoefficient(leg_.state_column(1, c), -out_[static_cast<std::size_t>(c)]);
+      model.set_cost(leg_.state_column(0, c), in_[static_cast<std::size_t>(c)]);
+      model.set_cost(leg_.state_column(1, c), -out_[static_cast<std::size_t>(c)]);
     }
-    if (g.solved) model.primal(0, 1);
-    else model.dual();
+    model.solve(g.solved ? LinearProgram::Start::primal_warm : LinearProgram::Start::dual);
     g.solved = true;
     ++lps;
-    for (int round = 0; round < rounds && model.isProvenOptimal(); ++round) {
-      const std::vector<Leg::Cut> cuts = leg_.violated(model.primalColumnSolution(), g.tau, tolerance);
+    for (int round = 0; round < rounds && model.optimal(); ++round) {
+      const std::vector<Leg::Cut> cuts = leg_.violated(model.primal(), g.tau, tolerance);
       if (cuts.empty()) break;
       Lp rows;
       rows.lo.assign(static_cast<std::size_t>(leg_.slack() + 1), 0.0);
       for (const Leg::Cut& c : cuts) leg_.add_cut(rows, c, g.tau / leg_.steps()), g.cuts.push_back(c);
-      std::vector<double> lo, hi, elements;
-      std::vector<int> starts{0}, columns;
-      for (const Lp::Row& r : rows.rows) {
-        for (const auto& [c, a] : r.a) columns.push_back(c), elements.push_back(a);
-        starts.push_back(static_cast<int>(columns.size()));
-        lo.push_back(-COIN_DBL_MAX), hi.push_back(r.hi);
-      }
-      model.addRows(static_cast<int>(lo.size()), lo.data(), hi.data(), starts.data(), columns.data(), elements.data());
-      model.dual(0, 1);
+      for (const Lp::Row& r : rows.rows) model.add_row(r.a, -kInf, r.hi);
+      model.solve(LinearProgram::Start::dual_warm);
       ++lps;
     }
     Priced p;
-    if (!model.isProvenOptimal()) return p;
-    p.tau = g.tau, p.value = g.tau + model.objectiveValue();
-    const double* x = model.primalColumnSolution();
+    if (!model.optimal()) return p;
+    p.tau = g.tau, p.value = g.tau + model.objective();
+    const double* x = model.primal();
     for (int c = 0; c < leg_.state_size(); ++c) {
       p.s0[static_cast<std::size_t>(c)] = x[leg_.state_column(0, c)];
       p.s1[static_cast<std::size_t>(c)] = x[leg_.state_column(1, c)];
@@ -467,53 +449,46 @@ private:
 // equal (slack at kArtificial per unit keeps it feasible from the first column on).
 class Master {
 public:
-  Master(std::size_t legs, int state) : legs_(legs), state_(state) {
-    model_.setLogLevel(0);
-    const int rows = static_cast<int>(legs + (legs - 1) * static_cast<std::size_t>(state));
-    model_.resize(rows, 0);
+  Master(std::size_t legs, int state)
+      : legs_(legs), state_(state), model_(static_cast<int>(legs + (legs - 1) * static_cast<std::size_t>(state)), 0, true) {
+    const int rows = model_.rows();
     for (int r = 0; r < rows; ++r) {
       const double b = r < static_cast<int>(legs) ? 1.0 : 0.0;
-      model_.setRowBounds(r, b, b);
+      model_.set_row(r, b, b);
     }
     for (int r = static_cast<int>(legs); r < rows; ++r)
-      for (const double s : {1.0, -1.0}) {
-        const int row = r;
-        const double element = s;
-        model_.addColumn(1, &row, &element, 0.0, COIN_DBL_MAX, kArtificial);
-      }
+      for (const double s : {1.0, -1.0}) model_.add_column({{r, s}}, 0.0, kInf, kArtificial);
   }
   // The coupling row of state component c at visit j (1..legs-1).
   int coupling(std::size_t j, int c) const { return static_cast<int>(legs_ + (j - 1) * static_cast<std::size_t>(state_)) + c; }
 
   void add(std::size_t k, const Priced& p) {
-    std::vector<int> rows{static_cast<int>(k)};
-    std::vector<double> elements{1.0};
+    Terms elements{{static_cast<int>(k), 1.0}};
     for (int c = 0; c < state_; ++c) {
-      if (k + 1 < legs_) rows.push_back(coupling(k + 1, c)), elements.push_back(p.s1[static_cast<std::size_t>(c)]);
-      if (k > 0) rows.push_back(coupling(k, c)), elements.push_back(-p.s0[static_cast<std::size_t>(c)]);
+      if (k + 1 < legs_) elements.push_back({coupling(k + 1, c), p.s1[static_cast<std::size_t>(c)]});
+      if (k > 0) elements.push_back({coupling(k, c), -p.s0[static_cast<std::size_t>(c)]});
     }
-    model_.addColumn(static_cast<int>(rows.size()), rows.data(), elements.data(), 0.0, COIN_DBL_MAX, p.tau);
+    model_.add_column(elements, 0.0, kInf, p.tau);
   }
   bool solve() {
-    if (!solved_) model_.initialSolve();
-    else model_.primal(0, 1);
+    const bool optimal = model_.solve(solved_ ? LinearProgram::Start::primal_warm : LinearProgram::Start::fresh);
     solved_ = true;
-    return model_.isProvenOptimal();
+    return optimal;
   }
-  double value() const { return model_.objectiveValue(); }
-  double convexity_dual(std::size_t k) const { return model_.dualRowSolution()[k]; }
+  double value() const { return model_.objective(); }
+  double convexity_dual(std::size_t k) const { return model_.duals()[k]; }
   // The multipliers of visit j's state (zero at the depot's ends, which are not coupled).
   State multipliers(std::size_t j) const {
     State y{};
     if (j == 0 || j >= legs_) return y;
-    for (int c = 0; c < state_; ++c) y[static_cast<std::size_t>(c)] = model_.dualRowSolution()[coupling(j, c)];
+    for (int c = 0; c < state_; ++c) y[static_cast<std::size_t>(c)] = model_.duals()[coupling(j, c)];
     return y;
   }
 
 private:
   std::size_t legs_;
   int state_;
-  ClpSimplex model_;
+  LinearProgram model_;
   bool solved_ = false;
 };
 

@@ -1,6 +1,6 @@
 #include "survplan/flight/refine.hpp"
 
-#include <ClpSimplex.hpp>
+#include "survplan/lp/linear_program.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -19,62 +19,41 @@ namespace survplan {
 
 namespace {
 
-using Terms = std::vector<std::pair<int, double>>;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr int kMaxCutRounds = 60;     // solves per timing of the visits at the most
 constexpr double kVisitMargin = 1e-4;  // the neighbourhoods' cuts are this much (relative) inside them
 constexpr double kCoarse = 1e-2;       // the cuts' excess while the rounds look for the visits' timing
-constexpr int kKeep = 1;               // CLP keeps its work areas between solves
 constexpr double kStall = 1e-3;        // the rounds end with one that gains less than this (relative)
 
-// A linear program whose rows grow between solves (cuts) and some of whose rows may be replaced; every solve after
-// the first starts from the previous basis (solve() says which simplex).
+// The cut program: a linear program whose rows grow between solves (cuts) and some of whose rows may be replaced;
+// every solve after the first starts from the previous basis: after cuts the dual simplex (the last point stays
+// dual feasible), after rows were replaced the primal simplex from the last values, which the new rows usually
+// keep feasible.
 class CutProgram {
 public:
-  explicit CutProgram(int columns) {
-    model_.setLogLevel(0);
-    model_.scaling(0);  // CLP's scaling is not kept up to date for rows added later: warm solves then go astray
-    model_.resize(0, columns);
-    for (int c = 0; c < columns; ++c) model_.setColumnBounds(c, -COIN_DBL_MAX, COIN_DBL_MAX);
+  explicit CutProgram(int columns) : lp_(0, columns, false) {
+    for (int c = 0; c < columns; ++c) lp_.set_column(c, -kInf, kInf);
   }
-  void bounds(int column, double lo, double hi) { model_.setColumnBounds(column, lo, hi); }
-  void cost(int column, double c) { model_.setObjectiveCoefficient(column, c); }
+  void bounds(int column, double lo, double hi) { lp_.set_column(column, lo, hi); }
+  void cost(int column, double c) { lp_.set_cost(column, c); }
   // Returns the row's index once added.
-  int row(const Terms& terms, double lo, double hi) {
-    for (const auto& [c, a] : terms) columns_.push_back(c), elements_.push_back(a);
-    starts_.push_back(static_cast<int>(columns_.size()));
-    lo_.push_back(std::isfinite(lo) ? lo : -COIN_DBL_MAX), hi_.push_back(std::isfinite(hi) ? hi : COIN_DBL_MAX);
-    return model_.numberRows() + static_cast<int>(lo_.size()) - 1;
-  }
+  int row(const Terms& terms, double lo, double hi) { return lp_.add_row(terms, lo, hi); }
   void remove(const std::vector<int>& rows) {
-    flush();
-    model_.deleteRows(static_cast<int>(rows.size()), rows.data());
+    lp_.remove_rows(rows);
     replaced_ = true;
   }
-  // The first solve from scratch; after cuts the dual simplex (the last point stays dual feasible); after rows were
-  // replaced the primal simplex, whose last point the new rows usually keep feasible.
   bool solve(double seconds) {
-    flush();
-    model_.setMaximumSeconds(std::clamp(seconds, 1e-3, 1e7));
-    if (!solved_) model_.initialSolve();
-    else if (replaced_) model_.primal(1, kKeep);
-    else model_.dual(0, kKeep);
+    lp_.set_time_limit(seconds);
+    using Start = LinearProgram::Start;
+    const bool optimal = lp_.solve(!solved_ ? Start::fresh : replaced_ ? Start::primal_values : Start::dual_warm);
     solved_ = true, replaced_ = false;
-    return model_.isProvenOptimal();
+    return optimal;
   }
-  double value(int column) const { return model_.primalColumnSolution()[column]; }
+  double value(int column) const { return lp_.primal()[column]; }
 
 private:
-  void flush() {
-    if (lo_.empty()) return;
-    model_.addRows(static_cast<int>(lo_.size()), lo_.data(), hi_.data(), starts_.data(), columns_.data(),
-                   elements_.data());
-    lo_.clear(), hi_.clear(), columns_.clear(), elements_.clear(), starts_.assign(1, 0);
-  }
-  ClpSimplex model_;
+  LinearProgram lp_;
   bool solved_ = false, replaced_ = false;
-  std::vector<double> lo_, hi_, elements_;
-  std::vector<int> starts_{0}, columns_;
 };
 
 // A flight of N pieces of constant acceleration, each h long: positions x_j and velocities v_j at the joints
