@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # The mutation check of the certified cores (issue #35, finding 12; docs/bounds.md, "What the tests catch"): each
 # mutant below flips one inequality, envelope direction (min/max), side of a dual's row bound or sign of a bound's
-# term in bounds/src/{order_time_bound,flight_time_bound,tte_bound}.cpp and the ball reduction of
-# model/src/kept_balls.cpp, one at a time, in a worktree of HEAD; the
-# bound tests must fail for every one. Writes one line per mutant and a summary to results/mutation-check.txt.
+# term in bounds/src/leg_relaxation.hpp, bounds/src/{order_time_bound,flight_time_bound,tte_bound}.cpp and the
+# ball reduction of model/src/kept_balls.cpp, one at a time, in a worktree of HEAD; the bound tests must fail for
+# every one. Writes one line per mutant and a summary to results/mutation-check.txt.
 # Usage: bench/mutation_check.sh [OUT]   (about 2 minutes a mutant on 2 cores)
 set -uo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -18,16 +18,16 @@ tests='OrderTimeBound.*:FlightTimeBound.*:BoundCertificates.*:TteBound.*:CetspBo
 "$build/tests/survplan_tests" --gtest_filter="$tests" > /dev/null 2>&1 || { echo "mutation check: the clean tests fail"; exit 1; }
 # FILE|FROM|TO|WHAT: FROM occurs once in FILE.
 mutants=(
-  "order_time_bound.cpp|const double b = yi > 0.0L ? r.lo : r.hi;|const double b = yi > 0.0L ? r.hi : r.lo;|a dual's row bound taken on the wrong side"
-  "order_time_bound.cpp|d[j] > 0.0L ? d[j] * lp.lo[j] : d[j] * lp.hi[j]|d[j] > 0.0L ? d[j] * lp.hi[j] : d[j] * lp.lo[j]|the columns' minimum of the reduced costs taken as their maximum"
+  "leg_relaxation.hpp|const double b = yi > 0.0L ? r.lo : r.hi;|const double b = yi > 0.0L ? r.hi : r.lo;|a dual's row bound taken on the wrong side"
+  "leg_relaxation.hpp|d[j] > 0.0L ? d[j] * lp.lo[j] : d[j] * lp.hi[j]|d[j] > 0.0L ? d[j] * lp.hi[j] : d[j] * lp.lo[j]|the columns' minimum of the reduced costs taken as their maximum"
   "order_time_bound.cpp|bound = std::min(bound, tau + lagrangian_bound(at, y.data()));|bound = std::max(bound, tau + lagrangian_bound(at, y.data()));|a duration range's bound: the larger end instead of the smaller"
   "order_time_bound.cpp|bound = std::min(bound, tau + lagrangian_bound(at, model.duals()));|bound = std::max(bound, tau + lagrangian_bound(at, model.duals()));|a grid range's bound: the larger end"
   "order_time_bound.cpp|return std::min(best, open.top().bound);|return std::max(best, open.top().bound);|the certification: the larger of the open bound and the best value"
-  "order_time_bound.cpp|case Kind::accel: bound = limits_.a_horiz * h; break;|case Kind::accel: bound = 0.5 * limits_.a_horiz * h; break;|a step's velocity change bounded by a h / 2, tighter than the truth"
-  "order_time_bound.cpp|case Kind::step: bound = limits_.v_horiz * h; break;|case Kind::step: bound = 0.5 * limits_.v_horiz * h; break;|a step's length bounded by V h / 2"
-  "order_time_bound.cpp|case Kind::drift: bound = limits_.a_horiz * h * h / 4.0; break;|case Kind::drift: bound = limits_.a_horiz * h * h / 40.0; break;|a step's drift bounded by a h^2 / 40"
-  "order_time_bound.cpp|case Kind::speed: bound = limits_.v_horiz; break;|case Kind::speed: bound = 0.5 * limits_.v_horiz; break;|the speed bounded by V / 2"
-  "order_time_bound.cpp|const double h = std::max(0.0, std::hypot(a.x() - b.x(), a.y() - b.y()) - gap);|const double h = std::max(0.0, std::hypot(a.x() - b.x(), a.y() - b.y()) + gap);|a leg's shortest duration: the balls' radii added, not taken off"
+  "leg_relaxation.hpp|case Kind::accel: bound = limits_.a_horiz * h; break;|case Kind::accel: bound = 0.5 * limits_.a_horiz * h; break;|a step's velocity change bounded by a h / 2, tighter than the truth"
+  "leg_relaxation.hpp|case Kind::step: bound = limits_.v_horiz * h; break;|case Kind::step: bound = 0.5 * limits_.v_horiz * h; break;|a step's length bounded by V h / 2"
+  "leg_relaxation.hpp|case Kind::drift: bound = limits_.a_horiz * h * h / 4.0; break;|case Kind::drift: bound = limits_.a_horiz * h * h / 40.0; break;|a step's drift bounded by a h^2 / 40"
+  "leg_relaxation.hpp|case Kind::speed: bound = limits_.v_horiz; break;|case Kind::speed: bound = 0.5 * limits_.v_horiz; break;|the speed bounded by V / 2"
+  "leg_relaxation.hpp|const double h = std::max(0.0, std::hypot(a.x() - b.x(), a.y() - b.y()) - gap);|const double h = std::max(0.0, std::hypot(a.x() - b.x(), a.y() - b.y()) + gap);|a leg's shortest duration: the balls' radii added, not taken off"
   "order_time_bound.cpp|if (length > bound * (1.0 + tolerance) + 1e-9) out.push_back|if (length < bound * (1.0 + tolerance) + 1e-9) out.push_back|a tangent cut added where the point is inside its norm, not outside"
   "flight_time_bound.cpp|const double least = std::min({closed, open.empty() ? kInf : open.top().bound, upper});|const double least = std::max({closed, open.empty() ? kInf : open.top().bound, upper});|the bound over all orders: the largest of its parts"
   "flight_time_bound.cpp|if (n.bound >= prune) closed = std::min(closed, n.bound);|if (n.bound >= prune) closed = std::max(closed, n.bound);|a pruned order's bound: kept as the largest"
