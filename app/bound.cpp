@@ -78,7 +78,7 @@ int order_bound(const Problem& problem, const std::string& file, std::optional<d
   const OrderTimeBound b = order_time_bound(problem, s.sequence, options);
   fmt::print("flight-time lower bound of {}'s order: {:.6f} s (its TTE {:.6f} s, gap {:.2f} %), {} rounds, {} LPs, "
              "{}, {:.3f} s\n",
-             file, b.lower_s, tte, 100.0 * (tte - b.lower_s) / tte, b.rounds, b.nodes,
+             file, b.lower_s, tte, 100.0 * (tte - b.lower_s) / tte, b.rounds, b.lps,
              b.converged ? "converged" : "stopped",
              std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   if (!b.cut_short.empty()) fmt::print("the relaxation was cut short: {}\n", b.cut_short);
@@ -112,7 +112,7 @@ Solution known_tour(const Problem& problem, const std::string& file, std::option
                     const CetspResult& length_tour) {
   if (file.empty()) {
     try {
-      return fastest_verified_tour(problem, time_limit.value_or(300.0));
+      return order_search_tour(problem, time_limit.value_or(300.0));
     } catch (const InputError&) {
       Solution s = stop_and_go_tour(problem, length_tour);
       if (s.path.empty() || !verify(problem, s).ok())

@@ -22,7 +22,7 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 // Tours of more legs than this are met through a grid (exact_tour), and built from a Euclidean tour of the
-// centres instead of by insertion (Search::first_tour): both were O(n^2), 25 s at 2·10^4 locations (issue #35,
+// centres instead of by insertion (IteratedLocalSearch::first_tour): both were O(n^2), 25 s at 2·10^4 locations (issue #35,
 // finding 7). The published instances (up to 1 000 disks) stay below it, so their tours are unchanged.
 constexpr std::size_t kIndexedLegs = 2000;
 
@@ -163,9 +163,9 @@ Exact exact_tour(const std::vector<Ball>& balls, std::vector<std::uint32_t> orde
   }
 }
 
-class Search {
+class IteratedLocalSearch {
 public:
-  Search(const std::vector<Ball>& balls, std::uint64_t seed, const Deadline& deadline)
+  IteratedLocalSearch(const std::vector<Ball>& balls, std::uint64_t seed, const Deadline& deadline)
       : ball_(balls), rng_(seed), deadline_(deadline) {}
 
   // The first tour: by random insertion, or beyond kIndexedLegs balls the Euclidean tour of their centres with
@@ -237,12 +237,12 @@ private:
   // The cheapest leg of `t` to take ball j in: the position in the order to insert it at, the extra length and the
   // touring point there; extra 0 when a leg crosses the ball. Legs are screened by their distance to the ball, the
   // closest few costed.
-  struct Leg {
+  struct Insertion {
     std::size_t at;
     double extra;
     Vec3 point;
   };
-  Leg cheapest_leg(const Tour& t, std::uint32_t j) const {
+  Insertion cheapest_leg(const Tour& t, std::uint32_t j) const {
     const std::size_t m = t.order.size();
     const Ball& b = ball_[j];
     constexpr std::size_t kCosted = 6;
@@ -258,7 +258,7 @@ private:
         std::sort(best.begin(), best.end());
       }
     }
-    Leg out{1, std::numeric_limits<double>::infinity(), Vec3::Zero()};
+    Insertion out{1, std::numeric_limits<double>::infinity(), Vec3::Zero()};
     for (const auto& [gap, k] : best) {
       if (!std::isfinite(gap)) break;
       const Vec3& p = t.point[t.order[k]];
@@ -297,7 +297,7 @@ private:
 
   // Puts ball j on the tour where it costs least, unless a leg crosses it already; true if it went on.
   bool insert_if_missed(Tour& t, std::uint32_t j) {
-    const Leg leg = cheapest_leg(t, j);
+    const Insertion leg = cheapest_leg(t, j);
     if (leg.extra <= 0.0) return false;
     t.point[j] = leg.point;
     t.order.insert(t.order.begin() + static_cast<std::ptrdiff_t>(leg.at), j);
@@ -469,7 +469,7 @@ private:
         continue;
       }
       t.order.erase(t.order.begin() + static_cast<std::ptrdiff_t>(k));
-      const Leg leg = cheapest_leg(t, j);
+      const Insertion leg = cheapest_leg(t, j);
       if (leg.extra <= 0.0) continue;  // another leg meets it: it leaves the order
       if (leg.extra < saved && leaves_order(t, k, j)) continue;  // its neighbours, moved, cross it
       if (leg.extra < saved - 1e-9 * saved) {
@@ -501,7 +501,7 @@ CetspSearchResult cetsp_search(const Problem& problem, const CetspSearchOptions&
   const CetspBalls kept = kept_balls(problem);
   CetspSearchResult result;
   result.implied = kept.implied;
-  Search search(kept.ball, options.seed, options.deadline);
+  IteratedLocalSearch search(kept.ball, options.seed, options.deadline);
   Tour current = search.first_tour();
   search.local_search(current);
   Tour best = current;

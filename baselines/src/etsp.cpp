@@ -63,7 +63,7 @@ double minimum_cut(std::vector<double> w, std::size_t n, std::vector<std::size_t
   return best;
 }
 
-struct Search {
+struct BranchAndCut {
   const DistanceMatrix& dist;
   Edges edges;
   std::vector<std::size_t> heuristic;
@@ -130,7 +130,7 @@ struct Search {
   }
 
   static void callback(glp_tree* tree, void* info) {
-    auto* self = static_cast<Search*>(info);
+    auto* self = static_cast<BranchAndCut*>(info);
     if (self->deadline.expired()) {
       glp_ios_terminate(tree);
       return;
@@ -252,7 +252,7 @@ TspTour solve_tsp(const DistanceMatrix& dist, const Deadline& deadline) {
   const std::size_t n = dist.n;
   if (n <= kHeldKarpMax) return held_karp(dist);
   // The first incumbent; beyond kExactMax, or when the deadline leaves no time for the LP, the answer.
-  Search search{dist, Edges(0), local_search_tour(dist, deadline.share(0.5)), false, 0, deadline};
+  BranchAndCut search{dist, Edges(0), local_search_tour(dist, deadline.share(0.5)), false, 0, deadline};
   if (n > kExactMax || deadline.expired()) {
     TspTour out;
     out.order = search.heuristic;
@@ -304,7 +304,7 @@ TspTour solve_tsp(const DistanceMatrix& dist, const Deadline& deadline) {
   glp_init_iocp(&mip);
   mip.msg_lev = GLP_MSG_OFF;
   mip.presolve = GLP_OFF;
-  mip.cb_func = &Search::callback;
+  mip.cb_func = &BranchAndCut::callback;
   mip.cb_info = &search;
   mip.mip_gap = 0.0;
   mip.tol_obj = 1e-7;

@@ -18,9 +18,9 @@ struct Genome {
   double length = 0.0;
 };
 
-class Search {
+class Population {
 public:
-  Search(const Problem& p, const DubinsGeometry& g, std::uint64_t seed) : p_(p), g_(g), rng_(seed) {
+  Population(const Problem& p, const DubinsGeometry& g, std::uint64_t seed) : p_(p), g_(g), rng_(seed) {
     for (std::size_t i = 0; i < p.instance.size(); ++i) radius_.push_back(p.inner_radius(i));
   }
 
@@ -157,7 +157,7 @@ Plan Memetic::plan(const PlanContext& c) const {
   const bool gradient = params.boolean("gradient");
   const Deadline& deadline = c.deadline;
   const DubinsGeometry g(params.real("rho"));
-  Search search(problem, g, c.seed);
+  Population search(problem, g, c.seed);
   const std::size_t n = problem.instance.size();
 
   // The population: the tour `lio` returns (both directions of the ETSP(N) order, locally optimised, within a

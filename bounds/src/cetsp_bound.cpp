@@ -28,9 +28,9 @@ struct Evaluated {
   std::uint32_t farthest = 0;   // that ball
 };
 
-class Search {
+class LengthSearch {
 public:
-  explicit Search(const Balls& balls) : balls_(balls) {}
+  explicit LengthSearch(const Balls& balls) : balls_(balls) {}
 
   Evaluated evaluate(const std::vector<std::uint32_t>& order) {
     scratch_.clear();
@@ -148,7 +148,7 @@ CetspResult solve_cetsp(const Problem& given, const CetspOptions& options) {
     return result;
   }
 
-  Search search(balls);
+  LengthSearch search(balls);
   {
     // The first incumbent: the close-enough heuristic's tour, in a fifth of the time and 20 perturbations at most
     // (the search finds better tours itself on small instances, and 200 perturbations made their proofs 3-60 times

@@ -44,9 +44,9 @@ struct Node {
   bool operator>(const Node& other) const { return bound > other.bound; }
 };
 
-class Search {
+class FlightTimeSearch {
 public:
-  Search(const Problem& problem, const detail::Balls& balls) : problem_(problem), balls_(balls) {}
+  FlightTimeSearch(const Problem& problem, const detail::Balls& balls) : problem_(problem), balls_(balls) {}
 
   // A node of `order` with its length's bound, at least `parent`.
   Node node(std::vector<std::uint32_t> order, double parent) const {
@@ -106,7 +106,7 @@ FlightTimeBoundResult flight_time_bound(const Problem& problem, const FlightTime
     result.lower_s = 0.0, result.stopped_by = "gap", result.proven = true;
     return result;
   }
-  const Search search(problem, balls);
+  const FlightTimeSearch search(problem, balls);
   std::priority_queue<Node, std::vector<Node>, std::greater<>> open;
   double closed = kInf;  // the least value of the nodes closed without children
   const auto offer = [&](Node n) {

@@ -2,8 +2,8 @@
 // The certified core of the flight-time bound of one order (docs/bounds.md, section 6): what its validity rests on,
 // apart from the search that only makes it tight (order_time_bound.cpp: the pricing grid, column generation, the
 // smoothing, which cuts to add, the certification's search over durations).
-// - "The relaxation": a leg's rows, which every trajectory of duration tau within the limits satisfies (Leg::build,
-//   Leg::add_cut; any set of tangent rows of a norm is a relaxation of it).
+// - "The relaxation": a leg's rows, which every trajectory of duration tau within the limits satisfies
+//   (LegRelaxation::build and ::add_cut; any set of tangent rows of a norm is a relaxation of it).
 // - "Certified": the Lagrangian bound of any duals (lagrangian_bound), with its margin for rounding.
 // The slack of every dynamics row keeps each LP feasible; its cost only makes a range no trajectory fits high.
 #include <array>
@@ -65,7 +65,7 @@ using State = std::array<double, 6>;
 // (horizontal norms, the vertical part alike), its ends in their balls. Each norm |u| <= r enters as tangent rows
 // n.u <= r, which every point of the disc (ball) meets, so any set of them is a relaxation: the LPs start from a
 // few directions and add the tangent where their point exceeds a norm (cutting planes).
-class Leg {
+class LegRelaxation {
 public:
   struct End {
     Vec3 centre;
@@ -84,7 +84,7 @@ public:
     Vec3 n;
   };
 
-  Leg(const Problem& problem, End a, End b, int steps)
+  LegRelaxation(const Problem& problem, End a, End b, int steps)
       : limits_(problem.limits), dims_(problem.instance.planar() ? 2 : 3), steps_(steps), ends_{a, b} {
     for (int e = 0; e < 2; ++e)
       if (ends_[e].radius > 0.0) norms_.push_back({Kind::ball, e == 0 ? 0 : steps_});

@@ -30,7 +30,7 @@
 namespace survplan {
 namespace {
 
-using detail::Leg;
+using detail::LegRelaxation;
 using detail::Lp;
 using detail::State;
 using detail::lagrangian_bound;
@@ -74,7 +74,7 @@ LinearProgram program_of(const Lp& lp) {
 namespace detail {
 // The cuts that the point x (the LP's columns) needs: the tangent of every norm that it exceeds by more than
 // tolerance (relative to the norm's bound).
-std::vector<Leg::Cut> Leg::violated(const double* sol, double tau, double tolerance) const {
+std::vector<LegRelaxation::Cut> LegRelaxation::violated(const double* sol, double tau, double tolerance) const {
   const double h = tau / steps_;
   std::vector<Cut> out;
   for (std::size_t f = 0; f < norms_.size(); ++f) {
@@ -96,7 +96,7 @@ namespace {
 // An LP of one leg at one duration with its cuts, kept so that later solves start from its basis.
 struct LegLp {
   double tau = 0.0;
-  std::vector<Leg::Cut> cuts;
+  std::vector<LegRelaxation::Cut> cuts;
   LinearProgram model;
   bool solved = false;
 };
@@ -109,7 +109,7 @@ struct Priced {
 
 class LegPricer {
 public:
-  LegPricer(Leg leg, double lo, double hi) : leg_(std::move(leg)) {
+  LegPricer(LegRelaxation leg, double lo, double hi) : leg_(std::move(leg)) {
     for (double t = lo;; t = next_grid_point(t)) {
       const double tau = std::min(t, hi);
       grid_.push_back(make(tau, tau, 0.0, leg_.first_cuts()));
@@ -201,7 +201,7 @@ public:
   }
 
 private:
-  LegLp make(double tau, double box_tau, double slack_max, const std::vector<Leg::Cut>& cuts) const {
+  LegLp make(double tau, double box_tau, double slack_max, const std::vector<LegRelaxation::Cut>& cuts) const {
     return LegLp{tau, cuts, program_of(leg_.build(tau, box_tau, slack_max, cuts)), false};
   }
   const LegLp& nearest(double tau) const {
@@ -228,11 +228,11 @@ private:
     g.solved = true;
     ++lps;
     for (int round = 0; round < rounds && model.optimal(); ++round) {
-      const std::vector<Leg::Cut> cuts = leg_.violated(model.primal(), g.tau, tolerance);
+      const std::vector<LegRelaxation::Cut> cuts = leg_.violated(model.primal(), g.tau, tolerance);
       if (cuts.empty()) break;
       Lp rows;
       rows.lo.assign(static_cast<std::size_t>(leg_.slack() + 1), 0.0);
-      for (const Leg::Cut& c : cuts) leg_.add_cut(rows, c, g.tau / leg_.steps()), g.cuts.push_back(c);
+      for (const LegRelaxation::Cut& c : cuts) leg_.add_cut(rows, c, g.tau / leg_.steps()), g.cuts.push_back(c);
       for (const Lp::Row& r : rows.rows) model.add_row(r.a, -kInf, r.hi);
       model.solve(LinearProgram::Start::dual_warm);
       ++lps;
@@ -247,7 +247,7 @@ private:
     }
     return p;
   }
-  Leg leg_;
+  LegRelaxation leg_;
   std::vector<LegLp> grid_;
   State in_{}, out_{};
 };
@@ -402,9 +402,9 @@ OrderTimeBound order_time_bound(const Problem& problem, const std::vector<std::s
   const std::size_t legs = sequence.size();
   const auto end = [&](std::size_t j) {
     const std::size_t row = visits[j];
-    return Leg::End{problem.instance.locations[row].position, problem.radius(row), j == 0 || j == legs};
+    return LegRelaxation::End{problem.instance.locations[row].position, problem.radius(row), j == 0 || j == legs};
   };
-  std::vector<Leg> raw;
+  std::vector<LegRelaxation> raw;
   double shortest = 0.0;
   for (std::size_t k = 0; k < legs; ++k) {
     raw.emplace_back(problem, end(k), end(k + 1), samples);
@@ -462,7 +462,7 @@ OrderTimeBound order_time_bound(const Problem& problem, const std::vector<std::s
       bool whole = true;  // a round the deadline cut is not used
       for (std::size_t k = 0; k < legs && (whole = !options.hard_deadline.expired()); ++k) {
         pricers[k].objective(y[k], y[k + 1]);
-        priced[k] = pricers[k].price(out.nodes);
+        priced[k] = pricers[k].price(out.lps);
         estimate += priced[k].value;
       }
       if (!whole) break;
@@ -491,7 +491,7 @@ OrderTimeBound order_time_bound(const Problem& problem, const std::vector<std::s
     // Every leg's term must be certified for these multipliers; a deadline before the last leaves zero multipliers.
     if (options.hard_deadline.expired()) return cut_short("the time limit passed before every leg was certified");
     pricers[k].objective(best_y[k], best_y[k + 1]);
-    lower += certify(pricers[k], tolerance, options.deadline.share(1.0 / static_cast<double>(legs - k)), out.nodes);
+    lower += certify(pricers[k], tolerance, options.deadline.share(1.0 / static_cast<double>(legs - k)), out.lps);
   }
   out.estimate_s = best_estimate;
   out.relaxation_s = lower;

@@ -86,9 +86,9 @@ void moves(const Order& order, int longest, std::size_t reach, Visit&& visit) {
 }
 
 // The search's state: the best verified flight, the orders flown so far, and what flying costs.
-class Search {
+class OrderWalk {
 public:
-  Search(const PlanContext& c, int rounds) : c_(c), profiler_(c.problem.limits) {
+  OrderWalk(const PlanContext& c, int rounds) : c_(c), profiler_(c.problem.limits) {
     options_.rounds = rounds;
     options_.deadline = c.deadline;
   }
@@ -156,7 +156,7 @@ private:
 }  // namespace
 
 Plan OrderSearch::plan(const PlanContext& c) const {
-  Search search(c, static_cast<int>(c.params.integer("rounds")));
+  OrderWalk search(c, static_cast<int>(c.params.integer("rounds")));
   // The length search's order, then SOM-Bézier's tours, each flown.
   const Plan shortest = polygon_plan(c.problem, neighbourhood_polygon(c.problem, c.deadline));
   Plan plan;
@@ -207,7 +207,7 @@ Plan OrderSearch::plan(const PlanContext& c) const {
   return plan;
 }
 
-Solution fastest_verified_tour(const Problem& problem, std::optional<double> bound_time_limit_s) {
+Solution order_search_tour(const Problem& problem, std::optional<double> bound_time_limit_s) {
   SolverOptions options;
   if (bound_time_limit_s) options.time_limit_s = 0.2 * *bound_time_limit_s;
   const SolverResult r = OrderSearch().solve(problem, options);

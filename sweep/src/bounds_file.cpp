@@ -133,7 +133,7 @@ void compute_flight_time_bound(const Experiment& e, const ExperimentInstance& in
   const Problem problem{instance.instance, r.delta, e.limits};
   const Deadline deadline = Deadline::after(*e.bounds_flight_time_s);
   // As `survplan bound --flight-time`: order-search's tour prunes the search.
-  const Solution fastest = fastest_verified_tour(problem, e.bounds_flight_time_s);
+  const Solution fastest = order_search_tour(problem, e.bounds_flight_time_s);
   FlightTimeBoundOptions options;
   options.upper_s = fastest.tte_s;
   options.floor_s = r.tte_lb_s;

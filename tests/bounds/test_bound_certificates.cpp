@@ -84,7 +84,7 @@ TEST(BoundCertificates, NoRandomFlightBeatsItsOrdersBoundNorTheBoundOverAllOrder
       o.deadline = Deadline::after(0.25);  // a bound whenever it stops
       const OrderTimeBound b = order_time_bound(p, order, o);
       EXPECT_GT(b.lower_s, 0.0);
-      EXPECT_GT(b.nodes, 0u);
+      EXPECT_GT(b.lps, 0u);
       for (const bool refined : {false, true}) {
         const auto f = random_flight(p, order, rng, refined);
         if (!f) continue;

@@ -32,14 +32,14 @@ TEST(OrderTimeBound, OutAndBackToOneLocationIsTheRestToRestTime) {
   o.samples = 4;
   const OrderTimeBound b = order_time_bound(p, {0, 1}, o);
   EXPECT_LE(b.lower_s, exact * (1.0 + 1e-9));
-  EXPECT_GE(b.lower_s, 0.99 * exact) << b.nodes << " LPs";
+  EXPECT_GE(b.lower_s, 0.99 * exact) << b.lps << " LPs";
   // Climbing 0.8 m instead, on the vertical limits (a_vert = 1; the peak speed 0.89 m/s stays below v_vert).
   const Problem up{points({Vec3(0, 0, 5), Vec3(0, 0, 5.8)}), 0.0, {}};
   const double climb = 4.0 * std::sqrt(0.8 / up.limits.a_vert);
   o.upper_s = 2.0 * climb;
   const OrderTimeBound c = order_time_bound(up, {0, 1}, o);
   EXPECT_LE(c.lower_s, climb * (1.0 + 1e-9));
-  EXPECT_GE(c.lower_s, 0.99 * climb) << c.nodes << " LPs";
+  EXPECT_GE(c.lower_s, 0.99 * climb) << c.lps << " LPs";
 }
 
 // The same at distances whose best durations fall between the certification's grid points: the relaxation is exact
@@ -108,7 +108,7 @@ TEST(OrderTimeBound, NoVerifiedTourInItsOrderIsFaster) {
           o.upper_s = std::nullopt;
           o.deadline = Deadline::after(0.5);  // a fresh one: the first has expired
           const OrderTimeBound again = order_time_bound(p, refined.solution.sequence, o);
-          EXPECT_GT(again.nodes, 0u);  // it ran: an expired deadline would certify nothing new
+          EXPECT_GT(again.lps, 0u);  // it ran: an expired deadline would certify nothing new
           EXPECT_LE(again.lower_s, refined.solution.tte_s) << seed;
         }
       }
@@ -164,7 +164,7 @@ TEST(OrderTimeBound, CutShortItIsTheZeroMultipliersBoundAndSaysWhy) {
   o.hard_deadline = Deadline::after(0.0);
   const OrderTimeBound cut = order_time_bound(p, r.solution.sequence, o);
   EXPECT_NE(cut.cut_short.find("time limit"), std::string::npos) << cut.cut_short;
-  EXPECT_EQ(cut.nodes, 0u);
+  EXPECT_EQ(cut.lps, 0u);
   EXPECT_FALSE(cut.converged);
   EXPECT_GT(cut.lower_s, 0.0);
   EXPECT_LE(cut.lower_s, full.lower_s + 1e-9);  // weaker, and still below the flight
@@ -176,7 +176,7 @@ TEST(OrderTimeBound, CutShortItIsTheZeroMultipliersBoundAndSaysWhy) {
   loose.upper_s = 1e5;
   const OrderTimeBound refused = order_time_bound(big, order, loose);
   EXPECT_NE(refused.cut_short.find("LPs"), std::string::npos) << refused.cut_short;
-  EXPECT_EQ(refused.nodes, 0u);
+  EXPECT_EQ(refused.lps, 0u);
   EXPECT_GT(refused.lower_s, 0.0);
 }
 

@@ -56,7 +56,7 @@ struct OrderTimeBound {
   double lower_s = 0.0;       ///< certified: no trajectory meeting the balls in this order is faster
   double relaxation_s = 0.0;  ///< the decomposition's certified value alone (lower_s also takes the length bound)
   double estimate_s = 0.0;    ///< its best multipliers' value on the pricing grid (not certified)
-  std::size_t nodes = 0;      ///< linear programs solved
+  std::size_t lps = 0;        ///< linear programs solved
   int rounds = 0;             ///< column-generation rounds
   bool converged = false;     ///< the column generation met its gap and the certified value is within the gap of
                               ///< its estimate (or of upper_s)

@@ -21,6 +21,6 @@ protected:
 /// order-search's tour (seed 1, default parameters), verified: what the flight-time bound prunes with when it is
 /// given no tour, found in a fifth of the bound's `bound_time_limit_s` (unlimited without one). Throws InputError
 /// when it found no feasible one.
-Solution fastest_verified_tour(const Problem& problem, std::optional<double> bound_time_limit_s);
+Solution order_search_tour(const Problem& problem, std::optional<double> bound_time_limit_s);
 
 }  // namespace survplan
