@@ -35,6 +35,9 @@ add_executable(survplan_tests
   request/test_solve_request.cpp
   sweep/test_process_pool.cpp
   sweep/test_progress.cpp
+  sweep/test_experiment.cpp
+  sweep/test_results_file.cpp
+  sweep/test_summary.cpp
   sweep/test_sweep.cpp)
 target_link_libraries(survplan_tests PRIVATE survplan::sweep survplan::request survplan::team survplan::bounds survplan::flight survplan::registry survplan::core survplan::solvers survplan::external survplan::baselines GTest::gtest_main
   nlohmann_json::nlohmann_json survplan_warnings)

@@ -1,4 +1,5 @@
-// The experiment runner: experiment files, trial expansion, shards, the CSV, resume, determinism, thresholds.
+// sweep/src/sweep.cpp and trial_runner.cpp: trials run and verified, resume, determinism, shards, failing trials, the
+// bounds file, OMPL logs.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -20,185 +21,12 @@
 #include "survplan/sweep/sweep.hpp"
 #include "survplan/sweep/trial_runner.hpp"
 
+#include "sweep_helpers.hpp"
+
 namespace fs = std::filesystem;
 using namespace survplan;
 using namespace survplan::sweep;
-
-namespace {
-
-const std::string kData = SURVPLAN_TEST_DATA;
-
-std::string error_of(const std::string& json) {
-  try {
-    parse_experiment(json, "exp.json", kData);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "no error";
-}
-
-std::string minimal(const std::string& extra) {
-  return R"({"name": "t", "trials": 2, "instances": ["../../instances/paper22-2d.txt"], "solvers": ["aa"])" +
-         extra + "}";
-}
-
-fs::path fresh_dir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("survplan-test-sweep-" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-/// The rows keyed by trial, without the columns that depend on the machine and the moment.
-std::map<std::string, Fields> stable_rows(const std::string& file) {
-  std::map<std::string, Fields> out;
-  for (const auto& record : read_results(file).records) {
-    Fields row = to_fields(record);
-    for (const auto& c : machine_columns()) row.erase(c);
-    row["solution_file"] = fs::path(row["solution_file"]).filename().string();  // folder named after the CSV
-    out.emplace(trial_key(record), row);
-  }
-  return out;
-}
-
-/// A valid record (a feasible trial, each call another trial number) with `fields` over it, through the same
-/// checks as a row read from a file.
-TrialRecord make_row(const Fields& fields) {
-  static int trial = 0;
-  TrialRecord base;
-  base.experiment = "e", base.instance = "p", base.solver = "aa", base.config = "aa", base.n = 22;
-  base.trial = ++trial, base.status = "ok", base.feasible = true;
-  base.tte_s = 1.0, base.length_m = 1.0, base.cpu_s = 1.0, base.wall_s = 1.0;
-  Fields f = to_fields(base);
-  for (const auto& [column, value] : fields) f[column] = value;
-  return record_from_fields(f, "test");
-}
-
-/// Empty when equal, else the first differing trial and column (gtest would print every row).
-std::string difference(const std::map<std::string, Fields>& a, const std::map<std::string, Fields>& b) {
-  if (a.size() != b.size()) return "row counts " + std::to_string(a.size()) + " and " + std::to_string(b.size());
-  for (const auto& [key, row] : a) {
-    const auto it = b.find(key);
-    if (it == b.end()) return "trial only in the first: " + key;
-    for (const auto& [column, value] : row)
-      if (it->second.at(column) != value) return key + " " + column + ": " + value + " vs " + it->second.at(column);
-  }
-  return "";
-}
-
-}  // namespace
-
-TEST(Experiment, ErrorsNameTheFileAndTheField) {
-  EXPECT_NE(error_of(minimal(R"(, "gird": {})")).find("exp.json: field 'gird': unknown field"), std::string::npos);
-  EXPECT_NE(error_of(R"({"name": "t", "trials": 0})").find("field 'trials': expected a whole number in [1, 1000000]"),
-            std::string::npos);
-  EXPECT_NE(error_of(minimal(R"(, "grid": {"delta": [0, -1]})")).find("'grid.delta[1]': expected a non-negative"),
-            std::string::npos);
-  EXPECT_NE(error_of(minimal(R"(, "grid": {"rho": 0})")).find("'grid.rho': expected a positive number"),
-            std::string::npos);
-  EXPECT_NE(error_of(R"({"name": "t", "trials": 1, "instances": ["../../instances/paper22-2d.txt"],
-                         "solvers": ["dijkstra"]})")
-                .find("'solvers[0].solver': unknown solver 'dijkstra'"),
-            std::string::npos);
-  EXPECT_NE(error_of(R"({"name": "t", "trials": 1, "instances": ["../../instances/paper22-2d.txt"],
-                         "solvers": [{"solver": "som-bezier", "params": {"epoch": 3}}]})")
-                .find("'solvers[0].params'"),
-            std::string::npos);
-  EXPECT_NE(error_of(R"({"name": "t", "trials": 1, "instances": ["../../instances/paper22-2d.txt"],
-                         "solvers": ["aa", "aa"]})")
-                .find("configuration 'aa' appears twice"),
-            std::string::npos);
-  EXPECT_NE(error_of(R"({"name": "t", "trials": 1, "instances": ["nowhere.txt"], "solvers": ["aa"]})")
-                .find("nowhere.txt"),
-            std::string::npos);
-  EXPECT_NE(error_of("{not json").find("exp.json: not valid JSON"), std::string::npos);
-  EXPECT_NE(error_of(minimal("").replace(minimal("").find("\"aa\""), 4, R"({"solver": "aa", "params": {"rho": "wide"}})"))
-                .find("'solvers[0].params': aa: parameter rho='wide': expected a number in (0, 100000]"),
-            std::string::npos);
-}
-
-TEST(Experiment, RhoAppliesOnlyToSolversThatHaveIt) {
-  const Experiment e = parse_experiment(
-      R"({"name": "t", "trials": 3, "first_seed": 10, "instances": ["../../instances/paper22-2d.txt"],
-          "grid": {"rho": [5, 8], "delta": [0, 1, 2]},
-          "solvers": ["som-bezier", {"solver": "memetic", "time_limit_s": [1, 2], "trials": 2}]})",
-      "exp.json", kData);
-  ASSERT_EQ(e.solvers.size(), 3u);
-  EXPECT_EQ(e.solvers[1].config, "memetic-1s");
-  EXPECT_EQ(e.solvers[2].config, "memetic-2s");
-  const auto trials = expand_trials(e);
-  // som-bezier: 3 deltas x 3 trials; each memetic: 3 deltas x 2 rho x its own 2 trials.
-  ASSERT_EQ(trials.size(), 9u + 2u * 12u);
-  std::set<std::string> keys;
-  for (const auto& t : trials) {
-    EXPECT_EQ(t.rho.has_value(), t.solver->solver == "memetic");
-    EXPECT_EQ(t.config, t.solver->config);
-    EXPECT_EQ(t.seed, 10u + static_cast<unsigned>(t.trial) - 1u);
-    keys.insert(t.solver->config + (t.rho ? std::to_string(*t.rho) : "") + std::to_string(t.delta) +
-                std::to_string(t.trial));
-  }
-  EXPECT_EQ(keys.size(), trials.size()) << "two trials with the same key";
-  EXPECT_EQ(e.instances[0].altitude_lo, 5.0);
-  EXPECT_EQ(e.instances[0].altitude_hi, 5.0);
-}
-
-TEST(Experiment, ADubinsSolverWithoutGridRhoRecordsItsDefault) {
-  const auto trials = expand_trials(parse_experiment(minimal(""), "exp.json", kData));
-  ASSERT_EQ(trials.size(), 2u);
-  ASSERT_TRUE(trials[0].rho.has_value());
-  EXPECT_EQ(*trials[0].rho, 5.0);
-}
-
-TEST(Experiment, ShardsPartitionTheTrials) {
-  EXPECT_THROW(parse_shard("0/3"), InputError);
-  EXPECT_THROW(parse_shard("4/3"), InputError);
-  EXPECT_THROW(parse_shard("2"), InputError);
-  EXPECT_THROW(parse_shard("1/2x"), InputError);
-  EXPECT_EQ(parse_shard("2/3"), std::make_pair(2, 3));
-}
-
-TEST(ResultsTable, LinesRoundTripThroughQuoting) {
-  Fields row;
-  for (const auto& c : result_columns()) row.emplace(c, c);
-  row["message"] = "bad \"value\", at line 3\nand more";
-  row["tte_s"] = "";
-  const std::string line = csv_line(row);
-  EXPECT_EQ(std::count(line.begin(), line.end(), '\n'), 1) << "a row must stay on one line";
-  const auto fields = split_csv_line(line.substr(0, line.size() - 1));
-  ASSERT_EQ(fields.size(), result_columns().size());
-  const auto& columns = result_columns();
-  const auto message = std::find(columns.begin(), columns.end(), "message") - columns.begin();
-  EXPECT_EQ(fields[static_cast<std::size_t>(message)], "bad \"value\", at line 3 and more");
-  EXPECT_EQ(fields[14], "");
-}
-
-TEST(ResultsTable, ReadingReportsATornLineAndABadRow) {
-  const fs::path dir = fresh_dir("table");
-  const TrialRecord row = make_row({});
-  {
-    std::ofstream f(dir / "r.csv");
-    f << csv_header() << csv_line(row) << "1,2,3";
-  }
-  const ResultFile file = read_results((dir / "r.csv").string());
-  EXPECT_EQ(file.records.size(), 1u);
-  EXPECT_TRUE(file.partial_tail);
-  EXPECT_EQ(file.complete_bytes, csv_header().size() + csv_line(row).size());
-  {
-    std::ofstream f(dir / "bad.csv");
-    f << csv_header() << csv_line(row) << "1,2,3\n";
-  }
-  try {
-    read_results((dir / "bad.csv").string());
-    FAIL() << "a short row was accepted";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("bad.csv:3: 3 fields"), std::string::npos) << e.what();
-  }
-  {
-    std::ofstream f(dir / "other.csv");
-    f << "a,b\n";
-  }
-  EXPECT_THROW(read_results((dir / "other.csv").string()), InputError);
-}
+using namespace sweep_test;
 
 TEST(Sweep, SameRowsWithOneOrTwoJobsAndEveryTrialVerified) {
   const Experiment e = read_experiment(kData + "/sweep-small.json");
@@ -335,48 +163,6 @@ TEST(Sweep, ShardsRunDisjointTrialsThatMakeTheWhole) {
   EXPECT_EQ(keys.size(), 30u);
 }
 
-TEST(Experiment, BadParameterValuesAreRefusedBeforeAnyTrialRuns) {
-  const std::string head = R"({"name": "t", "trials": 1, "instances": ["../../instances/paper22-2d.txt"], )";
-  EXPECT_NE(error_of(head + R"("solvers": [{"solver": "som-bezier", "params": {"epochs": "abc"}}]})")
-                .find("'solvers[0].params': som-bezier: parameter epochs='abc': expected an integer in [1, 100000]"),
-            std::string::npos)
-      << error_of(head + R"("solvers": [{"solver": "som-bezier", "params": {"epochs": "abc"}}]})");
-  EXPECT_NE(error_of(head + R"("solvers": [{"solver": "som-bezier", "params": {"epochs": 0}}]})")
-                .find("parameter epochs='0'"),
-            std::string::npos);
-  // A grid axis is any solver parameter; each of its values is checked for every solver that has it.
-  EXPECT_NE(error_of(head + R"("grid": {"epochs": [10, -1]}, "solvers": ["som-bezier", "som-dubins"]})")
-                .find("field 'grid': at epochs=-1 for solvers[0]: som-bezier: parameter epochs='-1'"),
-            std::string::npos)
-      << error_of(head + R"("grid": {"epochs": [10, -1]}, "solvers": ["som-bezier", "som-dubins"]})");
-  EXPECT_NE(error_of(head + R"("grid": {"epoks": [10]}, "solvers": ["som-bezier"]})")
-                .find("'grid.epoks': no solver of the experiment has a parameter 'epoks'"),
-            std::string::npos);
-  EXPECT_NE(error_of(head + R"("grid": {"tangent_max": [0.01]}, "solvers": ["som-bezier"]})")
-                .find("tangent_max=0.01 must exceed tangent_min=0.05"),
-            std::string::npos);
-  EXPECT_NE(error_of(head + R"("grid": {"epochs": 5}, "solvers": [{"solver": "som-bezier", "params": {"epochs": 3}}]})")
-                .find("set it in one place"),
-            std::string::npos);
-}
-
-TEST(Experiment, AnyParameterIsAGridAxisAndLabelsTheConfiguration) {
-  const Experiment e = parse_experiment(
-      R"({"name": "t", "trials": 2, "instances": ["../../instances/paper22-2d.txt"],
-          "grid": {"local_passes": [1, 3], "rho": [5, 8]}, "solvers": ["som-bezier", "aa"]})",
-      "exp.json", kData);
-  const auto trials = expand_trials(e);
-  // som-bezier: 2 values of local_passes x 2 trials; aa: 2 rho x 2 trials.
-  ASSERT_EQ(trials.size(), 8u);
-  EXPECT_EQ(trials[0].config, "som-bezier-local_passes1");
-  EXPECT_EQ(trials[0].params.at("local_passes"), "1");
-  EXPECT_FALSE(trials[0].rho.has_value());
-  EXPECT_EQ(trials[2].config, "som-bezier-local_passes3");
-  EXPECT_EQ(trials[4].config, "aa");
-  EXPECT_EQ(*trials[4].rho, 5.0);
-  EXPECT_EQ(*trials[6].rho, 8.0);
-}
-
 TEST(Sweep, AFailingTrialIsARowAndTheSweepGoesOn) {
   // The memetic algorithm runs for 5 s; the experiment kills every trial after 0.5 s.
   const fs::path dir = fresh_dir("fail");
@@ -402,46 +188,6 @@ TEST(Sweep, AFailingTrialIsARowAndTheSweepGoesOn) {
     } else {
       EXPECT_EQ(row.status, "ok");
     }
-  }
-}
-
-TEST(Summary, ThresholdsCatchASlowerMeanAnInfeasibleTrialAndAMissingSetting) {
-  auto row = [](const std::string& config, const std::string& tte, const std::string& feasible) {
-    return make_row({{"instance", "p"}, {"config", config}, {"delta", "0"}, {"rho", ""}, {"tte_s", tte},
-                     {"length_m", "100"}, {"cpu_s", "1"}, {"feasible", feasible},
-                     {"status", feasible == "true" ? "ok" : "infeasible"}});
-  };
-  const auto settings = summarise({row("a", "100", "true"), row("a", "104", "true"), row("b", "50", "true"),
-                                   row("c", "70", "true"), row("c", "71", "false")});
-  ASSERT_EQ(settings.size(), 3u);
-  EXPECT_DOUBLE_EQ(settings[0].mean_tte_s, 102.0);
-  EXPECT_DOUBLE_EQ(settings[0].best_tte_s, 100.0);
-  EXPECT_EQ(settings[2].feasible, 1u);
-  const fs::path dir = fresh_dir("thresholds");
-  {
-    std::ofstream f(dir / "t.csv");
-    // a: 102 against 100 is +2.0 %: at the tolerance, not beyond; b: 50 against 48 is +4.2 %.
-    f << "instance,config,rho,delta,mean_tte_s\np,a,,0,100\np,b,,0,48\np,c,,0,80\np,d,,0,10\n";
-  }
-  const auto regressions = check_thresholds(settings, (dir / "t.csv").string(), 0.02);
-  ASSERT_EQ(regressions.size(), 3u);
-  EXPECT_NE(regressions[0].find("p b rho=- delta=0: mean TTE 50.000 s is +4.17 %"), std::string::npos)
-      << regressions[0];
-  EXPECT_NE(regressions[1].find("1 of 2 trials not feasible"), std::string::npos) << regressions[1];
-  EXPECT_NE(regressions[2].find("p d rho=- delta=0: not in the results"), std::string::npos) << regressions[2];
-  EXPECT_TRUE(check_thresholds(settings, (dir / "t.csv").string(), 0.05).size() == 2u);
-  // The thresholds a run writes are met by that run.
-  {
-    std::ofstream f(dir / "own.csv");
-    f << format_thresholds(settings);
-  }
-  const auto own = check_thresholds(settings, (dir / "own.csv").string(), 0.0);
-  ASSERT_EQ(own.size(), 1u);
-  EXPECT_NE(own[0].find("not feasible"), std::string::npos);
-  // A thresholds file that names no setting checks nothing: refused, not passed (issue #24, finding 10).
-  for (const char* text : {"", "instance,config,rho,delta,mean_tte_s\n"}) {
-    std::ofstream(dir / "empty.csv") << text;
-    EXPECT_THROW(check_thresholds(settings, (dir / "empty.csv").string(), 0.02), InputError) << text;
   }
 }
 
@@ -483,23 +229,6 @@ TEST(Sweep, SeedsDoNotWrapAndResultsReadWhateverTheirLineEnds) {
   EXPECT_THROW(parse_results(negative, "r.csv"), InputError);
 }
 
-TEST(Summary, TheTableIsTheSameHoweverTheTrialsInterleaved) {
-  auto row = [](const std::string& solver, const std::string& config, const std::string& rho,
-                const std::string& delta) {
-    return make_row({{"instance", "p"}, {"solver", solver}, {"config", config}, {"rho", rho}, {"delta", delta}});
-  };
-  // In order of completion, as a parallel sweep writes them: deltas and rhos sort as numbers, solvers by the
-  // registry (som-bezier first), configurations of one solver by label.
-  const auto s = summarise({row("memetic", "memetic-2s", "5", "5"), row("lio", "lio", "12.5", "5"),
-                            row("som-bezier", "som-bezier", "", "5"), row("lio", "lio", "5", "0.5"),
-                            row("memetic", "memetic-10s", "5", "5"), row("lio", "lio", "5", "5"),
-                            row("som-bezier", "som-bezier", "", "0.5")});
-  std::vector<std::string> order;
-  for (const auto& x : s) order.push_back(x.config + "/" + x.rho + "/" + x.delta);
-  EXPECT_EQ(order, (std::vector<std::string>{"som-bezier//0.5", "lio/5/0.5", "som-bezier//5", "lio/5/5",
-                                             "memetic-10s/5/5", "memetic-2s/5/5", "lio/12.5/5"}));
-}
-
 TEST(OmplLog, OneLogPerGridPointWithTheReferenceInEveryRho) {
   auto row = [](const std::string& config, const std::string& rho, const std::string& delta) {
     return make_row({{"experiment", "e"}, {"config", config}, {"rho", rho}, {"delta", delta}, {"time_limit_s", ""}});
@@ -516,17 +245,6 @@ TEST(OmplLog, OneLogPerGridPointWithTheReferenceInEveryRho) {
   EXPECT_NE(text.find("rho REAL = 8\n"), std::string::npos);
   EXPECT_NE(text.find("2 planners\nsom-bezier\n"), std::string::npos) << text;
   EXPECT_NE(text.find("solved BOOLEAN\n"), std::string::npos);
-}
-
-TEST(Summary, ATrialTwiceIsCountedOnceAndReported) {
-  // Two sweeps writing one file without the lock would leave each trial twice: the mean must not double-count.
-  const TrialRecord a = make_row({{"config", "c"}, {"tte_s", "10"}, {"trial", "1"}});
-  const TrialRecord b = make_row({{"config", "c"}, {"tte_s", "20"}, {"trial", "2"}});
-  const auto settings = summarise({a, b, a, a});
-  ASSERT_EQ(settings.size(), 1u);
-  EXPECT_EQ(settings[0].trials, 2u);
-  EXPECT_EQ(settings[0].duplicates, 2u);
-  EXPECT_DOUBLE_EQ(settings[0].mean_tte_s, 15.0);
 }
 
 // Bounds: one row per (instance, delta) beside the results, computed once; the summary shows each setting's gap.
@@ -621,33 +339,4 @@ TEST(Sweep, TheFlightTimeBoundIsAddedToTheBoundsFile) {
     EXPECT_THROW(parse_bounds(full + row + bad + "\n", "b.csv"), InputError) << bad;
   EXPECT_NE(error_of(minimal(R"(, "bounds": {"time_limit_s": 5, "flight_time_s": 0})")).find("bounds.flight_time_s"),
             std::string::npos);
-}
-
-// Issue #24, finding 5: two names of one results file, a symbolic link and its target, share one lock.
-TEST(ResultsLock, ALinkAndItsTargetShareTheLock) {
-  const fs::path dir = fresh_dir("lock");
-  std::ofstream(dir / "two.csv") << csv_header();
-  fs::create_symlink(dir / "two.csv", dir / "link.csv");
-  const ResultsLock first((dir / "two.csv").string());
-  EXPECT_THROW(ResultsLock((dir / "link.csv").string()), InputError);
-  EXPECT_THROW(ResultsLock((dir / "two.csv").string()), InputError);
-}
-
-// A hard link would get a lock of its own: a results file with two names is refused, under both names, and the
-// refusal leaves no lock behind.
-TEST(ResultsLock, AFileWithTwoNamesIsRefused) {
-  const fs::path dir = fresh_dir("hard-link");
-  std::ofstream(dir / "one.csv") << csv_header();
-  fs::create_hard_link(dir / "one.csv", dir / "other.csv");
-  for (const char* name : {"one.csv", "other.csv"}) {
-    try {
-      const ResultsLock lock((dir / name).string());
-      ADD_FAILURE() << name << " was locked";
-    } catch (const InputError& e) {
-      EXPECT_NE(std::string(e.what()).find("2 names"), std::string::npos) << e.what();
-    }
-    EXPECT_FALSE(fs::exists(dir / (std::string(name) + ".lock")));
-  }
-  fs::remove(dir / "other.csv");
-  EXPECT_NO_THROW(ResultsLock((dir / "one.csv").string()));
 }
