@@ -98,7 +98,6 @@ struct LegLp {
   double tau = 0.0;
   std::vector<LegRelaxation::Cut> cuts;
   LinearProgram model;
-  bool solved = false;
 };
 
 struct Priced {
@@ -188,7 +187,7 @@ public:
     double best = -kInf;
     for (const std::size_t g : {a, b}) {
       const LinearProgram& model = grid_[g].model;
-      if (!grid_[g].solved || !model.optimal()) continue;
+      if (!model.optimal()) continue;
       double bound = kInf;
       for (const double tau : {ta, tb}) {
         Lp at = leg_.build(tau, tb, kMaxSlack, grid_[g].cuts);
@@ -202,7 +201,7 @@ public:
 
 private:
   LegLp make(double tau, double box_tau, double slack_max, const std::vector<LegRelaxation::Cut>& cuts) const {
-    return LegLp{tau, cuts, program_of(leg_.build(tau, box_tau, slack_max, cuts)), false};
+    return LegLp{tau, cuts, program_of(leg_.build(tau, box_tau, slack_max, cuts))};
   }
   const LegLp& nearest(double tau) const {
     const auto it = std::lower_bound(grid_.begin(), grid_.end(), tau, [](const LegLp& g, double t) { return g.tau < t; });
@@ -224,8 +223,7 @@ private:
       model.set_cost(leg_.state_column(0, c), in_[static_cast<std::size_t>(c)]);
       model.set_cost(leg_.state_column(1, c), -out_[static_cast<std::size_t>(c)]);
     }
-    model.solve(g.solved ? LinearProgram::Start::primal_warm : LinearProgram::Start::dual);
-    g.solved = true;
+    model.solve(model.solved() ? LinearProgram::Start::primal_warm : LinearProgram::Start::dual);
     ++lps;
     for (int round = 0; round < rounds && model.optimal(); ++round) {
       const std::vector<LegRelaxation::Cut> cuts = leg_.violated(model.primal(), g.tau, tolerance);
@@ -278,9 +276,7 @@ public:
     model_.add_column(elements, 0.0, kInf, p.tau);
   }
   bool solve() {
-    const bool optimal = model_.solve(solved_ ? LinearProgram::Start::primal_warm : LinearProgram::Start::fresh);
-    solved_ = true;
-    return optimal;
+    return model_.solve(model_.solved() ? LinearProgram::Start::primal_warm : LinearProgram::Start::fresh);
   }
   double value() const { return model_.objective(); }
   double convexity_dual(std::size_t k) const { return model_.duals()[k]; }
@@ -296,7 +292,6 @@ private:
   std::size_t legs_;
   int state_;
   LinearProgram model_;
-  bool solved_ = false;
 };
 
 void check_sequence(const Problem& problem, const std::vector<std::size_t>& sequence) {

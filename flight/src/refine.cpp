@@ -45,15 +45,15 @@ public:
   bool solve(double seconds) {
     lp_.set_time_limit(seconds);
     using Start = LinearProgram::Start;
-    const bool optimal = lp_.solve(!solved_ ? Start::fresh : replaced_ ? Start::primal_values : Start::dual_warm);
-    solved_ = true, replaced_ = false;
+    const bool optimal = lp_.solve(!lp_.solved() ? Start::fresh : replaced_ ? Start::primal_values : Start::dual_warm);
+    replaced_ = false;
     return optimal;
   }
   double value(int column) const { return lp_.primal()[column]; }
 
 private:
   LinearProgram lp_;
-  bool solved_ = false, replaced_ = false;
+  bool replaced_ = false;
 };
 
 // A flight of N pieces of constant acceleration, each h long: positions x_j and velocities v_j at the joints

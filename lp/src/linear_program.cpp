@@ -61,10 +61,11 @@ bool LinearProgram::solve(Start start) {
     case Start::primal_warm: model_->primal(0, kKeepWorkAreas); break;
     case Start::primal_values: model_->primal(1, kKeepWorkAreas); break;
   }
+  solved_ = true;
   return optimal();
 }
 
-bool LinearProgram::optimal() const { return model_->isProvenOptimal(); }
+bool LinearProgram::optimal() const { return solved_ && model_->isProvenOptimal(); }
 int LinearProgram::rows() const { return model_->numberRows(); }
 double LinearProgram::objective() const { return model_->objectiveValue(); }
 const double* LinearProgram::primal() const { return model_->primalColumnSolution(); }

@@ -71,8 +71,7 @@ PathIndex::PathIndex(const Path& path) : path_(path), grid_(boxes_of(path), kMax
 PathPoint PathIndex::closest_within(const Vec3& q, double reach) const {
   PathPoint best;
   best.closest.distance = std::numeric_limits<double>::infinity();
-  if (grid_.empty() || !(reach >= 0.0) || !std::isfinite(reach) || reach / grid_.cell_size() > 64.0)
-    return path_.closest_point(q);
+  if (!grid_.serves(reach)) return path_.closest_point(q);
   grid_.visit({q.x() - reach, q.y() - reach, q.x() + reach, q.y() + reach}, [&](std::size_t i) {
     if (distance_lower_bound(path_.segments[i], q) >= best.closest.distance) return;
     const ClosestPoint cp = survplan::closest_point(path_.segments[i], q);

@@ -38,7 +38,7 @@ void PolylineIndex::scan(const Chunk& c, const Vec3& q, double& best) const {
 }
 
 double PolylineIndex::distance_within(const Vec3& q, double reach) const {
-  if (grid_.empty() || !(reach >= 0.0) || !(reach / grid_.cell_size() < 64.0)) return distance(q);
+  if (!grid_.serves(reach)) return distance(q);
   double best = std::numeric_limits<double>::infinity();
   grid_.visit({q.x() - reach, q.y() - reach, q.x() + reach, q.y() + reach}, [&](std::size_t c) {
     const Chunk& chunk = chunks_[c];

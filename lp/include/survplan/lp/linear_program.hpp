@@ -39,6 +39,8 @@ public:
   enum class Start { fresh, dual, dual_warm, primal_warm, primal_values };
   /// True when solved to proven optimality.
   bool solve(Start start);
+  /// Whether solve() ran at least once (the warm starts need a basis), and whether its last run was optimal.
+  bool solved() const { return solved_; }
   bool optimal() const;
 
   int rows() const;
@@ -49,6 +51,7 @@ public:
 private:
   void flush();
   std::unique_ptr<ClpSimplex> model_;
+  bool solved_ = false;
   std::vector<double> lo_, hi_, elements_;
   std::vector<int> starts_{0}, columns_;
 };

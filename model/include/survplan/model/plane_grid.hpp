@@ -20,7 +20,9 @@ public:
 
   static constexpr std::size_t kMaxCellsPerSide = 2048;
   bool empty() const { return cells_.empty(); }
-  double cell_size() const { return cell_; }
+  /// Whether a query `reach` around a point is worth the grid: within 64 cells of it (beyond, a scan of every box
+  /// costs no more), and a finite number at all.
+  bool serves(double reach) const { return !cells_.empty() && reach >= 0.0 && reach <= 64.0 * cell_; }
 
   /// Calls visit(i) once for each box i whose cells meet `query` and for each box in no cell; not for the others
   /// (a box that does not meet the query may be visited: its cells do).
