@@ -6,6 +6,7 @@ add_executable(survplan_tests
   model/test_bezier.cpp
   model/test_energy.cpp
   model/test_kept_balls.cpp
+  model/test_golden_section.cpp
   model/test_polyline_index.cpp
   model/test_sample_limits.cpp
   model/test_smooth_chain.cpp

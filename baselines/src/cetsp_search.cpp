@@ -13,6 +13,7 @@
 
 #include "survplan/baselines/sequencing.hpp"
 #include "survplan/system/error.hpp"
+#include "survplan/model/golden_section.hpp"
 #include "survplan/model/path.hpp"
 
 namespace survplan {
@@ -53,21 +54,8 @@ Detour through_ball(const Ball& ball, const Vec3& a, const Vec3& b) {
     const Vec3 p = at(theta);
     return (a - p).norm() + (p - b).norm();
   };
-  constexpr double kGolden = 0.6180339887498949;
-  double lo = 0.0, hi = std::acos(cos_phi);
-  double x1 = hi - kGolden * (hi - lo), x2 = lo + kGolden * (hi - lo);
-  double f1 = cost(x1), f2 = cost(x2);
-  for (int k = 0; k < 24 && hi - lo > 1e-9; ++k) {  // the length's error is of the angle's squared
-    if (f1 <= f2) {
-      hi = x2, x2 = x1, f2 = f1;
-      x1 = hi - kGolden * (hi - lo), f1 = cost(x1);
-    } else {
-      lo = x1, x1 = x2, f1 = f2;
-      x2 = lo + kGolden * (hi - lo), f2 = cost(x2);
-    }
-  }
-  const double theta = f1 <= f2 ? x1 : x2;
-  return {at(theta), std::min(f1, f2)};
+  const GoldenBracket g = golden_section(cost, 0.0, std::acos(cos_phi), 24, 1e-9);  // length error ~ angle's squared
+  return {at(g.best_x()), g.best_value()};
 }
 
 // A tour: the order of the balls on it (order[0] the depot) and a touring point for every ball on it.

@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "survplan/baselines/etsp.hpp"
+#include "survplan/model/golden_section.hpp"
 #include "survplan/system/error.hpp"
 
 namespace survplan {
@@ -47,14 +48,8 @@ Vec3 best_in_disk(const Vec3& a, const Vec3& b, const Vec3& c, double r) {
   // Otherwise the optimum is on the circle: golden section on the angle around the direction to p.
   const double mid = std::atan2(p.y() - c.y(), p.x() - c.x());
   auto at = [&](double t) { return Vec3(c.x() + r * std::cos(t), c.y() + r * std::sin(t), c.z()); };
-  double lo = mid - kPi / 2, hi = mid + kPi / 2;
-  const double g = 0.5 * (std::sqrt(5.0) - 1.0);
-  double x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo), f1 = cost(at(x1)), f2 = cost(at(x2));
-  for (int it = 0; it < 80; ++it) {
-    if (f1 < f2) hi = x2, x2 = x1, f2 = f1, x1 = hi - g * (hi - lo), f1 = cost(at(x1));
-    else lo = x1, x1 = x2, f1 = f2, x2 = lo + g * (hi - lo), f2 = cost(at(x2));
-  }
-  const Vec3 best = at(0.5 * (lo + hi));
+  const GoldenBracket g = golden_section([&](double t) { return cost(at(t)); }, mid - kPi / 2, mid + kPi / 2, 80);
+  const Vec3 best = at(g.middle());
   return cost(best) < cost(at(mid)) ? best : at(mid);
 }
 

@@ -1,4 +1,5 @@
 #include "survplan/model/segment.hpp"
+#include "survplan/model/golden_section.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -90,14 +91,7 @@ ClosestPoint closest_on_arc(const ArcSegment& arc, const Vec3& q) {
   }
   double a = std::max(0, best - 1) / static_cast<double>(kSamples);
   double b = std::min(kSamples, best + 1) / static_cast<double>(kSamples);
-  const double g = 0.5 * (std::sqrt(5.0) - 1.0);
-  double c = b - g * (b - a), d = a + g * (b - a);
-  double fc = dist2(c), fd = dist2(d);
-  while (b - a > 1e-13) {
-    if (fc < fd) b = d, d = c, fd = fc, c = b - g * (b - a), fc = dist2(c);
-    else a = c, c = d, fc = fd, d = a + g * (b - a), fd = dist2(d);
-  }
-  double u = 0.5 * (a + b);
+  double u = golden_section(dist2, a, b, 1000, 1e-13).middle();
   if (best_d < dist2(u)) u = best / static_cast<double>(kSamples);
   const Vec3 p = arc.position(u);
   return {u, (p - q).norm(), p};
