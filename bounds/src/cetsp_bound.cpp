@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <limits>
-#include <queue>
 #include <tuple>
 
 #include <fmt/format.h>
@@ -12,6 +11,7 @@
 #include "survplan/baselines/ordered_tour.hpp"
 #include "survplan/baselines/stop_and_go.hpp"
 #include "survplan/system/error.hpp"
+#include "best_first.hpp"
 #include "partial_orders.hpp"
 
 namespace survplan {
@@ -164,41 +164,28 @@ CetspResult solve_cetsp(const Problem& given, const CetspOptions& options) {
   const Evaluated first = search.evaluate(root);
 
   double upper = result.upper_bound;
-  double floor = kInf;  // the least bound of the nodes closed without children (met every ball, or pruned)
-  std::priority_queue<Node, std::vector<Node>, std::greater<>> open;
+  detail::BestFirst<Node> search_tree;
   Tree tree(root);
   // A child (`made` by inserting `ball` at `position` of its parent, or the root): a tour, pruned, or open.
   auto consider = [&](const std::vector<std::uint32_t>& order, const Evaluated& e, double parent_bound,
                       std::uint32_t parent, std::uint32_t ball, std::uint32_t position) {
     const double bound = std::max(e.tour.lower_bound, parent_bound);
+    const double prune = upper * (1.0 - options.gap);
     if (e.farthest_gap <= 0.0) {  // its polygon meets every ball: a tour, and its subtree's best
       if (e.tour.length < upper) upper = e.tour.length, take(order, e.tour);
-      floor = std::min(floor, bound);
-    } else if (bound >= upper * (1.0 - options.gap)) {
-      floor = std::min(floor, bound);
+      search_tree.close(bound);
+    } else if (bound >= prune) {
+      search_tree.close(bound);
     } else {
       const std::uint32_t at = order.size() == root.size() ? kNoParent : tree.add(parent, ball, position);
-      open.push(Node{bound, at, e.farthest});
+      search_tree.offer(Node{bound, at, e.farthest}, prune);
     }
   };
   consider(root, first, 0.0, kNoParent, 0, 0);
 
-  result.stopped_by = "gap";
-  while (!open.empty()) {
-    if (options.deadline.expired()) {
-      result.stopped_by = "deadline";
-      break;
-    }
-    if (open.size() > options.max_open_nodes || tree.full()) {
-      result.stopped_by = "node limit";
-      break;
-    }
-    Node node = open.top();
-    open.pop();
-    if (node.bound >= upper * (1.0 - options.gap)) {
-      floor = std::min(floor, node.bound);
-      continue;
-    }
+  const std::string stop = search_tree.run(options.deadline, options.max_open_nodes, [&] { return tree.full(); },
+                                           [&](Node node) {
+    if (node.bound >= upper * (1.0 - options.gap)) return search_tree.close(node.bound);
     const std::vector<std::uint32_t> order = tree.order(node.at);
     for (std::size_t pos = 1; pos <= order.size(); ++pos) {
       std::vector<std::uint32_t> child = order;
@@ -206,9 +193,9 @@ CetspResult solve_cetsp(const Problem& given, const CetspOptions& options) {
       const Evaluated e = search.evaluate(child);
       consider(child, e, node.bound, node.at, node.branch, static_cast<std::uint32_t>(pos));
     }
-  }
-  double lower = std::min(floor, upper);
-  if (!open.empty()) lower = std::min(lower, open.top().bound);
+  });
+  result.stopped_by = stop == "exhausted" ? "gap" : stop;
+  const double lower = search_tree.least(upper);
   result.lower_bound = lower;
   result.upper_bound = upper;
   result.nodes = search.nodes();

@@ -13,8 +13,8 @@
 #include <chrono>
 #include <cmath>
 #include <memory>
-#include <queue>
 
+#include "best_first.hpp"
 #include "partial_orders.hpp"
 #include "survplan/baselines/ordered_tour.hpp"
 #include "survplan/bounds/order_time_bound.hpp"
@@ -24,7 +24,6 @@
 namespace survplan {
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kHistoryStep = 1e-3;  // [relative] a rise of the bound recorded in the history
 // A complete order (complete() below) is not branched on, so when it comes first again its bound is computed again with 4x the time,
 // twice the samples (up to 8, or the option's) and a third of the gap, warm-started from its last: a weak first
@@ -107,38 +106,23 @@ FlightTimeBoundResult flight_time_bound(const Problem& problem, const FlightTime
     return result;
   }
   const FlightTimeSearch search(problem, balls);
-  std::priority_queue<Node, std::vector<Node>, std::greater<>> open;
-  double closed = kInf;  // the least value of the nodes closed without children
-  const auto offer = [&](Node n) {
-    if (n.bound >= prune) closed = std::min(closed, n.bound);
-    else open.push(std::move(n));
-  };
+  detail::BestFirst<Node> tree;
+  const auto offer = [&](Node n) { tree.offer(std::move(n), prune); };
   // The certified value now: the least of the open and closed nodes', at most the known tour, at least the floor.
   const auto lower_now = [&] {
-    const double least = std::min({closed, open.empty() ? kInf : open.top().bound, upper});
+    const double least = tree.least(upper);
     return std::max(options.floor_s, std::isfinite(least) ? least : options.floor_s);
   };
   const auto record = [&](bool always) {
     FlightTimeProgress p;
     p.elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    p.lower_s = lower_now(), p.upper_s = upper, p.nodes = result.nodes, p.open = open.size();
+    p.lower_s = lower_now(), p.upper_s = upper, p.nodes = result.nodes, p.open = tree.open();
     if (always || result.history.empty() || p.lower_s > result.history.back().lower_s * (1.0 + kHistoryStep))
       result.history.push_back(p);
     if (options.progress) options.progress(p);
   };
   offer(search.node(detail::search_root(balls), 0.0));
-  result.stopped_by = "exhausted";
-  while (!open.empty()) {
-    if (options.deadline.expired()) {
-      result.stopped_by = "deadline";
-      break;
-    }
-    if (open.size() > options.max_open_nodes) {
-      result.stopped_by = "node limit";
-      break;
-    }
-    Node node = open.top();
-    open.pop();
+  const auto step = [&](Node node) {
     if (node.level < 0 || search.complete(node)) {
       const int level = node.level + 1;  // 0 the first time
       const double effort = std::pow(4.0, level);
@@ -163,10 +147,10 @@ FlightTimeBoundResult flight_time_bound(const Problem& problem, const FlightTime
       result.depth = std::max(result.depth, node.order.size() - 1);
       node.bound = std::max(node.bound, b.lower_s), node.level = level;
       const bool settled = b.converged && o.samples == most_samples;  // more effort would not change it much
-      if (search.complete(node) && (settled || level + 1 >= kFullOrderLevels)) closed = std::min(closed, node.bound);
+      if (search.complete(node) && (settled || level + 1 >= kFullOrderLevels)) tree.close(node.bound);
       else offer(std::move(node));
       record(false);
-      continue;
+      return;
     }
     for (std::size_t pos = 1; pos <= node.order.size(); ++pos) {
       std::vector<std::uint32_t> child = node.order;
@@ -176,10 +160,11 @@ FlightTimeBoundResult flight_time_bound(const Problem& problem, const FlightTime
       offer(std::move(n));
       ++result.children;
     }
-  }
+  };
+  result.stopped_by = tree.run(options.deadline, options.max_open_nodes, [] { return false; }, step);
   result.lower_s = lower_now();
-  result.open = open.size();
-  if (!open.empty()) result.weakest = search.rows(open.top().order);
+  result.open = tree.open();
+  if (const Node* weakest = tree.weakest()) result.weakest = search.rows(weakest->order);
   result.proven = result.lower_s >= prune;
   if (result.proven) result.stopped_by = "gap";
   record(true);
