@@ -25,6 +25,7 @@ add_executable(survplan_tests
   baselines/test_dubins_solvers.cpp
   baselines/test_cetsp_search.cpp
   baselines/test_etsp.cpp
+  baselines/test_flight_sketch.cpp
   baselines/test_sequencing.cpp
   bounds/test_bounds.cpp
   bounds/test_order_time_bound.cpp

@@ -5,10 +5,9 @@
 
 #include <fmt/format.h>
 
-#include "survplan/baselines/ordered_tour.hpp"
+#include "survplan/baselines/flight_sketch.hpp"
 #include "survplan/baselines/stop_and_go.hpp"
 #include "survplan/flight/refine.hpp"
-#include "survplan/model/smooth_chain.hpp"
 #include "survplan/system/error.hpp"
 #include "survplan/model/velocity_profile.hpp"
 #include "survplan/model/verification.hpp"
@@ -46,17 +45,12 @@ Solution tour(const Problem& problem, const Order& sequence, std::vector<Vec3> w
   return s;
 }
 
-// The estimate of an order's flight time, and refine's first flight in it: the shortest polygon that meets the
-// balls in that order (its vertices are the waypoints), smoothed into the Catmull-Rom chain through its vertices and
-// timed by the common profile. None when the polygon is a point (every ball holds the depot).
+// The estimate of an order's flight time, and refine's first flight in it: its flight sketch (flight_sketch.hpp)
+// timed by the common profile. None when there is nothing to fly.
 std::optional<Solution> sketch(const Problem& problem, const Order& order, VelocityProfiler& profiler) {
-  std::vector<Ball> balls;
-  for (const auto row : order) balls.push_back({problem.instance.locations[row].position, problem.radius(row)});
-  const OrderedTour t = shortest_ordered_tour(balls);
-  std::vector<Vec3> points = t.points;
-  for (std::size_t k = 0; k < points.size(); ++k) points[k] = problem.into_neighbourhood(order[k], points[k]);
-  if (t.length <= 1e-9) return std::nullopt;
-  return tour(problem, order, points, catmull_rom_tour(points), profiler);
+  auto s = flight_sketch(problem, order);
+  if (!s) return std::nullopt;
+  return tour(problem, order, std::move(s->waypoints), std::move(s->path), profiler);
 }
 
 // Calls `visit` with every order that moves a run of 1..longest locations of `order` at most `reach` places away,

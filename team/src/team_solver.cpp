@@ -8,9 +8,9 @@
 #include <map>
 #include <numbers>
 
+#include "survplan/baselines/flight_sketch.hpp"
 #include "survplan/baselines/sequencing.hpp"
 #include "survplan/system/error.hpp"
-#include "survplan/model/smooth_chain.hpp"
 #include "survplan/model/velocity_profile.hpp"
 #include "survplan/system/numbers.hpp"
 #include "survplan/model/team_verification.hpp"
@@ -304,25 +304,16 @@ TeamOptions::Nesting parse_nesting(const std::string& text, const std::string& w
 double estimated_tte(const TeamProblem& p, std::size_t k, const std::vector<std::size_t>& rows) {
   if (rows.empty()) return 0.0;
   std::vector<Vec3> centres{p.instance.locations[p.depots[k]].position};
-  std::vector<double> radius{p.radius(p.depots[k])};
-  for (const auto r : rows) centres.push_back(p.instance.locations[r].position), radius.push_back(p.radius(r));
-  const auto order = local_search_tour(centres);
-  std::vector<Vec3> c, points;
-  std::vector<double> reach;
-  for (const auto i : order) c.push_back(centres[i]), reach.push_back(radius[i] * (1.0 - 1e-6));
-  points = c;
-  const std::size_t n = c.size();
-  for (int pull = 0; pull < 4; ++pull)  // towards the neighbours' midpoint, within the radius
-    for (std::size_t i = 0; i < n; ++i) {
-      const Vec3 target = 0.5 * (points[(i + n - 1) % n] + points[(i + 1) % n]) - c[i];
-      const double norm = target.norm();
-      points[i] = c[i] + (norm > reach[i] ? target * (reach[i] / norm) : target);
-    }
-  try {
-    return VelocityProfiler(p.limits, {kEstimateSamples}).trajectory(catmull_rom_tour(points)).duration();
-  } catch (const InputError&) {
-    return 0.0;  // every point at the depot: nothing to fly
-  }
+  for (const auto r : rows) centres.push_back(p.instance.locations[r].position);
+  const auto order = local_search_tour(centres);  // 0, the depot, first
+  std::vector<std::size_t> ordered;
+  for (std::size_t i = 1; i < order.size(); ++i) ordered.push_back(rows[order[i] - 1]);
+  const Problem vehicle = p.vehicle_problem(k, ordered);
+  std::vector<std::size_t> sequence(vehicle.instance.locations.size());
+  for (std::size_t i = 0; i < sequence.size(); ++i) sequence[i] = i;
+  const auto sketch = flight_sketch(vehicle, sequence);
+  if (!sketch) return 0.0;  // every ball holds the depot: nothing to fly
+  return VelocityProfiler(p.limits, {kEstimateSamples}).trajectory(sketch->path).duration();
 }
 
 void TeamOptions::validate(const Solver& solver) const {
