@@ -170,7 +170,7 @@ Action add_merge(CLI::App& app) {
 Action add_summary(CLI::App& app) {
   struct Options {
     std::vector<std::string> inputs;
-    std::string thresholds, write_thresholds, experiment;
+    std::string thresholds, write_thresholds, experiment, versus, csv, versus_csv;
     double tolerance = 0.02;
   };
   auto o = std::make_shared<Options>();
@@ -182,11 +182,18 @@ Action add_summary(CLI::App& app) {
                  "than the threshold by more than --tolerance");
   app.add_option("--tolerance", o->tolerance, "Relative slack of --thresholds (default 0.02)");
   app.add_option("--write-thresholds", o->write_thresholds, "Write the settings' mean TTE as a thresholds file (replaced if it exists)");
+  app.add_option("--versus", o->versus,
+                 "Compare every other setting with this solver or configuration, seed by seed: paired differences, "
+                 "Wilcoxon signed-rank tests with Holm's correction, win/tie/loss (docs/statistics.md)");
+  app.add_option("--csv", o->csv, "Also write the table as CSV at full precision here (replaced if it exists)");
+  app.add_option("--versus-csv", o->versus_csv, "With --versus: write the comparisons as CSV here (replaced if it exists)");
   return [o] {
     std::vector<std::pair<std::string, std::string>> inputs{{"--thresholds", o->thresholds},
                                                              {"--experiment", o->experiment}};
     for (const auto& in : o->inputs) inputs.emplace_back("CSV", in);
-    refuse_same_paths(inputs, {{"--write-thresholds", o->write_thresholds}});
+    refuse_same_paths(inputs, {{"--write-thresholds", o->write_thresholds}, {"--csv", o->csv},
+                               {"--versus-csv", o->versus_csv}});
+    if (!o->versus_csv.empty() && o->versus.empty()) throw InputError("--versus-csv: needs --versus");
     if (!(std::isfinite(o->tolerance) && o->tolerance >= 0.0))
       throw InputError(fmt::format("--tolerance: expected a finite non-negative number, got {}", o->tolerance));
     const std::vector<TrialRecord> rows = read_all_results(o->inputs, "summary");
@@ -198,6 +205,12 @@ Action add_summary(CLI::App& app) {
         for (auto& r : read_bounds(b)) bounds.push_back(std::move(r));
     attach_bounds(settings, bounds);
     fmt::print("{}", format_summary(settings));
+    if (!o->csv.empty()) write_file_atomically(o->csv, format_summary_csv(settings));
+    if (!o->versus.empty()) {
+      const auto comparisons = compare_versus(rows, o->versus);
+      fmt::print("\n{}", format_comparisons(comparisons));
+      if (!o->versus_csv.empty()) write_file_atomically(o->versus_csv, format_comparisons_csv(comparisons));
+    }
     for (const auto& s : settings)
       if (s.duplicates > 0)
         fmt::print(stderr, "survplan summary: warning: {} {} rho={} delta={}: {} trials appear more than once (counted "

@@ -13,6 +13,8 @@ packages=(
   # The outside oracles of the field tests (tests/field_oracles_test.sh) and the geoid of mean sea level
   # (geodesy/geoid.hpp: PROJ's EGM96 grid in proj-data)
   gdal-bin geographiclib-tools libxml2-utils proj-bin proj-data
+  # The reference of `survplan summary`'s statistics (tests/statistics_oracle_test.py)
+  python3-scipy
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -39,6 +39,7 @@ add_executable(survplan_tests
   sweep/test_progress.cpp
   sweep/test_experiment.cpp
   sweep/test_results_file.cpp
+  sweep/test_statistics.cpp
   sweep/test_summary.cpp
   sweep/test_sweep.cpp)
 target_link_libraries(survplan_tests PRIVATE survplan::sweep survplan::request survplan::team survplan::bounds survplan::flight survplan::registry survplan::core survplan::solvers survplan::external survplan::baselines GTest::gtest_main
@@ -111,6 +112,18 @@ if(SURVPLAN_PYTHON)
     "import survplan; print(survplan.solve('${PROJECT_SOURCE_DIR}/instances/paper22-2d.txt', delta=2.5).tte_s)")
   set_tests_properties(python python_import PROPERTIES ENVIRONMENT "${python_env}")
   set_tests_properties(python_import PROPERTIES PASS_REGULAR_EXPRESSION "^6[0-9]\\.[0-9]+")
+endif()
+
+# `survplan summary`'s statistics against scipy's on the committed fig6 and fig5 results (Debian's /usr/bin/python3
+# with python3-scipy; the python3 first on PATH may lack it).
+find_program(SURVPLAN_DEBIAN_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(SURVPLAN_DEBIAN_PYTHON)
+  add_test(NAME statistics_oracle COMMAND ${SURVPLAN_DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/statistics_oracle_test.py
+    $<TARGET_FILE:survplan> ${PROJECT_SOURCE_DIR}/results/fig6-delta.csv ${CMAKE_CURRENT_BINARY_DIR}/statistics-oracle
+    som-bezier order-search)
+  add_test(NAME statistics_oracle_rho COMMAND ${SURVPLAN_DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/statistics_oracle_test.py
+    $<TARGET_FILE:survplan> ${PROJECT_SOURCE_DIR}/results/fig5-rho.csv ${CMAKE_CURRENT_BINARY_DIR}/statistics-oracle-rho
+    som-bezier)
 endif()
 
 # tests/README.md's map of source files to their tests, against the tree.

@@ -57,12 +57,11 @@ std::vector<SettingSummary> summarise(const std::vector<TrialRecord>& records) {
   }
   for (std::size_t i = 0; i < out.size(); ++i) {
     if (tte[i].empty()) continue;
-    const auto mean = [](const std::vector<double>& v) {
-      double sum = 0.0;
-      for (double x : v) sum += x;
-      return sum / static_cast<double>(v.size());
-    };
     out[i].mean_tte_s = mean(tte[i]);
+    out[i].mean_tte_interval = bootstrap_interval(tte[i], Statistic::Mean);
+    out[i].median_tte_s = median(tte[i]);
+    out[i].q1_tte_s = quantile(tte[i], 0.25);
+    out[i].q3_tte_s = quantile(tte[i], 0.75);
     out[i].best_tte_s = *std::min_element(tte[i].begin(), tte[i].end());
     out[i].mean_length_m = mean(length[i]);
     auto& c = cpu[i];
@@ -98,9 +97,9 @@ std::string format_summary(const std::vector<SettingSummary>& settings) {
                                   [](const auto& s) { return s.flight_time_lb_s.has_value(); });
   std::size_t width = 16;  // the configuration column fits the longest label
   for (const auto& s : settings) width = std::max(width, s.config.size());
-  std::string out = fmt::format("{:<16} {:<{}} {:>5} {:>6} {:>9} {:>10} {:>10} {:>11} {:>10}", "instance", "solver",
-                                width, "rho", "delta", "feasible", "mean TTE", "best TTE", "mean length",
-                                "median CPU");
+  std::string out = fmt::format("{:<16} {:<{}} {:>5} {:>6} {:>9} {:>10} {:>19} {:>10} {:>19} {:>10} {:>11} {:>10}",
+                                "instance", "solver", width, "rho", "delta", "feasible", "mean TTE", "95 % CI of mean",
+                                "median", "quartiles", "best TTE", "mean length", "median CPU");
   if (bounds) out += fmt::format(" {:>10} {:>8}", "TTE bound", "gap");
   if (flight) out += fmt::format(" {:>11} {:>8}", "time bound", "gap");
   out += "\n";
@@ -111,8 +110,10 @@ std::string format_summary(const std::vector<SettingSummary>& settings) {
                          s.rho.empty() ? "-" : s.rho, s.delta, feasible, "none feasible");
       continue;
     }
-    out += fmt::format("{:<16} {:<{}} {:>5} {:>6} {:>9} {:>8.2f} s {:>8.2f} s {:>9.1f} m {:>8.3f} s", s.instance,
-                       s.config, width, s.rho.empty() ? "-" : s.rho, s.delta, feasible, s.mean_tte_s, s.best_tte_s,
+    out += fmt::format("{:<16} {:<{}} {:>5} {:>6} {:>9} {:>8.2f} s {:>19} {:>8.2f} s {:>19} {:>8.2f} s {:>9.1f} m {:>8.3f} s",
+                       s.instance, s.config, width, s.rho.empty() ? "-" : s.rho, s.delta, feasible, s.mean_tte_s,
+                       fmt::format("[{:.2f}, {:.2f}]", s.mean_tte_interval.lo, s.mean_tte_interval.hi),
+                       s.median_tte_s, fmt::format("{:.2f} - {:.2f}", s.q1_tte_s, s.q3_tte_s), s.best_tte_s,
                        s.mean_length_m, s.median_cpu_s);
     if (bounds) out += s.tte_lb_s ? fmt::format(" {:>8.2f} s {:>7.1f} %", *s.tte_lb_s, 100.0 * s.gap())
                                   : fmt::format(" {:>10} {:>8}", "-", "-");
@@ -120,6 +121,123 @@ std::string format_summary(const std::vector<SettingSummary>& settings) {
       out += fmt::format(" {:>9.2f} s {:>7.1f} %", *s.flight_time_lb_s, 100.0 * s.gap(s.flight_time_lb_s));
     out += "\n";
   }
+  return out;
+}
+
+namespace {
+
+// Full precision, and empty for no value: what a reader of the CSV (the report, the oracle test) parses back exactly.
+std::string exact(double x) { return fmt::format("{}", x); }
+
+}  // namespace
+
+std::string format_summary_csv(const std::vector<SettingSummary>& settings) {
+  std::string out = "instance,solver,config,rho,delta,trials,feasible,mean_tte_s,mean_tte_ci_lo,mean_tte_ci_hi,"
+                    "median_tte_s,q1_tte_s,q3_tte_s,best_tte_s,mean_length_m,median_cpu_s,tte_lb_s,flight_time_lb_s\n";
+  for (const auto& s : settings) {
+    const bool any = s.feasible > 0;
+    const auto value = [&](double x) { return any ? exact(x) : std::string(); };
+    out += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", s.instance, s.solver, s.config, s.rho,
+                       s.delta, s.trials, s.feasible, value(s.mean_tte_s), value(s.mean_tte_interval.lo),
+                       value(s.mean_tte_interval.hi), value(s.median_tte_s), value(s.q1_tte_s), value(s.q3_tte_s),
+                       value(s.best_tte_s), value(s.mean_length_m), value(s.median_cpu_s),
+                       s.tte_lb_s ? exact(*s.tte_lb_s) : "", s.flight_time_lb_s ? exact(*s.flight_time_lb_s) : "");
+  }
+  return out;
+}
+
+std::vector<Comparison> compare_versus(const std::vector<TrialRecord>& records, const std::string& reference) {
+  const std::vector<SettingSummary> settings = summarise(records);
+  // The reference: a configuration label, else a solver with exactly one configuration.
+  std::set<std::string> configs, of_solver;
+  for (const auto& s : settings) {
+    configs.insert(s.config);
+    if (s.solver == reference) of_solver.insert(s.config);
+  }
+  std::string label = reference;
+  if (!configs.count(reference)) {
+    if (of_solver.empty()) {
+      std::string have;
+      for (const auto& c : configs) have += (have.empty() ? "" : ", ") + c;
+      throw InputError(fmt::format("--versus {}: no solver or configuration of that name in the results (they hold "
+                                   "{})", reference, have));
+    }
+    if (of_solver.size() > 1) {
+      std::string have;
+      for (const auto& c : of_solver) have += (have.empty() ? "" : ", ") + c;
+      throw InputError(fmt::format("--versus {}: the results hold several configurations of it ({}); name one",
+                                   reference, have));
+    }
+    label = *of_solver.begin();
+  }
+  // Each setting's feasible TTE by seed; a trial seen twice counts once, as in summarise.
+  std::map<std::string, std::map<std::uint64_t, double>> by_seed;
+  std::set<std::string> seen;
+  for (const auto& r : records) {
+    if (!seen.insert(trial_key(r)).second || !r.feasible) continue;
+    const std::string rho = r.rho ? format_number(*r.rho) : "";
+    by_seed[setting_key(r.instance, r.config, rho, format_number(r.delta))].emplace(r.seed, *r.tte_s);
+  }
+  std::vector<Comparison> out;
+  for (const auto& ref : settings) {
+    if (ref.config != label) continue;
+    const auto& mine = by_seed[setting_key(ref.instance, ref.config, ref.rho, ref.delta)];
+    for (const auto& other : settings) {
+      if (other.instance != ref.instance || other.delta != ref.delta || other.config == label) continue;
+      Comparison c;
+      c.instance = ref.instance, c.delta = ref.delta;
+      c.reference = ref.config, c.reference_rho = ref.rho, c.other = other.config, c.other_rho = other.rho;
+      std::vector<double> d;
+      for (const auto& [seed, tte] : by_seed[setting_key(other.instance, other.config, other.rho, other.delta)]) {
+        const auto it = mine.find(seed);
+        if (it == mine.end()) continue;
+        d.push_back(tte - it->second);
+        (d.back() > 0.0 ? c.wins : d.back() < 0.0 ? c.losses : c.ties) += 1;
+      }
+      c.pairs = d.size();
+      if (d.empty()) continue;
+      c.median_difference_s = median(d);
+      c.difference_interval = bootstrap_interval(d, Statistic::Median);
+      c.test = wilcoxon_signed_rank(d);
+      out.push_back(std::move(c));
+    }
+  }
+  std::vector<double> p;
+  for (const auto& c : out) p.push_back(c.test.p);
+  const std::vector<double> adjusted = holm_adjusted(p);
+  for (std::size_t i = 0; i < out.size(); ++i) out[i].holm_p = adjusted[i];
+  return out;
+}
+
+std::string format_comparisons(const std::vector<Comparison>& comparisons) {
+  if (comparisons.empty()) return "no setting shares an instance, delta and seed with the reference\n";
+  std::size_t width = 16;
+  for (const auto& c : comparisons) width = std::max({width, c.other.size(), c.reference.size()});
+  std::string out = fmt::format("{:<16} {:>6} {:<{}} {:>5} {:<{}} {:>5} {:>5} {:>12} {:>11} {:>21} {:>10} {:>10}\n",
+                                "instance", "delta", "reference", width, "rho", "versus", width, "rho", "pairs",
+                                "win/tie/loss", "median diff", "95 % CI", "p", "p (Holm)");
+  for (const auto& c : comparisons)
+    out += fmt::format("{:<16} {:>6} {:<{}} {:>5} {:<{}} {:>5} {:>5} {:>12} {:>9.2f} s {:>21} {:>10.3g} {:>10.3g}\n",
+                       c.instance, c.delta, c.reference, width, c.reference_rho.empty() ? "-" : c.reference_rho,
+                       c.other, width, c.other_rho.empty() ? "-" : c.other_rho, c.pairs,
+                       fmt::format("{}/{}/{}", c.wins, c.ties, c.losses), c.median_difference_s,
+                       fmt::format("[{:.2f}, {:.2f}] s", c.difference_interval.lo, c.difference_interval.hi),
+                       c.test.p, c.holm_p);
+  out += "median diff: the versus setting's TTE less the reference's on the same seed (positive: the reference is "
+         "faster); win/tie/loss: the reference faster, equal, slower; p: two-sided Wilcoxon signed-rank test, Holm-"
+         "adjusted over the table's comparisons\n";
+  return out;
+}
+
+std::string format_comparisons_csv(const std::vector<Comparison>& comparisons) {
+  std::string out = "instance,delta,reference,reference_rho,versus,versus_rho,pairs,wins,ties,losses,"
+                    "median_difference_s,difference_ci_lo,difference_ci_hi,nonzero,statistic,exact,p,holm_p\n";
+  for (const auto& c : comparisons)
+    out += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", c.instance, c.delta, c.reference,
+                       c.reference_rho, c.other, c.other_rho, c.pairs, c.wins, c.ties, c.losses,
+                       exact(c.median_difference_s), exact(c.difference_interval.lo), exact(c.difference_interval.hi),
+                       c.test.nonzero, exact(c.test.statistic), c.test.exact ? "true" : "false", exact(c.test.p),
+                       exact(c.holm_p));
   return out;
 }
 

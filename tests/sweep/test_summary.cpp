@@ -94,3 +94,43 @@ TEST(Summary, ATrialTwiceIsCountedOnceAndReported) {
   EXPECT_EQ(settings[0].duplicates, 2u);
   EXPECT_DOUBLE_EQ(settings[0].mean_tte_s, 15.0);
 }
+
+TEST(Summary, VersusPairsTrialsBySeedAndNamesAnUnknownReference) {
+  auto row = [](const std::string& solver, const std::string& config, int seed, const std::string& tte,
+                const std::string& feasible = "true") {
+    return make_row({{"instance", "p"}, {"solver", solver}, {"config", config}, {"delta", "1"}, {"rho", ""},
+                     {"seed", std::to_string(seed)}, {"trial", std::to_string(seed)}, {"tte_s", tte},
+                     {"feasible", feasible}, {"status", feasible == "true" ? "ok" : "infeasible"}});
+  };
+  // b is slower than a on seeds 1, 2 and 4, equal on 3; its seed 5 has no partner, a's seed 6 failed.
+  const std::vector<TrialRecord> rows{row("som-bezier", "a", 1, "10"), row("som-bezier", "a", 2, "11"),
+                                      row("som-bezier", "a", 3, "12"), row("som-bezier", "a", 4, "13"),
+                                      row("som-bezier", "a", 6, "9", "false"), row("aa", "b", 1, "12"),
+                                      row("aa", "b", 2, "14"), row("aa", "b", 3, "12"), row("aa", "b", 4, "14"),
+                                      row("aa", "b", 5, "1"), row("aa", "b", 6, "20")};
+  for (const std::string reference : {"a", "som-bezier"}) {
+    const auto c = compare_versus(rows, reference);
+    ASSERT_EQ(c.size(), 1u);
+    EXPECT_EQ(c[0].reference, "a");
+    EXPECT_EQ(c[0].other, "b");
+    EXPECT_EQ(c[0].pairs, 4u);
+    EXPECT_EQ(c[0].wins, 3u);
+    EXPECT_EQ(c[0].ties, 1u);
+    EXPECT_EQ(c[0].losses, 0u);
+    EXPECT_DOUBLE_EQ(c[0].median_difference_s, 1.5);  // differences 2, 3, 0, 1
+    EXPECT_EQ(c[0].test.nonzero, 3u);
+    EXPECT_DOUBLE_EQ(c[0].test.p, 0.25);  // exact: R+ = 6 of 6, 2 / 2^3
+    EXPECT_DOUBLE_EQ(c[0].holm_p, 0.25);
+  }
+  try {
+    compare_versus(rows, "lio");
+    FAIL() << "an unknown reference was taken";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("--versus lio: no solver or configuration of that name in the results (they "
+                                         "hold a, b)"), std::string::npos) << e.what();
+  }
+  auto two = rows;
+  two.push_back(row("som-bezier", "a2", 1, "10"));
+  EXPECT_THROW(compare_versus(two, "som-bezier"), InputError);  // which of a and a2?
+  EXPECT_EQ(compare_versus(two, "a2").size(), 2u);  // against a and b, on seed 1
+}
