@@ -1,20 +1,29 @@
 #include "survplan/baselines/flight_sketch.hpp"
 
+#include <fmt/format.h>
+
 #include "survplan/baselines/ordered_tour.hpp"
 #include "survplan/model/smooth_chain.hpp"
+#include "survplan/system/error.hpp"
 
 namespace survplan {
+
+std::optional<FlightSketch> flight_sketch(const Problem& problem, const std::vector<std::size_t>& order,
+                                          std::vector<Vec3> polygon) {
+  if (polygon.size() != order.size())
+    throw InputError(fmt::format("a flight sketch of {} rows through {} points", order.size(), polygon.size()));
+  for (std::size_t k = 0; k < order.size(); ++k) polygon[k] = problem.into_neighbourhood(order[k], polygon[k]);
+  if (closed_polygon_length(polygon) <= 1e-9) return std::nullopt;
+  FlightSketch s;
+  s.path = catmull_rom_tour(polygon);
+  s.waypoints = std::move(polygon);
+  return s;
+}
 
 std::optional<FlightSketch> flight_sketch(const Problem& problem, const std::vector<std::size_t>& order) {
   std::vector<Ball> balls;
   for (const auto row : order) balls.push_back({problem.instance.locations[row].position, problem.radius(row)});
-  const OrderedTour t = shortest_ordered_tour(balls);
-  if (t.length <= 1e-9) return std::nullopt;
-  FlightSketch s;
-  s.waypoints = t.points;
-  for (std::size_t k = 0; k < order.size(); ++k) s.waypoints[k] = problem.into_neighbourhood(order[k], s.waypoints[k]);
-  s.path = catmull_rom_tour(s.waypoints);
-  return s;
+  return flight_sketch(problem, order, shortest_ordered_tour(balls).points);
 }
 
 }  // namespace survplan

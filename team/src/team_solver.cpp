@@ -309,9 +309,21 @@ double estimated_tte(const TeamProblem& p, std::size_t k, const std::vector<std:
   std::vector<std::size_t> ordered;
   for (std::size_t i = 1; i < order.size(); ++i) ordered.push_back(rows[order[i] - 1]);
   const Problem vehicle = p.vehicle_problem(k, ordered);
-  std::vector<std::size_t> sequence(vehicle.instance.locations.size());
-  for (std::size_t i = 0; i < sequence.size(); ++i) sequence[i] = i;
-  const auto sketch = flight_sketch(vehicle, sequence);
+  const std::size_t n = vehicle.instance.locations.size();
+  std::vector<std::size_t> sequence(n);
+  std::vector<Vec3> c, points;
+  for (std::size_t i = 0; i < n; ++i) sequence[i] = i, c.push_back(vehicle.instance.locations[i].position);
+  // The polygon: cheaper than the shortest one, and the partition was tuned with it (issue #36 measured the
+  // shortest polygon's partitions 4 % slower on the three-depot instance): each vertex pulled four times towards its
+  // neighbours' midpoint, within its radius.
+  points = c;
+  for (int pull = 0; pull < 4; ++pull)
+    for (std::size_t i = 0; i < n; ++i) {
+      const Vec3 target = 0.5 * (points[(i + n - 1) % n] + points[(i + 1) % n]) - c[i];
+      const double norm = target.norm(), reach = vehicle.radius(i) * (1.0 - 1e-6);
+      points[i] = c[i] + (norm > reach ? target * (reach / norm) : target);
+    }
+  const auto sketch = flight_sketch(vehicle, sequence, std::move(points));
   if (!sketch) return 0.0;  // every ball holds the depot: nothing to fly
   return VelocityProfiler(p.limits, {kEstimateSamples}).trajectory(sketch->path).duration();
 }

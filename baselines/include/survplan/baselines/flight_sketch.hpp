@@ -1,7 +1,8 @@
 #pragma once
-// An order's flight sketch: the shortest polygon that meets the balls in that order (shortest_ordered_tour), its
-// vertices the waypoints, smoothed into the Catmull-Rom chain through them. Order-search screens orders by its
-// time and refine starts from it; a team estimates a vehicle's share by it.
+// An order's flight sketch: a polygon with one vertex in each ball of the order, its vertices the waypoints,
+// smoothed into the Catmull-Rom chain through them. Order-search screens orders by the sketch through the order's
+// shortest polygon (shortest_ordered_tour) and refine starts from it; a team estimates a vehicle's share by the
+// sketch through a cheaper polygon of its own.
 #include <cstddef>
 #include <optional>
 #include <vector>
@@ -17,8 +18,11 @@ struct FlightSketch {
   Path path;                    ///< the closed Catmull-Rom chain through the waypoints
 };
 
-/// The sketch of `order` (instance rows, the depot first); none when its polygon is a point (every ball holds the
-/// depot), where there is nothing to fly.
+/// The sketch through `polygon`, one vertex per row of `order` (instance rows, the depot first), each moved into
+/// its ball where it lies outside; none when the polygon is a point (every ball holds the depot): nothing to fly.
+std::optional<FlightSketch> flight_sketch(const Problem& problem, const std::vector<std::size_t>& order,
+                                          std::vector<Vec3> polygon);
+/// The sketch through the shortest polygon that meets the balls of `order` in that order.
 std::optional<FlightSketch> flight_sketch(const Problem& problem, const std::vector<std::size_t>& order);
 
 }  // namespace survplan
