@@ -13,8 +13,9 @@ packages=(
   # The outside oracles of the field tests (tests/field_oracles_test.sh) and the geoid of mean sea level
   # (geodesy/geoid.hpp: PROJ's EGM96 grid in proj-data)
   gdal-bin geographiclib-tools libxml2-utils proj-bin proj-data
-  # The reference of `survplan summary`'s statistics (tests/statistics_oracle_test.py)
-  python3-scipy
+  # The reference of `survplan summary`'s statistics (tests/statistics_oracle_test.py), and the browser the report's
+  # test opens it in (tests/report_browser_test.js)
+  python3-scipy chromium
 )
 missing=()
 for p in "${packages[@]}"; do
@@ -36,9 +37,11 @@ if ! command -v npm > /dev/null; then
   [ "$(id -u)" -eq 0 ] || sudo="sudo"
   DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -q --no-install-recommends nodejs npm
 fi
-# The npm packages of the field oracles, at the versions of their lock file (from the npm registry).
+# The npm packages of the field oracles and of the report's browser test (puppeteer-core drives Debian's chromium),
+# at the versions of their lock file (from the npm registry).
 oracles="$(cd "$(dirname "$0")/.." && pwd)/tests/oracles"
-if [ ! -d "$oracles/node_modules/@mapbox/geojsonhint" ] || [ ! -d "$oracles/node_modules/@placemarkio/check-geojson" ]; then
+if [ ! -d "$oracles/node_modules/@mapbox/geojsonhint" ] || [ ! -d "$oracles/node_modules/@placemarkio/check-geojson" ] ||
+   [ ! -d "$oracles/node_modules/puppeteer-core" ]; then
   echo "setup: installing the npm packages of tests/oracles"
   (cd "$oracles" && npm ci --no-audit --no-fund --loglevel=error)
 fi

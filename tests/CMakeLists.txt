@@ -126,6 +126,10 @@ if(SURVPLAN_DEBIAN_PYTHON)
     som-bezier)
 endif()
 
+# The report page in headless Chromium (report_test.sh; Debian's chromium, puppeteer-core from tests/oracles).
+add_test(NAME report COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/report_test.sh $<TARGET_FILE:survplan>
+  ${CMAKE_CURRENT_BINARY_DIR}/report)
+
 # tests/README.md's map of source files to their tests, against the tree.
 add_test(NAME test_map COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_test_map.sh ${PROJECT_SOURCE_DIR})
 
