@@ -5,6 +5,7 @@
 #include "commands.hpp"
 #include "survplan/model/energy.hpp"
 #include "survplan/system/error.hpp"
+#include "survplan/system/files.hpp"
 #include "survplan/model/instance.hpp"
 #include "survplan/formats/instance_file.hpp"
 #include "survplan/model/solution.hpp"
@@ -22,7 +23,7 @@ namespace survplan::app {
 namespace {
 
 struct SolveOptions {
-  std::string instance, solver = "som-bezier", out, trajectory, limits, seed = "1", rho, command;
+  std::string instance, solver = "som-bezier", out, trajectory, trace, limits, seed = "1", rho, command;
   std::string vehicles, depots, objective = "min-max", nesting = "auto", team_method = "partition";
   double balance = 0.05;
   int restarts = 1, threads = 1;
@@ -73,6 +74,7 @@ int report_team(const TeamResult& r, const SolveRequest& request, const SolveOpt
 
 int report_single(const SolverResult& r, const SolveRequest& request, const SolveOptions& o) {
   if (!o.out.empty() && !r.solution.path.empty()) write_solution(r.solution, o.out);
+  if (!o.trace.empty()) write_file_atomically(o.trace, trace_csv(r.trace));
   if (!o.trajectory.empty() && !r.solution.path.empty()) {
     VelocityProfiler profiler(request.limits);
     write_trajectory_csv(profiler.trajectory(r.solution.path).sample(o.dt), o.trajectory);
@@ -106,6 +108,9 @@ Action add_solve(CLI::App& app) {
   app.add_option("--out", o->out, "Write the solution file here (replaced if it exists)");
   app.add_option("--trajectory", o->trajectory, "Write the time-sampled trajectory CSV here (replaced if it exists)");
   app.add_option("--dt", o->dt, "Time step of the trajectory CSV [s]")->check(positive());
+  app.add_option("--trace", o->trace,
+                 "Write each improvement of the best verified tour here as CSV cpu_s,wall_s,tte_s,length_m (replaced "
+                 "if it exists); the solve then returns the best verified tour it saw (one vehicle)");
   app.add_option("--limits", o->limits, "Vehicle limits vh,ah,vv,av (default 5,2,1,1)");
   app.add_option("--time-limit", o->time_limit,
                  "Wall-clock budget of the whole solve [s]; the best tour by then, or exit 1 when there is none")
@@ -147,6 +152,7 @@ Action add_solve(CLI::App& app) {
     }
     request.options.seed = parse_unsigned(o->seed, "--seed");
     request.options.time_limit_s = o->time_limit;
+    request.options.trace = !o->trace.empty();
     for (const auto& p : o->params) parse_parameter(p, request.options.params);
     if (!o->rho.empty()) {
       if (request.options.params.count("rho")) throw InputError("--rho and --param rho=: give the turning radius once");
@@ -161,7 +167,8 @@ Action add_solve(CLI::App& app) {
     request.team = {parse_nesting(o->nesting, "--nesting"), parse_team_method(o->team_method, "--team-method"),
                     o->balance};
     check_request(request);  // bad values are refused before the instance is read
-    refuse_same_paths({{"INSTANCE", o->instance}}, {{"--out", o->out}, {"--trajectory", o->trajectory}});
+    refuse_same_paths({{"INSTANCE", o->instance}},
+                      {{"--out", o->out}, {"--trajectory", o->trajectory}, {"--trace", o->trace}});
     request.instance = read_instance(o->instance);
     request.instance_label = o->instance;
     const SolveOutcome outcome = run_request(request);

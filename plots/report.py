@@ -12,6 +12,7 @@ usage: plots/report.py RESULTS.csv... --out report.html [--versus SOLVER] [--sur
 """
 import argparse
 import csv
+import glob
 import html
 import json
 import os
@@ -111,23 +112,33 @@ def tours(rows):
     return out
 
 
-def traces(results):
-    """Per setting, the mean over seeds of the best verified TTE by CPU time, from the traces beside each results
-    file (<stem>-traces.csv: one row per improvement of a trial's best tour), with a bootstrap 95 % interval."""
+def traces(results, rows):
+    """Per setting, the mean over seeds of the best verified TTE by CPU time, from the traces the sweep kept beside
+    each results file (<stem>-traces/<config>/*.csv: a row per improvement of a trial's best tour), with a bootstrap
+    95 % interval over the seeds."""
     improvements = {}
     for path in results:
-        traces_file = os.path.splitext(path)[0] + "-traces.csv"
-        if not os.path.exists(traces_file):
-            continue
-        for r in read_csv(traces_file):
-            key = (r["instance"], r["config"], r["rho"], r["delta"])
-            improvements.setdefault(key, {}).setdefault(r["seed"], []).append((float(r["cpu_s"]), float(r["tte_s"])))
+        folder = os.path.splitext(path)[0] + "-traces"
+        files = sorted(glob.glob(os.path.join(folder, "*", "*.csv")))
+        for traces_file in files:
+            for r in read_csv(traces_file):
+                key = (r["instance"], r["config"], number_text(float(r["rho"])) if r["rho"] else "",
+                       number_text(float(r["delta"])))
+                improvements.setdefault(key, {}).setdefault(r["seed"], []).append((float(r["cpu_s"]),
+                                                                                    float(r["tte_s"])))
+    # Each run lasts until its row's CPU time: its last improvement holds until then.
+    finished = {}
+    for r in rows:
+        if r["cpu_s"] is not None:
+            key = (r["instance"], r["config"], number_text(r["rho"]), number_text(r["delta"]), str(int(r["seed"])))
+            finished[key] = max(finished.get(key, 0.0), r["cpu_s"])
     out = []
     rng = np.random.default_rng(1)
-    for (instance, config, rho, delta), seeds in improvements.items():
+    for (instance, config, rho, delta), seeds in sorted(improvements.items()):
         runs = [sorted(v) for v in seeds.values()]
         start = max(run[0][0] for run in runs)  # every seed has a tour from here on
-        end = max(run[-1][0] for run in runs)
+        end = max([run[-1][0] for run in runs] +
+                  [finished.get((instance, config, rho, delta, seed), 0.0) for seed in seeds])
         times = np.geomspace(max(start, 1e-4), max(end, start * 1.0001, 1e-4), 60)
         best = np.array([[min((t for c, t in run if c <= x), default=np.nan) for x in times] for run in runs])
         mean = best.mean(axis=0)
@@ -232,7 +243,7 @@ def main():
         "settings": settings,
         "comparisons": comparisons,
         "tours": tours(rows),
-        "traces": traces(a.results),
+        "traces": traces(a.results, rows),
     }
     for t in data["trials"]:
         for i, c in enumerate(TRIAL_COLUMNS):

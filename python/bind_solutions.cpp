@@ -85,6 +85,12 @@ void bind_solutions(py::module_& m) {
       .def_property_readonly("waypoints", [](const PySolution& s) { return to_array(s.solution.waypoints); })
       .def_property_readonly("path", [](const PySolution& s) { return s.solution.path; })
       .def_property_readonly("tte_s", [](const PySolution& s) { return s.solution.tte_s; })
+      .def_property_readonly("trace", [](const PySolution& s) {
+        py::list out;
+        for (const auto& p : s.trace) out.append(py::make_tuple(p.cpu_s, p.wall_s, p.tte_s, p.length_m));
+        return out;
+      }, "With solve(trace=True): (cpu_s, wall_s, tte_s, length_m) of each improvement of the best verified tour, "
+         "the last at tte_s; else empty")
       .def_property_readonly("length_m", [](const PySolution& s) { return s.solution.length_m; })
       .def_property_readonly("energy_wh", [](const PySolution& s) { return s.solution.energy_wh; },
                              "The flight's battery energy [Wh] (docs/energy.md) where computed, else None.")

@@ -62,7 +62,7 @@ void bind_solvers(py::module_& m) {
   m.def("solve",
         [](const py::object& instance, const std::string& solver, double delta, std::uint64_t seed,
            std::optional<py::dict> params, std::optional<double> time_limit, std::optional<VehicleLimits> limits,
-           std::optional<std::vector<std::string>> command, int restarts, int threads) {
+           std::optional<std::vector<std::string>> command, int restarts, int threads, bool trace) {
           SolveRequest request;
           request.solver = solver;
           if (command) request.command.argv = *command;
@@ -70,15 +70,17 @@ void bind_solvers(py::module_& m) {
           request.delta = delta;
           request.limits = limits.value_or(VehicleLimits{});
           request.restarts = restarts, request.threads = threads;
+          request.options.trace = trace;
           SolverResult r = std::move(*run_from_python(request, instance).single);
-          return PySolution{std::move(r.solution), r.stats};
+          return PySolution{std::move(r.solution), r.stats, std::move(r.trace)};
         },
         py::arg("instance"), py::arg("solver") = "som-bezier", py::arg("delta") = 0.0, py::arg("seed") = 1,
         py::arg("params") = py::none(), py::arg("time_limit") = py::none(), py::arg("limits") = py::none(),
-        py::arg("command") = py::none(), py::arg("restarts") = 1, py::arg("threads") = 1,
+        py::arg("command") = py::none(), py::arg("restarts") = 1, py::arg("threads") = 1, py::arg("trace") = false,
         "Plans a tour with the one solve flow of the command line (same result for the same arguments); "
         "instance: a survplan.Instance or a file path; command: the external solver's program and arguments; "
-        "restarts: the best of that many seeds from seed on, run on `threads` threads.");
+        "restarts: the best of that many seeds from seed on, run on `threads` threads; trace: record each "
+        "improvement of the best verified tour (Solution.trace), as solve --trace does.");
 }
 
 }  // namespace survplan::python

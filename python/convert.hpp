@@ -25,6 +25,7 @@ using Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
 struct PySolution {
   Solution solution;
   std::optional<SolverStats> stats;
+  std::vector<TracePoint> trace;  ///< from solve(trace=True)
 };
 
 /// A team's plan with, when it came from solve_team(), the statistics.

@@ -1,6 +1,6 @@
 # The solver interface (typed parameters, the one solve flow, results) every method implements.
 survplan_library(solver_api
-  SOURCES src/solver.cpp
+  SOURCES src/solver.cpp src/incumbents.cpp
   PUBLIC survplan::model Threads::Threads
   PRIVATE fmt::fmt nlohmann_json::nlohmann_json)
 

@@ -20,6 +20,7 @@ add_executable(survplan_tests
   field/test_mission_replay.cpp
   solvers/test_som_bezier.cpp
   solvers/test_time_limit.cpp
+  solvers/test_trace.cpp
   solvers/test_restarts.cpp
   baselines/test_dubins.cpp
   baselines/test_dubins_solvers.cpp

@@ -243,6 +243,15 @@ expect("team with no vehicle" 2 "vehicles: expected 1 to" solve ${INSTANCES}/pap
 expect("team depot out of range" 2 "depot row 99 is beyond" solve ${INSTANCES}/paper22-2d.txt --depots 0,99)
 expect("team given twice" 2 "give the team once" solve ${INSTANCES}/paper22-2d.txt --depots 0 --vehicles 2)
 expect("team objective" 2 "not an objective" solve ${INSTANCES}/paper22-2d.txt --vehicles 2 --objective fastest)
+expect("a team is not traced" 2 "trace: the trace of one solve of one vehicle" solve ${INSTANCES}/paper22-2d.txt --vehicles 2
+       --trace ${WORK}/team-trace.csv)
+expect("the trace over its instance" 2 "" solve ${INSTANCES}/paper22-2d.txt --trace ${INSTANCES}/paper22-2d.txt)
+expect("a trace" 0 "feasible" solve ${INSTANCES}/paper22-2d.txt --solver aa --trace ${WORK}/aa-trace.csv)
+file(READ ${WORK}/aa-trace.csv aa_trace)
+if(NOT aa_trace MATCHES "^cpu_s,wall_s,tte_s,length_m\n[0-9.e-]+,[0-9.e-]+,116[.]866791087642[0-9]*,425[.]09873393435[0-9]*\n$")
+  message(SEND_ERROR "solve --trace: the trace of aa is not one line at its TTE: ${aa_trace}")
+  math(EXPR failures "${failures} + 1")
+endif()
 expect("team nesting" 2 "not a nesting" solve ${INSTANCES}/paper22-2d.txt --vehicles 2 --nesting sometimes)
 
 # Restarts: the best of K seeds, on any number of threads.

@@ -494,6 +494,14 @@ CetspSearchResult cetsp_search(const Problem& problem, const CetspSearchOptions&
   search.local_search(current);
   Tour best = current;
   result.history.push_back({elapsed(), best.length});
+  const auto offer = [&] {
+    if (!options.on_best) return;
+    NeighbourhoodPolygon polygon;
+    for (const std::uint32_t b : best.order) polygon.rows.push_back(kept.row[b]), polygon.points.push_back(best.point[b]);
+    polygon.length = best.length;
+    options.on_best(polygon);
+  };
+  offer();
   // Record-to-record travel: a candidate within `threshold` of the best becomes the current tour, the threshold
   // falling to 0 as the iterations or the time run out, so the search can cross a ridge early and descends at the end.
   const double budget_s = options.deadline.limited() ? options.deadline.remaining_s() : 0.0;
@@ -512,6 +520,7 @@ CetspSearchResult cetsp_search(const Problem& problem, const CetspSearchOptions&
       ++result.improvements;
       result.seconds_to_best = elapsed();
       result.history.push_back({result.seconds_to_best, best.length});
+      offer();
     }
     if (candidate.length < current.length - 1e-9 * current.length || candidate.length < allowed)
       current = std::move(candidate);
@@ -548,7 +557,13 @@ Plan CetspSolver::plan(const PlanContext& c) const {
   CetspSearchOptions options;
   options.seed = c.seed;
   options.deadline = c.deadline;
-  options.iterations = c.params.integer("iterations");
+  // Under a time limit the search uses the time it is given, unless the caller set a number of perturbations.
+  options.iterations = c.deadline.limited() && !c.params.given("iterations") ? std::numeric_limits<long long>::max()
+                                                                             : c.params.integer("iterations");
+  if (c.tracing()) options.on_best = [&](const NeighbourhoodPolygon& p) {
+    const Plan flown = polygon_plan(c.problem, p);
+    c.offer(flown.sequence, flown.waypoints, flown.path);
+  };
   options.ruin = c.params.real("ruin");
   options.threshold = c.params.real("threshold");
   options.stall = c.params.integer("stall");

@@ -173,6 +173,12 @@ Plan Memetic::plan(const PlanContext& c) const {
   }
   auto best_of = [&]() { return std::min_element(pop.begin(), pop.end(), [](auto& a, auto& b) { return a.length < b.length; }); };
   Genome best = *best_of();
+  const auto offer = [&] {  // a traced solve records each shorter tour flown (docs/statistics.md, traces)
+    if (!c.tracing()) return;
+    const Plan p = dubins_plan(g, search.tour_of(best), 0);
+    c.offer(p.sequence, p.waypoints, p.path);
+  };
+  offer();
 
   std::uniform_int_distribution<std::size_t> pick(0, pop.size() - 1);
   std::bernoulli_distribution cross(pc), polish(pl);
@@ -199,7 +205,7 @@ Plan Memetic::plan(const PlanContext& c) const {
     auto worst = std::max_element(pop.begin(), pop.end(), [](auto& a, auto& b) { return a.length < b.length; });
     const bool duplicate = std::any_of(pop.begin(), pop.end(), [&](auto& x) { return std::abs(x.length - child.length) < 1e-9; });
     if (child.length < worst->length && !duplicate) *worst = child;
-    if (child.length < best.length) best = child;
+    if (child.length < best.length) best = child, offer();
   }
   return dubins_plan(g, search.tour_of(best), children);
 }

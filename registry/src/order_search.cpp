@@ -94,7 +94,7 @@ public:
     const RefineResult r = refine(c_.problem, start, options_);
     if (!r.improved && (c_.deadline.expired() || !verify(c_.problem, start).ok())) return;  // no verify past the deadline
     const Solution& s = r.improved ? r.solution : start;
-    if (!best_ || s.tte_s < best_->tte_s) best_ = s;
+    if (!best_ || s.tte_s < best_->tte_s) keep(s);
   }
   void fly(const Order& order) {
     if (c_.deadline.expired()) return;
@@ -136,10 +136,15 @@ public:
   const std::optional<Solution>& best() const { return best_; }
   // Keeps a flight the verifier passes (its profile `flown`) if it is the fastest yet.
   void consider(const Solution& s, const Trajectory& flown) {
-    if ((!best_ || s.tte_s < best_->tte_s) && verify(c_.problem, s, flown).ok()) best_ = s;
+    if ((!best_ || s.tte_s < best_->tte_s) && verify(c_.problem, s, flown).ok()) keep(s);
   }
 
 private:
+  void keep(const Solution& s) {
+    best_ = s;
+    c_.offer(s.sequence, s.waypoints, s.path);
+  }
+
   const PlanContext& c_;
   VelocityProfiler profiler_;
   RefineOptions options_;

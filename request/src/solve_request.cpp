@@ -19,6 +19,8 @@ std::unique_ptr<Solver> check_request(const SolveRequest& r) {
     throw InputError("vehicles and depots: give the team once (M vehicles at row 0, or one per depot row)");
   if (r.vehicles && (*r.vehicles < 1 || *r.vehicles > kMaxVehicles))
     throw InputError(fmt::format("vehicles: expected 1 to {}, got {}", kMaxVehicles, *r.vehicles));
+  if (r.options.trace && (r.is_team() || r.restarts > 1))
+    throw InputError("trace: the trace of one solve of one vehicle, so far (not of a team or of restarts)");
   if (r.is_team()) {
     if (r.restarts > 1 || r.threads > 1) throw InputError("restarts and threads: for one vehicle only, so far");
     r.team.validate(*solver);

@@ -118,6 +118,7 @@ Parameters::Parameters(const std::string& solver, const std::vector<ParameterSpe
       throw InputError(fmt::format("{}: unknown parameter '{}' (known: {})", solver, key, known));
     }
     values_[key] = parse_value(solver, spec(key), text);
+    given_.insert(key);
   }
 }
 
@@ -240,7 +241,10 @@ SolverResult Solver::solve(const Problem& problem, const SolverOptions& options)
     stats.wall_s = clock.wall_s();
     return result;
   }
-  Plan plan = this->plan(PlanContext{problem, params, options.seed, deadline, stats.tte_evaluations});
+  std::optional<Incumbents> incumbents;
+  if (options.trace) incumbents.emplace(problem, clock, name(), options.seed);
+  Plan plan = this->plan(PlanContext{problem, params, options.seed, deadline, stats.tte_evaluations,
+                                     incumbents ? &*incumbents : nullptr});
   stats.epochs = plan.iterations;
   stats.timed_out = plan.timed_out;
 
@@ -289,6 +293,21 @@ SolverResult Solver::solve(const Problem& problem, const SolverOptions& options)
     if (too_late()) return result;
     stats.feasible = report.ok();
     stats.message = violation_message(report);
+  }
+  if (incumbents) {
+    // A traced solve returns the best verified tour it saw, so that its trace ends at the TTE it reports.
+    const auto& best = incumbents->best();
+    if (best && (!stats.feasible || best->tte_s < s.tte_s)) {
+      Solution kept = *best;
+      kept.parameters_json = s.parameters_json, kept.instance = s.instance, kept.origin = s.origin;
+      kept.cpu_time_s = s.cpu_time_s;
+      s = std::move(kept);
+      stats.feasible = true;
+      stats.message.clear();
+    } else if (stats.feasible) {
+      incumbents->final_tour(s);
+    }
+    result.trace = incumbents->trace();
   }
   stats.wall_s = clock.wall_s();
   return result;

@@ -3,6 +3,7 @@
 #include "survplan/solvers/som_bezier.hpp"
 
 #include <algorithm>
+#include <functional>
 #include <cmath>
 #include <numbers>
 #include <optional>
@@ -173,6 +174,8 @@ public:
 
   bool planar() const { return planar_; }
   int epochs() const { return epochs_; }
+  /// Called with each ring that becomes the best (one vehicle only): what a traced solve records.
+  void on_best(std::function<void(const std::vector<Node>&)> f) { on_best_ = std::move(f); }
   bool timed_out() const { return timed_out_; }
 
 private:
@@ -380,7 +383,10 @@ private:
       candidate.push_back(std::move(c));
     }
     const double cost = objective_ == TeamObjective::MinMax ? longest : total;
-    if (best_.empty() || cost < best_cost_ || !s_.keep_best) best_ = std::move(candidate), best_cost_ = cost;
+    if (best_.empty() || cost < best_cost_ || !s_.keep_best) {
+      best_ = std::move(candidate), best_cost_ = cost;
+      if (on_best_ && best_.size() == 1 && best_[0].size() >= 2) on_best_(best_[0]);
+    }
   }
 
   // Step 6: every winner negligibly close to its s_p, or inside its neighbourhood.
@@ -409,6 +415,7 @@ private:
   double best_cost_ = 0.0;
   int epochs_ = 0;
   bool timed_out_ = false;
+  std::function<void(const std::vector<Node>&)> on_best_;
 };
 
 // What the learner returns as plans: per ring its sequence (instance rows), waypoints and chain; a ring of its
@@ -453,6 +460,13 @@ void SomBezier::check(const Parameters& p) const {
 Plan SomBezier::plan(const PlanContext& c) const {
   const Settings settings = read_settings(c.params, c.problem.limits);
   Learner learner(c.problem, {0}, TeamObjective::MinMax, 0.0, settings, c.seed, c.tte_evaluations);
+  if (c.tracing())
+    learner.on_best([&](const std::vector<Node>& ring) {
+      std::vector<std::size_t> sequence;
+      std::vector<Vec3> waypoints;
+      for (const auto& node : ring) sequence.push_back(static_cast<std::size_t>(node.location)), waypoints.push_back(node.neuron.position);
+      c.offer(sequence, waypoints, chain_from(ring, 0));
+    });
   auto rings = learner.learn(c.deadline);
   Plan plan;
   plan.iterations = learner.epochs();

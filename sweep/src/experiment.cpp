@@ -195,8 +195,8 @@ void read_solvers(const Reader& r, const json& list, Experiment& e, const std::s
     if (item.is_string()) {
       s.solver = r.string(item, field);
     } else if (item.is_object()) {
-      r.only_keys(item, field, {"solver", "config", "params", "time_limit_s", "keep_solutions", "trials", "command",
-                                "team"});
+      r.only_keys(item, field, {"solver", "config", "params", "time_limit_s", "keep_solutions", "trace", "trials",
+                                "command", "team"});
       s.solver = r.string(r.field(item, "solver", field), field + ".solver");
       if (item.contains("config")) config = r.string(item["config"], field + ".config");
       if (item.contains("config") && !safe_name(config)) r.fail(field + ".config", kSafeName);
@@ -211,6 +211,7 @@ void read_solvers(const Reader& r, const json& list, Experiment& e, const std::s
       }
       if (item.contains("trials")) s.trials = r.positive_integer(item["trials"], field + ".trials");
       if (item.contains("keep_solutions")) s.keep_solutions = r.boolean(item["keep_solutions"], field + ".keep_solutions");
+      if (item.contains("trace")) s.trace = r.boolean(item["trace"], field + ".trace");
       if (item.contains("team")) s.team = read_team(r, item["team"], field + ".team");
       if (item.contains("command")) s.command = read_command(r, item["command"], field + ".command", folder);
     } else {

@@ -126,7 +126,8 @@ SweepCounts run_sweep(const Experiment& e, const SweepOptions& o) {
   const auto work = [&](std::size_t k) {
     const Trial& t = *pending[k];
     const std::string keep = t.solver->keep_solutions ? kept_solution_name(o.out, t) : "";
-    return nlohmann::json(to_fields(run_trial(e, t, results_dir, keep))).dump() + "\n";
+    const std::string trace = t.solver->trace ? trace_name(o.out, t) : "";
+    return nlohmann::json(to_fields(run_trial(e, t, results_dir, keep, trace))).dump() + "\n";
   };
   const auto finished = [&](const JobOutcome& outcome) {
     const Trial& t = *pending[outcome.job];

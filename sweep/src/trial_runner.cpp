@@ -8,6 +8,7 @@
 #include <chrono>
 #include <filesystem>
 
+#include "survplan/system/files.hpp"
 #include "survplan/system/numbers.hpp"
 #include "survplan/model/solution.hpp"
 #include "survplan/formats/solution_file.hpp"
@@ -53,11 +54,24 @@ TrialRecord trial_record(const Experiment& e, const Trial& t) {
   return r;
 }
 
-std::string kept_solution_name(const std::string& results_csv, const Trial& t) {
+namespace {
+
+std::string trial_file_name(const Trial& t) {
   std::string name = t.instance->name;
   if (t.rho) name += "_rho" + format_number(*t.rho);
-  name += "_delta" + format_number(t.delta) + "_trial" + std::to_string(t.trial) + ".json";
-  return (fs::path(fs::path(results_csv).stem().string() + "-solutions") / t.config / name).generic_string();
+  return name + "_delta" + format_number(t.delta) + "_trial" + std::to_string(t.trial);
+}
+
+}  // namespace
+
+std::string kept_solution_name(const std::string& results_csv, const Trial& t) {
+  return (fs::path(fs::path(results_csv).stem().string() + "-solutions") / t.config / (trial_file_name(t) + ".json"))
+      .generic_string();
+}
+
+std::string trace_name(const std::string& results_csv, const Trial& t) {
+  return (fs::path(fs::path(results_csv).stem().string() + "-traces") / t.config / (trial_file_name(t) + ".csv"))
+      .generic_string();
 }
 
 KeptFiles kept_files(const std::string& solution_file) {
@@ -99,13 +113,15 @@ SolveRequest trial_request(const Experiment& e, const Trial& t) {
   r.options.seed = t.seed;
   r.options.time_limit_s = t.solver->time_limit_s;
   r.options.params = t.params;
+  r.options.trace = t.solver->trace;
   if (t.vehicles > 0) r.vehicles = t.vehicles;
   r.depots = t.instance->depots;
   r.team = t.solver->team;
   return r;
 }
 
-TrialRecord run_trial(const Experiment& e, const Trial& t, const std::string& results_dir, const std::string& keep_as) {
+TrialRecord run_trial(const Experiment& e, const Trial& t, const std::string& results_dir, const std::string& keep_as,
+                      const std::string& trace_as) {
   using Clock = std::chrono::steady_clock;
   TrialRecord row = trial_record(e, t);
   const auto start = Clock::now();
@@ -141,6 +157,17 @@ TrialRecord run_trial(const Experiment& e, const Trial& t, const std::string& re
         write_kept_files(outcome.single->solution, files);
       }
       row.solution_file = keep_as;
+    }
+    if (!trace_as.empty() && outcome.single) {
+      const Fields f = to_fields(row);
+      std::string text = "experiment,instance,config,rho,delta,trial,seed,cpu_s,wall_s,tte_s,length_m\n";
+      for (const auto& p : outcome.single->trace)
+        text += fmt::format("{},{},{},{},{},{},{},{},{},{},{}\n", f.at("experiment"), f.at("instance"), f.at("config"),
+                            f.at("rho"), f.at("delta"), f.at("trial"), f.at("seed"), p.cpu_s, p.wall_s, p.tte_s,
+                            p.length_m);
+      const fs::path file = fs::path(results_dir) / trace_as;
+      fs::create_directories(file.parent_path());
+      write_file_atomically(file.string(), text);
     }
   } catch (const std::exception& err) {
     row.status = "error";

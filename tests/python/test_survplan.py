@@ -305,3 +305,16 @@ def test_a_chain_refuses_what_would_poison_it():
             survplan.catmull_rom_tour(points, scale)
     with pytest.raises(survplan.InputError, match="within"):
         survplan.catmull_rom_tour(np.array([[0.0, 0.0], [1e200, 0.0], [10.0, 10.0]]))
+
+
+def test_solve_returns_its_trace_as_the_command_line_writes_it(tmp_path):
+    py = survplan.solve(PAPER22, "som-bezier", delta=2.5, seed=3, trace=True)
+    assert len(py.trace) > 5 and py.trace[-1][2] == py.tte_s
+    assert all(b[2] < a[2] and b[0] >= a[0] for a, b in zip(py.trace, py.trace[1:]))
+    assert survplan.solve(PAPER22, "som-bezier", delta=2.5, seed=3).trace == []
+    run("solve", PAPER22, "--delta", 2.5, "--seed", 3, "--trace", tmp_path / "t.csv", "--out", tmp_path / "s.json")
+    table = np.loadtxt(tmp_path / "t.csv", delimiter=",", skiprows=1, ndmin=2)
+    assert table[:, 2].tolist() == [p[2] for p in py.trace]  # the same improvements, the CPU times aside
+    assert table[-1, 2] == json.loads((tmp_path / "s.json").read_text())["tte_s"]
+    with pytest.raises(ValueError, match="trace: the trace of one solve of one vehicle"):
+        survplan.solve(PAPER22, delta=2.5, restarts=2, trace=True)

@@ -11,6 +11,7 @@
 //   threshold of the best tour, falling to 0 by the end, becomes the current tour (record-to-record travel).
 // The best tour's length is the exact shortest polygon of its order (shortest_ordered_tour), checked to meet every
 // ball. Balls that contain another ball are left out from the start: meeting the smaller one meets them.
+#include <functional>
 #include <cstdint>
 #include <utility>
 #include <vector>
@@ -31,6 +32,8 @@ struct CetspSearchOptions {
   double threshold = 0.001;       ///< record-to-record travel: a tour within this share of the best is accepted,
                                   ///< falling linearly to 0 over the iterations or the time limit
   long long stall = 300;          ///< perturbations without a better tour before a restart from a new one (0: never)
+  /// Called with the polygon of each shorter tour the search finds (before the final exact solve of its order).
+  std::function<void(const NeighbourhoodPolygon&)> on_best;
 };
 
 struct CetspSearchResult {

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
 #include <variant>
 #include <vector>
@@ -22,7 +23,17 @@ struct SolverOptions {
   std::uint64_t seed = 1;
   std::optional<double> time_limit_s;         ///< wall-clock budget of the whole solve, verification included
   std::map<std::string, std::string> params;  ///< the solver's parameters as text, key=value (rho among them)
+  /// Record every improvement of the best verified tour (SolverResult::trace). The solve then returns the best
+  /// verified tour it saw, so the trace ends at the reported TTE; without it, nothing a method offers is timed.
+  bool trace = false;
 };
+
+/// One improvement of a solve's best verified tour: when (CPU and wall time since the solve began) and how good.
+struct TracePoint {
+  double cpu_s = 0.0, wall_s = 0.0, tte_s = 0.0, length_m = 0.0;
+};
+/// The trace as CSV: the header cpu_s,wall_s,tte_s,length_m and a line per point, numbers at full precision.
+std::string trace_csv(const std::vector<TracePoint>& trace);
 
 struct SolverStats {
   int epochs = 0;                    ///< learning epochs or iterations
@@ -36,6 +47,7 @@ struct SolverStats {
 struct SolverResult {
   Solution solution;
   SolverStats stats;
+  std::vector<TracePoint> trace;  ///< with SolverOptions::trace: each improvement, the last the solution's TTE
 };
 
 /// A documented, typed parameter of a solver: its type, default and allowed range.
@@ -73,6 +85,8 @@ public:
   bool boolean(const std::string& key) const;
   const std::string& choice(const std::string& key) const;
   bool has(const std::string& key) const { return values_.count(key) != 0; }
+  /// Whether the caller set this parameter (not its default): a work limit the caller chose, say.
+  bool given(const std::string& key) const { return given_.count(key) != 0; }
   /// Each parameter with its typed value, as a JSON object (for the solution file).
   std::string json() const;
   const std::string& solver() const { return solver_; }
@@ -82,6 +96,7 @@ private:
   std::string solver_;
   std::vector<ParameterSpec> specs_;
   std::map<std::string, ParameterValue> values_;
+  std::set<std::string> given_;
 };
 
 /// Parses "key=value" into `params`; throws InputError on a missing '=' or a key given twice.
@@ -99,14 +114,23 @@ struct Plan {
   double child_cpu_s = 0.0;   ///< CPU time of the processes the method ran (an external program), added to cpu_s
 };
 
+class Incumbents;
+
 /// What solve() hands the method's plan(): the problem, its parameters, the seed, the deadline every long loop
-/// checks, and the counter of travel time evaluations.
+/// checks, the counter of travel time evaluations, and where it offers each new best tour (a no-op unless the solve
+/// is traced).
 struct PlanContext {
   const Problem& problem;
   const Parameters& params;
   std::uint64_t seed;
   Deadline deadline;
   std::int64_t& tte_evaluations;
+  Incumbents* incumbents = nullptr;
+
+  /// Whether offers are recorded: a method may skip building a tour it would only offer.
+  bool tracing() const { return incumbents != nullptr; }
+  /// The tour the method now holds as its best (a closed tour from the depot, as Plan has it).
+  void offer(const std::vector<std::size_t>& sequence, const std::vector<Vec3>& waypoints, const Path& path) const;
 };
 
 /// What solve_team hands a method that plans a whole team itself (Solver::plans_teams): the team problem, the
@@ -190,6 +214,27 @@ public:
 private:
   std::chrono::steady_clock::time_point wall_start_;
   double cpu_start_;
+};
+
+/// The best verified tour a traced solve has seen, and its trace: each tour a method offers is timed by the common
+/// profile and, when faster than every earlier one, verified; a verified one becomes the best and a trace point.
+class Incumbents {
+public:
+  Incumbents(const Problem& problem, const SolveClock& clock, std::string solver, std::uint64_t seed);
+  void offer(const std::vector<std::size_t>& sequence, const std::vector<Vec3>& waypoints, const Path& path);
+  /// The solve's own final tour, timed and verified and no slower than best(): a trace point when it is faster
+  /// than the last.
+  void final_tour(const Solution& solution);
+  const std::optional<Solution>& best() const { return best_; }
+  const std::vector<TracePoint>& trace() const { return trace_; }
+
+private:
+  const Problem& problem_;
+  const SolveClock& clock_;
+  std::string solver_;
+  std::uint64_t seed_;
+  std::optional<Solution> best_;
+  std::vector<TracePoint> trace_;
 };
 
 /// Throws InputError naming `who` unless the time limit is absent or a positive finite number of seconds.

@@ -32,6 +32,7 @@ struct ExperimentSolver {
   std::optional<double> time_limit_s;
   std::vector<std::string> axes;  ///< the grid axes (parameter names) that apply to it, in grid order
   bool keep_solutions = false;
+  bool trace = false;  ///< record each trial's improvements (SolverOptions::trace) in <csv stem>-traces/
   std::optional<int> trials;  ///< overrides the instances' trials (e.g. fewer runs of a long time limit)
   ExternalCommand command;    ///< the external solver's program, run in the experiment file's folder
   TeamOptions team;           ///< how a team trial plans (`team`: method, balance, nesting; docs/team.md)

@@ -16,6 +16,10 @@ TrialRecord trial_record(const Experiment& experiment, const Trial& trial);
 /// Where a kept solution goes, relative to the CSV's folder: <csv stem>-solutions/<config>/<instance>[_rho<r>]
 /// _delta<d>_trial<k>.json. Its trajectory and sampled path go beside it (kept_files).
 std::string kept_solution_name(const std::string& results_csv, const Trial& trial);
+/// Where a traced trial's improvements go, relative to the CSV's folder: <csv stem>-traces/<config>/<instance>
+/// [_rho<r>]_delta<d>_trial<k>.csv, columns experiment,instance,config,rho,delta,trial,seed,cpu_s,wall_s,tte_s,
+/// length_m (results/README.md).
+std::string trace_name(const std::string& results_csv, const Trial& trial);
 
 /// The files written for a kept solution `solution.json`: `solution.trajectory.csv` (the common profile sampled
 /// every kTrajectoryDt seconds) and `solution.path.csv` (kPathSamples points per segment): what plots read.
@@ -34,7 +38,7 @@ inline constexpr int kPathSamples = 12;
 /// Runs the trial. With `keep_as` (relative to `results_dir`) the solution, its trajectory and its sampled path are
 /// written there and the row names the solution.
 TrialRecord run_trial(const Experiment& experiment, const Trial& trial, const std::string& results_dir,
-                      const std::string& keep_as);
+                      const std::string& keep_as, const std::string& trace_as = "");
 
 /// This machine's name, and the project's version, as the rows record them.
 std::string host_name();
