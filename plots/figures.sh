@@ -28,4 +28,6 @@ fi
 # Teams of vehicles (docs/team.md).
 [ -f "$results/team.csv" ] && $py plots/team.py "$results/team.csv" "$out"
 [ -f "$results/team-3depots.csv" ] && $py plots/team_plan.py "$results/team-3depots.csv" "$out"
+# Quality against time, from the traced sweep (issue #38).
+[ -f "$results/quality-time.csv" ] && $py plots/quality_time.py "$results/quality-time.csv" "$out"
 exit 0

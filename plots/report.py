@@ -12,7 +12,6 @@ usage: plots/report.py RESULTS.csv... --out report.html [--versus SOLVER] [--sur
 """
 import argparse
 import csv
-import glob
 import html
 import json
 import os
@@ -20,8 +19,6 @@ import shutil
 import subprocess
 import sys
 import tempfile
-
-import numpy as np
 
 import sweep_data as sd
 
@@ -46,13 +43,6 @@ def find_survplan(given):
     if not on_path:
         fail("no survplan program: build it (scripts/build.sh release) or pass --survplan PATH")
     return on_path
-
-
-def number_text(x):
-    """A number as survplan's summary spells it in its keys: integers without a point."""
-    if x is None:
-        return ""
-    return str(int(x)) if float(x).is_integer() else repr(float(x))
 
 
 def read_csv(path):
@@ -85,7 +75,7 @@ def tours(rows):
     for r in sd.feasible(rows):
         if not r["solution_file"]:
             continue
-        key = (r["instance"], r["config"], number_text(r["rho"]), number_text(r["delta"]))
+        key = (r["instance"], r["config"], sd.number_text(r["rho"]), sd.number_text(r["delta"]))
         if key not in best or r["tte_s"] < best[key]["tte_s"]:
             best[key] = r
     out = []
@@ -109,44 +99,6 @@ def tours(rows):
             locations.append([x, y, reach])
         out.append({"instance": instance, "config": config, "rho": rho, "delta": delta, "trial": int(r["trial"]),
                     "seed": int(r["seed"]), "tte_s": r["tte_s"], "path": points, "locations": locations})
-    return out
-
-
-def traces(results, rows):
-    """Per setting, the mean over seeds of the best verified TTE by CPU time, from the traces the sweep kept beside
-    each results file (<stem>-traces/<config>/*.csv: a row per improvement of a trial's best tour), with a bootstrap
-    95 % interval over the seeds."""
-    improvements = {}
-    for path in results:
-        folder = os.path.splitext(path)[0] + "-traces"
-        files = sorted(glob.glob(os.path.join(folder, "*", "*.csv")))
-        for traces_file in files:
-            for r in read_csv(traces_file):
-                key = (r["instance"], r["config"], number_text(float(r["rho"])) if r["rho"] else "",
-                       number_text(float(r["delta"])))
-                improvements.setdefault(key, {}).setdefault(r["seed"], []).append((float(r["cpu_s"]),
-                                                                                    float(r["tte_s"])))
-    # Each run lasts until its row's CPU time: its last improvement holds until then.
-    finished = {}
-    for r in rows:
-        if r["cpu_s"] is not None:
-            key = (r["instance"], r["config"], number_text(r["rho"]), number_text(r["delta"]), str(int(r["seed"])))
-            finished[key] = max(finished.get(key, 0.0), r["cpu_s"])
-    out = []
-    rng = np.random.default_rng(1)
-    for (instance, config, rho, delta), seeds in sorted(improvements.items()):
-        runs = [sorted(v) for v in seeds.values()]
-        start = max(run[0][0] for run in runs)  # every seed has a tour from here on
-        end = max([run[-1][0] for run in runs] +
-                  [finished.get((instance, config, rho, delta, seed), 0.0) for seed in seeds])
-        times = np.geomspace(max(start, 1e-4), max(end, start * 1.0001, 1e-4), 60)
-        best = np.array([[min((t for c, t in run if c <= x), default=np.nan) for x in times] for run in runs])
-        mean = best.mean(axis=0)
-        resampled = best[rng.integers(0, len(runs), size=(2000, len(runs)))].mean(axis=1)
-        lo, hi = np.percentile(resampled, [2.5, 97.5], axis=0)
-        out.append({"instance": instance, "config": config, "rho": rho, "delta": delta, "seeds": len(runs),
-                    "times": [round(float(x), 6) for x in times], "mean": [round(float(x), 6) for x in mean],
-                    "lo": [round(float(x), 6) for x in lo], "hi": [round(float(x), 6) for x in hi]})
     return out
 
 
@@ -239,11 +191,11 @@ def main():
         "version": ", ".join(sorted({r["version"] for r in rows if r.get("version")})) or "unknown",
         "reference": reference,
         "trial_columns": TRIAL_COLUMNS,
-        "trials": [[number_text(r[c]) if c in ("rho", "delta") else r[c] for c in TRIAL_COLUMNS] for r in rows],
+        "trials": [[sd.number_text(r[c]) if c in ("rho", "delta") else r[c] for c in TRIAL_COLUMNS] for r in rows],
         "settings": settings,
         "comparisons": comparisons,
         "tours": tours(rows),
-        "traces": traces(a.results, rows),
+        "traces": [curve for path in a.results for curve in sd.trace_curves(path, rows)],
     }
     for t in data["trials"]:
         for i, c in enumerate(TRIAL_COLUMNS):

@@ -4,6 +4,7 @@ figure as PNG and PDF. The scripts read data only: they never sample curves or r
 Only the standard library, numpy, matplotlib."""
 import argparse
 import csv
+import glob
 import json
 import math
 import os
@@ -208,3 +209,46 @@ def save(fig, out_dir, name):
 
 def finite(x):
     return x is not None and math.isfinite(x)
+
+
+def number_text(x):
+    """A number as survplan spells it in keys and file names: integers without a point; "" for none."""
+    if x is None or x == "":
+        return ""
+    x = float(x)
+    return str(int(x)) if x.is_integer() else repr(x)
+
+
+def trace_curves(results_path, rows, points=60):
+    """The quality-time curves of a sweep's traced trials (<stem>-traces/<config>/*.csv, one row per improvement of
+    a trial's best verified tour): per setting (instance, config, rho, delta), the mean over its seeds of the best
+    TTE by CPU time on `points` log-spaced times, from when every seed has a tour to the end of the longest run
+    (its row's cpu_s), with a 95 % bootstrap band over the seeds (2000 resamples, fixed seed)."""
+    improvements = {}
+    for traces_file in sorted(glob.glob(os.path.join(os.path.splitext(results_path)[0] + "-traces", "*", "*.csv"))):
+        with open(traces_file, newline="") as f:
+            for r in csv.DictReader(f):
+                key = (r["instance"], r["config"], number_text(r["rho"]), number_text(r["delta"]))
+                improvements.setdefault(key, {}).setdefault(r["seed"], []).append((float(r["cpu_s"]),
+                                                                                    float(r["tte_s"])))
+    finished = {}  # each run lasts until its row's CPU time: its last improvement holds until then
+    for r in rows:
+        if r["cpu_s"] is not None:
+            key = (r["instance"], r["config"], number_text(r["rho"]), number_text(r["delta"]), str(int(r["seed"])))
+            finished[key] = max(finished.get(key, 0.0), r["cpu_s"])
+    out = []
+    rng = np.random.default_rng(1)
+    for (instance, config, rho, delta), seeds in sorted(improvements.items()):
+        runs = [sorted(v) for v in seeds.values()]
+        start = max(run[0][0] for run in runs)  # every seed has a tour from here on
+        end = max([run[-1][0] for run in runs] +
+                  [finished.get((instance, config, rho, delta, seed), 0.0) for seed in seeds])
+        times = np.geomspace(max(start, 1e-4), max(end, start * 1.0001, 1e-4), points)
+        best = np.array([[min((t for c, t in run if c <= x), default=np.nan) for x in times] for run in runs])
+        mean = best.mean(axis=0)
+        resampled = best[rng.integers(0, len(runs), size=(2000, len(runs)))].mean(axis=1)
+        lo, hi = np.percentile(resampled, [2.5, 97.5], axis=0)
+        out.append({"instance": instance, "config": config, "rho": rho, "delta": delta, "seeds": len(runs),
+                    "times": [round(float(x), 6) for x in times], "mean": [round(float(x), 6) for x in mean],
+                    "lo": [round(float(x), 6) for x in lo], "hi": [round(float(x), 6) for x in hi]})
+    return out

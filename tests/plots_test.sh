@@ -6,6 +6,7 @@ survplan=$1 experiment=$2 work=$3
 plots=$(cd "$(dirname "$0")/../plots" && pwd)
 rm -rf "$work" && mkdir -p "$work"
 "$survplan" sweep "$experiment" --out "$work/r.csv" --jobs 2 --quiet
+"$survplan" sweep "$(dirname "$experiment")/sweep-traced.json" --out "$work/traced.csv" --jobs 2 --quiet
 py=/usr/bin/python3
 before=$(cat "$work"/r-solutions/*/*.json | md5sum)
 "$survplan" export "$plots/../examples/paper22-field.json" --format geojson --step 0.5 --out "$work/field.geojson" > /dev/null
@@ -35,12 +36,17 @@ with open(sys.argv[2], "w") as out:
         out.write(f"small,{inst},22,{d},5,{0.9 * m},{m},{0.9 * m},{0.8 * t},{0.8 * t},0,true,1,0.1,0.1.0,{flight}\n")
 PY
 $py "$plots/gap.py" "$work/r.csv" "$work/figs" > /dev/null
+# The quality-time figure from the traces a sweep kept, and from none (markers only).
+$py "$plots/quality_time.py" "$work/traced.csv" "$work/figs" > /dev/null
+$py "$plots/quality_time.py" "$work/r.csv" "$work/untraced" > /dev/null
+[ -s "$work/untraced/quality-time.png" ] || { echo "FAIL: quality-time.png of an untraced sweep not written" >&2; exit 1; }
+[ "$(ls "$work"/traced-traces/*/*.csv | wc -l)" -eq 6 ] || { echo "FAIL: the traced sweep kept $(ls "$work"/traced-traces/*/*.csv | wc -l) traces, not 6" >&2; exit 1; }
 [ -s "$work/figs/field.png" ] || { echo "FAIL: field.png not written" >&2; exit 1; }
-for f in fig5-rho fig6-delta fig7-best fig8-altitude fig9-best3d fig10-profiles gap; do
+for f in fig5-rho fig6-delta fig7-best fig8-altitude fig9-best3d fig10-profiles gap quality-time; do
   for ext in png pdf; do
     [ -s "$work/figs/$f.$ext" ] || { echo "FAIL: $f.$ext not written" >&2; exit 1; }
   done
 done
 # The figure scripts only read.
 [ "$(cat "$work"/r-solutions/*/*.json | md5sum)" = "$before" ] || { echo "FAIL: a kept solution changed" >&2; exit 1; }
-echo "ok: seven figures as PNG and PDF, and a mission on its map"
+echo "ok: eight figures as PNG and PDF, and a mission on its map"
