@@ -19,6 +19,9 @@ namespace survplan {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+// The most balls (after kept_balls) of an instance the search is expected to prove: the benchmark's proven ones
+// have up to 36 (bubbles1); team1_100 proves in minutes, concentricCircles5 (148) in no published run.
+constexpr std::size_t kProvenBalls = 64;
 
 using detail::Balls;
 
@@ -150,12 +153,16 @@ CetspResult solve_cetsp(const Problem& given, const CetspOptions& options) {
 
   LengthSearch search(balls);
   {
-    // The first incumbent: the close-enough heuristic's tour, in a fifth of the time and 20 perturbations at most
-    // (the search finds better tours itself on small instances, and 200 perturbations made their proofs 3-60 times
-    // slower).
+    // The first incumbent: the close-enough heuristic's tour in a fifth of the time. On small instances 20
+    // perturbations at most: the search finds better tours itself, and 200 perturbations made their proofs 3-60
+    // times slower. Beyond kProvenBalls no limit a user gives proves the bound, and the gap printed is the
+    // incumbent's: there the heuristic gets its whole fifth (concentricCircles5 after 600 s: 661.36 with 20, where
+    // the heuristic reaches 632.98; issue #38).
     CetspSearchOptions heuristic;
     heuristic.deadline = options.deadline.share(0.2);
-    heuristic.iterations = 20;
+    heuristic.iterations = balls.ball.size() > kProvenBalls && options.deadline.limited()
+                               ? std::numeric_limits<long long>::max()
+                               : 20;
     const NeighbourhoodPolygon first = cetsp_search(problem, heuristic).polygon;
     result.order = first.rows, result.points = first.points, result.upper_bound = first.length;
   }
