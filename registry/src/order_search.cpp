@@ -19,7 +19,7 @@ std::vector<ParameterSpec> OrderSearch::parameters() const {
   using P = ParameterSpec;
   return {P::integer("starts", 2, 0, 100,
                      "SOM-Bézier tours (seeds drawn from the trial's) flown besides the shortest tour's order"),
-          P::integer("passes", 2, 0, 1000, "passes of the local search, each from the best flight so far; a pass that finds nothing faster ends it"),
+          P::integer("passes", 2, 0, 1000, "passes of the local search, each from the best flight so far; a pass that finds nothing faster ends it; under a time limit, unless set, as many as find faster flights"),
           P::integer("screened", 12, 1, 1000, "the moves of a pass flown coarsely: those the estimate ranks first"),
           P::integer("flown", 2, 1, 100, "the screened moves flown in full: the fastest coarse flights"),
           P::integer("segment", 3, 1, 10, "longest run of locations a move shifts or reverses"),
@@ -190,8 +190,11 @@ Plan OrderSearch::plan(const PlanContext& c) const {
   }
   int passes = 0;
   const auto integer = [&](const char* key) { return static_cast<int>(c.params.integer(key)); };
-  while (passes < integer("passes") && search.pass(integer("segment"), integer("reach"), integer("screened"),
-                                                        integer("flown")))
+  // Under a time limit the passes go on while they find faster flights, unless the caller set their number: a pass
+  // that finds nothing faster ends the search either way (issue #38: every method uses the time it is given).
+  const int most_passes = c.deadline.limited() && !c.params.given("passes") ? 1000 : integer("passes");
+  while (passes < most_passes && search.pass(integer("segment"), integer("reach"), integer("screened"),
+                                             integer("flown")))
     ++passes;
   if (!search.best()) {
     if (!c.deadline.limited()) plan.message = "no order could be flown";

@@ -111,3 +111,25 @@ TEST(CetspSearch, TheSolverFliesItsTourVerified) {
 
 }  // namespace
 }  // namespace survplan
+
+namespace survplan {
+namespace {
+
+// Under a time limit the solver perturbs until the deadline unless the caller set `iterations` (issue #38: it
+// stopped after 1000 perturbations, a fifth into a 60-s limit on the large instances), and its trace shows it.
+TEST(CetspSolver, UsesTheTimeItIsGivenUnlessTheIterationsAreSet) {
+  const Problem problem{read_instance(instances("cetsp/bubbles1.txt")), 0.0, {}};
+  const auto cetsp = make_solver("cetsp");
+  SolverOptions o;
+  o.time_limit_s = 1.5;
+  const SolverResult all = cetsp->solve(problem, o);
+  ASSERT_TRUE(all.stats.feasible) << all.stats.message;
+  EXPECT_GE(all.stats.wall_s, 1.0);  // 1000 perturbations of bubbles1 take about 0.5 s here
+  o.params["iterations"] = "5";
+  const SolverResult five = cetsp->solve(problem, o);
+  ASSERT_TRUE(five.stats.feasible) << five.stats.message;
+  EXPECT_LT(five.stats.wall_s, 1.0);
+}
+
+}  // namespace
+}  // namespace survplan
