@@ -184,6 +184,7 @@ Plan OrderSearch::plan(const PlanContext& c) const {
     SolverOptions options;
     options.seed = c.seed * 1000003ULL + static_cast<std::uint64_t>(k);
     if (c.deadline.limited()) options.time_limit_s = std::max(0.25 * c.deadline.remaining_s(), 1e-3);
+    options.params.emplace("runs", "1");  // one learning run each: the time is the order walk's
     const SolverResult r = som->solve(c.problem, options);
     c.tte_evaluations += r.stats.tte_evaluations;
     if (r.stats.feasible) search.fly(r.solution);

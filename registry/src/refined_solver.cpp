@@ -22,6 +22,7 @@ Plan RefinedSolver::plan(const PlanContext& c) const {
   SolverOptions options;
   options.seed = c.seed;
   if (c.deadline.limited()) options.time_limit_s = std::max(c.deadline.remaining_s() * 0.5, 1e-3);
+  if (base->name() == "som-bezier") options.params.emplace("runs", "1");  // its tour as an untimed solve gives it
   const SolverResult first = base->solve(c.problem, options);
   c.tte_evaluations += first.stats.tte_evaluations;
   Plan plan;

@@ -18,7 +18,7 @@ inline constexpr double kPi = std::numbers::pi;
 
 // What the parameters set (the table below), and the steps and lengths derived from them for a vehicle.
 struct Settings {
-  int epochs, ring_factor, samples, refinement, local_samples, local_refinement, local_passes, local_window,
+  int runs, epochs, ring_factor, samples, refinement, local_samples, local_refinement, local_passes, local_window,
       local_max_steps;
   double mu, alpha, gain_per_location, gain_offset, ring_radius, target_ratio, angle_step, tangent_min,
       tangent_max, length_step, convergence, local_growth, local_sigma;

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <functional>
+#include <limits>
 #include <cmath>
 #include <numbers>
 #include <optional>
@@ -33,6 +34,9 @@ const ParameterTable<Settings>& table() {
   using S = Settings;
   constexpr double kMaxLength = 1e4;  // [m]: tangent lengths beyond this model no multi-rotor tour
   static const ParameterTable<Settings> t = ParameterTable<Settings>()
+      .integer("runs", &S::runs, 1, 1, 1000000,
+               "learning runs from the seeds seed, seed + 1, ..., keeping the fastest tour; under a time limit, "
+               "unless set, as many as the time allows")
       .integer("epochs", &S::epochs, 100, 1, 100000, "i_max, the most learning epochs (Sec. III, step 6)")
       .real("mu", &S::mu, 0.5, 0.0, 1.0, "learning rate of eq. 10", true)
       .real("alpha", &S::alpha, 0.1, 0.0, 0.99, "gain decrease per epoch, sigma = (1 - alpha) sigma")
@@ -457,9 +461,11 @@ void SomBezier::check(const Parameters& p) const {
                                  p.real("tangent_min")));
 }
 
-Plan SomBezier::plan(const PlanContext& c) const {
-  const Settings settings = read_settings(c.params, c.problem.limits);
-  Learner learner(c.problem, {0}, TeamObjective::MinMax, 0.0, settings, c.seed, c.tte_evaluations);
+namespace {
+
+// One learning run from `seed`: the paper's SOM-Bézier (Sec. III).
+Plan learning_run(const PlanContext& c, const Settings& settings, std::uint64_t seed) {
+  Learner learner(c.problem, {0}, TeamObjective::MinMax, 0.0, settings, seed, c.tte_evaluations);
   if (c.tracing())
     learner.on_best([&](const std::vector<Node>& ring) {
       std::vector<std::size_t> sequence;
@@ -473,6 +479,30 @@ Plan SomBezier::plan(const PlanContext& c) const {
   plan.timed_out = learner.timed_out();
   if (rings.empty()) return plan;  // the deadline came before the first epoch ended
   return plans_of(std::move(rings), learner, settings, c.problem.limits, c.deadline, c.tte_evaluations).front();
+}
+
+}  // namespace
+
+Plan SomBezier::plan(const PlanContext& c) const {
+  const Settings settings = read_settings(c.params, c.problem.limits);
+  // Under a time limit, unless `runs` is set, runs from the next seeds until the deadline (issue #38: every method
+  // uses the time it is given). The first run is the untimed solve's; a later one is kept only when it flies faster.
+  const long long runs = c.deadline.limited() && !c.params.given("runs") ? std::numeric_limits<long long>::max()
+                                                                         : settings.runs;
+  Plan best;
+  double best_tte = std::numeric_limits<double>::infinity();
+  int epochs = 0;
+  for (long long k = 0; k < runs && (k == 0 || !c.deadline.expired()); ++k) {
+    Plan plan = learning_run(c, settings, c.seed + static_cast<std::uint64_t>(k));
+    epochs += plan.iterations;
+    const bool only = k == 0 && runs == 1;  // one run: no need to time it here, the solve flow does
+    const double tte = plan.path.empty() || only ? best_tte : VelocityProfiler(c.problem.limits).travel_time(plan.path);
+    if (k == 0 || tte < best_tte) best = std::move(plan), best_tte = tte;
+    if (!only) ++c.tte_evaluations;
+  }
+  best.iterations = epochs;
+  best.timed_out = best.timed_out || (runs > 1 && c.deadline.expired());
+  return best;
 }
 
 std::vector<Plan> SomBezier::plan_team(const TeamPlanContext& c) const {
