@@ -20,7 +20,7 @@ check() {
 }
 for f in "$corpus"/instance/*; do
   check solve "$f" --solver aa --delta 1 --time-limit 5
-  check solve "$f" --param epochs=3 --time-limit 5
+  check solve "$f" --param epochs=3 --param runs=1 --time-limit 5
   check chain "$f"
 done
 for f in "$corpus"/solution/*; do
