@@ -534,10 +534,18 @@ CetspSearchResult cetsp_search(const Problem& problem, const CetspSearchOptions&
     }
   }
   const Exact exact = exact_tour(kept.ball, best.order, options.deadline);
-  result.polygon.length = exact.tour.length;
-  result.polygon.points = exact.tour.points;
-  for (const std::uint32_t b : exact.order) result.polygon.rows.push_back(kept.row[b]);
   result.order_lower_bound = exact.tour.lower_bound;
+  if (exact.tour.length <= best.length * (1.0 + 1e-6)) {
+    result.polygon.length = exact.tour.length;
+    result.polygon.points = exact.tour.points;
+    for (const std::uint32_t b : exact.order) result.polygon.rows.push_back(kept.row[b]);
+  } else {
+    // The deadline cut the exact solve of the best order short (its points barely moved, and the balls they missed
+    // went on the order): the search's own tour, which meets every ball, is the shorter. Before, a 300-s run of
+    // bubbles5 returned 2093 m where its best tour was within 0.5 % of 1035.32 m (issue #38).
+    result.polygon.length = best.length;
+    for (const std::uint32_t b : best.order) result.polygon.rows.push_back(kept.row[b]), result.polygon.points.push_back(best.point[b]);
+  }
   result.seconds = elapsed();
   return result;
 }

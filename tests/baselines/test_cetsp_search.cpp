@@ -115,6 +115,20 @@ TEST(CetspSearch, TheSolverFliesItsTourVerified) {
 namespace survplan {
 namespace {
 
+// A search that ends at its deadline returns a polygon no longer than the best tour it found (issue #38: the exact
+// solve of the best order, cut short by the same deadline, gave bubbles5 2093 m where the search had 1040 m).
+TEST(CetspSearch, EndingAtTheDeadlineKeepsItsBestTour) {
+  const Problem problem{with_random_altitudes(read_instance(instances("cetsp/bubbles5.txt")), 0.0, 0.0, 1), 0.0, {}};
+  CetspSearchOptions o;
+  o.iterations = std::numeric_limits<long long>::max();
+  o.deadline = Deadline::after(1.0);
+  const CetspSearchResult r = cetsp_search(problem, o);
+  ASSERT_FALSE(r.history.empty());
+  EXPECT_LE(r.polygon.length, r.history.back().second * (1.0 + 1e-6));
+  EXPECT_LE(worst_miss(problem, r.polygon), 1e-6);
+  EXPECT_LT(r.polygon.length, 1.3 * 1035.32);  // the best known is 1035.32
+}
+
 // Under a time limit the solver perturbs until the deadline unless the caller set `iterations` (issue #38: it
 // stopped after 1000 perturbations, a fifth into a 60-s limit on the large instances), and its trace shows it.
 TEST(CetspSolver, UsesTheTimeItIsGivenUnlessTheIterationsAreSet) {
