@@ -494,12 +494,15 @@ CetspSearchResult cetsp_search(const Problem& problem, const CetspSearchOptions&
   search.local_search(current);
   Tour best = current;
   result.history.push_back({elapsed(), best.length});
-  const auto offer = [&] {
-    if (!options.on_best) return;
+  // A tour of the search as the polygon it returns: instance rows, points, length.
+  const auto polygon_of = [&](const Tour& t) {
     NeighbourhoodPolygon polygon;
-    for (const std::uint32_t b : best.order) polygon.rows.push_back(kept.row[b]), polygon.points.push_back(best.point[b]);
-    polygon.length = best.length;
-    options.on_best(polygon);
+    for (const std::uint32_t b : t.order) polygon.rows.push_back(kept.row[b]), polygon.points.push_back(t.point[b]);
+    polygon.length = t.length;
+    return polygon;
+  };
+  const auto offer = [&] {
+    if (options.on_best) options.on_best(polygon_of(best));
   };
   offer();
   // Record-to-record travel: a candidate within `threshold` of the best becomes the current tour, the threshold
@@ -543,8 +546,7 @@ CetspSearchResult cetsp_search(const Problem& problem, const CetspSearchOptions&
     // The deadline cut the exact solve of the best order short (its points barely moved, and the balls they missed
     // went on the order): the search's own tour, which meets every ball, is the shorter. Before, a 300-s run of
     // bubbles5 returned 2093 m where its best tour was within 0.5 % of 1035.32 m (issue #38).
-    result.polygon.length = best.length;
-    for (const std::uint32_t b : best.order) result.polygon.rows.push_back(kept.row[b]), result.polygon.points.push_back(best.point[b]);
+    result.polygon = polygon_of(best);
   }
   result.seconds = elapsed();
   return result;
