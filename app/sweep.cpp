@@ -207,7 +207,7 @@ Action add_summary(CLI::App& app) {
     fmt::print("{}", format_summary(settings));
     if (!o->csv.empty()) write_file_atomically(o->csv, format_summary_csv(settings));
     if (!o->versus.empty()) {
-      const auto comparisons = compare_versus(rows, o->versus);
+      const auto comparisons = compare_versus(rows, settings, o->versus);
       fmt::print("\n{}", format_comparisons(comparisons));
       if (!o->versus_csv.empty()) write_file_atomically(o->versus_csv, format_comparisons_csv(comparisons));
     }

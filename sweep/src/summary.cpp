@@ -124,30 +124,24 @@ std::string format_summary(const std::vector<SettingSummary>& settings) {
   return out;
 }
 
-namespace {
-
-// Full precision, and empty for no value: what a reader of the CSV (the report, the oracle test) parses back exactly.
-std::string exact(double x) { return fmt::format("{}", x); }
-
-}  // namespace
-
 std::string format_summary_csv(const std::vector<SettingSummary>& settings) {
   std::string out = "instance,solver,config,rho,delta,trials,feasible,mean_tte_s,mean_tte_ci_lo,mean_tte_ci_hi,"
                     "median_tte_s,q1_tte_s,q3_tte_s,best_tte_s,mean_length_m,median_cpu_s,tte_lb_s,flight_time_lb_s\n";
   for (const auto& s : settings) {
     const bool any = s.feasible > 0;
-    const auto value = [&](double x) { return any ? exact(x) : std::string(); };
+    const auto value = [&](double x) { return any ? format_number(x) : std::string(); };
     out += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", s.instance, s.solver, s.config, s.rho,
                        s.delta, s.trials, s.feasible, value(s.mean_tte_s), value(s.mean_tte_interval.lo),
                        value(s.mean_tte_interval.hi), value(s.median_tte_s), value(s.q1_tte_s), value(s.q3_tte_s),
                        value(s.best_tte_s), value(s.mean_length_m), value(s.median_cpu_s),
-                       s.tte_lb_s ? exact(*s.tte_lb_s) : "", s.flight_time_lb_s ? exact(*s.flight_time_lb_s) : "");
+                       s.tte_lb_s ? format_number(*s.tte_lb_s) : "",
+                       s.flight_time_lb_s ? format_number(*s.flight_time_lb_s) : "");
   }
   return out;
 }
 
-std::vector<Comparison> compare_versus(const std::vector<TrialRecord>& records, const std::string& reference) {
-  const std::vector<SettingSummary> settings = summarise(records);
+std::vector<Comparison> compare_versus(const std::vector<TrialRecord>& records,
+                                       const std::vector<SettingSummary>& settings, const std::string& reference) {
   // The reference: a configuration label, else a solver with exactly one configuration.
   std::set<std::string> configs, of_solver;
   for (const auto& s : settings) {
@@ -235,9 +229,8 @@ std::string format_comparisons_csv(const std::vector<Comparison>& comparisons) {
   for (const auto& c : comparisons)
     out += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", c.instance, c.delta, c.reference,
                        c.reference_rho, c.other, c.other_rho, c.pairs, c.wins, c.ties, c.losses,
-                       exact(c.median_difference_s), exact(c.difference_interval.lo), exact(c.difference_interval.hi),
-                       c.test.nonzero, exact(c.test.statistic), c.test.exact ? "true" : "false", exact(c.test.p),
-                       exact(c.holm_p));
+                       c.median_difference_s, c.difference_interval.lo, c.difference_interval.hi, c.test.nonzero,
+                       c.test.statistic, c.test.exact ? "true" : "false", c.test.p, c.holm_p);  // shortest round trip
   return out;
 }
 

@@ -160,14 +160,12 @@ TrialRecord run_trial(const Experiment& e, const Trial& t, const std::string& re
     }
     if (!trace_as.empty() && outcome.single) {
       const Fields f = to_fields(row);
-      std::string text = "experiment,instance,config,rho,delta,trial,seed,cpu_s,wall_s,tte_s,length_m\n";
-      for (const auto& p : outcome.single->trace)
-        text += fmt::format("{},{},{},{},{},{},{},{},{},{},{}\n", f.at("experiment"), f.at("instance"), f.at("config"),
-                            f.at("rho"), f.at("delta"), f.at("trial"), f.at("seed"), p.cpu_s, p.wall_s, p.tte_s,
-                            p.length_m);
+      std::vector<std::pair<std::string, std::string>> key;
+      for (const char* c : {"experiment", "instance", "config", "rho", "delta", "trial", "seed"})
+        key.emplace_back(c, f.at(c));
       const fs::path file = fs::path(results_dir) / trace_as;
       fs::create_directories(file.parent_path());
-      write_file_atomically(file.string(), text);
+      write_file_atomically(file.string(), trace_csv(outcome.single->trace, key));
     }
   } catch (const std::exception& err) {
     row.status = "error";

@@ -108,8 +108,9 @@ TEST(Summary, VersusPairsTrialsBySeedAndNamesAnUnknownReference) {
                                       row("som-bezier", "a", 6, "9", "false"), row("aa", "b", 1, "12"),
                                       row("aa", "b", 2, "14"), row("aa", "b", 3, "12"), row("aa", "b", 4, "14"),
                                       row("aa", "b", 5, "1"), row("aa", "b", 6, "20")};
+  const auto settings = summarise(rows);
   for (const std::string reference : {"a", "som-bezier"}) {
-    const auto c = compare_versus(rows, reference);
+    const auto c = compare_versus(rows, settings, reference);
     ASSERT_EQ(c.size(), 1u);
     EXPECT_EQ(c[0].reference, "a");
     EXPECT_EQ(c[0].other, "b");
@@ -123,7 +124,7 @@ TEST(Summary, VersusPairsTrialsBySeedAndNamesAnUnknownReference) {
     EXPECT_DOUBLE_EQ(c[0].holm_p, 0.25);
   }
   try {
-    compare_versus(rows, "lio");
+    compare_versus(rows, settings, "lio");
     FAIL() << "an unknown reference was taken";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("--versus lio: no solver or configuration of that name in the results (they "
@@ -131,6 +132,7 @@ TEST(Summary, VersusPairsTrialsBySeedAndNamesAnUnknownReference) {
   }
   auto two = rows;
   two.push_back(row("som-bezier", "a2", 1, "10"));
-  EXPECT_THROW(compare_versus(two, "som-bezier"), InputError);  // which of a and a2?
-  EXPECT_EQ(compare_versus(two, "a2").size(), 2u);  // against a and b, on seed 1
+  const auto both = summarise(two);
+  EXPECT_THROW(compare_versus(two, both, "som-bezier"), InputError);  // which of a and a2?
+  EXPECT_EQ(compare_versus(two, both, "a2").size(), 2u);  // against a and b, on seed 1
 }

@@ -54,9 +54,11 @@ struct Comparison {
   double holm_p = 1.0;
 };
 
-/// Every other setting against `reference`: a configuration label, or a solver name with one configuration in the
-/// results. Throws InputError naming what the results hold when it matches none, or a solver with several.
-std::vector<Comparison> compare_versus(const std::vector<TrialRecord>& records, const std::string& reference);
+/// Every other setting of `settings` (summarise(records)) against `reference`: a configuration label, or a solver
+/// name with one configuration in the results. Throws InputError naming what the results hold when it matches none,
+/// or a solver with several.
+std::vector<Comparison> compare_versus(const std::vector<TrialRecord>& records,
+                                       const std::vector<SettingSummary>& settings, const std::string& reference);
 std::string format_comparisons(const std::vector<Comparison>& comparisons);
 std::string format_comparisons_csv(const std::vector<Comparison>& comparisons);
 
