@@ -10,9 +10,12 @@
 
 namespace survplan {
 
-std::string trace_csv(const std::vector<TracePoint>& trace) {
-  std::string out = "cpu_s,wall_s,tte_s,length_m\n";
-  for (const auto& p : trace) out += fmt::format("{},{},{},{}\n", p.cpu_s, p.wall_s, p.tte_s, p.length_m);
+std::string trace_csv(const std::vector<TracePoint>& trace,
+                      const std::vector<std::pair<std::string, std::string>>& leading) {
+  std::string head, values;
+  for (const auto& [column, value] : leading) head += column + ',', values += value + ',';
+  std::string out = head + "cpu_s,wall_s,tte_s,length_m\n";
+  for (const auto& p : trace) out += values + fmt::format("{},{},{},{}\n", p.cpu_s, p.wall_s, p.tte_s, p.length_m);
   return out;
 }
 

@@ -495,10 +495,12 @@ Plan SomBezier::plan(const PlanContext& c) const {
   for (long long k = 0; k < runs && (k == 0 || !c.deadline.expired()); ++k) {
     Plan plan = learning_run(c, settings, c.seed + static_cast<std::uint64_t>(k));
     epochs += plan.iterations;
-    const bool only = k == 0 && runs == 1;  // one run: no need to time it here, the solve flow does
-    const double tte = plan.path.empty() || only ? best_tte : VelocityProfiler(c.problem.limits).travel_time(plan.path);
+    double tte = best_tte;
+    if (!plan.path.empty() && runs > 1) {  // one run needs no timing here: the solve flow times it
+      tte = VelocityProfiler(c.problem.limits).travel_time(plan.path);
+      ++c.tte_evaluations;
+    }
     if (k == 0 || tte < best_tte) best = std::move(plan), best_tte = tte;
-    if (!only) ++c.tte_evaluations;
   }
   best.iterations = epochs;
   best.timed_out = best.timed_out || (runs > 1 && c.deadline.expired());

@@ -8,6 +8,7 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <utility>
 #include <variant>
 #include <vector>
 
@@ -32,8 +33,10 @@ struct SolverOptions {
 struct TracePoint {
   double cpu_s = 0.0, wall_s = 0.0, tte_s = 0.0, length_m = 0.0;
 };
-/// The trace as CSV: the header cpu_s,wall_s,tte_s,length_m and a line per point, numbers at full precision.
-std::string trace_csv(const std::vector<TracePoint>& trace);
+/// The trace as CSV: the header cpu_s,wall_s,tte_s,length_m and a line per point, numbers at full precision; each
+/// of `leading` (column, value) first on every line (a sweep's trial key).
+std::string trace_csv(const std::vector<TracePoint>& trace,
+                      const std::vector<std::pair<std::string, std::string>>& leading = {});
 
 struct SolverStats {
   int epochs = 0;                    ///< learning epochs or iterations
