@@ -164,23 +164,30 @@
     }, true);
   }
 
+  // A chart's section: its note says what the chart shows, or why there is nothing to show and the chart is hidden.
+  function section(id, shown, what, whyNot) {
+    el(`${id}-note`).textContent = shown ? what : whyNot;
+    el(`chart-${id}`).style.display = shown ? "" : "none";
+    return shown;
+  }
+
   function renderAnytime(keep) {
     const traces = data.traces.filter((t) => keep(t));
-    el("anytime-note").textContent = traces.length
-      ? "Each line is the mean over seeds of the best verified TTE found by that CPU time (a trial counts from its " +
-        "first tour on); the band is the bootstrap 95 % interval of that mean, where every seed has a tour."
-      : "These results hold no traces (`solve --trace`, or \"trace\": true in the experiment, records them).";
-    el("chart-anytime").style.display = traces.length ? "" : "none";
-    if (!traces.length) return;
+    if (!section("anytime", traces.length > 0,
+                 "Each line is the mean over seeds of the best verified TTE found by that CPU time (a trial counts " +
+                 "from its first tour on); the band is the bootstrap 95 % interval of that mean, where every seed has " +
+                 "a tour.",
+                 "These results hold no traces (`solve --trace`, or \"trace\": true in the experiment, records them)."))
+      return;
     const series = [];
     for (const t of traces) {
       const name = label(t.config, t.rho) + (instances.length > 1 ? ` · ${t.instance}` : "") + ` · δ=${t.delta}`;
-      series.push({name, type: "line", showSymbol: false, step: "end", data: t.times.map((x, i) => [x, t.mean[i]]),
-                   lineStyle: {color: colour(t.config)}, itemStyle: {color: colour(t.config)}});
-      series.push({name, type: "line", showSymbol: false, step: "end", lineStyle: {opacity: 0.25, type: "dashed", color: colour(t.config)},
-                   data: t.times.map((x, i) => [x, t.hi[i]]), tooltip: {show: false}});
-      series.push({name, type: "line", showSymbol: false, step: "end", lineStyle: {opacity: 0.25, type: "dashed", color: colour(t.config)},
-                   data: t.times.map((x, i) => [x, t.lo[i]]), tooltip: {show: false}});
+      const line = (values, extra) => ({name, type: "line", showSymbol: false, step: "end",
+                                         data: t.times.map((x, i) => [x, values[i]]), itemStyle: {color: colour(t.config)},
+                                         ...extra, lineStyle: {color: colour(t.config), ...extra.lineStyle}});
+      series.push(line(t.mean, {}));
+      for (const edge of [t.hi, t.lo])  // the band's edges, without a tooltip of their own
+        series.push(line(edge, {lineStyle: {opacity: 0.25, type: "dashed"}, tooltip: {show: false}}));
     }
     chart("chart-anytime").setOption({
       title: {text: "Quality against time: mean best TTE by CPU time", left: "center", textStyle: {fontSize: 13}},
@@ -193,12 +200,11 @@
 
   function renderGap(keep) {
     const settings = data.settings.filter((s) => keep(s) && number(s.tte_lb_s) && number(s.mean_tte_s));
-    el("gap-note").textContent = settings.length
-      ? "How far each mean TTE is above the certified TTE bound (solid) and, where computed, the flight-time bound " +
-        "over all orders (dashed): the bound no tour can beat (docs/bounds.md)."
-      : "These results have no certified bounds beside them (the sweep's \"bounds\": true writes them).";
-    el("chart-gap").style.display = settings.length ? "" : "none";
-    if (!settings.length) return;
+    if (!section("gap", settings.length > 0,
+                 "How far each mean TTE is above the certified TTE bound (solid) and, where computed, the flight-time " +
+                 "bound over all orders (dashed): the bound no tour can beat (docs/bounds.md).",
+                 "These results have no certified bounds beside them (the sweep's \"bounds\": true writes them)."))
+      return;
     const by = new Map();
     for (const s of settings) {
       const k = label(s.config, s.rho) + (instances.length > 1 ? ` · ${s.instance}` : "");
@@ -232,11 +238,11 @@
       select.appendChild(o);
       if (o.value === before) select.selectedIndex = i;
     });
-    el("tour-note").textContent = tours.length
-      ? "The best kept tour of each setting on its instance: locations (the depot a square) with their sensing discs."
-      : "No setting shown kept its solutions (the experiment's \"keep_solutions\" keeps them).";
-    el("chart-tour").style.display = tours.length ? "" : "none";
-    if (!tours.length) return;
+    if (!section("tour", tours.length > 0,
+                 "The best kept tour of each setting on its instance: locations (the depot a square) with their " +
+                 "sensing discs.",
+                 "No setting shown kept its solutions (the experiment's \"keep_solutions\" keeps them)."))
+      return;
     const t = data.tours[Number(select.value)];
     const discs = [];
     for (const [x, y, r] of t.locations)

@@ -54,19 +54,20 @@ def statistics(survplan, results, versus):
     """The summary's settings and, against `versus` (or the first solver of the table), its comparisons."""
     with tempfile.TemporaryDirectory() as work:
         table, versus_csv = os.path.join(work, "table.csv"), os.path.join(work, "versus.csv")
-        run = subprocess.run([survplan, "summary", *results, "--csv", table], capture_output=True, text=True)
-        if run.returncode not in (0, 1) or not os.path.exists(table):
-            fail(f"survplan summary failed ({run.returncode}): {run.stderr.strip()}")
-        settings = read_csv(table)
-        reference = versus or next((s["config"] for s in settings if s["feasible"] != "0"), None)
-        comparisons = []
-        if reference:
-            run = subprocess.run([survplan, "summary", *results, "--csv", table, "--versus", reference,
-                                  "--versus-csv", versus_csv], capture_output=True, text=True)
-            if run.returncode not in (0, 1) or not os.path.exists(versus_csv):
-                fail(f"survplan summary --versus {reference} failed ({run.returncode}): {run.stderr.strip()}")
-            comparisons = read_csv(versus_csv)
-    return settings, reference, comparisons
+
+        def summary(*extra):
+            run = subprocess.run([survplan, "summary", *results, "--csv", table, *extra], capture_output=True,
+                                 text=True)
+            if run.returncode not in (0, 1) or not os.path.exists(table):
+                fail(f"survplan summary {' '.join(extra)} failed ({run.returncode}): {run.stderr.strip()}")
+            return read_csv(table)
+
+        # Without --versus the table comes first: its first solver with a feasible trial is the reference.
+        reference = versus or next((s["config"] for s in summary() if s["feasible"] != "0"), None)
+        if not reference:
+            return read_csv(table), None, []
+        settings = summary("--versus", reference, "--versus-csv", versus_csv)
+        return settings, reference, read_csv(versus_csv)
 
 
 def tours(rows):
