@@ -22,6 +22,11 @@ find_path(CLP_INCLUDE_DIR ClpSimplex.hpp PATH_SUFFIXES coin REQUIRED)
 find_library(CLP_LIBRARY Clp REQUIRED)
 find_library(COINUTILS_LIBRARY CoinUtils REQUIRED)
 
+# Ipopt (coinor-libipopt-dev, with MUMPS) has a pkg-config file but no CMake config: the exact flight of an order,
+# each leg's duration free (docs/bounds.md, section 5, says why Ipopt).
+find_path(IPOPT_INCLUDE_DIR IpIpoptApplication.hpp PATH_SUFFIXES coin REQUIRED)
+find_library(IPOPT_LIBRARY ipopt REQUIRED)
+
 # GeographicLib (libgeographiclib-dev): WGS84 <-> the local east-north frame of instances read from a map. Its
 # Debian package ships a find module, not a config; the header and the library are all it takes.
 find_path(GEOGRAPHICLIB_INCLUDE_DIR GeographicLib/LocalCartesian.hpp REQUIRED)

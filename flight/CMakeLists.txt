@@ -1,6 +1,9 @@
 # Flight optimisers: `refine`, the time-optimal flight of a given visiting order within the limits, its visit points
-# free in their balls (CLP, re-solved warm as cuts are added; docs/bounds.md, section 5).
+# free in their balls (CLP, re-solved warm as cuts are added), then each leg's duration freed (Ipopt; docs/bounds.md,
+# section 5).
 survplan_library(flight
-  SOURCES src/refine.cpp
+  SOURCES src/refine.cpp src/exact_flight.cpp
   PUBLIC survplan::model
-  PRIVATE survplan::lp fmt::fmt)
+  PRIVATE survplan::lp fmt::fmt ${IPOPT_LIBRARY})
+target_include_directories(survplan_flight SYSTEM PRIVATE ${IPOPT_INCLUDE_DIR})
+target_compile_definitions(survplan_flight PRIVATE HAVE_CSTDDEF)

@@ -65,16 +65,18 @@ void bind_bounds(py::module_& m) {
 
   m.def("refine",
         [](const py::object& instance, const PySolution& s, std::optional<double> delta, double step, double tolerance,
-           int rounds, std::optional<double> time_limit) {
+           int rounds, std::optional<double> time_limit, bool equal_pieces, int split) {
           Problem problem{instance_from(instance), delta.value_or(s.solution.delta), s.solution.limits};
           problem.validate();
-          RefineOptions options{step, tolerance, rounds, time_limit ? Deadline::after(*time_limit) : Deadline{}};
+          RefineOptions options{step, tolerance, rounds, time_limit ? Deadline::after(*time_limit) : Deadline{},
+                                !equal_pieces, split};
           py::gil_scoped_release release;
           RefineResult r = refine(problem, s.solution, options);
           return PySolution{std::move(r.solution), std::nullopt};
         },
         py::arg("instance"), py::arg("solution"), py::arg("delta") = py::none(), py::arg("step") = 0.3,
         py::arg("tolerance") = 1e-3, py::arg("rounds") = 5, py::arg("time_limit") = py::none(),
+        py::arg("equal_pieces") = false, py::arg("split") = 1,
         "What `survplan refine` writes: the fastest point-mass flight in the solution's order (the input when "
         "nothing faster is found).");
 }

@@ -4,7 +4,7 @@ set -euo pipefail
 packages=(
   build-essential cmake
   libeigen3-dev libfmt-dev libcli11-dev nlohmann-json3-dev
-  libompl-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev libglpk-dev coinor-libclp-dev libgeographiclib-dev
+  libompl-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev libglpk-dev coinor-libclp-dev coinor-libipopt-dev libgeographiclib-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   python3-matplotlib python3-numpy ompl-demos
   clang-14 libclang-rt-14-dev

@@ -1,5 +1,8 @@
 #include "survplan/flight/refine.hpp"
 
+#include "exact_flight.hpp"
+#include "flight.hpp"
+
 #include "survplan/lp/linear_program.hpp"
 
 #include <algorithm>
@@ -54,14 +57,6 @@ public:
 private:
   LinearProgram lp_;
   bool replaced_ = false;
-};
-
-// A flight of N pieces of constant acceleration, each h long: positions x_j and velocities v_j at the joints
-// (j = 0..N), accelerations a_j of the pieces.
-struct Flight {
-  double h = 0.0;
-  std::vector<Vec3> x, v, a;
-  double duration() const { return h * static_cast<double>(a.size()); }
 };
 
 // The transcription in scaled variables (docs/bounds.md, section 5): with w_j = h v_j the dynamics
@@ -221,11 +216,11 @@ private:
       slow = std::max({slow, e.speed, e.climb, std::sqrt(e.acceleration), std::sqrt(e.vertical)});
     }
     Flight f;
-    f.h = std::sqrt(lp_.value(mu_col())) * slow * (1.0 + 1e-9);
+    const double h = std::sqrt(lp_.value(mu_col())) * slow * (1.0 + 1e-9);
     for (int j = 0; j <= n_; ++j) {
       f.x.push_back(at(j, false));
-      f.v.push_back(at(j, true) / f.h);
-      if (j < n_) f.a.push_back((at(j + 1, true) - at(j, true)) / (f.h * f.h));
+      f.v.push_back(at(j, true) / h);
+      if (j < n_) f.a.push_back((at(j + 1, true) - at(j, true)) / (h * h)), f.h.push_back(h);
     }
     return f;
   }
@@ -239,18 +234,6 @@ private:
   std::vector<int> visit_rows_;              // the rows of the neighbourhoods' cuts, replaced at each timing
   std::vector<std::vector<Vec3>> directions_;  // each neighbourhood's cut directions so far
 };
-
-// The piece j as a cubic Bézier curve: the parabola x_j + v_j t + a_j t^2 / 2 (its quadratic control points x_j,
-// x_j + v_j h / 2, x_{j+1}) raised to degree 3.
-Path flight_path(const Flight& f) {
-  Path path;
-  for (std::size_t j = 0; j + 1 < f.x.size(); ++j) {
-    const Vec3 q1 = f.x[j] + f.v[j] * (f.h / 2.0);
-    path.segments.push_back(CubicBezier{f.x[j], f.x[j] + (2.0 / 3.0) * (q1 - f.x[j]),
-                                        f.x[j + 1] + (2.0 / 3.0) * (q1 - f.x[j + 1]), f.x[j + 1]});
-  }
-  return path;
-}
 
 // Joints strictly increasing from 1 with room for the ones after: two locations never share a joint.
 std::vector<int> spread(std::vector<int> visit, int pieces) {
@@ -303,10 +286,10 @@ void check(const Problem& problem, const Solution& input, const RefineOptions& o
                                  "their waypoints",
                                  n));
   if (!(options.step_s > 0.0 && options.rounds >= 1 && options.tolerance >= kMinRefineTolerance &&
-        options.tolerance <= kMaxRefineTolerance))
-    throw InputError(fmt::format("refine: the step must be positive, the tolerance within [{:g}, {:g}] and at least "
-                                 "1 round",
-                                 kMinRefineTolerance, kMaxRefineTolerance));
+        options.tolerance <= kMaxRefineTolerance && options.split >= 1 && options.split <= kMaxRefineSplit))
+    throw InputError(fmt::format("refine: the step must be positive, the tolerance within [{:g}, {:g}], at least "
+                                 "1 round and the split within [1, {}]",
+                                 kMinRefineTolerance, kMaxRefineTolerance, kMaxRefineSplit));
 }
 
 }  // namespace
@@ -342,18 +325,27 @@ RefineResult refine(const Problem& problem, const Solution& input, const RefineO
   for (int round = 0; round < options.rounds && !programs.expired(); ++round) {
     const std::optional<Flight> f = t.fly(visit, coarse, programs, result.linear_programs);
     if (!f) break;
-    const bool stalled = best && f->h > (1.0 - kStall) * best->h;
-    if (!best || f->h < best->h) best = f, best_visit = visit;
+    const bool stalled = best && f->duration() > (1.0 - kStall) * best->duration();
+    if (!best || f->duration() < best->duration()) best = f, best_visit = visit;
     if (stalled) break;
     std::vector<int> next = flight_timing(problem, input.sequence, *f, visit);
     if (next == visit) break;
     visit = std::move(next);
   }
   if (best && coarse > options.tolerance)
-    if (auto f = t.fly(best_visit, options.tolerance, programs, result.linear_programs); f && f->h < best->h) best = f;
+    if (auto f = t.fly(best_visit, options.tolerance, programs, result.linear_programs); f && f->duration() < best->duration()) best = f;
   if (!best) {
     result.message = "no flight in the input's order was found";
     return result;
+  }
+  if (options.exact) {  // each leg's duration freed, from the best flight of equal pieces (exact_flight.hpp)
+    ExactFlightStats stats;
+    std::vector<int> joints = best_visit;
+    const Flight start = options.split > 1 ? split_pieces(*best, joints, options.split) : *best;
+    if (auto f = exact_flight(problem, input.sequence, start, joints, programs, stats);
+        f && f->duration() < best->duration())
+      best = std::move(f), best_visit = std::move(joints);
+    result.exact_iterations = stats.iterations;
   }
   if (hurried) result.input_tte_s = profiler.travel_time(input.path);
   Solution s = input;

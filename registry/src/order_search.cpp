@@ -120,7 +120,7 @@ public:
     ranked.erase(std::unique(ranked.begin(), ranked.end()), ranked.end());
     // Each screened order with its coarse flight time and its sketch, which the full flight starts from.
     std::vector<std::pair<double, Solution>> screened;
-    RefineOptions quick{0.9, 1e-2, 2, c_.deadline};
+    RefineOptions quick{0.9, 1e-2, 2, c_.deadline, false};
     for (std::size_t k = 0; k < ranked.size() && k < static_cast<std::size_t>(screen) && !c_.deadline.expired(); ++k) {
       Solution s = *sketch(c_.problem, ranked[k].second, profiler_);
       const double coarse = refine(c_.problem, s, quick).solution.tte_s;

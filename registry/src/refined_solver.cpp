@@ -13,7 +13,9 @@ std::vector<ParameterSpec> RefinedSolver::parameters() const {
                     "the method whose tour is refined (with its default parameters and the trial's seed)"),
           P::real("step", 0.3, 0.01, 10.0, "duration of each constant-acceleration piece [s]"),
           P::real("tolerance", 1e-3, kMinRefineTolerance, kMaxRefineTolerance, "relative excess of the limits at which the cuts stop (then slowed by it)"),
-          P::integer("rounds", 5, 1, 100, "re-timings of the visits")};
+          P::integer("rounds", 5, 1, 100, "re-timings of the visits"),
+          P::boolean("exact", true, "then free each leg's duration (Ipopt): the fastest flight with these visits"),
+          P::integer("split", 1, 1, kMaxRefineSplit, "the exact flight's pieces: each of the cut program's cut into this many")};
 }
 
 // The base method gets half of the time left; the refinement the rest.
@@ -32,7 +34,8 @@ Plan RefinedSolver::plan(const PlanContext& c) const {
     return plan;
   }
   RefineOptions refine_options{c.params.real("step"), c.params.real("tolerance"),
-                               static_cast<int>(c.params.integer("rounds")), c.deadline};
+                               static_cast<int>(c.params.integer("rounds")), c.deadline, c.params.boolean("exact"),
+                               static_cast<int>(c.params.integer("split"))};
   const RefineResult r = refine(c.problem, first.solution, refine_options);
   plan.sequence = r.solution.sequence;
   plan.waypoints = r.solution.waypoints;

@@ -11,14 +11,17 @@
 
 namespace survplan {
 
-/// The range of RefineOptions::tolerance, which every front end checks.
+/// The range of RefineOptions::tolerance and ::split, which every front end checks.
 inline constexpr double kMinRefineTolerance = 1e-6, kMaxRefineTolerance = 0.1;
+inline constexpr int kMaxRefineSplit = 16;
 
 struct RefineOptions {
   double step_s = 0.3;       ///< about this long each constant-acceleration piece (its count is fixed from the input)
   double tolerance = 1e-3;   ///< the limits' relative excess at which the cuts stop (the flight is then slowed by it)
   int rounds = 5;            ///< re-timings of the visits (the first round keeps the input's timing)
   Deadline deadline;
+  bool exact = true;  ///< then free each leg's duration (Ipopt): the fastest flight with these visits' pieces
+  int split = 1;      ///< the exact flight's pieces: each of the cut program's cut into this many
 };
 
 struct RefineResult {
@@ -26,6 +29,7 @@ struct RefineResult {
   bool improved = false;
   double input_tte_s = 0.0;  ///< the input's TTE (under a deadline, of a coarse profile unless a flight was found)
   int linear_programs = 0;   ///< simplex runs, each from the last one's basis
+  int exact_iterations = 0;  ///< Ipopt's iterations freeing the legs' durations
   std::string message;   ///< why the input was kept
 };
 
