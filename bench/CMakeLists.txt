@@ -8,3 +8,7 @@ target_link_libraries(survplan_bench_etsp PRIVATE survplan::baselines survplan_w
 
 add_executable(survplan_bench_cetsp cetsp_search.cpp)
 target_link_libraries(survplan_bench_cetsp PRIVATE survplan::baselines survplan::formats survplan_warnings)
+
+add_executable(survplan_bench_exact_flight exact_flight.cpp)
+target_link_libraries(survplan_bench_exact_flight PRIVATE survplan::bounds survplan::flight survplan::baselines
+  survplan::formats survplan_warnings)

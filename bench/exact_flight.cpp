@@ -1,0 +1,106 @@
+// refine's exact flight against its own finer transcription and against the certified bounds, on one small
+// instance (issue #37): every visiting order (a tour and its reverse fly in the same time, so one of them) is
+// sketched, then refined three ways: equal pieces (the cut program alone), exact (each leg's duration freed) and
+// fine (exact with every piece cut in four). One CSV row per order to ORDERS; then the bound over all orders
+// (flight_time_bound, the fastest exact flight as its known tour) for BOUND_SECONDS, one row to INSTANCES.
+// Run by bench/exact_flight.sh; docs/bounds.md, section 5, has the tables.
+//   survplan_bench_exact_flight INSTANCE DELTA LIMITS ORDERS.csv INSTANCES.csv BOUND_SECONDS
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <ctime>
+#include <filesystem>
+#include <numeric>
+#include <string>
+
+#include "survplan/baselines/flight_sketch.hpp"
+#include "survplan/bounds/flight_time_bound.hpp"
+#include "survplan/flight/refine.hpp"
+#include "survplan/formats/instance_file.hpp"
+#include "survplan/model/verification.hpp"
+#include "survplan/system/error.hpp"
+
+namespace {
+
+double cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+struct Flown {
+  double tte_s = 0.0, cpu_s = 0.0;
+  bool verified = false;
+};
+
+Flown fly(const survplan::Problem& problem, const survplan::Solution& sketch, survplan::RefineOptions options) {
+  const double start = cpu_seconds();
+  const survplan::RefineResult r = survplan::refine(problem, sketch, options);
+  Flown f{r.solution.tte_s, cpu_seconds() - start, false};
+  f.verified = r.improved && survplan::verify(problem, r.solution).ok();
+  return f;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace survplan;
+  if (argc != 7) {
+    std::fprintf(stderr, "usage: survplan_bench_exact_flight INSTANCE DELTA LIMITS ORDERS.csv INSTANCES.csv "
+                         "BOUND_SECONDS\n");
+    return 2;
+  }
+  try {
+    const Problem problem{read_instance(argv[1]), std::atof(argv[2]), VehicleLimits::parse(argv[3])};
+    problem.validate();
+    const std::string name = std::filesystem::path(argv[1]).stem().string();
+    FILE* orders = std::fopen(argv[4], "a");
+    FILE* instances = std::fopen(argv[5], "a");
+    if (!orders || !instances) throw InputError("cannot append to the output files");
+    std::vector<std::size_t> rest(problem.instance.size() - 1);
+    std::iota(rest.begin(), rest.end(), 1);
+    RefineOptions equal, exact, fine;
+    equal.exact = false;
+    fine.split = 4;
+    double fastest = std::numeric_limits<double>::infinity();
+    std::size_t count = 0;
+    do {
+      if (rest.size() > 1 && rest.front() > rest.back()) continue;  // its reverse is flown
+      std::vector<std::size_t> order{0};
+      order.insert(order.end(), rest.begin(), rest.end());
+      const auto sketch = flight_sketch(problem, order);
+      if (!sketch) continue;
+      Solution s;
+      s.solver = "sketch";
+      s.limits = problem.limits;
+      s.delta = problem.delta;
+      s.sequence = order;
+      s.waypoints = sketch->waypoints;
+      s.path = sketch->path;
+      const Flown e = fly(problem, s, equal), x = fly(problem, s, exact), f = fly(problem, s, fine);
+      if (x.verified) fastest = std::min(fastest, x.tte_s);
+      std::string text;
+      for (const std::size_t i : order) {
+        if (!text.empty()) text.push_back('-');
+        text.append(std::to_string(i));
+      }
+      std::fprintf(orders, "%s,%s,\"%s\",%s,%.6f,%.6f,%.6f,%.4f,%.4f,%.4f,%d,%d,%d\n", name.c_str(), argv[2], argv[3],
+                   text.c_str(), e.tte_s, x.tte_s, f.tte_s, e.cpu_s, x.cpu_s, f.cpu_s, e.verified, x.verified,
+                   f.verified);
+      std::fflush(orders);
+      ++count;
+    } while (std::next_permutation(rest.begin(), rest.end()));
+    FlightTimeBoundOptions o;
+    o.upper_s = fastest;
+    o.deadline = Deadline::after(std::atof(argv[6]));
+    const double start = cpu_seconds();
+    const FlightTimeBoundResult b = flight_time_bound(problem, o);
+    std::fprintf(instances, "%s,%s,\"%s\",%zu,%zu,%.6f,%.6f,%.4f,%s,%.2f\n", name.c_str(), argv[2], argv[3],
+                 problem.instance.size() - 1, count, fastest, b.lower_s, 100.0 * (1.0 - b.lower_s / fastest),
+                 b.stopped_by.c_str(), cpu_seconds() - start);
+    std::fclose(orders), std::fclose(instances);
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "survplan_bench_exact_flight: %s\n", e.what());
+    return 2;
+  }
+}
