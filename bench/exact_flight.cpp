@@ -3,8 +3,11 @@
 // sketched, then refined three ways: equal pieces (the cut program alone), exact (each leg's duration freed) and
 // fine (exact with every piece cut in four). One CSV row per order to ORDERS; then the bound over all orders
 // (flight_time_bound, the fastest exact flight as its known tour) for BOUND_SECONDS, one row to INSTANCES.
+// With --order-bound, one order (rows joined by '-') is flown exactly and its own bound (order_time_bound) computed
+// at 8 and 16 steps per leg, SECONDS each: one row per count to stdout.
 // Run by bench/exact_flight.sh; docs/bounds.md, section 5, has the tables.
 //   survplan_bench_exact_flight INSTANCE DELTA LIMITS ORDERS.csv INSTANCES.csv BOUND_SECONDS
+//   survplan_bench_exact_flight --order-bound INSTANCE DELTA LIMITS ORDER SECONDS
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -15,6 +18,7 @@
 
 #include "survplan/baselines/flight_sketch.hpp"
 #include "survplan/bounds/flight_time_bound.hpp"
+#include "survplan/bounds/order_time_bound.hpp"
 #include "survplan/flight/refine.hpp"
 #include "survplan/formats/instance_file.hpp"
 #include "survplan/model/verification.hpp"
@@ -33,18 +37,70 @@ struct Flown {
   bool verified = false;
 };
 
-Flown fly(const survplan::Problem& problem, const survplan::Solution& sketch, survplan::RefineOptions options) {
+Flown fly(const survplan::Problem& problem, const survplan::Solution& sketch, survplan::RefineOptions options,
+          survplan::Solution* flown = nullptr) {
   const double start = cpu_seconds();
   const survplan::RefineResult r = survplan::refine(problem, sketch, options);
   Flown f{r.solution.tte_s, cpu_seconds() - start, false};
   f.verified = r.improved && survplan::verify(problem, r.solution).ok();
+  if (flown) *flown = r.solution;
   return f;
+}
+
+// The order's sketch as a solution refine can start from; none when the sketch is no tour.
+std::optional<survplan::Solution> sketched(const survplan::Problem& problem, const std::vector<std::size_t>& order) {
+  const auto sketch = survplan::flight_sketch(problem, order);
+  if (!sketch) return std::nullopt;
+  survplan::Solution s;
+  s.solver = "sketch";
+  s.limits = problem.limits;
+  s.delta = problem.delta;
+  s.sequence = order;
+  s.waypoints = sketch->waypoints;
+  s.path = sketch->path;
+  return s;
+}
+
+int order_bound(const survplan::Problem& problem, const std::string& name, char** argv) {
+  using namespace survplan;
+  std::vector<std::size_t> order;
+  for (const char* c = argv[4]; *c;) {
+    char* end = nullptr;
+    order.push_back(std::strtoull(c, &end, 10));
+    c = *end ? end + 1 : end;
+  }
+  const auto s = sketched(problem, order);
+  if (!s) throw InputError("the order's sketch is no tour");
+  Solution flown;
+  const Flown x = fly(problem, *s, {}, &flown);
+  if (!x.verified) throw InputError("the order's exact flight does not verify");
+  for (const int samples : {8, 16}) {
+    OrderTimeBoundOptions o;
+    o.upper_s = x.tte_s;
+    o.gap = 1e-4;
+    o.samples = samples;
+    o.deadline = Deadline::after(std::atof(argv[5]));
+    const double start = cpu_seconds();
+    const OrderTimeBound b = order_time_bound(problem, flown.sequence, o);
+    std::printf("%s,%s,\"%s\",%s,%.6f,%d,%.6f,%.4f,%d,%.2f\n", name.c_str(), argv[2], argv[3], argv[4], x.tte_s,
+                samples, b.lower_s, 100.0 * (1.0 - b.lower_s / x.tte_s), b.converged, cpu_seconds() - start);
+    std::fflush(stdout);
+  }
+  return 0;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   using namespace survplan;
+  if (argc == 7 && std::string(argv[1]) == "--order-bound") try {
+      const Problem problem{read_instance(argv[2]), std::atof(argv[3]), VehicleLimits::parse(argv[4])};
+      problem.validate();
+      return order_bound(problem, std::filesystem::path(argv[2]).stem().string(), argv + 1);
+    } catch (const InputError& e) {
+      std::fprintf(stderr, "survplan_bench_exact_flight: %s\n", e.what());
+      return 2;
+    }
   if (argc != 7) {
     std::fprintf(stderr, "usage: survplan_bench_exact_flight INSTANCE DELTA LIMITS ORDERS.csv INSTANCES.csv "
                          "BOUND_SECONDS\n");
@@ -68,16 +124,9 @@ int main(int argc, char** argv) {
       if (rest.size() > 1 && rest.front() > rest.back()) continue;  // its reverse is flown
       std::vector<std::size_t> order{0};
       order.insert(order.end(), rest.begin(), rest.end());
-      const auto sketch = flight_sketch(problem, order);
-      if (!sketch) continue;
-      Solution s;
-      s.solver = "sketch";
-      s.limits = problem.limits;
-      s.delta = problem.delta;
-      s.sequence = order;
-      s.waypoints = sketch->waypoints;
-      s.path = sketch->path;
-      const Flown e = fly(problem, s, equal), x = fly(problem, s, exact), f = fly(problem, s, fine);
+      const auto s = sketched(problem, order);
+      if (!s) continue;
+      const Flown e = fly(problem, *s, equal), x = fly(problem, *s, exact), f = fly(problem, *s, fine);
       if (x.verified) fastest = std::min(fastest, x.tte_s);
       std::string text;
       for (const std::size_t i : order) {
