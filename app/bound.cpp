@@ -50,7 +50,7 @@ void check_flies_its_sequence(const Solution& s, const std::string& file) {
 // trusted (issue #35, finding 8): a feasible tour of this problem, its sequence every location once, its path
 // flying that sequence; else exit 2 with the reason.
 int order_bound(const Problem& problem, const std::string& file, std::optional<double> time_limit, double gap,
-                std::optional<int> samples) {
+                std::optional<int> samples, std::optional<int> rounds) {
   const auto begun = std::chrono::steady_clock::now();  // the limit counts the solution's reading and verification
   Solution s = read_solution(file);
   s.limits = problem.limits;
@@ -70,6 +70,7 @@ int order_bound(const Problem& problem, const std::string& file, std::optional<d
   options.upper_s = tte;
   options.gap = std::max(gap, 1e-4);
   if (samples) options.samples = *samples;
+  if (rounds) options.max_rounds = *rounds;
   options.deadline = Deadline::after(begun, time_limit.value_or(60.0));
   // The command's promise (docs/reliability.md, "Time limits"): nothing solved past the limit and a quarter of its
   // grace (one leg's certification may still be running then).
@@ -177,6 +178,7 @@ Action add_bound(CLI::App& app) {
     double delta = 0.0, gap = 1e-6;
     std::optional<double> time_limit;
     bool flight_time = false;
+    int rounds = 400;
     FlightTimeRequest request;
   };
   auto o = std::make_shared<Options>();
@@ -206,9 +208,12 @@ Action add_bound(CLI::App& app) {
                                           "With --flight-time: seconds for each partial order's bound at the most "
                                           "(default 1)")
                                ->check(positive());
+  CLI::Option* rounds = app.add_option("--rounds", o->rounds,
+                                       "With --order: column-generation rounds at the most (default 400)")
+                            ->check(whole_within(1, 100000));
   app.add_option("--history", o->request.history,
                  "With --flight-time: write how the bound rose (CSV elapsed_s,lower_s,upper_s,nodes,open) here");
-  return [o, samples, node_time] {
+  return [o, samples, node_time, rounds] {
     const auto start = std::chrono::steady_clock::now();
     refuse_same_paths({{"INSTANCE", o->instance}, {"--tour", o->request.tour}},
                       {{"--out", o->out}, {"--history", o->request.history}});
@@ -216,6 +221,7 @@ Action add_bound(CLI::App& app) {
       throw InputError("--tour, --history and --node-time belong to --flight-time");
     if (!o->flight_time && o->order.empty() && samples->count() > 0)
       throw InputError("--samples belongs to --flight-time or --order");
+    if (o->order.empty() && rounds->count() > 0) throw InputError("--rounds belongs to --order");
     if (!o->order.empty() && (o->flight_time || !o->out.empty()))
       throw InputError("--order bounds one solution's order: --flight-time and --out do not apply to it");
     Problem problem{read_instance(o->instance), o->delta,
@@ -223,7 +229,8 @@ Action add_bound(CLI::App& app) {
     problem.validate();
     if (!o->order.empty())
       return order_bound(problem, o->order, o->time_limit, o->gap,
-                         samples->count() > 0 ? std::optional<int>(o->request.samples) : std::nullopt);
+                         samples->count() > 0 ? std::optional<int>(o->request.samples) : std::nullopt,
+                         rounds->count() > 0 ? std::optional<int>(o->rounds) : std::nullopt);
     // With --flight-time the length bound gets half the time limit at most: the rest is the flight-time search's.
     const std::optional<double> length_time =
         o->time_limit && o->flight_time ? std::optional<double>(0.5 * *o->time_limit) : o->time_limit;

@@ -264,6 +264,9 @@ expect("restarts for a team" 2 "for one vehicle only" solve ${INSTANCES}/paper22
 expect("bound of an order" 0 "flight-time lower bound of .*tour.json's order: [0-9.]+ s \\(its TTE [0-9.]+ s"
        bound ${INSTANCES}/paper22-2d.txt --order ${WORK}/tour.json --time-limit 1)
 file(WRITE ${WORK}/three.txt "0 0 5\n10 0 5\n10 10 5\n")
+expect("bound of an order, its column generation cut to 2 rounds" 0 ", [12] rounds, " bound
+       ${INSTANCES}/paper22-2d.txt --order ${WORK}/tour.json --time-limit 1 --rounds 2)
+expect("--rounds belongs to --order" 2 "--rounds belongs to --order" bound ${INSTANCES}/paper22-2d.txt --rounds 2)
 expect("bound of an order names a bad sequence" 2 "not a feasible tour of this instance" bound ${WORK}/three.txt
        --order ${WORK}/tour.json --time-limit 1)
 expect("flight-time bound over all orders" 0 "flight-time lower bound [0-9.]+ s \\(fastest tour [0-9.]+ s.*nodes by flight time"
@@ -297,4 +300,10 @@ expect("stop-and-go" 0 "stop-and-go on .*length 218.61.*feasible" solve ${INSTAN
 expect("refine keeps the order and is faster" 0 "refine .*: TTE [0-9.]+ s -> [0-9.]+ s \\(-[0-9.]+ %\\)" refine
        ${WORK}/som.json --out ${WORK}/refined.json --instance ${INSTANCES}/paper22-2d.txt --rounds 1)
 expect("refined verifies" 0 "feasible \\(0 violations\\)" verify ${INSTANCES}/paper22-2d.txt ${WORK}/refined.json)
+expect("refine with its legs' durations freed" 0 "refine .*: TTE [0-9.]+ s -> [0-9.]+ s .* [1-9][0-9]* Ipopt iterations"
+       refine ${WORK}/som.json --out ${WORK}/exact.json --instance ${INSTANCES}/paper22-2d.txt --rounds 1 --split 2)
+expect("refine with equal pieces only" 0 ", 0 Ipopt iterations" refine ${WORK}/som.json --out ${WORK}/equal.json
+       --instance ${INSTANCES}/paper22-2d.txt --rounds 1 --equal-pieces)
+expect("refine's split out of range" 2 "--split: expected a whole number in \\[1, 16\\], got '17'" refine
+       ${WORK}/som.json --out ${WORK}/r.json --split 17)
 expect("refine onto its input" 2 "SOLUTION" refine ${WORK}/som.json --out ${WORK}/som.json)
