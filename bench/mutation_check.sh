@@ -4,7 +4,7 @@
 # term in bounds/src/leg_relaxation.hpp, bounds/src/{order_time_bound,flight_time_bound,tte_bound}.cpp and the
 # ball reduction of model/src/kept_balls.cpp, one at a time, in a worktree of HEAD; the bound tests must fail for
 # every one. Writes one line per mutant and a summary to results/mutation-check.txt.
-# Usage: bench/mutation_check.sh [OUT]   (about 2 minutes a mutant on 2 cores)
+# Usage: [MUTANTS_ONLY=REGEX] bench/mutation_check.sh [OUT]   (about 2 minutes a mutant on 2 cores)
 set -uo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 out=${1:-$root/results/mutation-check.txt}
@@ -28,7 +28,10 @@ mutants=(
   "leg_relaxation.hpp|case Kind::drift: bound = limits_.a_horiz * h * h / 4.0; break;|case Kind::drift: bound = limits_.a_horiz * h * h / 40.0; break;|a step's drift bounded by a h^2 / 40"
   "leg_relaxation.hpp|case Kind::speed: bound = limits_.v_horiz; break;|case Kind::speed: bound = 0.5 * limits_.v_horiz; break;|the speed bounded by V / 2"
   "leg_relaxation.hpp|const double h = std::max(0.0, std::hypot(a.x() - b.x(), a.y() - b.y()) - gap);|const double h = std::max(0.0, std::hypot(a.x() - b.x(), a.y() - b.y()) + gap);|a leg's shortest duration: the balls' radii added, not taken off"
-  "order_time_bound.cpp|if (length > bound * (1.0 + tolerance) + 1e-9) out.push_back|if (length < bound * (1.0 + tolerance) + 1e-9) out.push_back|a tangent cut added where the point is inside its norm, not outside"
+  "order_time_bound.cpp|if (length > bound * (1.0 + tolerance) + 1e-9) {|if (length < bound * (1.0 + tolerance) + 1e-9) {|a tangent cut added where the point is inside its norm, not outside"
+  "leg_relaxation.hpp|if (c.kappa != 0.0) bound *= 1.0 + c.kappa * c.kappa;|if (c.kappa != 0.0) bound *= 1.0;|a drift cut's tangent of the velocity change without its square term"
+  "leg_relaxation.hpp|if (c.kappa != 0.0 && column == v(f.i, d)) s -= 0.5 * c.kappa * t;|if (c.kappa != 0.0 && column == v(f.i, d)) s += 0.5 * c.kappa * t;|a drift cut's velocity change taken as the sum of the two velocities"
+  "leg_relaxation.hpp|(1.0 + kappa * kappa) * av * t * t / 4.0|av * t * t / 4.0|the vertical drift's tangents without their square term"
   "flight_time_bound.cpp|const double least = std::min({closed, open.empty() ? kInf : open.top().bound, upper});|const double least = std::max({closed, open.empty() ? kInf : open.top().bound, upper});|the bound over all orders: the largest of its parts"
   "flight_time_bound.cpp|if (n.bound >= prune) closed = std::min(closed, n.bound);|if (n.bound >= prune) closed = std::max(closed, n.bound);|a pruned order's bound: kept as the largest"
   "flight_time_bound.cpp|closed = std::min(closed, node.bound);|closed = std::max(closed, node.bound);|a complete order's bound: kept as the largest"
@@ -45,6 +48,8 @@ mkdir -p "$(dirname "$out")"
 caught=0 total=0
 for m in "${mutants[@]}"; do
   IFS='|' read -r file from to what <<< "$m"
+  # MUTANTS_ONLY=REGEX runs the mutants whose description matches it (the others are left out of the file).
+  if [ -n "${MUTANTS_ONLY:-}" ] && ! [[ $what =~ $MUTANTS_ONLY ]]; then continue; fi
   case $file in */*) src=$tree/$file ;; *) src=$tree/bounds/src/$file ;; esac
   cp "$src" "$src.orig"
   count=$(grep -cF -- "$from" "$src")

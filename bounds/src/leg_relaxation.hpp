@@ -65,6 +65,12 @@ using State = std::array<double, 6>;
 // (horizontal norms, the vertical part alike), its ends in their balls. Each norm |u| <= r enters as tangent rows
 // n.u <= r, which every point of the disc (ball) meets, so any set of them is a relaxation: the LPs start from a
 // few directions and add the tangent where their point exceeds a norm (cutting planes).
+// The drift is tighter than its norm: along any unit n, the acceleration's component lies in [-a, a], so the drift
+// D = x+ - x - t (v + v+) / 2 and the velocity change w = v+ - v over a step t satisfy |n.D| <= a t^2 / 4 -
+// (n.w)^2 / (4 a) (the bang-bang bound of a displacement for a given velocity change: the most is a tau' (t - tau')
+// with w = a (2 tau' - t)). Since (n.w)^2 >= 2 q (n.w) - q^2 for every q, with q = kappa a t each
+//   n.D + (kappa t / 2) n.w <= (1 + kappa^2) a t^2 / 4
+// holds for every kappa: a drift cut with kappa != 0, its coefficients affine in t like the plain drift row's.
 class LegRelaxation {
 public:
   struct End {
@@ -82,6 +88,7 @@ public:
   struct Cut {
     int norm;
     Vec3 n;
+    double kappa = 0.0;  // a drift's tangent of its velocity change (below): 0 is the plain drift row
   };
 
   LegRelaxation(const Problem& problem, End a, End b, int steps)
@@ -168,9 +175,11 @@ public:
         for (const double s : {1.0, -1.0}) {
           if (f.kind == Kind::accel) lp.row({{v(j, 2), s}, {v(i, 2), -s}, {slack(), -1.0}}, -std::numeric_limits<double>::infinity(), av * t);
           if (f.kind == Kind::step) lp.row({{x(j, 2), s}, {x(i, 2), -s}, {slack(), -1.0}}, -std::numeric_limits<double>::infinity(), vv * t);
-          if (f.kind == Kind::drift)
-            lp.row({{x(j, 2), s}, {x(i, 2), -s}, {v(i, 2), -0.5 * s * t}, {v(j, 2), -0.5 * s * t}, {slack(), -1.0}},
-                   -std::numeric_limits<double>::infinity(), av * t * t / 4.0);
+          if (f.kind == Kind::drift)  // the plain row, and the tangents of the velocity change at kappa = +-1/2
+            for (const double kappa : {0.0, 0.5, -0.5})
+              lp.row({{x(j, 2), s}, {x(i, 2), -s}, {v(i, 2), -0.5 * s * t * (1.0 + kappa)},
+                      {v(j, 2), -0.5 * s * t * (1.0 - kappa)}, {slack(), -1.0}},
+                     -std::numeric_limits<double>::infinity(), (1.0 + kappa * kappa) * av * t * t / 4.0);
         }
       }
     }
@@ -182,10 +191,15 @@ public:
   void add_cut(Lp& lp, const Cut& c, double h) const {
     Terms a;
     double bound = 0.0;
-    vector_terms(norms_[static_cast<std::size_t>(c.norm)], h, [&](int d, int column, double s) {
+    const Norm& f = norms_[static_cast<std::size_t>(c.norm)];
+    const double t = h * f.span;
+    vector_terms(f, h, [&](int d, int column, double s) {
+      // The kappa term n.w (t kappa / 2) falls on the velocities' columns, which the drift already has.
+      if (c.kappa != 0.0 && column == v(f.i + f.span, d)) s += 0.5 * c.kappa * t;
+      if (c.kappa != 0.0 && column == v(f.i, d)) s -= 0.5 * c.kappa * t;
       a.push_back({column, s * c.n[d]});
     }, bound);
-    const Norm& f = norms_[static_cast<std::size_t>(c.norm)];
+    if (c.kappa != 0.0) bound *= 1.0 + c.kappa * c.kappa;
     if (f.kind == Kind::ball) bound += c.n.dot(ends_[f.i == 0 ? 0 : 1].centre);
     else a.push_back({slack(), -1.0});
     lp.row(std::move(a), -std::numeric_limits<double>::infinity(), bound);

@@ -85,7 +85,19 @@ std::vector<LegRelaxation::Cut> LegRelaxation::violated(const double* sol, doubl
     else if (sol[slack()] > 0.0) bound += sol[slack()];
     if (norms_[f].kind != Kind::ball || dims_ == 2) u.z() = 0.0;
     const double length = u.norm();
-    if (length > bound * (1.0 + tolerance) + 1e-9) out.push_back({static_cast<int>(f), u / length});
+    if (length > bound * (1.0 + tolerance) + 1e-9) {
+      out.push_back({static_cast<int>(f), u / length});
+    } else if (norms_[f].kind == Kind::drift && length > 1e-9) {
+      // The drift's bound less its velocity change along it (leg_relaxation.hpp), cut at that change's tangent.
+      const Norm& n = norms_[f];
+      const double t = h * n.span, a = limits_.a_horiz;
+      const Vec3 dir = u / length;
+      double w = 0.0;
+      for (int d = 0; d < 2; ++d) w += dir[d] * (sol[v(n.i + n.span, d)] - sol[v(n.i, d)]);
+      const double kappa = std::clamp(w / (a * t), -0.95, 0.95);
+      if (length + w * w / (4.0 * a) > bound * (1.0 + tolerance) + 1e-9 && kappa != 0.0)
+        out.push_back({static_cast<int>(f), dir, kappa});
+    }
   }
   return out;
 }
