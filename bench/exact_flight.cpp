@@ -1,13 +1,13 @@
 // refine's exact flight against its own finer transcription and against the certified bounds, on one small
-// instance (issue #37): every visiting order (a tour and its reverse fly in the same time, so one of them) is
-// sketched, then refined three ways: equal pieces (the cut program alone), exact (each leg's duration freed) and
-// fine (exact with every piece cut in four). One CSV row per order to ORDERS; then the bound over all orders
-// (flight_time_bound, the fastest exact flight as its known tour) for BOUND_SECONDS, one row to INSTANCES.
-// With --order-bound, one order (rows joined by '-') is flown exactly and its own bound (order_time_bound) computed
-// at 8 and 16 steps per leg, SECONDS each: one row per count to stdout.
+// instance (issue #37). Three modes, each writing CSV rows to stdout:
+//   orders INSTANCE DELTA LIMITS: every visiting order (a tour and its reverse fly in the same time, so one of them)
+//     sketched, then refined three ways: equal pieces (the cut program alone), exact (each leg's duration freed)
+//     and fine (exact with every piece cut in four); one row per order.
+//   bound INSTANCE DELTA LIMITS FASTEST SECONDS: the bound over all orders (flight_time_bound, FASTEST the fastest
+//     verified flight as its known tour) for SECONDS; one row.
+//   order-bound INSTANCE DELTA LIMITS ORDER SECONDS: ORDER (rows joined by '-') flown exactly and bounded alone
+//     (order_time_bound) at 8 and 16 steps per leg, SECONDS each; one row per count.
 // Run by bench/exact_flight.sh; docs/bounds.md, section 5, has the tables.
-//   survplan_bench_exact_flight INSTANCE DELTA LIMITS ORDERS.csv INSTANCES.csv BOUND_SECONDS
-//   survplan_bench_exact_flight --order-bound INSTANCE DELTA LIMITS ORDER SECONDS
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -43,6 +43,7 @@ Flown fly(const survplan::Problem& problem, const survplan::Solution& sketch, su
   const survplan::RefineResult r = survplan::refine(problem, sketch, options);
   Flown f{r.solution.tte_s, cpu_seconds() - start, false};
   f.verified = r.improved && survplan::verify(problem, r.solution).ok();
+  if (!r.improved) std::fprintf(stderr, "order kept as sketched: %s\n", r.message.c_str());
   if (flown) *flown = r.solution;
   return f;
 }
@@ -76,7 +77,7 @@ int order_bound(const survplan::Problem& problem, const std::string& name, char*
   if (!x.verified) throw InputError("the order's exact flight does not verify");
   for (const int samples : {8, 16}) {
     OrderTimeBoundOptions o;
-    o.upper_s = x.tte_s;
+    o.upper_s = std::getenv("UPPER") ? std::atof(std::getenv("UPPER")) : x.tte_s;
     o.gap = 1e-4;
     o.samples = samples;
     o.deadline = Deadline::after(std::atof(argv[5]));
@@ -91,63 +92,62 @@ int order_bound(const survplan::Problem& problem, const std::string& name, char*
 
 }  // namespace
 
+int orders(const survplan::Problem& problem, const std::string& name, char** argv) {
+  using namespace survplan;
+  std::vector<std::size_t> rest(problem.instance.size() - 1);
+  std::iota(rest.begin(), rest.end(), 1);
+  RefineOptions equal, exact, fine;
+  equal.exact = false;
+  fine.split = 4;
+  do {
+    if (rest.size() > 1 && rest.front() > rest.back()) continue;  // its reverse is flown
+    std::vector<std::size_t> order{0};
+    order.insert(order.end(), rest.begin(), rest.end());
+    const auto s = sketched(problem, order);
+    if (!s) continue;
+    const Flown e = fly(problem, *s, equal), x = fly(problem, *s, exact), f = fly(problem, *s, fine);
+    std::string text;
+    for (const std::size_t i : order) {
+      if (!text.empty()) text.push_back('-');
+      text.append(std::to_string(i));
+    }
+    std::printf("%s,%s,\"%s\",%s,%.6f,%.6f,%.6f,%.4f,%.4f,%.4f,%d,%d,%d\n", name.c_str(), argv[1], argv[2],
+                text.c_str(), e.tte_s, x.tte_s, f.tte_s, e.cpu_s, x.cpu_s, f.cpu_s, e.verified, x.verified,
+                f.verified);
+    std::fflush(stdout);
+  } while (std::next_permutation(rest.begin(), rest.end()));
+  return 0;
+}
+
+int all_orders_bound(const survplan::Problem& problem, const std::string& name, char** argv) {
+  using namespace survplan;
+  FlightTimeBoundOptions o;
+  o.upper_s = std::atof(argv[3]);
+  o.deadline = Deadline::after(std::atof(argv[4]));
+  const double start = cpu_seconds();
+  const FlightTimeBoundResult b = flight_time_bound(problem, o);
+  std::printf("%s,%s,\"%s\",%zu,%.6f,%.6f,%.4f,%s,%.2f\n", name.c_str(), argv[1], argv[2],
+              problem.instance.size() - 1, o.upper_s, b.lower_s, 100.0 * (1.0 - b.lower_s / o.upper_s),
+              b.stopped_by.c_str(), cpu_seconds() - start);
+  return 0;
+}
+
 int main(int argc, char** argv) {
   using namespace survplan;
-  if (argc == 7 && std::string(argv[1]) == "--order-bound") try {
-      const Problem problem{read_instance(argv[2]), std::atof(argv[3]), VehicleLimits::parse(argv[4])};
-      problem.validate();
-      return order_bound(problem, std::filesystem::path(argv[2]).stem().string(), argv + 1);
-    } catch (const InputError& e) {
-      std::fprintf(stderr, "survplan_bench_exact_flight: %s\n", e.what());
-      return 2;
-    }
-  if (argc != 7) {
-    std::fprintf(stderr, "usage: survplan_bench_exact_flight INSTANCE DELTA LIMITS ORDERS.csv INSTANCES.csv "
-                         "BOUND_SECONDS\n");
+  const std::string mode = argc > 1 ? argv[1] : "";
+  if (!((mode == "orders" && argc == 5) || (mode == "bound" && argc == 7) || (mode == "order-bound" && argc == 7))) {
+    std::fprintf(stderr, "usage: survplan_bench_exact_flight orders INSTANCE DELTA LIMITS\n"
+                         "       survplan_bench_exact_flight bound INSTANCE DELTA LIMITS FASTEST SECONDS\n"
+                         "       survplan_bench_exact_flight order-bound INSTANCE DELTA LIMITS ORDER SECONDS\n");
     return 2;
   }
   try {
-    const Problem problem{read_instance(argv[1]), std::atof(argv[2]), VehicleLimits::parse(argv[3])};
+    const Problem problem{read_instance(argv[2]), std::atof(argv[3]), VehicleLimits::parse(argv[4])};
     problem.validate();
-    const std::string name = std::filesystem::path(argv[1]).stem().string();
-    FILE* orders = std::fopen(argv[4], "a");
-    FILE* instances = std::fopen(argv[5], "a");
-    if (!orders || !instances) throw InputError("cannot append to the output files");
-    std::vector<std::size_t> rest(problem.instance.size() - 1);
-    std::iota(rest.begin(), rest.end(), 1);
-    RefineOptions equal, exact, fine;
-    equal.exact = false;
-    fine.split = 4;
-    double fastest = std::numeric_limits<double>::infinity();
-    std::size_t count = 0;
-    do {
-      if (rest.size() > 1 && rest.front() > rest.back()) continue;  // its reverse is flown
-      std::vector<std::size_t> order{0};
-      order.insert(order.end(), rest.begin(), rest.end());
-      const auto s = sketched(problem, order);
-      if (!s) continue;
-      const Flown e = fly(problem, *s, equal), x = fly(problem, *s, exact), f = fly(problem, *s, fine);
-      if (x.verified) fastest = std::min(fastest, x.tte_s);
-      std::string text;
-      for (const std::size_t i : order) {
-        if (!text.empty()) text.push_back('-');
-        text.append(std::to_string(i));
-      }
-      std::fprintf(orders, "%s,%s,\"%s\",%s,%.6f,%.6f,%.6f,%.4f,%.4f,%.4f,%d,%d,%d\n", name.c_str(), argv[2], argv[3],
-                   text.c_str(), e.tte_s, x.tte_s, f.tte_s, e.cpu_s, x.cpu_s, f.cpu_s, e.verified, x.verified,
-                   f.verified);
-      std::fflush(orders);
-      ++count;
-    } while (std::next_permutation(rest.begin(), rest.end()));
-    FlightTimeBoundOptions o;
-    o.upper_s = fastest;
-    o.deadline = Deadline::after(std::atof(argv[6]));
-    const double start = cpu_seconds();
-    const FlightTimeBoundResult b = flight_time_bound(problem, o);
-    std::fprintf(instances, "%s,%s,\"%s\",%zu,%zu,%.6f,%.6f,%.4f,%s,%.2f\n", name.c_str(), argv[2], argv[3],
-                 problem.instance.size() - 1, count, fastest, b.lower_s, 100.0 * (1.0 - b.lower_s / fastest),
-                 b.stopped_by.c_str(), cpu_seconds() - start);
-    std::fclose(orders), std::fclose(instances);
+    const std::string name = std::filesystem::path(argv[2]).stem().string();
+    if (mode == "orders") return orders(problem, name, argv + 2);
+    if (mode == "bound") return all_orders_bound(problem, name, argv + 2);
+    return order_bound(problem, name, argv + 1);
   } catch (const InputError& e) {
     std::fprintf(stderr, "survplan_bench_exact_flight: %s\n", e.what());
     return 2;

@@ -26,10 +26,13 @@ namespace {
 
 constexpr double kHistoryStep = 1e-3;  // [relative] a rise of the bound recorded in the history
 // A complete order (complete() below) is not branched on, so when it comes first again its bound is computed again with 4x the time,
-// twice the samples (up to 8, or the option's) and a third of the gap, warm-started from its last: a weak first
+// twice the samples (up to 16, or the option's) and a third of the gap, warm-started from its last: a weak first
 // bound of one full order would otherwise hold the search's bound down for good. After this many, or once it
-// converged at the most samples, it is closed.
-constexpr int kFullOrderLevels = 4;
+// converged at the most samples and the finest gap, it is closed. (Sixteen samples, not the earlier eight, since
+// the tightened drift rows: they close small orders to 0.5 %, eight to about 1 %; issue #37.)
+constexpr int kFullOrderLevels = 5;
+constexpr int kMostSamples = 16;
+constexpr double kFinestNodeGap = 1e-3;
 
 struct Node {
   double bound = 0.0;
@@ -128,15 +131,15 @@ FlightTimeBoundResult flight_time_bound(const Problem& problem, const FlightTime
       const double effort = std::pow(4.0, level);
       OrderTimeBoundOptions o;
       if (std::isfinite(upper)) o.upper_s = upper;
-      const int most_samples = std::max(options.samples, 8);
+      const int most_samples = std::max(options.samples, kMostSamples);
       o.samples = std::min(most_samples, options.samples << level);
-      o.gap = std::max(1e-3, options.node_gap / std::pow(3.0, level));
+      o.gap = std::max(kFinestNodeGap, options.node_gap / std::pow(3.0, level));
       OrderTimeWarmStart warm_start;
       if (node.warm && node.inserted > 0) {
         warm_start = warm_start_with_insertion(*node.warm, node.inserted);
         o.warm = &warm_start;
       } else if (node.warm) {
-        o.warm = node.warm.get();  // its own last bound's
+        o.warm = node.warm.get();  // its own last bound's (used only at as many samples: order_time_bound.hpp)
       }
       const double seconds = options.node_seconds * effort;
       o.deadline = options.deadline.limited() && options.deadline.remaining_s() < seconds ? options.deadline
@@ -146,7 +149,8 @@ FlightTimeBoundResult flight_time_bound(const Problem& problem, const FlightTime
       ++result.nodes;
       result.depth = std::max(result.depth, node.order.size() - 1);
       node.bound = std::max(node.bound, b.lower_s), node.level = level;
-      const bool settled = b.converged && o.samples == most_samples;  // more effort would not change it much
+      // More effort would not change it much: converged at the most samples and (nearly) the finest gap.
+      const bool settled = b.converged && o.samples == most_samples && o.gap <= 1.5 * kFinestNodeGap;
       if (search.complete(node) && (settled || level + 1 >= kFullOrderLevels)) tree.close(node.bound);
       else offer(std::move(node));
       record(false);

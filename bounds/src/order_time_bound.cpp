@@ -450,7 +450,8 @@ OrderTimeBound order_time_bound(const Problem& problem, const std::vector<std::s
     pricers.emplace_back(raw[k], raw[k].shortest(), longest[k]);
   }
   const int state = raw.front().state_size();
-  const bool warm = options.warm && options.warm->multipliers.size() == legs + 1 && options.warm->columns.size() == legs;
+  const bool warm = options.warm && options.warm->samples == samples && options.warm->multipliers.size() == legs + 1 &&
+                    options.warm->columns.size() == legs;
   std::vector<State> best_y = warm ? options.warm->multipliers : std::vector<State>(legs + 1, State{});
   best_y.front() = best_y.back() = State{};
   double best_estimate = -kInf;
@@ -508,6 +509,7 @@ OrderTimeBound order_time_bound(const Problem& problem, const std::vector<std::s
   for (auto& leg : columns)  // the latest columns, so that a chain of starts keeps its masters small
     if (leg.size() > kWarmColumns) leg.erase(leg.begin(), leg.end() - static_cast<std::ptrdiff_t>(kWarmColumns));
   out.warm.columns = std::move(columns);
+  out.warm.samples = samples;
   return out;
 }
 

@@ -277,6 +277,19 @@ std::vector<int> flight_timing(const Problem& problem, const std::vector<std::si
   return spread(visit, pieces);
 }
 
+// A trajectory sampled at N + 1 equal times: its positions and velocities there, each piece's mean acceleration.
+Flight sampled(const Trajectory& trajectory, int pieces) {
+  Flight f;
+  const double h = trajectory.duration() / pieces;
+  for (int j = 0; j <= pieces; ++j) {
+    const TrajectoryState state = trajectory.at_time(h * j);
+    f.x.push_back(state.position), f.v.push_back(state.velocity);
+  }
+  f.v.front() = f.v.back() = Vec3::Zero();
+  for (int j = 0; j < pieces; ++j) f.a.push_back((f.v[j + 1] - f.v[j]) / h), f.h.push_back(h);
+  return f;
+}
+
 void check(const Problem& problem, const Solution& input, const RefineOptions& options) {
   problem.validate();
   if (input.path.empty()) throw InputError("refine: the solution has no path");
@@ -334,18 +347,21 @@ RefineResult refine(const Problem& problem, const Solution& input, const RefineO
   }
   if (best && coarse > options.tolerance)
     if (auto f = t.fly(best_visit, options.tolerance, programs, result.linear_programs); f && f->duration() < best->duration()) best = f;
+  if (options.exact) {  // each leg's duration freed, from the best flight of equal pieces (exact_flight.hpp)
+    ExactFlightStats stats;
+    // Where the cuts found no flight, the input's own trajectory at its visits' joints is the start: not a flight
+    // of constant-acceleration pieces, but Ipopt needs no feasible start.
+    std::vector<int> joints = best ? best_visit : input_timing(input, trajectory, pieces);
+    const Flight& from = best ? *best : sampled(trajectory, pieces);
+    const Flight start = options.split > 1 ? split_pieces(from, joints, options.split) : from;
+    if (auto f = exact_flight(problem, input.sequence, start, joints, programs, stats);
+        f && (!best || f->duration() < best->duration()))
+      best = std::move(f), best_visit = std::move(joints);
+    result.exact_iterations = stats.iterations;
+  }
   if (!best) {
     result.message = "no flight in the input's order was found";
     return result;
-  }
-  if (options.exact) {  // each leg's duration freed, from the best flight of equal pieces (exact_flight.hpp)
-    ExactFlightStats stats;
-    std::vector<int> joints = best_visit;
-    const Flight start = options.split > 1 ? split_pieces(*best, joints, options.split) : *best;
-    if (auto f = exact_flight(problem, input.sequence, start, joints, programs, stats);
-        f && f->duration() < best->duration())
-      best = std::move(f), best_visit = std::move(joints);
-    result.exact_iterations = stats.iterations;
   }
   if (hurried) result.input_tte_s = profiler.travel_time(input.path);
   Solution s = input;

@@ -183,5 +183,22 @@ TEST(FlightTimeBound, ReportsItsProgressAndRefusesBadOptions) {
   }
 }
 
+// Issue #37's 4-location instance (`survplan generate -n 4 --area 60x40 --altitude 0,0 --seed 102`, delta 0): the
+// bound over all orders proves the fastest flight within 1 %. Before the tightened drift rows and the warm starts
+// kept to their own sample count it stayed at the length bound, 23.70 s, 9 % below.
+TEST(FlightTimeBound, IssueThirtySevensFourLocationsAreProvenWithinOnePercent) {
+  const Problem p{points({Vec3(37.40228147, 39.96994832, 0), Vec3(37.77640468, 7.675573692, 0),
+                          Vec3(4.475935161, 24.09826927, 0), Vec3(27.81643883, 35.12277024, 0)}),
+                  0.0, {}};
+  const double fastest = fastest_over_every_order(p);
+  EXPECT_LT(fastest, 26.1);
+  FlightTimeBoundOptions o;
+  o.upper_s = fastest;
+  o.deadline = Deadline::after(60.0);
+  const FlightTimeBoundResult r = flight_time_bound(p, o);
+  EXPECT_LE(r.lower_s, fastest);
+  EXPECT_GE(r.lower_s, 0.99 * fastest) << r.stopped_by;
+}
+
 }  // namespace
 }  // namespace survplan

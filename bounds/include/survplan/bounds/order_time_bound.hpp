@@ -27,10 +27,14 @@ struct OrderTimeColumn {
 
 /// What a bound of a neighbouring order can start from: multipliers of every visit's state (the depot at both ends
 /// included, where they are 0) and each leg's columns. Any multipliers give a valid bound, so a start only changes
-/// how fast the column generation gets there.
+/// how fast the column generation gets there. It serves only a bound at as many steps per leg as its own
+/// (`samples`): its columns are points of that relaxation, and from a looser one's columns and multipliers the
+/// column generation settled on a lower value (issue #37: a full order re-bounded at 16 steps from its 8-step start
+/// certified 25.66 s where a cold start certifies 25.87 s; at 2 steps it stayed at the length bound).
 struct OrderTimeWarmStart {
   std::vector<std::array<double, 6>> multipliers;    ///< sequence.size() + 1
   std::vector<std::vector<OrderTimeColumn>> columns;  ///< sequence.size() legs
+  int samples = 0;                                    ///< the steps per leg of the bound it came from
 };
 
 /// The start for the order with one more location at `position` (1..sequence.size()) of the sequence: the legs
