@@ -77,7 +77,7 @@ int order_bound(const survplan::Problem& problem, const std::string& name, char*
   if (!x.verified) throw InputError("the order's exact flight does not verify");
   for (const int samples : {8, 16}) {
     OrderTimeBoundOptions o;
-    o.upper_s = std::getenv("UPPER") ? std::atof(std::getenv("UPPER")) : x.tte_s;
+    o.upper_s = x.tte_s;
     o.gap = 1e-4;
     o.samples = samples;
     o.deadline = Deadline::after(std::atof(argv[5]));
