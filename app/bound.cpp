@@ -90,6 +90,7 @@ struct FlightTimeRequest {
   std::string tour, history;
   int samples = 2;
   double node_seconds = 1.0;
+  std::optional<double> gap;  // --gap, where given: the flight-time search stops (proven) at it too
 };
 
 // The best tour of the length bound's search flown stop-and-go: a feasible tour found at once.
@@ -142,6 +143,7 @@ int flight_time(const Problem& problem, const ProblemBounds& bounds, const Fligh
   options.floor_s = bounds.tte.tte_s;
   options.samples = request.samples;
   options.node_seconds = request.node_seconds;
+  if (request.gap) options.gap = *request.gap;
   const double budget = time_limit.value_or(300.0);
   options.deadline = Deadline::after(start, budget);
   double next_line = 10.0;
@@ -185,8 +187,10 @@ Action add_bound(CLI::App& app) {
   app.add_option("INSTANCE", o->instance, "Instance file")->required();
   app.add_option("--delta", o->delta, "Sensing distance [m]")->check(non_negative());
   app.add_option("--limits", o->limits, "Vehicle limits vh,ah,vv,av (default 5,2,1,1) for the TTE bound");
-  app.add_option("--gap", o->gap, "Stop once the relative gap is at most this (default 1e-6)")
-      ->check(within(0.0, 0.999));
+  CLI::Option* gap = app.add_option("--gap", o->gap,
+                                     "Stop once the relative gap is at most this (default 1e-6; with --flight-time "
+                                     "also that search's, whose own default is 1e-3: within it the tour is proven)")
+                          ->check(within(0.0, 0.999));
   app.add_option("--time-limit", o->time_limit,
                  "Wall-clock budget [s]; then the bound proven so far (both searches of a 3D instance share it)")
       ->check(positive());
@@ -213,7 +217,8 @@ Action add_bound(CLI::App& app) {
                             ->check(whole_within(1, 100000));
   app.add_option("--history", o->request.history,
                  "With --flight-time: write how the bound rose (CSV elapsed_s,lower_s,upper_s,nodes,open) here");
-  return [o, samples, node_time, rounds] {
+  return [o, samples, node_time, rounds, gap] {
+    if (gap->count() > 0) o->request.gap = o->gap;
     const auto start = std::chrono::steady_clock::now();
     refuse_same_paths({{"INSTANCE", o->instance}, {"--tour", o->request.tour}},
                       {{"--out", o->out}, {"--history", o->request.history}});

@@ -271,6 +271,9 @@ expect("bound of an order names a bad sequence" 2 "not a feasible tour of this i
        --order ${WORK}/tour.json --time-limit 1)
 expect("flight-time bound over all orders" 0 "flight-time lower bound [0-9.]+ s \\(fastest tour [0-9.]+ s.*nodes by flight time"
        bound ${WORK}/three.txt --flight-time --time-limit 4 --node-time 0.5 --history ${WORK}/rise.csv)
+file(WRITE ${WORK}/two.txt "0 0 5\n10 0 5\n")
+expect("flight-time bound proven within --gap" 0 "flight-time lower bound 8\\.[89][0-9]* s \\(fastest tour 8\\.944.*, proven,"
+       bound ${WORK}/two.txt --flight-time --gap 0.01 --time-limit 10 --node-time 0.5)
 file(READ ${WORK}/rise.csv rise)
 if(NOT rise MATCHES "^elapsed_s,lower_s,upper_s,nodes,open\n[0-9.]+,[0-9.]+,")
   message(SEND_ERROR "the flight-time bound's history is not its CSV: ${rise}")
