@@ -108,7 +108,9 @@ done
 # A program that floods its log is killed at the cap (256 MiB), and says so.
 if "$survplan" solve "$instance" --solver external --command "yes" --out "$work/s.json" --time-limit 60 \
   > "$work/out.txt" 2>&1; then fail "yes gave exit 0"; fi
-grep -q "File size limit exceeded" "$work/out.txt" || fail "the flood's message: $(cat "$work/out.txt")"
+# Two caps race here, both right: the log's own size limit, or the guard's on all the program writes (it polls
+# every 50 ms, and on a loaded machine the flood reaches 256 MiB in all before the file limit stops it).
+grep -qE "File size limit exceeded|wrote more than 256 MiB" "$work/out.txt" || fail "the flood's message: $(cat "$work/out.txt")"
 none_left "yes" "the flood"
 # Four files of 100 MB each, in the caller's folder, stay under the cap of one file; the cap of 256 MiB on all the
 # program writes stops it (issue #35: they wrote 801 MB).

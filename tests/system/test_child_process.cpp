@@ -73,7 +73,7 @@ TEST(ChildProcess, ATerminationSignalStopsTheRegisteredGuardsAndIsKept) {
   ChildSetup setup;
   setup.own_group = true;
   const pid_t pid = spawn_child(setup, [&] {
-    ::execl(guard.c_str(), guard.c_str(), parent.c_str(), "-", "--", "sh", "-c", "setsid sleep 30 & sleep 31",
+    ::execl(guard.c_str(), guard.c_str(), parent.c_str(), "-", "--", "sh", "-c", "setsid sleep 30.0917 & sleep 31.0917",
             static_cast<char*>(nullptr));
     return 127;
   });
@@ -85,7 +85,8 @@ TEST(ChildProcess, ATerminationSignalStopsTheRegisteredGuardsAndIsKept) {
   ASSERT_EQ(::waitpid(pid, &status, 0), pid);
   EXPECT_EQ(describe_exit(status), "exited with status " + std::to_string(128 + SIGTERM));
   unregister_guard(pid);
-  EXPECT_NE(std::system("pgrep -f '^sleep 3[01]$' > /dev/null"), 0) << "a sleep outlived its guard";
+  // Durations no other program on the machine sleeps for (a `sleep 30` of anyone else's made this fail).
+  EXPECT_NE(std::system("pgrep -f '^sleep 3[01]\\.0917$' > /dev/null"), 0) << "a sleep outlived its guard";
 }
 
 // The guard's exit is its program's: the same code, or death by the same signal.
