@@ -41,6 +41,7 @@ for k in $(seq 0 19); do
   if [ $((k % 2)) -eq 0 ]; then delta=0; else delta=2; fi
   name="tiny$k-$dims-n$n"
   if grep -q "^$name," "$out"; then continue; fi
+  if [ "$phase" != orders ] && ! grep -q "^$name," "$orders"; then continue; fi  # not flown yet
   file="$work/$name.txt"
   "$S" generate -n "$n" --area 60x40 --altitude "$alt" --seed $((100 + k)) --out "$file" > /dev/null
   case "$phase" in

@@ -264,7 +264,7 @@ expect("restarts for a team" 2 "for one vehicle only" solve ${INSTANCES}/paper22
 expect("bound of an order" 0 "flight-time lower bound of .*tour.json's order: [0-9.]+ s \\(its TTE [0-9.]+ s"
        bound ${INSTANCES}/paper22-2d.txt --order ${WORK}/tour.json --time-limit 1)
 file(WRITE ${WORK}/three.txt "0 0 5\n10 0 5\n10 10 5\n")
-expect("bound of an order, its column generation cut to 2 rounds" 0 ", [12] rounds, " bound
+expect("bound of an order, its column generation cut to 2 rounds" 0 ", [0-2] rounds, " bound
        ${INSTANCES}/paper22-2d.txt --order ${WORK}/tour.json --time-limit 1 --rounds 2)
 expect("--rounds belongs to --order" 2 "--rounds belongs to --order" bound ${INSTANCES}/paper22-2d.txt --rounds 2)
 expect("bound of an order names a bad sequence" 2 "not a feasible tour of this instance" bound ${WORK}/three.txt

@@ -3,6 +3,7 @@
 #include "survplan/solvers/som_bezier.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <functional>
 #include <limits>
 #include <cmath>
@@ -492,8 +493,18 @@ Plan SomBezier::plan(const PlanContext& c) const {
   Plan best;
   double best_tte = std::numeric_limits<double>::infinity();
   int epochs = 0;
-  for (long long k = 0; k < runs && (k == 0 || !c.deadline.expired()); ++k) {
-    Plan plan = learning_run(c, settings, c.seed + static_cast<std::uint64_t>(k));
+  // The later runs end at 0.9 of the time the first leaves, and one starts only while what is left holds a run as
+  // long as the longest so far: the solve flow must still time and verify the tour by the limit (on a loaded
+  // machine, under the sanitizers, a last run past the deadline cost the whole answer).
+  Deadline later = c.deadline;
+  double longest_s = 0.0;
+  for (long long k = 0; k < runs; ++k) {
+    if (k > 0 && (later.expired() || (later.limited() && later.remaining_s() < longest_s))) break;
+    const auto begun = std::chrono::steady_clock::now();
+    const PlanContext run{c.problem, c.params, c.seed, k == 0 ? c.deadline : later, c.tte_evaluations, c.incumbents};
+    Plan plan = learning_run(run, settings, c.seed + static_cast<std::uint64_t>(k));
+    longest_s = std::max(longest_s, std::chrono::duration<double>(std::chrono::steady_clock::now() - begun).count());
+    if (k == 0 && c.deadline.limited()) later = c.deadline.share(0.9);
     epochs += plan.iterations;
     double tte = best_tte;
     if (!plan.path.empty() && runs > 1) {  // one run needs no timing here: the solve flow times it
@@ -503,7 +514,7 @@ Plan SomBezier::plan(const PlanContext& c) const {
     if (k == 0 || tte < best_tte) best = std::move(plan), best_tte = tte;
   }
   best.iterations = epochs;
-  best.timed_out = best.timed_out || (runs > 1 && c.deadline.expired());
+  best.timed_out = best.timed_out || (runs > 1 && later.expired());
   return best;
 }
 
