@@ -266,7 +266,7 @@ private:
     for (int k = 0; k < legs_; ++k) {
       Vec3 d = f.x[visit_[k]] - centre(k);
       if (dims_ == 2) d.z() = 0.0;
-      if (d.norm() > radius(k) * (1.0 - 1e-9) && !(radius(k) == 0.0 && d.norm() == 0.0)) return std::nullopt;
+      if (d.norm() > radius(k) * (1.0 - 1e-9)) return std::nullopt;
     }
     return f;
   }
@@ -287,7 +287,7 @@ private:
 
 std::optional<Flight> exact_flight(const Problem& problem, const std::vector<std::size_t>& sequence,
                                    const Flight& start, const std::vector<int>& visit, const Deadline& deadline,
-                                   ExactFlightStats& stats) {
+                                   int& iterations) {
   if (deadline.expired()) return std::nullopt;
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   auto& o = *app->Options();
@@ -300,14 +300,10 @@ std::optional<Flight> exact_flight(const Problem& problem, const std::vector<std
   o.SetStringValue("mu_strategy", "adaptive");
   o.SetIntegerValue("max_iter", 500);
   if (deadline.limited()) o.SetNumericValue("max_cpu_time", std::max(deadline.remaining_s(), 1e-3));
-  if (app->Initialize("") != Ipopt::Solve_Succeeded) {
-    stats.status = "Ipopt did not start";
-    return std::nullopt;
-  }
+  if (app->Initialize("") != Ipopt::Solve_Succeeded) return std::nullopt;
   Ipopt::SmartPtr<LegTiming> nlp = new LegTiming(problem, sequence, start, visit, deadline);
-  const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(nlp)));
-  stats.iterations += nlp->iterations;
-  if (!nlp->result) stats.status = "Ipopt ended with status " + std::to_string(static_cast<int>(status));
+  app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(nlp)));  // the outcome is nlp->result
+  iterations += nlp->iterations;
   return nlp->result;
 }
 

@@ -14,16 +14,12 @@
 
 namespace survplan {
 
-struct ExactFlightStats {
-  int iterations = 0;  ///< Ipopt's iterations, over every call
-  std::string status;  ///< the last call's outcome, when it found nothing
-};
-
 /// The fastest flight with location sequence[k] seen at joint visit[k] and each leg's pieces as in `start`, found
-/// from `start` (a feasible flight, such as refine's). None when Ipopt fails or the deadline ends it first.
+/// from `start` (refine's flight, or any start: Ipopt needs no feasible one), adding Ipopt's iterations to
+/// `iterations`. None when Ipopt fails or the deadline ends it first.
 std::optional<Flight> exact_flight(const Problem& problem, const std::vector<std::size_t>& sequence,
                                    const Flight& start, const std::vector<int>& visit, const Deadline& deadline,
-                                   ExactFlightStats& stats);
+                                   int& iterations);
 
 /// `f` with each piece cut into `parts` pieces of the same acceleration: the same flight, finer to optimise.
 Flight split_pieces(const Flight& f, std::vector<int>& visit, int parts);

@@ -348,16 +348,14 @@ RefineResult refine(const Problem& problem, const Solution& input, const RefineO
   if (best && coarse > options.tolerance)
     if (auto f = t.fly(best_visit, options.tolerance, programs, result.linear_programs); f && f->duration() < best->duration()) best = f;
   if (options.exact) {  // each leg's duration freed, from the best flight of equal pieces (exact_flight.hpp)
-    ExactFlightStats stats;
-    // Where the cuts found no flight, the input's own trajectory at its visits' joints is the start: not a flight
-    // of constant-acceleration pieces, but Ipopt needs no feasible start.
-    std::vector<int> joints = best ? best_visit : input_timing(input, trajectory, pieces);
-    const Flight& from = best ? *best : sampled(trajectory, pieces);
-    const Flight start = options.split > 1 ? split_pieces(from, joints, options.split) : from;
-    if (auto f = exact_flight(problem, input.sequence, start, joints, programs, stats);
+    // Where the cuts found no flight, the input's own trajectory at the input's joints (`visit`: no round moved
+    // it) is the start: not a flight of constant-acceleration pieces, but Ipopt needs no feasible start.
+    std::vector<int> joints = best ? best_visit : visit;
+    Flight start = best ? *best : sampled(trajectory, pieces);
+    if (options.split > 1) start = split_pieces(start, joints, options.split);
+    if (auto f = exact_flight(problem, input.sequence, start, joints, programs, result.exact_iterations);
         f && (!best || f->duration() < best->duration()))
       best = std::move(f), best_visit = std::move(joints);
-    result.exact_iterations = stats.iterations;
   }
   if (!best) {
     result.message = "no flight in the input's order was found";

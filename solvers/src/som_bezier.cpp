@@ -498,8 +498,12 @@ Plan SomBezier::plan(const PlanContext& c) const {
   // machine, under the sanitizers, a last run past the deadline cost the whole answer).
   Deadline later = c.deadline;
   double longest_s = 0.0;
+  bool out_of_time = false;  // the runs ended for the time, not their number
   for (long long k = 0; k < runs; ++k) {
-    if (k > 0 && (later.expired() || (later.limited() && later.remaining_s() < longest_s))) break;
+    if (k > 0 && (later.expired() || (later.limited() && later.remaining_s() < longest_s))) {
+      out_of_time = true;
+      break;
+    }
     const auto begun = std::chrono::steady_clock::now();
     const PlanContext run{c.problem, c.params, c.seed, k == 0 ? c.deadline : later, c.tte_evaluations, c.incumbents};
     Plan plan = learning_run(run, settings, c.seed + static_cast<std::uint64_t>(k));
@@ -514,7 +518,7 @@ Plan SomBezier::plan(const PlanContext& c) const {
     if (k == 0 || tte < best_tte) best = std::move(plan), best_tte = tte;
   }
   best.iterations = epochs;
-  best.timed_out = best.timed_out || (runs > 1 && later.expired());
+  best.timed_out = best.timed_out || out_of_time || (runs > 1 && c.deadline.expired());
   return best;
 }
 
