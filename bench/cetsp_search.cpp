@@ -1,7 +1,7 @@
 // The close-enough TSP heuristic on one instance read in the plane (z = 0), one seed, one time limit: a CSV row
 // with the final length, the gap to a published value, and when the search first came within 0.5 % and 0.1 % of it
 // (issue #25). Run by bench/cetsp_search.sh; docs/bounds.md section 4 has the table.
-//   survplan_bench_cetsp INSTANCE BEST_KNOWN SEED SECONDS [THRESHOLD [RUIN [STALL]]]
+//   survplan_bench_cetsp INSTANCE BEST_KNOWN SEED SECONDS [THRESHOLD [RUIN [STALL [BRIDGE]]]]
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -13,8 +13,8 @@
 
 int main(int argc, char** argv) {
   using namespace survplan;
-  if (argc < 5 || argc > 8) {
-    std::fprintf(stderr, "usage: survplan_bench_cetsp INSTANCE BEST_KNOWN SEED SECONDS [THRESHOLD [RUIN [STALL]]]\n");
+  if (argc < 5 || argc > 9) {
+    std::fprintf(stderr, "usage: survplan_bench_cetsp INSTANCE BEST_KNOWN SEED SECONDS [THRESHOLD [RUIN [STALL [BRIDGE]]]]\n");
     return 2;
   }
   try {
@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
     if (argc > 5) o.threshold = std::atof(argv[5]);
     if (argc > 6) o.ruin = std::atof(argv[6]);
     if (argc > 7) o.stall = std::atoll(argv[7]);
+    if (argc > 8) o.bridge = std::atof(argv[8]);
     const CetspSearchResult r = cetsp_search(Problem{planar, 0.0, {}}, o);
     const auto first_within = [&](double share) {
       for (const auto& [t, length] : r.history)

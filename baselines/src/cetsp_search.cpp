@@ -201,10 +201,15 @@ public:
     t = std::move(best);
   }
 
-  // Ruin and recreate: a ball and its nearest neighbours on the tour leave it; the balls it then misses go back.
-  void perturb(Tour& t, double ruin) {
+  // Ruin and recreate: a ball and its nearest neighbours on the tour leave it; the balls it then misses go back. Or,
+  // with probability `bridge`, a double bridge.
+  void perturb(Tour& t, double ruin, double bridge) {
     const std::size_t m = t.order.size();
     if (m <= 2) return;
+    if (m >= 8 && std::uniform_real_distribution<double>(0.0, 1.0)(rng_) < bridge) {
+      double_bridge(t);
+      return;
+    }
     const std::size_t most = std::max<std::size_t>(1, static_cast<std::size_t>(ruin * static_cast<double>(m - 1)));
     const std::size_t count = std::uniform_int_distribution<std::size_t>(1, most)(rng_);
     const std::uint32_t seed_ball = t.order[std::uniform_int_distribution<std::size_t>(1, m - 1)(rng_)];
@@ -216,6 +221,27 @@ public:
     std::vector<char> out(ball_.size(), 0);
     for (std::size_t k = 0; k < take; ++k) out[near[k].second] = 1;
     std::erase_if(t.order, [&](std::uint32_t b) { return out[b] != 0; });
+    relax(t);
+    repair(t);
+    t.length = tour_length(t);
+  }
+
+  // The order cut in three random places and its middle two runs swapped, A B C D -> A C B D; then the points
+  // relaxed and the missed balls put back. Unlike ruin and recreate it changes where the tour goes far from any one
+  // ball (which strips of a grid of disks it sweeps, say), which no 2-opt or relocation undoes: on bubbles5 it took
+  // 300-s runs from 0.40-0.74 % above the best known to 0.05 % (docs/bounds.md section 4).
+  void double_bridge(Tour& t) {
+    const std::size_t m = t.order.size();
+    std::array<std::size_t, 3> cut{};
+    for (auto& c : cut) c = std::uniform_int_distribution<std::size_t>(2, m - 1)(rng_);
+    std::sort(cut.begin(), cut.end());
+    if (cut[0] == cut[1] || cut[1] == cut[2]) return;
+    const auto at = [&](std::size_t k) { return t.order.begin() + static_cast<std::ptrdiff_t>(k); };
+    std::vector<std::uint32_t> order(t.order.begin(), at(cut[0]));
+    order.insert(order.end(), at(cut[1]), at(cut[2]));
+    order.insert(order.end(), at(cut[0]), at(cut[1]));
+    order.insert(order.end(), at(cut[2]), t.order.end());
+    t.order = std::move(order);
     relax(t);
     repair(t);
     t.length = tour_length(t);
@@ -263,6 +289,7 @@ private:
     for (int pass = 0; pass < 30 && (pass == 0 || !deadline_.expired()); ++pass) {
       const Tour before = t;  // a pass that ends longer (a ball left off went back dearer) is undone
       two_opt(t);
+      or_opt(t);
       relocate(t);
       relax(t);
       if (relocate_depot(t)) relax(t);  // from relaxed points: its gain is the move's own
@@ -399,6 +426,52 @@ private:
     }
   }
 
+  // Or-opt on the polygon with its points fixed: a run of 2 or 3 consecutive balls moved, either way round, to the
+  // leg where that shortens it most (single balls are relocate's, with their points moved).
+  void or_opt(Tour& t) const {
+    const std::size_t m = t.order.size();
+    if (m < 6) return;
+    const auto at = [&](std::size_t k) -> const Vec3& { return t.point[t.order[k % m]]; };
+    for (int sweep = 0; sweep < 50; ++sweep) {
+      bool improved = false;
+      for (std::size_t run = 2; run <= 3 && !improved; ++run) {
+        for (std::size_t i = 1; i + run <= m && !improved; ++i) {
+          if (i % 64 == 63 && deadline_.expired()) return;
+          const std::size_t last = i + run - 1;
+          const Vec3 &before = at(i - 1), &first = at(i), &end = at(last), &after = at(last + 1);
+          const double saved = (before - first).norm() + (end - after).norm() - (before - after).norm();
+          if (saved <= 1e-12) continue;
+          double best_gain = 1e-10 * (saved + 1.0);
+          std::size_t best_leg = m;
+          bool best_reversed = false;
+          for (std::size_t a = 0; a < m; ++a) {  // the leg order[a] -> order[a + 1], outside the run
+            if (a + 1 >= i && a <= last) continue;
+            const Vec3 &p = at(a), &q = at(a + 1);
+            const double pq = (p - q).norm();
+            const double kept = saved - ((p - first).norm() + (end - q).norm() - pq);
+            const double turned = saved - ((p - end).norm() + (first - q).norm() - pq);
+            if (kept > best_gain) best_gain = kept, best_leg = a, best_reversed = false;
+            if (turned > best_gain) best_gain = turned, best_leg = a, best_reversed = true;
+          }
+          if (best_leg == m) continue;
+          std::vector<std::uint32_t> moved(t.order.begin() + static_cast<std::ptrdiff_t>(i),
+                                           t.order.begin() + static_cast<std::ptrdiff_t>(last + 1));
+          if (best_reversed) std::reverse(moved.begin(), moved.end());
+          std::vector<std::uint32_t> order;
+          order.reserve(m);
+          for (std::size_t a = 0; a < m; ++a) {
+            if (a >= i && a <= last) continue;
+            order.push_back(t.order[a]);
+            if (a == best_leg) order.insert(order.end(), moved.begin(), moved.end());
+          }
+          t.order = std::move(order);
+          improved = true;
+        }
+      }
+      if (!improved) break;
+    }
+  }
+
   // The depot moved to another leg (the tour's start on a ring of balls, say), the order rotated to start at it
   // again. With the points fixed the move gains little: the points around the old and the new place are relaxed for
   // each of the kTried legs where it costs least, and the shortest result is kept if it shortens the tour.
@@ -484,6 +557,8 @@ CetspSearchResult cetsp_search(const Problem& problem, const CetspSearchOptions&
     throw InputError(fmt::format("cetsp search: ruin must lie in (0, 1], got {}", options.ruin));
   if (!(options.threshold >= 0.0 && options.threshold <= 0.1))
     throw InputError(fmt::format("cetsp search: threshold must lie in [0, 0.1], got {}", options.threshold));
+  if (!(options.bridge >= 0.0 && options.bridge <= 1.0))
+    throw InputError(fmt::format("cetsp search: bridge must lie in [0, 1], got {}", options.bridge));
   const Clock::time_point start = Clock::now();
   const auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
   const CetspBalls kept = kept_balls(problem);
@@ -511,7 +586,7 @@ CetspSearchResult cetsp_search(const Problem& problem, const CetspSearchOptions&
   long long since_best = 0;
   for (long long it = 0; it < options.iterations && !options.deadline.expired(); ++it) {
     Tour candidate = current;
-    search.perturb(candidate, options.ruin);
+    search.perturb(candidate, options.ruin, options.bridge);
     search.local_search(candidate);
     ++result.iterations;
     double progress = static_cast<double>(it) / static_cast<double>(options.iterations);
@@ -557,6 +632,8 @@ std::vector<ParameterSpec> CetspSolver::parameters() const {
   return {P::integer("iterations", 1000, 0, 100'000'000,
                      "perturbations (ruin and recreate, then the local search); the time limit ends it earlier"),
           P::real("ruin", 0.2, 1e-6, 1.0, "the largest share of the order's balls one perturbation takes off"),
+          P::real("bridge", 0.25, 0.0, 1.0,
+                  "the share of perturbations that are a double bridge (the order cut in three, two runs swapped)"),
           P::real("threshold", 0.001, 0.0, 0.1,
                   "a tour within this share of the best becomes the current one, falling to 0 by the end"),
           P::integer("stall", 300, 0, 100'000'000,
@@ -576,6 +653,7 @@ Plan CetspSolver::plan(const PlanContext& c) const {
   };
   options.ruin = c.params.real("ruin");
   options.threshold = c.params.real("threshold");
+  options.bridge = c.params.real("bridge");
   options.stall = c.params.integer("stall");
   Plan plan = polygon_plan(c.problem, cetsp_search(c.problem, options).polygon);
   plan.timed_out = c.deadline.expired();

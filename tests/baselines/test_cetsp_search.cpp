@@ -83,6 +83,10 @@ TEST(CetspSearch, OneSeedGivesOneTourAndBadOptionsAreRefused) {
   o.ruin = 0.2;
   o.threshold = 0.5;
   EXPECT_THROW(cetsp_search(problem, o), InputError);
+  o.threshold = 0.001;
+  o.bridge = 1.5;
+  EXPECT_THROW(cetsp_search(problem, o), InputError);
+  o.bridge = 0.25;
   // Restarts after every 5 perturbations without a better tour: counted, and every ball still met.
   o.threshold = 0.001;
   o.stall = 5;
@@ -127,6 +131,21 @@ TEST(CetspSearch, EndingAtTheDeadlineKeepsItsBestTour) {
   EXPECT_LE(r.polygon.length, r.history.back().second * (1.0 + 1e-6));
   EXPECT_LE(worst_miss(problem, r.polygon), 1e-6);
   EXPECT_LT(r.polygon.length, 1.3 * 1035.32);  // the best known is 1035.32
+}
+
+// Only double bridges, nothing longer accepted and no restarts: on bubbles5 (best known 1035.32 m) 40 of them take
+// seeds 1-2 from their first local optimum of 1103-1106 m to 1046-1050 m; a bridge that left the order as it was
+// ends at 1089 and 1106 m, and single-ball ruins at 1098 and 1105 m.
+TEST(CetspSearch, DoubleBridgesReachWhatRuinsAndRecreatesDoNot) {
+  const Problem problem{with_random_altitudes(read_instance(instances("cetsp/bubbles5.txt")), 0.0, 0.0, 1), 0.0, {}};
+  for (const std::uint64_t seed : {1, 2}) {
+    CetspSearchOptions o;
+    o.seed = seed, o.iterations = 40;
+    o.bridge = 1.0, o.threshold = 0.0, o.stall = 0;
+    const CetspSearchResult r = cetsp_search(problem, o);
+    EXPECT_LT(r.polygon.length, 1.03 * 1035.32) << "seed " << seed;
+    EXPECT_LE(worst_miss(problem, r.polygon), 1e-6) << "seed " << seed;
+  }
 }
 
 // Under a time limit the solver perturbs until the deadline unless the caller set `iterations` (issue #38: it
