@@ -581,16 +581,16 @@ CetspSearchResult cetsp_search(const Problem& problem, const CetspSearchOptions&
   };
   offer();
   // Record-to-record travel: a candidate within `threshold` of the best becomes the current tour, the threshold
-  // falling to 0 as the iterations or the time run out, so the search can cross a ridge early and descends at the end.
-  const double budget_s = options.deadline.limited() ? options.deadline.remaining_s() : 0.0;
+  // falling to 0 as the iterations run out, so the search can cross a ridge early and descends at the end. Not with
+  // the time: a search stopped only by its deadline keeps its threshold, so the same seed given more time repeats
+  // every perturbation of the shorter run and ends no longer (issue #38).
   long long since_best = 0;
   for (long long it = 0; it < options.iterations && !options.deadline.expired(); ++it) {
     Tour candidate = current;
     search.perturb(candidate, options.ruin, options.bridge);
     search.local_search(candidate);
     ++result.iterations;
-    double progress = static_cast<double>(it) / static_cast<double>(options.iterations);
-    if (budget_s > 0.0) progress = std::max(progress, elapsed() / budget_s);
+    const double progress = static_cast<double>(it) / static_cast<double>(options.iterations);
     const double allowed = best.length * (1.0 + options.threshold * std::max(0.0, 1.0 - progress));
     if (candidate.length < best.length - 1e-9 * best.length) {
       best = candidate;
@@ -635,7 +635,7 @@ std::vector<ParameterSpec> CetspSolver::parameters() const {
           P::real("bridge", 0.25, 0.0, 1.0,
                   "the share of perturbations that are a double bridge (the order cut in three, two runs swapped)"),
           P::real("threshold", 0.001, 0.0, 0.1,
-                  "a tour within this share of the best becomes the current one, falling to 0 by the end"),
+                  "a tour within this share of the best becomes the current one, falling to 0 over the iterations"),
           P::integer("stall", 300, 0, 100'000'000,
                      "perturbations without a better tour after which the search starts again from a new one (0: never)")};
 }

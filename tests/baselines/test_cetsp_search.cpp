@@ -148,6 +148,23 @@ TEST(CetspSearch, DoubleBridgesReachWhatRuinsAndRecreatesDoNot) {
   }
 }
 
+// Stopped by its deadline only, the search's threshold does not depend on it: the same seed given twice the time
+// makes every improvement the shorter run made, in order, and ends no longer (issue #38). (Before, the threshold
+// fell with elapsed / budget, so a longer budget was another run.)
+TEST(CetspSearch, TwiceTheTimeRepeatsTheShorterRunAndEndsNoLonger) {
+  const Problem problem{with_random_altitudes(read_instance(instances("cetsp/bubbles5.txt")), 0.0, 0.0, 1), 0.0, {}};
+  CetspSearchOptions o;
+  o.iterations = std::numeric_limits<long long>::max();
+  o.deadline = Deadline::after(0.75);
+  const CetspSearchResult shorter = cetsp_search(problem, o);
+  o.deadline = Deadline::after(1.5);
+  const CetspSearchResult longer = cetsp_search(problem, o);
+  ASSERT_GE(longer.history.size(), shorter.history.size());
+  for (std::size_t k = 0; k < shorter.history.size(); ++k)
+    EXPECT_EQ(longer.history[k].second, shorter.history[k].second) << "improvement " << k;
+  EXPECT_LE(longer.polygon.length, shorter.polygon.length * (1.0 + 1e-9));
+}
+
 // Under a time limit the solver perturbs until the deadline unless the caller set `iterations` (issue #38: it
 // stopped after 1000 perturbations, a fifth into a 60-s limit on the large instances), and its trace shows it.
 TEST(CetspSolver, UsesTheTimeItIsGivenUnlessTheIterationsAreSet) {

@@ -8,7 +8,7 @@
 //   (nothing, when the leg already crosses it: the ball leaves the order).
 // - Perturbation (ruin and recreate): a ball and its nearest neighbours leave the order; every ball the polygon no
 //   longer meets goes back, in random order, where it costs least; then the local search. A result within a
-//   threshold of the best tour, falling to 0 by the end, becomes the current tour (record-to-record travel). A
+//   threshold of the best tour, falling to 0 over the iterations, becomes the current tour (record-to-record travel). A
 //   quarter of the perturbations are a double bridge instead: the order cut in three places, two runs swapped.
 // The best tour's length is the exact shortest polygon of its order (shortest_ordered_tour), checked to meet every
 // ball. Balls that contain another ball are left out from the start: meeting the smaller one meets them.
@@ -32,7 +32,7 @@ struct CetspSearchOptions {
   double ruin = 0.2;              ///< the largest share of the order's balls one perturbation removes
   double bridge = 0.25;           ///< the share of perturbations that are a double bridge instead (cetsp_search.cpp)
   double threshold = 0.001;       ///< record-to-record travel: a tour within this share of the best is accepted,
-                                  ///< falling linearly to 0 over the iterations or the time limit
+                                  ///< falling linearly to 0 over the iterations (not the time: cetsp_search.cpp)
   long long stall = 300;          ///< perturbations without a better tour before a restart from a new one (0: never)
   /// Called with the polygon of each shorter tour the search finds (before the final exact solve of its order).
   std::function<void(const NeighbourhoodPolygon&)> on_best;
