@@ -33,6 +33,7 @@ add_executable(survplan_tests
   bounds/test_bound_certificates.cpp
   bounds/test_flight_time_bound.cpp
   flight/test_exact_flight.cpp
+  flight/test_point_mass.cpp
   registry/test_refined_solver.cpp
   registry/test_order_search.cpp
   team/test_team.cpp
