@@ -7,6 +7,7 @@
 
 #include "survplan/baselines/flight_sketch.hpp"
 #include "survplan/baselines/stop_and_go.hpp"
+#include "survplan/flight/point_mass.hpp"
 #include "survplan/flight/refine.hpp"
 #include "survplan/system/error.hpp"
 #include "survplan/model/velocity_profile.hpp"
@@ -22,6 +23,9 @@ std::vector<ParameterSpec> OrderSearch::parameters() const {
           P::integer("passes", 2, 0, 1000, "passes of the local search, each from the best flight so far; a pass that finds nothing faster ends it; under a time limit, unless set, as many as find faster flights"),
           P::integer("screened", 12, 1, 1000, "the moves of a pass flown coarsely: those the estimate ranks first"),
           P::integer("flown", 2, 1, 100, "the screened moves flown in full: the fastest coarse flights"),
+          P::choice("screen", "coarse", {"coarse", "point-mass"},
+                    "how the screened moves are flown: refine with coarse pieces, or the point-mass estimate "
+                    "through the sketch's visit points (about a millisecond)"),
           P::integer("segment", 3, 1, 10, "longest run of locations a move shifts or reverses"),
           P::integer("reach", 24, 1, 100000, "farthest a move shifts a run, in places of the order"),
           P::integer("rounds", 10, 1, 100, "refine's re-timings of the visits for every order flown")};
@@ -102,9 +106,10 @@ public:
   }
 
   // One pass: the moves of the best order not flown yet, ranked by their estimate; the first `screen` of them
-  // flown coarsely (pieces of 0.9 s, 2 rounds, 1 % excess) and ranked again, the first `count` of those flown in
-  // full. Returns whether the best flight improved.
-  bool pass(int segment, int reach, int screen, int count) {
+  // flown coarsely (pieces of 0.9 s, 2 rounds, 1 % excess; or with `point_mass`, the point-mass estimate through
+  // the sketch's visit points) and ranked again, the first `count` of those flown in full. Returns whether the best
+  // flight improved.
+  bool pass(int segment, int reach, int screen, int count, bool point_mass) {
     if (!best_ || c_.deadline.expired()) return false;
     const double before = best_->tte_s;
     std::vector<std::pair<double, Order>> ranked;
@@ -123,7 +128,8 @@ public:
     RefineOptions quick{0.9, 1e-2, 2, c_.deadline, false};
     for (std::size_t k = 0; k < ranked.size() && k < static_cast<std::size_t>(screen) && !c_.deadline.expired(); ++k) {
       Solution s = *sketch(c_.problem, ranked[k].second, profiler_);
-      const double coarse = refine(c_.problem, s, quick).solution.tte_s;
+      const double coarse = point_mass ? point_mass_flight(s.waypoints, c_.problem.limits).duration_s
+                                       : refine(c_.problem, s, quick).solution.tte_s;
       screened.emplace_back(coarse, std::move(s));
     }
     std::sort(screened.begin(), screened.end(), [](const auto& a, const auto& b) {
@@ -194,8 +200,9 @@ Plan OrderSearch::plan(const PlanContext& c) const {
   // Under a time limit the passes go on while they find faster flights, unless the caller set their number: a pass
   // that finds nothing faster ends the search either way (issue #38: every method uses the time it is given).
   const int most_passes = c.deadline.limited() && !c.params.given("passes") ? 1000 : integer("passes");
+  const bool point_mass = c.params.choice("screen") == "point-mass";
   while (passes < most_passes && search.pass(integer("segment"), integer("reach"), integer("screened"),
-                                             integer("flown")))
+                                             integer("flown"), point_mass))
     ++passes;
   if (!search.best()) {
     if (!c.deadline.limited()) plan.message = "no order could be flown";

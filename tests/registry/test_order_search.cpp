@@ -47,6 +47,22 @@ TEST(OrderSearch, IsVerifiedAndFasterThanSomBezier) {
   EXPECT_EQ(require_solver("order-search", "test")->solve(p, options).solution.tte_s, r.solution.tte_s);
 }
 
+// Screening by the point-mass estimate (issue #37 part 2) instead of coarse refines: still verified, and it finds
+// a faster flight than SOM-Bezier's tour of the same seed, which it flies first.
+TEST(OrderSearch, ScreeningByThePointMassEstimateFindsAFasterFlight) {
+  const Problem p = paper(5.0);
+  SolverOptions options;
+  options.seed = 3;
+  options.params = {{"starts", "1"}, {"passes", "1"}, {"flown", "1"}, {"rounds", "3"}, {"screen", "point-mass"}};
+  const SolverResult r = require_solver("order-search", "test")->solve(p, options);
+  SolverOptions som_options;
+  som_options.seed = 3;
+  const SolverResult som = require_solver("som-bezier", "test")->solve(p, som_options);
+  ASSERT_TRUE(r.stats.feasible) << r.stats.message;
+  EXPECT_TRUE(verify(p, r.solution).ok());
+  EXPECT_LT(r.solution.tte_s, som.solution.tte_s);
+}
+
 // Issue #35, finding 9: a location straight above the depot made order-search exit 1 ("not G1 ... tangents differ
 // by 0 rad": its Catmull-Rom sketch of an out-and-back is no tour), and AA, LIO and the memetic algorithm exit 1
 // with "every waypoint is at the depot" (a Dubins path between two poses at one point had no climb). Every solver
@@ -87,6 +103,7 @@ TEST(OrderSearch, ItsParametersAreTyped) {
   EXPECT_THROW(search->read_parameters({{"flown", "0"}}), InputError);
   EXPECT_THROW(search->read_parameters({{"segment", "11"}}), InputError);
   EXPECT_THROW(search->read_parameters({{"sides", "3"}}), InputError);
+  EXPECT_THROW(search->read_parameters({{"screen", "fast"}}), InputError);
   EXPECT_NO_THROW(search->read_parameters({{"starts", "0"}, {"passes", "10"}}));
 }
 
