@@ -7,6 +7,9 @@
 //     verified flight as its known tour) for SECONDS; one row.
 //   order-bound INSTANCE DELTA LIMITS ORDER SECONDS: ORDER (rows joined by '-') flown exactly and bounded alone
 //     (order_time_bound) at 8 and 16 steps per leg, SECONDS each; one row per count.
+//   estimates INSTANCE DELTA LIMITS: every order's screening estimates as order-search has them: its sketch timed
+//     by the common profile, the coarse refine (pieces of 0.9 s, 2 rounds, 1 % excess) and the point-mass estimate
+//     through the sketch's visit points, each with its CPU; one row per order (issue #37 part 2).
 // Run by bench/exact_flight.sh; docs/bounds.md, section 5, has the tables.
 #include <algorithm>
 #include <cstdio>
@@ -19,8 +22,10 @@
 #include "survplan/baselines/flight_sketch.hpp"
 #include "survplan/bounds/flight_time_bound.hpp"
 #include "survplan/bounds/order_time_bound.hpp"
+#include "survplan/flight/point_mass.hpp"
 #include "survplan/flight/refine.hpp"
 #include "survplan/formats/instance_file.hpp"
+#include "survplan/model/velocity_profile.hpp"
 #include "survplan/model/verification.hpp"
 #include "survplan/system/error.hpp"
 
@@ -119,6 +124,38 @@ int orders(const survplan::Problem& problem, const std::string& name, char** arg
   return 0;
 }
 
+int estimates(const survplan::Problem& problem, const std::string& name, char** argv) {
+  using namespace survplan;
+  std::vector<std::size_t> rest(problem.instance.size() - 1);
+  std::iota(rest.begin(), rest.end(), 1);
+  const RefineOptions coarse{0.9, 1e-2, 2, {}, false};
+  do {
+    if (rest.size() > 1 && rest.front() > rest.back()) continue;  // its reverse is estimated
+    std::vector<std::size_t> order{0};
+    order.insert(order.end(), rest.begin(), rest.end());
+    const auto s = sketched(problem, order);
+    if (!s) continue;
+    Solution timed = *s;  // timed as order-search times it: where the coarse flight finds nothing, it keeps that
+    timed.tte_s = VelocityProfiler(problem.limits).travel_time(timed.path);
+    const double sketch_s = timed.tte_s;
+    double start = cpu_seconds();
+    const double refined = refine(problem, timed, coarse).solution.tte_s;
+    const double cpu_refined = cpu_seconds() - start;
+    start = cpu_seconds();
+    const double point_mass = point_mass_flight(s->waypoints, problem.limits).duration_s;
+    const double cpu_point_mass = cpu_seconds() - start;
+    std::string text;
+    for (const std::size_t i : order) {
+      if (!text.empty()) text.push_back('-');
+      text.append(std::to_string(i));
+    }
+    std::printf("%s,%s,\"%s\",%s,%.6f,%.6f,%.6f,%.6f,%.6f\n", name.c_str(), argv[1], argv[2], text.c_str(), sketch_s,
+                refined, point_mass, cpu_refined, cpu_point_mass);
+    std::fflush(stdout);
+  } while (std::next_permutation(rest.begin(), rest.end()));
+  return 0;
+}
+
 int all_orders_bound(const survplan::Problem& problem, const std::string& name, char** argv) {
   using namespace survplan;
   FlightTimeBoundOptions o;
@@ -135,8 +172,8 @@ int all_orders_bound(const survplan::Problem& problem, const std::string& name, 
 int main(int argc, char** argv) {
   using namespace survplan;
   const std::string mode = argc > 1 ? argv[1] : "";
-  if (!((mode == "orders" && argc == 5) || (mode == "bound" && argc == 7) || (mode == "order-bound" && argc == 7))) {
-    std::fprintf(stderr, "usage: survplan_bench_exact_flight orders INSTANCE DELTA LIMITS\n"
+  if (!(((mode == "orders" || mode == "estimates") && argc == 5) || (mode == "bound" && argc == 7) || (mode == "order-bound" && argc == 7))) {
+    std::fprintf(stderr, "usage: survplan_bench_exact_flight orders|estimates INSTANCE DELTA LIMITS\n"
                          "       survplan_bench_exact_flight bound INSTANCE DELTA LIMITS FASTEST SECONDS\n"
                          "       survplan_bench_exact_flight order-bound INSTANCE DELTA LIMITS ORDER SECONDS\n");
     return 2;
@@ -146,6 +183,7 @@ int main(int argc, char** argv) {
     problem.validate();
     const std::string name = std::filesystem::path(argv[2]).stem().string();
     if (mode == "orders") return orders(problem, name, argv + 2);
+    if (mode == "estimates") return estimates(problem, name, argv + 2);
     if (mode == "bound") return all_orders_bound(problem, name, argv + 2);
     return order_bound(problem, name, argv + 1);
   } catch (const InputError& e) {

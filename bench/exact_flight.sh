@@ -6,10 +6,11 @@
 #   bench/exact_flight.sh orders ORDERS.csv                every order flown three ways
 #   bench/exact_flight.sh bound ORDERS.csv OUT.csv [S]     the bound over all orders, S seconds (default 60)
 #   bench/exact_flight.sh order-bound ORDERS.csv OUT.csv   the fastest order's own bound, 120 s per count
+#   bench/exact_flight.sh estimates ORDERS.csv OUT.csv     every order's screening estimates (sketch, coarse, point mass)
 # SURVPLAN and BENCH name the binaries (default build/release's).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-phase=${1:?usage: bench/exact_flight.sh orders|bound|order-bound ORDERS.csv [OUT.csv] [SECONDS]}
+phase=${1:?usage: bench/exact_flight.sh orders|bound|order-bound|estimates ORDERS.csv [OUT.csv] [SECONDS]}
 orders=${2:?the orders CSV}
 S=${SURVPLAN:-build/release/app/survplan}
 B=${BENCH:-build/release/bench/survplan_bench_exact_flight}
@@ -20,6 +21,8 @@ case "$phase" in
          header="instance,delta,limits,locations,fastest_s,bound_s,gap_pct,stopped_by,bound_cpu_s" ;;
   order-bound) out=${3:?the output CSV}
                header="instance,delta,limits,order,exact_s,samples,bound_s,gap_pct,converged,bound_cpu_s" ;;
+  estimates) out=${3:?the output CSV}
+             header="instance,delta,limits,order,sketch_s,coarse_s,point_mass_s,cpu_coarse_s,cpu_point_mass_s" ;;
   *) echo "exact_flight.sh: unknown phase '$phase'" >&2; exit 2 ;;
 esac
 [ -s "$out" ] || echo "$header" > "$out"
@@ -47,6 +50,7 @@ for k in $(seq 0 19); do
   case "$phase" in
     orders) "$B" orders "$file" "$delta" "$limits" > "$work/rows"; cat "$work/rows" >> "$out" ;;
     bound) "$B" bound "$file" "$delta" "$limits" "$(fastest "$name" time)" "$seconds" >> "$out" ;;
+    estimates) "$B" estimates "$file" "$delta" "$limits" > "$work/rows"; cat "$work/rows" >> "$out" ;;
     order-bound) "$B" order-bound "$file" "$delta" "$limits" "$(fastest "$name" order)" 120 >> "$out" ;;
   esac
 done
