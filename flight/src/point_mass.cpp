@@ -65,6 +65,7 @@ struct Phase {
   double accel, until;
 };
 std::vector<Phase> axis_profile(double T, double d, double v0, double v1, const AxisLimits& l) {
+  if (!(l.accel > 0.0)) return {Phase{0.0, T}};  // a split that leaves the axis no budget: its speed is kept
   const double a = l.accel, V = l.speed;
   // The farthest profile's phases for (v0, v1), with sign -1 the nearest's (that of (-v0, -v1), negated).
   const auto extreme = [&](double sign) {

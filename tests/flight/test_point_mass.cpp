@@ -59,6 +59,19 @@ TEST(PointMass, OneAxisMeetsABruteForceOnRandomCases) {
   }
 }
 
+// Along one line the estimate is exact: 20 m out and back at 5 m/s and 2 m/s^2 is two rest-to-rest legs of 6.5 s
+// (2.5 s accelerating, 1.5 s at full speed, 2.5 s braking); and through a point half way, 21 s. Its pieces are
+// finite (an axis the split leaves no budget keeps its speed: point_mass.cpp).
+TEST(PointMass, AlongOneLineItIsTheAnalyticOptimum) {
+  for (const auto& [points, optimum] : std::vector<std::pair<std::vector<Vec3>, double>>{
+           {{{0, 0, 0}, {20, 0, 0}}, 13.0}, {{{0, 0, 0}, {20, 0, 0}, {40, 0, 0}}, 21.0}}) {
+    const PointMassFlight f = point_mass_flight(points, VehicleLimits{}, true);
+    EXPECT_NEAR(f.duration_s, optimum, 1e-9);
+    for (const auto& segment : f.path.segments)
+      for (const Vec3& b : std::get<CubicBezier>(segment).b) EXPECT_TRUE(b.allFinite());
+  }
+}
+
 // A whole flight: the pieces keep the limits (joint speeds bound each piece's, its speed being linear in time),
 // every joint between legs is its waypoint, the verifier passes the path timed by the common profile, and that
 // profile (the fastest along the path) is no slower than the estimate. The estimate is no faster than refine's
