@@ -97,62 +97,58 @@ int order_bound(const survplan::Problem& problem, const std::string& name, char*
 
 }  // namespace
 
-int orders(const survplan::Problem& problem, const std::string& name, char** argv) {
-  using namespace survplan;
+// Calls visit(order, its sketch, the order's rows joined by '-') for every visiting order, the depot first, one of
+// each tour and its reverse (they fly in the same time), whose sketch is a tour.
+template <class Visit>
+void each_order(const survplan::Problem& problem, Visit&& visit) {
   std::vector<std::size_t> rest(problem.instance.size() - 1);
   std::iota(rest.begin(), rest.end(), 1);
-  RefineOptions equal, exact, fine;
-  equal.exact = false;
-  fine.split = 4;
   do {
-    if (rest.size() > 1 && rest.front() > rest.back()) continue;  // its reverse is flown
+    if (rest.size() > 1 && rest.front() > rest.back()) continue;  // its reverse is visited
     std::vector<std::size_t> order{0};
     order.insert(order.end(), rest.begin(), rest.end());
     const auto s = sketched(problem, order);
     if (!s) continue;
-    const Flown e = fly(problem, *s, equal), x = fly(problem, *s, exact), f = fly(problem, *s, fine);
     std::string text;
     for (const std::size_t i : order) {
       if (!text.empty()) text.push_back('-');
       text.append(std::to_string(i));
     }
+    visit(*s, text);
+  } while (std::next_permutation(rest.begin(), rest.end()));
+}
+
+int orders(const survplan::Problem& problem, const std::string& name, char** argv) {
+  using namespace survplan;
+  RefineOptions equal, exact, fine;
+  equal.exact = false;
+  fine.split = 4;
+  each_order(problem, [&](const Solution& s, const std::string& text) {
+    const Flown e = fly(problem, s, equal), x = fly(problem, s, exact), f = fly(problem, s, fine);
     std::printf("%s,%s,\"%s\",%s,%.6f,%.6f,%.6f,%.4f,%.4f,%.4f,%d,%d,%d\n", name.c_str(), argv[1], argv[2],
                 text.c_str(), e.tte_s, x.tte_s, f.tte_s, e.cpu_s, x.cpu_s, f.cpu_s, e.verified, x.verified,
                 f.verified);
     std::fflush(stdout);
-  } while (std::next_permutation(rest.begin(), rest.end()));
+  });
   return 0;
 }
 
 int estimates(const survplan::Problem& problem, const std::string& name, char** argv) {
   using namespace survplan;
-  std::vector<std::size_t> rest(problem.instance.size() - 1);
-  std::iota(rest.begin(), rest.end(), 1);
   const RefineOptions coarse{0.9, 1e-2, 2, {}, false};
-  do {
-    if (rest.size() > 1 && rest.front() > rest.back()) continue;  // its reverse is estimated
-    std::vector<std::size_t> order{0};
-    order.insert(order.end(), rest.begin(), rest.end());
-    const auto s = sketched(problem, order);
-    if (!s) continue;
-    Solution timed = *s;  // timed as order-search times it: where the coarse flight finds nothing, it keeps that
+  each_order(problem, [&](const Solution& s, const std::string& text) {
+    Solution timed = s;  // timed as order-search times it: where the coarse flight finds nothing, it keeps that
     timed.tte_s = VelocityProfiler(problem.limits).travel_time(timed.path);
-    const double sketch_s = timed.tte_s;
     double start = cpu_seconds();
     const double refined = refine(problem, timed, coarse).solution.tte_s;
     const double cpu_refined = cpu_seconds() - start;
     start = cpu_seconds();
-    const double point_mass = point_mass_flight(s->waypoints, problem.limits).duration_s;
+    const double point_mass = point_mass_flight(timed.waypoints, problem.limits).duration_s;
     const double cpu_point_mass = cpu_seconds() - start;
-    std::string text;
-    for (const std::size_t i : order) {
-      if (!text.empty()) text.push_back('-');
-      text.append(std::to_string(i));
-    }
-    std::printf("%s,%s,\"%s\",%s,%.6f,%.6f,%.6f,%.6f,%.6f\n", name.c_str(), argv[1], argv[2], text.c_str(), sketch_s,
-                refined, point_mass, cpu_refined, cpu_point_mass);
+    std::printf("%s,%s,\"%s\",%s,%.6f,%.6f,%.6f,%.6f,%.6f\n", name.c_str(), argv[1], argv[2], text.c_str(),
+                timed.tte_s, refined, point_mass, cpu_refined, cpu_point_mass);
     std::fflush(stdout);
-  } while (std::next_permutation(rest.begin(), rest.end()));
+  });
   return 0;
 }
 
