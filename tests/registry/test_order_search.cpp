@@ -74,7 +74,10 @@ TEST(Solvers, EverySolverFliesALocationStraightAboveTheDepot) {
   for (const std::string& name : solver_names()) {
     if (name == "external") continue;  // it needs a program
     SolverOptions options;
-    options.time_limit_s = 2.0;  // the memetic algorithm uses what it is given
+    // The memetic algorithm uses what it is given (10 s by default). The others end by themselves: under a limit
+    // a sanitized order-search spent it in refine's instrumented profile of its 320 pieces and, on a loaded
+    // machine, returned too late to verify its tour (CI of stop 43).
+    if (name == "memetic") options.time_limit_s = 2.0;
     const SolverResult r = require_solver(name, "test")->solve(p, options);
     ASSERT_TRUE(r.stats.feasible) << name << ": " << r.stats.message;
     EXPECT_TRUE(verify(p, r.solution).ok()) << name;
