@@ -345,8 +345,14 @@ RefineResult refine(const Problem& problem, const Solution& input, const RefineO
     if (next == visit) break;
     visit = std::move(next);
   }
-  if (best && coarse > options.tolerance)
-    if (auto f = t.fly(best_visit, options.tolerance, programs, result.linear_programs); f && f->duration() < best->duration()) best = f;
+  // The best timing flown to the tolerance asked for. With the exact stage only where that stage finds nothing:
+  // it starts as well from the coarse flight (Ipopt needs no feasible start), and on paper22's 40 SOM-Bezier
+  // tours skipping the finer cuts changed no flight by more than 0.04 % and saved 0.2 s of the 0.75 s.
+  const auto finer = [&] {
+    if (best && coarse > options.tolerance)
+      if (auto f = t.fly(best_visit, options.tolerance, programs, result.linear_programs); f && f->duration() < best->duration()) best = f;
+  };
+  if (!options.exact) finer();
   if (options.exact) {  // each leg's duration freed, from the best flight of equal pieces (exact_flight.hpp)
     // Where the cuts found no flight, the input's own trajectory at the input's joints (`visit`: no round moved
     // it) is the start: not a flight of constant-acceleration pieces, but Ipopt needs no feasible start.
@@ -356,6 +362,8 @@ RefineResult refine(const Problem& problem, const Solution& input, const RefineO
     if (auto f = exact_flight(problem, input.sequence, start, joints, programs, result.exact_iterations);
         f && (!best || f->duration() < best->duration()))
       best = std::move(f), best_visit = std::move(joints);
+    else
+      finer();
   }
   if (!best) {
     result.message = "no flight in the input's order was found";
