@@ -10,6 +10,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 #include "flight.hpp"
 
@@ -133,13 +134,32 @@ double leg_time(const Vec3& leg, const Vec3& v0, const Vec3& v1, const std::arra
 }
 
 PointMassFlight point_mass_flight(const std::vector<Vec3>& waypoints, const VehicleLimits& limits, bool with_path) {
+  return point_mass_flight(waypoints, VisitBalls{waypoints, std::vector<double>(waypoints.size(), 0.0), true}, limits,
+                           with_path);
+}
+
+PointMassFlight point_mass_flight(const std::vector<Vec3>& start, const VisitBalls& balls, const VehicleLimits& limits,
+                                  bool with_path) {
+  if (balls.centre.size() != start.size() || balls.radius.size() != start.size())
+    throw std::invalid_argument("point_mass_flight: one ball per waypoint");
+  const std::vector<Vec3>& centres = balls.centre;
+  const std::vector<double>& radii = balls.radius;
+  const bool planar = balls.planar;
   constexpr double kFinestStep = 1e-3;  // [relative] the search's last step, of the speeds and of the split angles
   constexpr int kMostSweeps = 400;
   PointMassFlight out;
-  const std::size_t n = waypoints.size();
+  const std::size_t n = start.size();
   if (n < 2) return out;
+  out.waypoints = start;
+  std::vector<Vec3>& waypoints = out.waypoints;
   std::vector<LegFrame> frame;
   for (std::size_t k = 0; k < n; ++k) frame.push_back(frame_of(waypoints[(k + 1) % n] - waypoints[k]));
+  // Leg k's frame turned to its legs' new direction, its splits kept.
+  const auto turn = [&](std::size_t k) {
+    LegFrame f = frame_of(waypoints[(k + 1) % n] - waypoints[k]);
+    f.accel_split = frame[k].accel_split, f.speed_split = frame[k].speed_split;
+    frame[k] = f;
+  };
   std::vector<Vec3>& v = out.velocity;
   v.assign(n, Vec3::Zero());
   // Leg k's least time, infinite where a waypoint's velocity breaks the leg's split of the speed.
@@ -180,12 +200,33 @@ PointMassFlight point_mass_flight(const std::vector<Vec3>& waypoints, const Vehi
     }
     return false;
   };
+  // Tries visit point i moved by +- step * its radius along axis d, kept in its ball: legs i - 1 and i turn.
+  const auto move = [&](std::size_t i, int d) {
+    for (const double sign : {1.0, -1.0}) {
+      const Vec3 old = waypoints[i];
+      const LegFrame before = frame[i - 1], after = frame[i];
+      waypoints[i][d] += sign * step * radii[i];
+      const Vec3 off = waypoints[i] - centres[i];
+      if (off.norm() > radii[i]) waypoints[i] = centres[i] + off * (radii[i] / off.norm());
+      turn(i - 1), turn(i);
+      const double was = T[i - 1] + T[i], in = leg(i - 1), out_ = leg(i);
+      if (in + out_ < was - 1e-12) {
+        T[i - 1] = in, T[i] = out_;
+        return true;
+      }
+      waypoints[i] = old, frame[i - 1] = before, frame[i] = after;
+    }
+    return false;
+  };
   constexpr double kQuarter = 1.5707963267948966;
   while (step >= kFinestStep && out.sweeps < kMostSweeps) {
     ++out.sweeps;
     bool improved = false;
     for (std::size_t i = 1; i < n; ++i)
       for (int d = 0; d < 3; ++d) improved |= search(v[i][d], speed[d], -speed[d], speed[d], i - 1, 2);
+    for (std::size_t i = 1; i < n; ++i)
+      if (radii[i] > 0.0)
+        for (int d = 0; d < (planar ? 2 : 3); ++d) improved |= move(i, d);
     for (std::size_t k = 0; k < n; ++k) {
       improved |= search(frame[k].accel_split, kQuarter, 0.0, kQuarter, k, 1);
       improved |= search(frame[k].speed_split, kQuarter, 0.0, kQuarter, k, 1);

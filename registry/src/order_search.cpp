@@ -25,7 +25,7 @@ std::vector<ParameterSpec> OrderSearch::parameters() const {
           P::integer("flown", 2, 1, 100, "the screened moves flown in full: the fastest coarse flights"),
           P::choice("screen", "coarse", {"coarse", "point-mass"},
                     "how the screened moves are flown: refine with coarse pieces, or the point-mass estimate "
-                    "through the sketch's visit points (about a millisecond)"),
+                    "from the sketch's visit points, moved in their balls (a few milliseconds)"),
           P::integer("segment", 3, 1, 10, "longest run of locations a move shifts or reverses"),
           P::integer("reach", 24, 1, 100000, "farthest a move shifts a run, in places of the order"),
           P::integer("rounds", 10, 1, 100, "refine's re-timings of the visits for every order flown")};
@@ -128,7 +128,7 @@ public:
     RefineOptions quick{0.9, 1e-2, 2, c_.deadline, false};
     for (std::size_t k = 0; k < ranked.size() && k < static_cast<std::size_t>(screen) && !c_.deadline.expired(); ++k) {
       Solution s = *sketch(c_.problem, ranked[k].second, profiler_);
-      const double coarse = point_mass ? point_mass_flight(s.waypoints, c_.problem.limits).duration_s
+      const double coarse = point_mass ? point_mass_flight(s.waypoints, balls(s.sequence), c_.problem.limits).duration_s
                                        : refine(c_.problem, s, quick).solution.tte_s;
       screened.emplace_back(coarse, std::move(s));
     }
@@ -140,6 +140,16 @@ public:
   }
 
   const std::optional<Solution>& best() const { return best_; }
+  // The balls of `sequence`'s visits, in which the point-mass estimate moves its visit points.
+  VisitBalls balls(const Order& sequence) const {
+    VisitBalls b;
+    b.planar = c_.problem.instance.planar();
+    for (const std::size_t row : sequence) {
+      b.centre.push_back(c_.problem.instance.locations[row].position);
+      b.radius.push_back(b.radius.empty() ? 0.0 : c_.problem.radius(row));
+    }
+    return b;
+  }
   // Keeps a flight the verifier passes (its profile `flown`) if it is the fastest yet.
   void consider(const Solution& s, const Trajectory& flown) {
     if ((!best_ || s.tte_s < best_->tte_s) && verify(c_.problem, s, flown).ok()) keep(s);

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <random>
+#include <stdexcept>
 
 #include "survplan/flight/point_mass.hpp"
 #include "survplan/flight/refine.hpp"
@@ -72,6 +73,28 @@ TEST(PointMass, AlongOneLineItIsTheAnalyticOptimum) {
   }
 }
 
+// The flight f of the instance's locations in their order, as a solution: the verifier passes its path timed by
+// the common profile (the fastest along the path, so no slower than f), and f is no faster than refine's exact
+// flight of the order. Returns that exact flight's time.
+double verified_and_above_the_exact_flight(const Problem& problem, const PointMassFlight& f, bool planar) {
+  Solution s;
+  s.limits = problem.limits;
+  s.delta = problem.delta;
+  s.sequence.resize(problem.instance.size());
+  for (std::size_t i = 0; i < s.sequence.size(); ++i) s.sequence[i] = i;
+  s.waypoints = f.waypoints;
+  s.path = f.path;
+  s.length_m = s.path.length();
+  s.tte_s = VelocityProfiler(problem.limits).travel_time(s.path);
+  const VerificationReport report = verify(problem, s);
+  EXPECT_TRUE(report.ok()) << (planar ? "2D: " : "3D: ") << (report.ok() ? "" : report.violations.front());
+  EXPECT_LE(s.tte_s, f.duration_s * (1.0 + 1e-3));
+  const RefineResult exact = refine(problem, s);
+  EXPECT_TRUE(exact.improved) << exact.message;
+  EXPECT_GE(f.duration_s, exact.solution.tte_s);
+  return exact.solution.tte_s;
+}
+
 // A whole flight: the pieces keep the limits (joint speeds bound each piece's, its speed being linear in time),
 // every joint between legs is its waypoint, the verifier passes the path timed by the common profile, and that
 // profile (the fastest along the path) is no slower than the estimate. The estimate is no faster than refine's
@@ -107,21 +130,48 @@ TEST(PointMass, FlightsKeepTheLimitsAndStayAboveTheExactFlight) {
       EXPECT_LT(nearest, 1e-6);
     }
     EXPECT_NEAR(t, f.duration_s, 1e-9);
-    Solution s;
-    s.limits = problem.limits;
-    s.sequence.resize(points.size());
-    for (std::size_t i = 0; i < points.size(); ++i) s.sequence[i] = i;
-    s.waypoints = points;
-    s.path = f.path;
-    s.length_m = s.path.length();
-    s.tte_s = VelocityProfiler(problem.limits).travel_time(s.path);
-    const VerificationReport report = verify(problem, s);
-    EXPECT_TRUE(report.ok()) << (planar ? "2D: " : "3D: ") << (report.ok() ? "" : report.violations.front());
-    EXPECT_LE(s.tte_s, f.duration_s * (1.0 + 1e-3));
-    const RefineResult exact = refine(problem, s);
-    ASSERT_TRUE(exact.improved) << exact.message;
-    EXPECT_GE(f.duration_s, exact.solution.tte_s);
-    EXPECT_LE(f.duration_s, 1.25 * exact.solution.tte_s) << (planar ? "2D" : "3D");
+    const double exact = verified_and_above_the_exact_flight(problem, f, planar);
+    EXPECT_LE(f.duration_s, 1.25 * exact) << (planar ? "2D" : "3D");
+  }
+}
+
+// With its visit point free in a ball of 5 m about (20, 0), the out-and-back is flown to the ball's near side: two
+// rest-to-rest legs of 15 m, 5.5 s each (11 s, the optimum: the x axis alone needs it), where the fixed point takes
+// 13 s. The point stays in its ball.
+TEST(PointMass, AFreeVisitPointIsFlownToTheNearSideOfItsBall) {
+  const std::vector<Vec3> points{{0, 0, 0}, {20, 0, 0}};
+  const PointMassFlight fixed = point_mass_flight(points, VehicleLimits{});
+  const PointMassFlight free = point_mass_flight(points, VisitBalls{points, {0.0, 5.0}, true}, VehicleLimits{});
+  EXPECT_NEAR(fixed.duration_s, 13.0, 1e-9);
+  EXPECT_GE(free.duration_s, 11.0 - 1e-9);
+  EXPECT_LE(free.duration_s, 11.0 * 1.005);
+  EXPECT_LE((free.waypoints[1] - points[1]).norm(), 5.0 + 1e-12);
+  EXPECT_EQ(free.waypoints[0], points[0]);
+  EXPECT_THROW(point_mass_flight(points, VisitBalls{points, {0.0}, true}, VehicleLimits{}), std::invalid_argument);
+}
+
+// Random orders through balls (2D and 3D, delta 4 m): the flight with free points is verified for the problem (its
+// visits in their balls, the limits kept), no slower than the same points fixed, and no faster than refine's exact
+// flight of the order, whose visits are free too.
+TEST(PointMass, FreeVisitPointsAreVerifiedAndStayAboveTheExactFlight) {
+  for (const bool planar : {true, false}) {
+    Instance inst = random_instance(6, 60.0, 40.0, 0.0, 0.0, 12);
+    if (!planar) inst = with_random_altitudes(inst, 2.0, 12.0, 5);
+    const Problem problem{inst, 4.0, {}};
+    VisitBalls balls;
+    balls.planar = planar;
+    for (std::size_t i = 0; i < inst.size(); ++i)
+      balls.centre.push_back(inst.locations[i].position), balls.radius.push_back(i == 0 ? 0.0 : problem.radius(i));
+    const PointMassFlight fixed = point_mass_flight(balls.centre, problem.limits);
+    const PointMassFlight f = point_mass_flight(balls.centre, balls, problem.limits, true);
+    EXPECT_LT(f.duration_s, fixed.duration_s) << (planar ? "2D" : "3D");
+    for (std::size_t i = 0; i < inst.size(); ++i) {
+      EXPECT_LE((f.waypoints[i] - balls.centre[i]).norm(), balls.radius[i] + 1e-9);
+      if (planar) {
+        EXPECT_EQ(f.waypoints[i].z(), balls.centre[i].z());
+      }
+    }
+    verified_and_above_the_exact_flight(problem, f, planar);
   }
 }
 

@@ -29,6 +29,7 @@ double leg_time(const Vec3& leg, const Vec3& v0, const Vec3& v1, const std::arra
 struct PointMassFlight {
   std::vector<double> leg_s;  ///< each leg's duration (waypoint k to k + 1, the last back to the first)
   std::vector<Vec3> velocity; ///< at each waypoint (at rest at the first)
+  std::vector<Vec3> waypoints; ///< the points flown through (the input's, or where the search moved them)
   double duration_s = 0.0;
   int sweeps = 0;             ///< of the velocity search
   /// The flight as cubic pieces of constant acceleration, joint to joint: every axis's profile at its leg's time.
@@ -39,6 +40,17 @@ struct PointMassFlight {
 /// The closed tour through `waypoints` (the first the depot, left and reached at rest), with the velocities at the
 /// others searched coordinate by coordinate with a shrinking step until no step shortens it.
 PointMassFlight point_mass_flight(const std::vector<Vec3>& waypoints, const VehicleLimits& limits,
+                                  bool with_path = false);
+/// The balls the visit points may lie in, one per waypoint (the first, the depot's, of radius 0).
+struct VisitBalls {
+  std::vector<Vec3> centre;
+  std::vector<double> radius;
+  bool planar = true;  ///< the points move horizontally only
+};
+/// The same from the visit points `start`, each free in its ball: the points are searched with the velocities.
+/// Still a feasible flight, so at least the order's optimum through these balls. Throws std::invalid_argument
+/// unless there is one ball per point.
+PointMassFlight point_mass_flight(const std::vector<Vec3>& start, const VisitBalls& balls, const VehicleLimits& limits,
                                   bool with_path = false);
 
 }  // namespace survplan
