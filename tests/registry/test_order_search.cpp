@@ -29,39 +29,31 @@ TEST(OrderSearch, AloneItFliesTheShortestToursOrder) {
   EXPECT_TRUE(verify(p, r.solution).ok());
 }
 
-// With its starts and a pass it is verified and faster than SOM-Bézier's tour of the same seed: it flies
-// SOM-Bézier's tours among its candidates and keeps the fastest.
-TEST(OrderSearch, IsVerifiedAndFasterThanSomBezier) {
+// Order-search on paper22 at delta 5 m with one start, one pass and `screen`, against SOM-Bezier's tour of the same
+// seed: verified and faster (it flies SOM-Bezier's tours among its candidates and keeps the fastest). Returns it.
+SolverResult verified_and_faster_than_som_bezier(const std::string& screen) {
   const Problem p = paper(5.0);
   SolverOptions options;
   options.seed = 3;
-  options.params = {{"starts", "1"}, {"passes", "1"}, {"flown", "1"}, {"rounds", "3"}};
+  options.params = {{"starts", "1"}, {"passes", "1"}, {"flown", "1"}, {"rounds", "3"}, {"screen", screen}};
   const SolverResult r = require_solver("order-search", "test")->solve(p, options);
   SolverOptions som_options;
   som_options.seed = 3;
   const SolverResult som = require_solver("som-bezier", "test")->solve(p, som_options);
-  ASSERT_TRUE(r.stats.feasible) << r.stats.message;
+  EXPECT_TRUE(r.stats.feasible) << r.stats.message;
   EXPECT_TRUE(verify(p, r.solution).ok());
   EXPECT_LT(r.solution.tte_s, som.solution.tte_s);
-  // The same seed gives the same tour.
-  EXPECT_EQ(require_solver("order-search", "test")->solve(p, options).solution.tte_s, r.solution.tte_s);
+  return r;
 }
 
-// Screening by the point-mass estimate (issue #37 part 2) instead of coarse refines: still verified, and it finds
-// a faster flight than SOM-Bezier's tour of the same seed, which it flies first.
-TEST(OrderSearch, ScreeningByThePointMassEstimateFindsAFasterFlight) {
-  const Problem p = paper(5.0);
-  SolverOptions options;
-  options.seed = 3;
-  options.params = {{"starts", "1"}, {"passes", "1"}, {"flown", "1"}, {"rounds", "3"}, {"screen", "point-mass"}};
-  const SolverResult r = require_solver("order-search", "test")->solve(p, options);
-  SolverOptions som_options;
-  som_options.seed = 3;
-  const SolverResult som = require_solver("som-bezier", "test")->solve(p, som_options);
-  ASSERT_TRUE(r.stats.feasible) << r.stats.message;
-  EXPECT_TRUE(verify(p, r.solution).ok());
-  EXPECT_LT(r.solution.tte_s, som.solution.tte_s);
+// Screening by coarse refines (the default); the same seed gives the same tour.
+TEST(OrderSearch, IsVerifiedAndFasterThanSomBezier) {
+  const SolverResult r = verified_and_faster_than_som_bezier("coarse");
+  EXPECT_EQ(verified_and_faster_than_som_bezier("coarse").solution.tte_s, r.solution.tte_s);
 }
+
+// Screening by the point-mass estimate (issue #37 part 2), its visit points free in their balls.
+TEST(OrderSearch, ScreeningByThePointMassEstimateFindsAFasterFlight) { verified_and_faster_than_som_bezier("point-mass"); }
 
 // Issue #35, finding 9: a location straight above the depot made order-search exit 1 ("not G1 ... tangents differ
 // by 0 rad": its Catmull-Rom sketch of an out-and-back is no tour), and AA, LIO and the memetic algorithm exit 1
