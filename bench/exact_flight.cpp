@@ -53,20 +53,6 @@ Flown fly(const survplan::Problem& problem, const survplan::Solution& sketch, su
   return f;
 }
 
-// The order's sketch as a solution refine can start from; none when the sketch is no tour.
-std::optional<survplan::Solution> sketched(const survplan::Problem& problem, const std::vector<std::size_t>& order) {
-  const auto sketch = survplan::flight_sketch(problem, order);
-  if (!sketch) return std::nullopt;
-  survplan::Solution s;
-  s.solver = "sketch";
-  s.limits = problem.limits;
-  s.delta = problem.delta;
-  s.sequence = order;
-  s.waypoints = sketch->waypoints;
-  s.path = sketch->path;
-  return s;
-}
-
 int order_bound(const survplan::Problem& problem, const std::string& name, char** argv) {
   using namespace survplan;
   std::vector<std::size_t> order;
@@ -75,7 +61,7 @@ int order_bound(const survplan::Problem& problem, const std::string& name, char*
     order.push_back(std::strtoull(c, &end, 10));
     c = *end ? end + 1 : end;
   }
-  const auto s = sketched(problem, order);
+  const auto s = survplan::sketch_solution(problem, order, "sketch");
   if (!s) throw InputError("the order's sketch is no tour");
   Solution flown;
   const Flown x = fly(problem, *s, {}, &flown);
@@ -107,7 +93,7 @@ void each_order(const survplan::Problem& problem, Visit&& visit) {
     if (rest.size() > 1 && rest.front() > rest.back()) continue;  // its reverse is visited
     std::vector<std::size_t> order{0};
     order.insert(order.end(), rest.begin(), rest.end());
-    const auto s = sketched(problem, order);
+    const auto s = survplan::sketch_solution(problem, order, "sketch");
     if (!s) continue;
     std::string text;
     for (const std::size_t i : order) {

@@ -26,4 +26,18 @@ std::optional<FlightSketch> flight_sketch(const Problem& problem, const std::vec
   return flight_sketch(problem, order, shortest_ordered_tour(balls).points);
 }
 
+std::optional<Solution> sketch_solution(const Problem& problem, const std::vector<std::size_t>& order,
+                                        const std::string& solver) {
+  auto sketch = flight_sketch(problem, order);
+  if (!sketch) return std::nullopt;
+  Solution s;
+  s.solver = solver;
+  s.limits = problem.limits;
+  s.delta = problem.delta;
+  s.sequence = order;
+  s.waypoints = std::move(sketch->waypoints);
+  s.path = std::move(sketch->path);
+  return s;
+}
+
 }  // namespace survplan

@@ -35,26 +35,14 @@ namespace {
 
 using Order = std::vector<std::size_t>;
 
-Solution tour(const Problem& problem, const Order& sequence, std::vector<Vec3> waypoints, Path path,
-              VelocityProfiler& profiler) {
-  Solution s;
-  s.solver = "order-search";
-  s.limits = problem.limits;
-  s.delta = problem.delta;
-  s.sequence = sequence;
-  s.waypoints = std::move(waypoints);
-  s.path = std::move(path);
-  s.tte_s = profiler.travel_time(s.path);
-  s.length_m = s.path.length();
-  return s;
-}
-
 // The estimate of an order's flight time, and refine's first flight in it: its flight sketch (flight_sketch.hpp)
 // timed by the common profile. None when there is nothing to fly.
 std::optional<Solution> sketch(const Problem& problem, const Order& order, VelocityProfiler& profiler) {
-  auto s = flight_sketch(problem, order);
+  auto s = sketch_solution(problem, order, "order-search");
   if (!s) return std::nullopt;
-  return tour(problem, order, std::move(s->waypoints), std::move(s->path), profiler);
+  s->tte_s = profiler.travel_time(s->path);
+  s->length_m = s->path.length();
+  return s;
 }
 
 // Calls `visit` with every order that moves a run of 1..longest locations of `order` at most `reach` places away,

@@ -5,10 +5,12 @@
 // sketch through a cheaper polygon of its own.
 #include <cstddef>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "survplan/model/instance.hpp"
 #include "survplan/model/path.hpp"
+#include "survplan/model/solution.hpp"
 #include "survplan/model/vec.hpp"
 
 namespace survplan {
@@ -24,5 +26,8 @@ std::optional<FlightSketch> flight_sketch(const Problem& problem, const std::vec
                                           std::vector<Vec3> polygon);
 /// The sketch through the shortest polygon that meets the balls of `order` in that order.
 std::optional<FlightSketch> flight_sketch(const Problem& problem, const std::vector<std::size_t>& order);
+/// That sketch as `solver`'s solution of the problem (its limits and delta), untimed: a start for refine.
+std::optional<Solution> sketch_solution(const Problem& problem, const std::vector<std::size_t>& order,
+                                        const std::string& solver);
 
 }  // namespace survplan
