@@ -28,6 +28,8 @@ fi
 # Teams of vehicles (docs/team.md).
 [ -f "$results/team.csv" ] && $py plots/team.py "$results/team.csv" "$out"
 [ -f "$results/team-3depots.csv" ] && $py plots/team_plan.py "$results/team-3depots.csv" "$out"
+# The tiny set: the exact flight and the bound over all orders per instance (issue #37).
+[ -f "$results/exact-flight-instances.csv" ] && $py plots/tiny_set.py "$results/exact-flight-orders.csv" "$results/exact-flight-instances.csv" "$out"
 # Quality against time, from the traced sweep (issue #38).
 [ -f "$results/quality-time.csv" ] && $py plots/quality_time.py "$results/quality-time.csv" "$out"
 exit 0

@@ -36,17 +36,19 @@ with open(sys.argv[2], "w") as out:
         out.write(f"small,{inst},22,{d},5,{0.9 * m},{m},{0.9 * m},{0.8 * t},{0.8 * t},0,true,1,0.1,0.1.0,{flight}\n")
 PY
 $py "$plots/gap.py" "$work/r.csv" "$work/figs" > /dev/null
+# The tiny set's figure from the committed results of bench/exact_flight.sh (data only).
+$py "$plots/tiny_set.py" "$plots/../results/exact-flight-orders.csv" "$plots/../results/exact-flight-instances.csv" "$work/figs" > /dev/null
 # The quality-time figure from the traces a sweep kept, and from none (markers only).
 $py "$plots/quality_time.py" "$work/traced.csv" "$work/figs" > /dev/null
 $py "$plots/quality_time.py" "$work/r.csv" "$work/untraced" > /dev/null
 [ -s "$work/untraced/quality-time.png" ] || { echo "FAIL: quality-time.png of an untraced sweep not written" >&2; exit 1; }
 [ "$(ls "$work"/traced-traces/*/*.csv | wc -l)" -eq 6 ] || { echo "FAIL: the traced sweep kept $(ls "$work"/traced-traces/*/*.csv | wc -l) traces, not 6" >&2; exit 1; }
 [ -s "$work/figs/field.png" ] || { echo "FAIL: field.png not written" >&2; exit 1; }
-for f in fig5-rho fig6-delta fig7-best fig8-altitude fig9-best3d fig10-profiles gap quality-time; do
+for f in fig5-rho fig6-delta fig7-best fig8-altitude fig9-best3d fig10-profiles gap quality-time tiny-set; do
   for ext in png pdf; do
     [ -s "$work/figs/$f.$ext" ] || { echo "FAIL: $f.$ext not written" >&2; exit 1; }
   done
 done
 # The figure scripts only read.
 [ "$(cat "$work"/r-solutions/*/*.json | md5sum)" = "$before" ] || { echo "FAIL: a kept solution changed" >&2; exit 1; }
-echo "ok: eight figures as PNG and PDF, and a mission on its map"
+echo "ok: nine figures as PNG and PDF, and a mission on its map"
