@@ -7,7 +7,8 @@
 #   bench/exact_flight.sh bound ORDERS.csv OUT.csv [S]     the bound over all orders, S seconds (default 60)
 #   bench/exact_flight.sh order-bound ORDERS.csv OUT.csv   the fastest order's own bound, 120 s per count
 #   bench/exact_flight.sh estimates ORDERS.csv OUT.csv     every order's screening estimates (sketch, coarse, point mass)
-# SURVPLAN and BENCH name the binaries (default build/release's).
+# SURVPLAN and BENCH name the binaries (default build/release's); INSTANCES the instance numbers to run (default
+# 0-19; two lists in two files run a phase on both cores, each file's rows as one run would write them).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 phase=${1:?usage: bench/exact_flight.sh orders|bound|order-bound|estimates ORDERS.csv [OUT.csv] [SECONDS]}
@@ -37,7 +38,7 @@ best = min(rows, key=lambda r: float(r["exact_s"]))
 print(best["exact_s"] if sys.argv[3] == "time" else best["order"])
 PY
 }
-for k in $(seq 0 19); do
+for k in ${INSTANCES:-$(seq 0 19)}; do
   n=$((4 + k % 4))                      # 3-6 locations and the depot
   if [ $((k / 4 % 2)) -eq 0 ]; then alt=0,0; dims=2d; else alt=2,12; dims=3d; fi
   if [ $((k / 8 % 2)) -eq 0 ]; then limits=5,2,1,1; else limits=3,1,2,1.5; fi
