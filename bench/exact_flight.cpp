@@ -84,9 +84,13 @@ int order_bound(const survplan::Problem& problem, const std::string& name, char*
 }  // namespace
 
 // Calls visit(order, its sketch, the order's rows joined by '-') for every visiting order, the depot first, one of
-// each tour and its reverse (they fly in the same time), whose sketch is a tour.
+// each tour and its reverse (they fly in the same time), whose sketch is a tour; with ORDERS in the environment
+// (orders joined by ','), only those.
 template <class Visit>
 void each_order(const survplan::Problem& problem, Visit&& visit) {
+  const char* only = std::getenv("ORDERS");
+  std::string listed(",");
+  if (only) listed.append(only).push_back(',');
   std::vector<std::size_t> rest(problem.instance.size() - 1);
   std::iota(rest.begin(), rest.end(), 1);
   do {
@@ -100,6 +104,9 @@ void each_order(const survplan::Problem& problem, Visit&& visit) {
       if (!text.empty()) text.push_back('-');
       text.append(std::to_string(i));
     }
+    std::string key(",");
+    key.append(text).push_back(',');
+    if (only && listed.find(key) == std::string::npos) continue;
     visit(*s, text);
   } while (std::next_permutation(rest.begin(), rest.end()));
 }

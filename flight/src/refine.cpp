@@ -355,10 +355,14 @@ RefineResult refine(const Problem& problem, const Solution& input, const RefineO
   if (!options.exact) finer();
   if (options.exact) {  // each leg's duration freed, from the best flight of equal pieces (exact_flight.hpp)
     // Where the cuts found no flight, the input's own trajectory at the input's joints (`visit`: no round moved
-    // it) is the start: not a flight of constant-acceleration pieces, but Ipopt needs no feasible start.
+    // it) is the start: not a flight of constant-acceleration pieces, but Ipopt needs no feasible start. Where they
+    // found only one slower than the input, the visits' timing is off and some legs hold too few pieces: each piece
+    // is cut in four more first (from the flight as it was, Ipopt settled 3-5 % above the 4x finer flight on 2 of the
+    // tiny set's 2 175 orders).
     std::vector<int> joints = best ? best_visit : visit;
     Flight start = best ? *best : sampled(trajectory, pieces);
-    if (options.split > 1) start = split_pieces(start, joints, options.split);
+    const int split = best && !(best->duration() < result.input_tte_s) ? std::min(4 * options.split, kMaxRefineSplit) : options.split;
+    if (split > 1) start = split_pieces(start, joints, split);
     if (auto f = exact_flight(problem, input.sequence, start, joints, programs, result.exact_iterations);
         f && (!best || f->duration() < best->duration()))
       best = std::move(f), best_visit = std::move(joints);

@@ -2,6 +2,7 @@
 // without it.
 #include <gtest/gtest.h>
 
+#include "survplan/baselines/flight_sketch.hpp"
 #include "survplan/flight/refine.hpp"
 #include "survplan/system/error.hpp"
 #include "survplan/model/instance.hpp"
@@ -80,6 +81,21 @@ TEST(ExactFlight, BallsIn3DAndADepotOfItsOwnRadiusAreKept) {
     EXPECT_LE(exact.solution.tte_s, equal.solution.tte_s) << depot_radius;
     EXPECT_LT(exact.solution.tte_s, equal.solution.tte_s * (1.0 - 1e-3)) << "6 free legs gain something";
   }
+}
+
+// The tiny set's tiny19 (`survplan generate -n 7 --area 60x40 --altitude 0,0 --seed 119`, delta 2 m), order
+// 0-1-2-3-6-5-4 from its sketch: the cut program's flight is 12 times slower than the sketch (506 s against 42.2 s),
+// its visits' timing off. From it, the exact stage settled at 40.51 s, 5.3 % above the 4x finer flight (38.47 s);
+// it now cuts each piece in four first there and reaches that flight.
+TEST(ExactFlight, FromACutFlightSlowerThanItsInputItStillReachesTheFinerFlight) {
+  const Problem problem{random_instance(7, 60.0, 40.0, 0.0, 0.0, 119), 2.0, {}};
+  const auto sketch = sketch_solution(problem, {0, 1, 2, 3, 6, 5, 4}, "sketch");
+  ASSERT_TRUE(sketch);
+  const RefineResult exact = refine(problem, *sketch);
+  ASSERT_TRUE(exact.improved) << exact.message;
+  EXPECT_TRUE(verify(problem, exact.solution).ok());
+  EXPECT_LT(exact.solution.tte_s, 38.47 * (1.0 + 5e-3));
+  EXPECT_GT(exact.solution.tte_s, 38.0);
 }
 
 TEST(ExactFlight, TheSplitIsChecked) {
