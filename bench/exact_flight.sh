@@ -9,6 +9,7 @@
 #   bench/exact_flight.sh estimates ORDERS.csv OUT.csv     every order's screening estimates (sketch, coarse, point mass)
 # SURVPLAN and BENCH name the binaries (default build/release's); INSTANCES the instance numbers to run (default
 # 0-19; two lists in two files run a phase on both cores, each file's rows as one run would write them).
+# ORDERS (orders such as 0-2-1-3, joined by commas) limits the orders phase to those.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 phase=${1:?usage: bench/exact_flight.sh orders|bound|order-bound|estimates ORDERS.csv [OUT.csv] [SECONDS]}
