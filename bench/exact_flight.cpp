@@ -97,8 +97,6 @@ void each_order(const survplan::Problem& problem, Visit&& visit) {
     if (rest.size() > 1 && rest.front() > rest.back()) continue;  // its reverse is visited
     std::vector<std::size_t> order{0};
     order.insert(order.end(), rest.begin(), rest.end());
-    const auto s = survplan::sketch_solution(problem, order, "sketch");
-    if (!s) continue;
     std::string text;
     for (const std::size_t i : order) {
       if (!text.empty()) text.push_back('-');
@@ -106,7 +104,9 @@ void each_order(const survplan::Problem& problem, Visit&& visit) {
     }
     std::string key(",");
     key.append(text).push_back(',');
-    if (only && listed.find(key) == std::string::npos) continue;
+    if (only && listed.find(key) == std::string::npos) continue;  // not listed: not sketched either
+    const auto s = survplan::sketch_solution(problem, order, "sketch");
+    if (!s) continue;
     visit(*s, text);
   } while (std::next_permutation(rest.begin(), rest.end()));
 }

@@ -209,9 +209,9 @@ PointMassFlight point_mass_flight(const std::vector<Vec3>& start, const VisitBal
       const Vec3 off = waypoints[i] - centres[i];
       if (off.norm() > radii[i]) waypoints[i] = centres[i] + off * (radii[i] / off.norm());
       turn(i - 1), turn(i);
-      const double was = T[i - 1] + T[i], in = leg(i - 1), out_ = leg(i);
-      if (in + out_ < was - 1e-12) {
-        T[i - 1] = in, T[i] = out_;
+      const double was = T[i - 1] + T[i], into = leg(i - 1), from = leg(i);
+      if (into + from < was - 1e-12) {
+        T[i - 1] = into, T[i] = from;
         return true;
       }
       waypoints[i] = old, frame[i - 1] = before, frame[i] = after;

@@ -347,13 +347,14 @@ RefineResult refine(const Problem& problem, const Solution& input, const RefineO
   }
   // The best timing flown to the tolerance asked for. With the exact stage only where that stage finds nothing:
   // it starts as well from the coarse flight (Ipopt needs no feasible start), and on paper22's 40 SOM-Bezier
-  // tours skipping the finer cuts changed no flight by more than 0.04 % and saved 0.2 s of the 0.75 s.
+  // tours skipping the finer cuts changed no flight by more than 0.002 % and saved 0.2 s of the 0.75 s.
   const auto finer = [&] {
     if (best && coarse > options.tolerance)
       if (auto f = t.fly(best_visit, options.tolerance, programs, result.linear_programs); f && f->duration() < best->duration()) best = f;
   };
-  if (!options.exact) finer();
-  if (options.exact) {  // each leg's duration freed, from the best flight of equal pieces (exact_flight.hpp)
+  if (!options.exact) {
+    finer();
+  } else {  // each leg's duration freed, from the best flight of equal pieces (exact_flight.hpp)
     // Where the cuts found no flight, the input's own trajectory at the input's joints (`visit`: no round moved
     // it) is the start: not a flight of constant-acceleration pieces, but Ipopt needs no feasible start. Where they
     // found only one slower than the input, the visits' timing is off and some legs hold too few pieces: each piece
@@ -361,7 +362,8 @@ RefineResult refine(const Problem& problem, const Solution& input, const RefineO
     // tiny set's 2 175 orders).
     std::vector<int> joints = best ? best_visit : visit;
     Flight start = best ? *best : sampled(trajectory, pieces);
-    const int split = best && !(best->duration() < result.input_tte_s) ? std::min(4 * options.split, kMaxRefineSplit) : options.split;
+    const bool slower_than_input = best && !(best->duration() < result.input_tte_s);
+    const int split = slower_than_input ? std::min(4 * options.split, kMaxRefineSplit) : options.split;
     if (split > 1) start = split_pieces(start, joints, split);
     if (auto f = exact_flight(problem, input.sequence, start, joints, programs, result.exact_iterations);
         f && (!best || f->duration() < best->duration()))

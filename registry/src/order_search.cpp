@@ -128,6 +128,12 @@ public:
   }
 
   const std::optional<Solution>& best() const { return best_; }
+  // Keeps a flight the verifier passes (its profile `flown`) if it is the fastest yet.
+  void consider(const Solution& s, const Trajectory& flown) {
+    if ((!best_ || s.tte_s < best_->tte_s) && verify(c_.problem, s, flown).ok()) keep(s);
+  }
+
+private:
   // The balls of `sequence`'s visits, in which the point-mass estimate moves its visit points.
   VisitBalls balls(const Order& sequence) const {
     VisitBalls b;
@@ -138,12 +144,6 @@ public:
     }
     return b;
   }
-  // Keeps a flight the verifier passes (its profile `flown`) if it is the fastest yet.
-  void consider(const Solution& s, const Trajectory& flown) {
-    if ((!best_ || s.tte_s < best_->tte_s) && verify(c_.problem, s, flown).ok()) keep(s);
-  }
-
-private:
   void keep(const Solution& s) {
     best_ = s;
     c_.offer(s.sequence, s.waypoints, s.path);
