@@ -17,6 +17,8 @@
 #include <ctime>
 #include <filesystem>
 #include <numeric>
+
+#include <fmt/format.h>
 #include <string>
 
 #include "survplan/baselines/flight_sketch.hpp"
@@ -55,12 +57,21 @@ Flown fly(const survplan::Problem& problem, const survplan::Solution& sketch, su
 
 int order_bound(const survplan::Problem& problem, const std::string& name, char** argv) {
   using namespace survplan;
+  // ORDER: every row of the instance once, the depot first, joined by '-'.
   std::vector<std::size_t> order;
+  std::vector<bool> seen(problem.instance.size(), false);
   for (const char* c = argv[4]; *c;) {
     char* end = nullptr;
-    order.push_back(std::strtoull(c, &end, 10));
+    const unsigned long long row = std::strtoull(c, &end, 10);
+    if (end == c || (*end && *end != '-') || row >= seen.size() || seen[row])
+      throw InputError(fmt::format("the order '{}' must name each of the instance's rows 0..{} once, joined by '-'",
+                                   argv[4], seen.size() - 1));
+    seen[row] = true, order.push_back(row);
     c = *end ? end + 1 : end;
   }
+  if (order.size() != seen.size() || order.front() != 0)
+    throw InputError(fmt::format("the order '{}' must name each of the instance's rows 0..{} once, the depot (0) first",
+                                 argv[4], seen.size() - 1));
   const auto s = survplan::sketch_solution(problem, order, "sketch");
   if (!s) throw InputError("the order's sketch is no tour");
   Solution flown;

@@ -18,6 +18,7 @@
 #include <limits>
 #include <memory>
 #include <numbers>
+#include <optional>
 #include <queue>
 
 #include "survplan/baselines/ordered_tour.hpp"
@@ -42,6 +43,8 @@ constexpr double kShortestStep = 0.05; // [s] between the pricing grid's duratio
 constexpr double kGridRatio = 1.3;      // and their ratio, at the least
 constexpr int kRefinements = 1;            // grid refinements about each round's best point
 constexpr std::size_t kMostGridPoints = 28;  // per leg
+constexpr int kRepairs = 4;                  // passes of generation and certification at the most
+constexpr std::size_t kMostRepairedGridPoints = kMostGridPoints + kRepairs;
 constexpr std::size_t kMostGridLps = 12000;  // the grids' LPs of one order at the most (measured: ~170 KB each)
 constexpr double kFinestGrid = 2e-3;         // [relative] spacing below which the grid is not refined
 constexpr double kMaxSlack = 1e4;       // [m, m/s]
@@ -143,6 +146,17 @@ public:
     if (grid_.size() == 1) out.push_back({grid_[0].tau, grid_[0].tau});
     for (std::size_t i = 0; i + 1 < grid_.size(); ++i) out.push_back({grid_[i].tau, grid_[i + 1].tau});
     return out;
+  }
+
+  // Adds a grid point at duration tau (within the grid's range, not already on it, while the grid has room).
+  void add_point(double tau) {
+    if (grid_.size() >= kMostRepairedGridPoints || tau <= grid_.front().tau || tau >= grid_.back().tau) return;
+    const auto it = std::lower_bound(grid_.begin(), grid_.end(), tau, [](const LegLp& g, double t) { return g.tau < t; });
+    if (std::abs(it->tau - tau) < kFinestGrid * (1.0 + tau) ||
+        std::abs(std::prev(it)->tau - tau) < kFinestGrid * (1.0 + tau))
+      return;
+    const std::vector<LegRelaxation::Cut> cuts = it->cuts;
+    grid_.insert(it, make(tau, tau, 0.0, cuts));
   }
 
   // The objective's coefficients on the state columns of both ends.
@@ -333,7 +347,7 @@ double length_bound(const Problem& problem, const std::vector<std::size_t>& sequ
 // The certified minimum over leg k's durations of tau + the objective: a best-first search over duration ranges
 // that splits the lowest until it is within `tolerance` of the least value found at a duration. The grid's ranges
 // start with the bounds of their points' duals; one is solved at its middle when it comes first.
-double certify(LegPricer& pricer, double tolerance, const Deadline& deadline, std::size_t& lps) {
+double certify(LegPricer& pricer, double tolerance, const Deadline& deadline, std::size_t& lps, double& least_tau) {
   struct Range {
     double bound, ta, tb;
     bool solved;
@@ -345,7 +359,7 @@ double certify(LegPricer& pricer, double tolerance, const Deadline& deadline, st
   const auto push = [&](double ta, double tb, double floor) {
     const auto [bound, value] = pricer.range_bound(ta, tb, lps);
     open.push({std::max(bound, floor), ta, tb, true});
-    best = std::min(best, value);
+    if (value < best) best = value, least_tau = 0.5 * (ta + tb);
   };
   const std::vector<LegPricer::Range> ranges = pricer.ranges();
   for (std::size_t r = 0; r < ranges.size(); ++r) open.push({pricer.grid_bound(r), ranges[r].ta, ranges[r].tb, false});
@@ -457,55 +471,80 @@ OrderTimeBound order_time_bound(const Problem& problem, const std::vector<std::s
   double best_estimate = -kInf;
   std::vector<std::vector<OrderTimeColumn>> columns(legs);
   bool settled = legs <= 1;  // the column generation met its gap (not the deadline or the rounds)
+  std::optional<Master> master;
   if (legs > 1) {
-    Master master(legs, state);
+    master.emplace(legs, state);
     if (warm)
       for (std::size_t k = 0; k < legs; ++k)
-        for (const OrderTimeColumn& c : options.warm->columns[k]) master.add(k, as_priced(c)), columns[k].push_back(c);
-    std::vector<State> y = best_y;
-    const Deadline generation = options.deadline.share(0.5);  // the rest is the certification's
-    for (int round = 0; round < options.max_rounds && !generation.expired(); ++round) {
-      double estimate = 0.0;  // the Lagrangian value of y on the grid (not certified: an estimate)
-      std::vector<Priced> priced(legs);
-      bool whole = true;  // a round the deadline cut is not used
-      for (std::size_t k = 0; k < legs && (whole = !options.hard_deadline.expired()); ++k) {
-        pricers[k].objective(y[k], y[k + 1]);
-        priced[k] = pricers[k].price(out.lps);
-        estimate += priced[k].value;
-      }
-      if (!whole) break;
-      if (estimate > best_estimate) best_estimate = estimate, best_y = y;
-      for (std::size_t k = 0; k < legs; ++k)
-        if (std::isfinite(priced[k].value)) master.add(k, priced[k]), columns[k].push_back(column(priced[k]));
-      if (!master.solve()) break;
-      ++out.rounds;
-      const double value = master.value();
-      if (value - best_estimate <= options.gap * value) {  // the estimate meets the master's value
-        settled = true;
-        break;
-      }
-      // Wentges smoothing: price next about the best multipliers so far, which damps the master's swings.
-      for (std::size_t j = 0; j <= legs; ++j) {
-        const State m = master.multipliers(j);
-        for (std::size_t c = 0; c < m.size(); ++c) y[j][c] = kSmoothing * best_y[j][c] + (1.0 - kSmoothing) * m[c];
+        for (const OrderTimeColumn& c : options.warm->columns[k]) master->add(k, as_priced(c)), columns[k].push_back(c);
+  }
+  // The best certified value of all passes and its multipliers. A pass whose certified value falls short of its
+  // estimate by more than the gap found durations between the grid's points where the legs are faster than the
+  // grid showed (the master's multipliers lean on the gaps): those durations join the grid, and the generation
+  // goes on from there (issue #37: one 3D order's bound 3.6 % below its flight with 1.0 s of its estimate lost
+  // between grid points).
+  double lower = -kInf;
+  std::vector<State> lower_y = best_y;
+  std::vector<State> y = best_y;
+  for (int pass = 0;; ++pass) {
+    if (master) {
+      const Deadline generation = options.deadline.share(0.5);  // the rest is the certification's
+      for (int round = 0; round < options.max_rounds && !generation.expired(); ++round) {
+        double estimate = 0.0;  // the Lagrangian value of y on the grid (not certified: an estimate)
+        std::vector<Priced> priced(legs);
+        bool whole = true;  // a round the deadline cut is not used
+        for (std::size_t k = 0; k < legs && (whole = !options.hard_deadline.expired()); ++k) {
+          pricers[k].objective(y[k], y[k + 1]);
+          priced[k] = pricers[k].price(out.lps);
+          estimate += priced[k].value;
+        }
+        if (!whole) break;
+        if (estimate > best_estimate) best_estimate = estimate, best_y = y;
+        for (std::size_t k = 0; k < legs; ++k)
+          if (std::isfinite(priced[k].value)) master->add(k, priced[k]), columns[k].push_back(column(priced[k]));
+        if (!master->solve()) break;
+        ++out.rounds;
+        const double value = master->value();
+        if (value - best_estimate <= options.gap * value) {  // the estimate meets the master's value
+          settled = true;
+          break;
+        }
+        // Wentges smoothing: price next about the best multipliers so far, which damps the master's swings.
+        for (std::size_t j = 0; j <= legs; ++j) {
+          const State m = master->multipliers(j);
+          for (std::size_t c = 0; c < m.size(); ++c) y[j][c] = kSmoothing * best_y[j][c] + (1.0 - kSmoothing) * m[c];
+        }
       }
     }
+    // Certify the best multipliers: each leg's minimum bounded from below over all its durations.
+    double certified = 0.0;
+    std::vector<double> least_tau(legs, 0.0);
+    const double tolerance = std::max(1e-4, options.gap * 0.5 * (best_estimate > 0 ? best_estimate : upper) /
+                                                static_cast<double>(legs));
+    bool whole = true;
+    for (std::size_t k = 0; k < legs && whole; ++k) {
+      // Every leg's term must be certified for these multipliers; a deadline before the last leaves zero
+      // multipliers, or an earlier pass's.
+      if (!(whole = !options.hard_deadline.expired())) break;
+      pricers[k].objective(best_y[k], best_y[k + 1]);
+      certified += certify(pricers[k], tolerance, options.deadline.share(1.0 / static_cast<double>(legs - k)), out.lps,
+                           least_tau[k]);
+    }
+    if (!whole) {
+      if (pass == 0) return cut_short("the time limit passed before every leg was certified");
+      break;
+    }
+    if (certified > lower) lower = certified, lower_y = best_y;
+    out.estimate_s = best_estimate;
+    const bool short_of_estimate = certified < best_estimate * (1.0 - options.gap);
+    if (!master || !short_of_estimate || pass + 1 >= kRepairs || options.deadline.expired()) break;
+    for (std::size_t k = 0; k < legs; ++k) pricers[k].add_point(least_tau[k]);
+    best_estimate = -kInf, settled = false, y = best_y;  // the estimates of the coarser grid do not hold
   }
-  // Certify the best multipliers: each leg's minimum bounded from below over all its durations.
-  double lower = 0.0;
-  const double tolerance = std::max(1e-4, options.gap * 0.5 * (best_estimate > 0 ? best_estimate : upper) /
-                                              static_cast<double>(legs));
-  for (std::size_t k = 0; k < legs; ++k) {
-    // Every leg's term must be certified for these multipliers; a deadline before the last leaves zero multipliers.
-    if (options.hard_deadline.expired()) return cut_short("the time limit passed before every leg was certified");
-    pricers[k].objective(best_y[k], best_y[k + 1]);
-    lower += certify(pricers[k], tolerance, options.deadline.share(1.0 / static_cast<double>(legs - k)), out.lps);
-  }
-  out.estimate_s = best_estimate;
   out.relaxation_s = lower;
-  out.converged = lower >= upper * (1.0 - options.gap) || (settled && lower >= best_estimate * (1.0 - options.gap));
+  out.converged = lower >= upper * (1.0 - options.gap) || (settled && lower >= out.estimate_s * (1.0 - options.gap));
   out.lower_s = std::max(std::min(lower, upper), std::min(by_length, upper));
-  out.warm.multipliers = std::move(best_y);
+  out.warm.multipliers = std::move(lower_y);
   for (auto& leg : columns)  // the latest columns, so that a chain of starts keeps its masters small
     if (leg.size() > kWarmColumns) leg.erase(leg.begin(), leg.end() - static_cast<std::ptrdiff_t>(kWarmColumns));
   out.warm.columns = std::move(columns);

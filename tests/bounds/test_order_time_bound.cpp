@@ -3,9 +3,11 @@
 
 #include <cmath>
 #include <numeric>
+#include <optional>
 #include <random>
 #include <string>
 
+#include "survplan/baselines/flight_sketch.hpp"
 #include "survplan/bounds/order_time_bound.hpp"
 #include "survplan/flight/refine.hpp"
 #include "survplan/bounds/tte_bound.hpp"
@@ -178,6 +180,30 @@ TEST(OrderTimeBound, CutShortItIsTheZeroMultipliersBoundAndSaysWhy) {
   EXPECT_NE(refused.cut_short.find("LPs"), std::string::npos) << refused.cut_short;
   EXPECT_EQ(refused.lps, 0u);
   EXPECT_GT(refused.lower_s, 0.0);
+}
+
+// The tiny set's tiny6 (`survplan generate -n 6 --area 60x40 --altitude 2,12 --seed 106`, delta 0) in its fastest
+// order: the pricing grid's durations are 30 % apart, and the multipliers the master settled on made the legs
+// faster between them, so the certified value lost 1 s of the estimate (32.87 s, 3.8 % below the flight). The
+// certification's fastest durations joining the grid bring it within 1 %.
+TEST(OrderTimeBound, TheLegsAreNotFasterBetweenTheGridsDurationsThanTheBoundSays) {
+  const Problem p{points({Vec3(38.30969524, 38.7402891, 2), Vec3(16.0059761, 32.57063326, 3.448770934),
+                          Vec3(32.54678351, 14.20766924, 7.513144057), Vec3(0.6352100581, 9.456380138, 7.626788848),
+                          Vec3(39.68668073, 34.8236308, 10.50521784), Vec3(25.54283598, 4.335791549, 4.439799878)}),
+                  0.0, {}};
+  const std::optional<Solution> sketch = sketch_solution(p, {0, 1, 3, 5, 2, 4}, "sketch");
+  ASSERT_TRUE(sketch);
+  const RefineResult flown = refine(p, *sketch, {});
+  ASSERT_TRUE(flown.improved) << flown.message;
+  const double flight = flown.solution.tte_s;
+  EXPECT_LT(flight, 34.2);
+  OrderTimeBoundOptions o;
+  o.upper_s = flight;
+  o.gap = 1e-4;
+  o.samples = 8;
+  const OrderTimeBound b = order_time_bound(p, flown.solution.sequence, o);
+  EXPECT_LE(b.lower_s, flight);
+  EXPECT_GE(b.lower_s, 0.99 * flight) << "estimate " << b.estimate_s;
 }
 
 TEST(OrderTimeBound, ABadSequenceIsRefused) {
