@@ -17,9 +17,9 @@
 #include <ctime>
 #include <filesystem>
 #include <numeric>
+#include <string>
 
 #include <fmt/format.h>
-#include <string>
 
 #include "survplan/baselines/flight_sketch.hpp"
 #include "survplan/bounds/flight_time_bound.hpp"

@@ -516,16 +516,20 @@ OrderTimeBound order_time_bound(const Problem& problem, const std::vector<std::s
         }
       }
     }
+    if (pass > 0 && best_estimate == -kInf) break;  // no round since the repair: these multipliers are certified
     // Certify the best multipliers: each leg's minimum bounded from below over all its durations.
     double certified = 0.0;
     std::vector<double> least_tau(legs, 0.0);
     const double tolerance = std::max(1e-4, options.gap * 0.5 * (best_estimate > 0 ? best_estimate : upper) /
                                                 static_cast<double>(legs));
     bool whole = true;
-    for (std::size_t k = 0; k < legs && whole; ++k) {
+    for (std::size_t k = 0; k < legs; ++k) {
       // Every leg's term must be certified for these multipliers; a deadline before the last leaves zero
       // multipliers, or an earlier pass's.
-      if (!(whole = !options.hard_deadline.expired())) break;
+      if (options.hard_deadline.expired()) {
+        whole = false;
+        break;
+      }
       pricers[k].objective(best_y[k], best_y[k + 1]);
       certified += certify(pricers[k], tolerance, options.deadline.share(1.0 / static_cast<double>(legs - k)), out.lps,
                            least_tau[k]);
